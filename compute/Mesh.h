@@ -1,0 +1,39 @@
+// Triangle mesh of a head, in scene units, as loaded or generated; drawn by the renderer and used by
+// capture for depth (ray casts).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace hs::compute {
+
+struct Bounds {
+  glm::vec3 min{0.0f};
+  glm::vec3 max{0.0f};
+  glm::vec3 center() const { return 0.5f * (min + max); }
+  glm::vec3 extent() const { return max - min; }
+};
+
+struct RayHit {
+  float t = 0.0f;        // distance along the (unit) ray direction
+  glm::vec3 position{0.0f};
+  glm::vec3 normal{0.0f}; // geometric normal of the hit triangle, facing the ray origin's side
+};
+
+struct Mesh {
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals; // per vertex, unit; same size as positions
+  std::vector<std::uint32_t> indices; // triangle list
+
+  std::size_t triangleCount() const { return indices.size() / 3; }
+  Bounds bounds() const;
+  // Smooth per-vertex normals from the triangles (area weighted); replaces `normals`.
+  void computeNormals();
+  // Nearest hit of a ray with the triangles (brute force; capture-time only).
+  std::optional<RayHit> raycast(glm::vec3 origin, glm::vec3 direction) const;
+};
+
+} // namespace hs::compute

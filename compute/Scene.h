@@ -1,0 +1,81 @@
+// A scene: the head, the sketched wisps (as raw strokes or as captured control points), style
+// mapping and how to render. Read from and written to JSON (docs/scene-format.md).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "Camera.h"
+#include "ScalpPatch.h"
+#include "StrokeCapture.h"
+#include "StyleMapping.h"
+
+namespace hs::compute {
+
+inline constexpr int kSceneVersion = 1;
+inline constexpr std::uint32_t kMaxStrandsPerWisp = 20000;
+
+// A scene that cannot be read; the message names the file, the field path and what was expected:
+// "scene.json: wisps[3].stroke.samples[12].pressure: expected a number in [0,1], got NaN".
+class SceneError : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+struct HeadDesc {
+  enum class Kind { Builtin, Obj };
+  Kind kind = Kind::Builtin;
+  std::filesystem::path path; // OBJ file, relative paths resolved against the scene's folder
+  float scale = 1.0f;
+  ScalpFitOptions scalp;
+};
+
+struct WispDesc {
+  // Exactly one of the two is given: a raw stroke (replayed through StrokeCapture) or captured
+  // control points (points[0] is the root; rootUV is derived from it when absent).
+  std::optional<Stroke> stroke;
+  std::vector<CapturedPoint> controlPoints;
+  std::optional<glm::vec2> rootUV;
+
+  std::uint32_t strandCount = 100;  // n_i, skeleton included
+  float thicknessRoot = 0.0012f;    // strand width at the root, scene units
+  float thicknessTip = 0.0004f;     // ... at the tip
+  float thicknessJitter = 0.25f;    // per-strand relative variation of width
+  std::uint32_t seed = 1;
+};
+
+struct RenderDesc {
+  Camera camera;
+  glm::vec3 rootColor{0.16f, 0.09f, 0.05f};
+  glm::vec3 tipColor{0.38f, 0.24f, 0.13f};
+  glm::vec3 skinColor{0.86f, 0.68f, 0.56f};
+  glm::vec3 background{0.80f, 0.83f, 0.88f};
+  std::uint32_t samplesPerSegment = 4; // render points per control-point segment
+};
+
+struct Scene {
+  int version = kSceneVersion;
+  HeadDesc head;
+  StyleMapping style;
+  CaptureOptions capture;
+  float fuzzinessRadius = 0.01f; // sphere radius at fuzziness 1, scene units
+  float spiralStepDegrees = 30.0f;
+  std::vector<WispDesc> wisps;
+  RenderDesc render;
+};
+
+// Throws SceneError for anything malformed or out of range. Names in messages use `path` as given.
+Scene loadScene(const std::filesystem::path& path);
+Scene parseScene(const std::string& jsonText, const std::string& sourceName);
+// Writes atomically: a temporary file in the same folder, flushed, then renamed over `path`; on any
+// failure the previous file is untouched and SceneError is thrown.
+void saveScene(const Scene& scene, const std::filesystem::path& path);
+std::string sceneToJson(const Scene& scene);
+
+} // namespace hs::compute

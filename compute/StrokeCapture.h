@@ -1,0 +1,79 @@
+// Capture (§3.1-§3.4): a raw pen stroke on the screen becomes a skeleton strand's 3D control points
+// with per-point style. Input-time work on the host; the live app and scene loading both use it, so
+// a replayed scene reproduces exactly.
+#pragma once
+
+#include <stdexcept>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "Camera.h"
+#include "LoopGesture.h"
+#include "StyleMapping.h"
+
+namespace hs::compute {
+
+class Head;
+class ScalpPatch;
+
+struct StrokeSample {
+  glm::vec2 screen{0.0f}; // pixels in the stroke's camera
+  float pressure = 0.5f;  // [0,1]
+  float tiltX = 0.0f;     // degrees from vertical, toward +x of the tablet
+  float tiltY = 0.0f;     // degrees from vertical, toward +y of the tablet
+  double time = 0.0;      // seconds since the stroke began
+};
+
+struct Stroke {
+  Camera camera;
+  std::vector<StrokeSample> samples;
+};
+
+struct CapturedPoint {
+  glm::vec3 position{0.0f};
+  float closeness = 0.0f;
+  float fuzziness = 0.0f;
+};
+
+struct CapturedWisp {
+  glm::vec2 rootUV{0.0f};
+  std::vector<CapturedPoint> points; // points[0] is the root, on the patch
+  std::size_t loopCount = 0;         // loops turned into helices
+};
+
+struct CaptureOptions {
+  float pointSpacingPixels = 12.0f; // the stroke is resampled to about this spacing on screen
+  float surfaceMargin = 0.004f;     // no point closer to the head than this (scene units)
+  std::size_t maxControlPoints = 48;
+  LoopOptions loops;
+};
+
+// Thrown for a stroke that cannot become a wisp ("stroke starts off the scalp at pixel (412, 80)").
+class CaptureError : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+class StrokeCapture {
+public:
+  StrokeCapture(const Head& head, const ScalpPatch& patch, StyleMapping style = {},
+                CaptureOptions options = {});
+
+  // Root: the first sample's ray must hit the patch. Later samples: lifted onto the invisible plane
+  // through the root facing the camera, kept out of the head (depth test against the head, then
+  // pushed outside by the margin); loops become helices; style from pressure and tilt.
+  CapturedWisp capture(const Stroke& stroke) const;
+
+  // Style of already-captured points from a sample (same curves as capture()).
+  float closenessFor(const StrokeSample& s) const;
+  float fuzzinessFor(const StrokeSample& s) const;
+
+private:
+  const Head& mHead;
+  const ScalpPatch& mPatch;
+  StyleMapping mStyle;
+  CaptureOptions mOptions;
+};
+
+} // namespace hs::compute

@@ -1,0 +1,150 @@
+// Data layouts shared by the C++ host and the GLSL kernels: one definition, read by both compilers.
+// Only float/int/uint/vec2/vec4/mat4 members (std430-safe), explicit padding, and a size check for
+// every struct on the C++ side. Binding indices and workgroup sizes live here too, so a pass and its
+// shader can never disagree.
+#ifndef HAIRSKETCH_HAIR_SHARED_H
+#define HAIRSKETCH_HAIR_SHARED_H
+
+#ifdef __cplusplus
+#include <cstdint>
+#include <glm/glm.hpp>
+namespace hs::gpu {
+using vec2 = glm::vec2;
+using vec4 = glm::vec4;
+using mat4 = glm::mat4;
+using uint = std::uint32_t;
+#define HS_CONST constexpr
+#define HS_SIZE_CHECK(type, bytes) static_assert(sizeof(type) == (bytes), #type " layout changed")
+#else
+#define HS_CONST const
+#define HS_SIZE_CHECK(type, bytes)
+#endif
+
+// ---------------------------------------------------------------------------------------------
+// Sizes
+HS_CONST uint kWorkgroupSize = 64u;        // 1D compute kernels: one strand (or wisp) per invocation
+HS_CONST uint kPatchGridSize = 6u;         // the 6x6 Catmull-Rom scalp patch of the paper (§4.2.1)
+HS_CONST uint kMaxControlPoints = 64u;     // control points of one strand, after loop-to-helix
+HS_CONST uint kMaxSamplesPerSegment = 16u; // render points per control-point segment
+
+// ---------------------------------------------------------------------------------------------
+// Scalp patch: 6x6 control points, row-major in v (index = v * 6 + u), xyz used.
+struct ScalpPatchGpu {
+  vec4 controlPoints[36];
+};
+HS_SIZE_CHECK(ScalpPatchGpu, 576);
+
+// One wisp: a skeleton strand the user drew and its imitators. Its control points are
+// controlPoints[firstControlPoint .. +controlPointCount); its strands are
+// strands[firstStrand .. +strandCount), the first of which (imitator index 0) is the skeleton.
+struct WispGpu {
+  uint firstControlPoint;
+  uint controlPointCount;
+  uint firstStrand;
+  uint strandCount;
+  vec2 rootUV;          // skeleton root in patch (u,v)
+  uint seed;            // fuzziness random stream
+  uint samplesPerSegment;
+  float spiralStep;     // Archimedes spiral angle increment, radians (the paper's 30 degrees)
+  float fuzzinessRadius; // sphere radius, scene units, for fuzziness 1
+  float thicknessRoot;  // strand width at the root, scene units
+  float thicknessTip;   // strand width at the tip
+};
+HS_SIZE_CHECK(WispGpu, 48);
+
+// A captured skeleton control point with its per-point style (§3.3).
+struct ControlPointGpu {
+  vec4 position;   // xyz; w = 1
+  float closeness; // Archimedes spiral coefficient c_ij, patch-uv units per radian
+  float fuzziness; // 0 = none, 1 = the wisp's full perturbation sphere
+  float pad0;
+  float pad1;
+};
+HS_SIZE_CHECK(ControlPointGpu, 32);
+
+// One strand of a wisp. Its control points are strandPoints[firstPoint .. +pointCount) and its
+// expanded render points renderPoints[firstRenderPoint .. +renderPointCount).
+struct StrandGpu {
+  uint wisp;
+  uint imitatorIndex; // k in theta_k = k * spiralStep; 0 = skeleton
+  uint firstPoint;
+  uint pointCount;
+  uint firstRenderPoint;
+  uint renderPointCount;
+  float thicknessScale; // per-strand variation of the wisp's thickness
+  uint pad0;
+};
+HS_SIZE_CHECK(StrandGpu, 32);
+
+// Written by the spiral-roots pass: where a strand leaves the scalp.
+struct StrandRootGpu {
+  vec4 position; // xyz on the patch
+  vec4 normal;   // unit patch normal, outward
+  vec2 uv;       // patch coordinates of the root
+  vec2 pad0;
+};
+HS_SIZE_CHECK(StrandRootGpu, 48);
+
+// Rotation-minimising frame of a skeleton control point: the offsets of imitators are carried
+// along the strand in this frame.
+struct FrameGpu {
+  vec4 tangent;
+  vec4 normal;
+  vec4 binormal;
+};
+HS_SIZE_CHECK(FrameGpu, 48);
+
+// Render point: xyz, w = strand width at that point (scene units).
+// Strand control points use the same vec4 layout (w = width).
+
+// ---------------------------------------------------------------------------------------------
+// Push constants of the formation kernels.
+struct FormationPush {
+  uint count; // wisps or strands, whichever the kernel iterates over
+  uint pad0;
+  uint pad1;
+  uint pad2;
+};
+HS_SIZE_CHECK(FormationPush, 16);
+
+// Bindings of the formation kernels (set 0). Each kernel uses the subset it needs.
+HS_CONST uint kBindingPatch = 0u;        // uniform ScalpPatchGpu
+HS_CONST uint kBindingWisps = 1u;        // WispGpu[]
+HS_CONST uint kBindingControlPoints = 2u;// ControlPointGpu[]
+HS_CONST uint kBindingStrands = 3u;      // StrandGpu[]
+HS_CONST uint kBindingStrandRoots = 4u;  // StrandRootGpu[]
+HS_CONST uint kBindingFrames = 5u;       // FrameGpu[] (one per skeleton control point)
+HS_CONST uint kBindingStrandPoints = 6u; // vec4[] (one per strand control point)
+HS_CONST uint kBindingRenderPoints = 7u; // vec4[] (one per render point)
+
+// ---------------------------------------------------------------------------------------------
+// Rendering
+struct CameraGpu {
+  mat4 viewProjection;
+  vec4 eye;          // xyz
+  vec4 lightDir;     // xyz, unit, toward the light
+  vec2 viewport;     // pixels
+  float pixelWorld;  // scene units covered by one pixel at unit distance (for width clamping)
+  float pad0;
+};
+HS_SIZE_CHECK(CameraGpu, 112);
+
+struct HairShadingGpu {
+  vec4 rootColor;
+  vec4 tipColor;
+  float specularPower;
+  float specularStrength;
+  float secondaryShift;
+  float opacity;
+};
+HS_SIZE_CHECK(HairShadingGpu, 48);
+
+HS_CONST uint kBindingRenderCamera = 0u;   // uniform CameraGpu
+HS_CONST uint kBindingRenderPointsIn = 1u; // vec4[] render points (hair pipeline)
+HS_CONST uint kBindingRenderStrands = 2u;  // StrandGpu[] (hair pipeline)
+HS_CONST uint kBindingRenderShading = 3u;  // uniform HairShadingGpu
+
+#ifdef __cplusplus
+} // namespace hs::gpu
+#endif
+#endif

@@ -1,0 +1,18 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+get_filename_component(HS_SHARED_DATA_DIR ${PROJECT_SOURCE_DIR}/../shared/data ABSOLUTE)
+
+# CPU tests: no Vulkan device needed.
+file(GLOB HS_CPU_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpu/*.cpp)
+add_executable(hs_cpu_tests ${HS_CPU_TEST_SOURCES})
+target_link_libraries(hs_cpu_tests PRIVATE hs_app hs_warnings GTest::gtest_main)
+target_compile_definitions(hs_cpu_tests PRIVATE HS_SHARED_DATA_DIR="${HS_SHARED_DATA_DIR}")
+gtest_discover_tests(hs_cpu_tests PROPERTIES LABELS cpu DISCOVERY_TIMEOUT 60)
+
+# GPU tests: one validated Vulkan context per binary (tests/gpu/GpuTest.h).
+file(GLOB HS_GPU_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gpu/*.cpp)
+add_executable(hs_gpu_tests ${HS_GPU_TEST_SOURCES})
+target_link_libraries(hs_gpu_tests PRIVATE hs_app hs_warnings GTest::gtest)
+target_compile_definitions(hs_gpu_tests PRIVATE HS_SHARED_DATA_DIR="${HS_SHARED_DATA_DIR}")
+gtest_discover_tests(hs_gpu_tests PROPERTIES LABELS gpu DISCOVERY_TIMEOUT 60)
