@@ -1,0 +1,68 @@
+// A 2D image with its memory and one view, and an offscreen target built from them: multisampled
+// colour and depth, resolved into a single-sample colour image that can be copied back to the host.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+namespace hs::engine {
+
+class Context;
+
+class Image {
+public:
+  Image(const Context& context, std::uint32_t width, std::uint32_t height, VkFormat format,
+        VkImageUsageFlags usage, VkSampleCountFlagBits samples, VkImageAspectFlags aspect, std::string name);
+  ~Image();
+  Image(const Image&) = delete;
+  Image& operator=(const Image&) = delete;
+
+  VkImage handle() const { return mImage; }
+  VkImageView view() const { return mView; }
+  VkFormat format() const { return mFormat; }
+
+private:
+  const Context& mContext;
+  VkImage mImage = VK_NULL_HANDLE;
+  VkDeviceMemory mMemory = VK_NULL_HANDLE;
+  VkImageView mView = VK_NULL_HANDLE;
+  VkFormat mFormat = VK_FORMAT_UNDEFINED;
+};
+
+// Layout transition of a whole single-mip image (synchronization2).
+void transitionImage(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
+                     VkImageLayout to, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                     VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
+
+class OffscreenTarget {
+public:
+  static constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_UNORM;
+  static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+
+  // `samples` is clamped to what the device supports for colour and depth.
+  OffscreenTarget(const Context& context, std::uint32_t width, std::uint32_t height, VkSampleCountFlagBits samples);
+
+  std::uint32_t width() const { return mWidth; }
+  std::uint32_t height() const { return mHeight; }
+  VkSampleCountFlagBits samples() const { return mSamples; }
+
+  // Transitions the images and begins dynamic rendering with a clear; endRendering() resolves.
+  void beginRendering(VkCommandBuffer cmd, const float clearColor[4]) const;
+  void endRendering(VkCommandBuffer cmd) const;
+  // Copies the resolved image to host memory, RGBA8, rows top to bottom (waits for the device).
+  std::vector<std::uint8_t> readPixels() const;
+
+private:
+  const Context& mContext;
+  std::uint32_t mWidth;
+  std::uint32_t mHeight;
+  VkSampleCountFlagBits mSamples;
+  Image mColor;
+  Image mDepth;
+  Image mResolve;
+};
+
+} // namespace hs::engine
