@@ -103,14 +103,19 @@ void Buffer::read(void* data, std::size_t bytes, std::size_t offset) const {
 
 Buffer createDeviceBuffer(const Context& context, const void* data, std::size_t bytes, VkBufferUsageFlags usage,
                           std::string name) {
-  Buffer device(context, bytes, usage, MemoryIntent::Device, name);
-  Buffer staging(context, bytes, 0, MemoryIntent::Upload, name + " (staging)");
+  Buffer device(context, bytes, usage, MemoryIntent::Device, std::move(name));
+  uploadBuffer(context, device, data, bytes);
+  return device;
+}
+
+void uploadBuffer(const Context& context, Buffer& buffer, const void* data, std::size_t bytes) {
+  if (bytes > buffer.size()) throw std::out_of_range("upload past the end of buffer '" + buffer.name() + "'");
+  Buffer staging(context, bytes, 0, MemoryIntent::Upload, buffer.name() + " (staging)");
   staging.write(data, bytes);
   context.submitAndWait([&](VkCommandBuffer cmd) {
     VkBufferCopy region{0, 0, bytes};
-    vkCmdCopyBuffer(cmd, staging.handle(), device.handle(), 1, &region);
+    vkCmdCopyBuffer(cmd, staging.handle(), buffer.handle(), 1, &region);
   });
-  return device;
 }
 
 std::vector<std::byte> readBuffer(const Context& context, const Buffer& buffer) {

@@ -75,3 +75,9 @@ std::vector<T> readBufferAs(const Context& context, const Buffer& buffer) {
 void checkStorageRange(const Context& context, VkDeviceSize bytes, const std::string& name);
 
 } // namespace hs::engine
+
+namespace hs::engine {
+// Overwrites the start of a Device buffer with `bytes` of `data` through a staging buffer (setup
+// and test time only).
+void uploadBuffer(const Context& context, Buffer& buffer, const void* data, std::size_t bytes);
+} // namespace hs::engine

@@ -1,0 +1,26 @@
+#include "FuzzinessPass.h"
+
+#include "HairBuffers.h"
+#include "spirv/fuzziness_comp.h"
+
+namespace hs::compute {
+
+namespace {
+constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+constexpr VkDescriptorType kUniform = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+} // namespace
+
+FuzzinessPass::FuzzinessPass(const engine::Context& context, const HairBuffers& b)
+    : mPass(context, fuzziness_comp_spv,
+            std::initializer_list<engine::BoundBuffer>{
+                {{gpu::kBindingWisps, kStorage}, &b.wisps},
+                {{gpu::kBindingControlPoints, kStorage}, &b.controlPoints},
+                {{gpu::kBindingStrands, kStorage}, &b.strands},
+                {{gpu::kBindingStrandRoots, kStorage}, &b.roots},
+                {{gpu::kBindingStrandPoints, kStorage}, &b.strandPoints},
+            }),
+      mCount(b.strandCount) {}
+
+void FuzzinessPass::record(VkCommandBuffer cmd) const { mPass.dispatch(cmd, mCount); }
+
+} // namespace hs::compute

@@ -1,0 +1,45 @@
+#include "HairBuffers.h"
+
+#include "Context.h"
+#include "ScalpPatch.h"
+
+namespace hs::compute {
+
+namespace {
+constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+
+template <typename T>
+engine::Buffer upload(const engine::Context& context, const std::vector<T>& data, const char* name) {
+  engine::checkStorageRange(context, data.size() * sizeof(T), name);
+  return engine::createDeviceBuffer(context, std::span<const T>(data), kStorage, name);
+}
+
+engine::Buffer working(const engine::Context& context, std::uint64_t bytes, const char* name) {
+  // Check before allocating, so an oversized hairstyle fails with the limit's name, not out of memory.
+  engine::checkStorageRange(context, bytes, name);
+  return engine::Buffer(context, bytes, kStorage, engine::MemoryIntent::Device, name);
+}
+} // namespace
+
+HairBuffers::HairBuffers(const engine::Context& context, const HairLayout& layout, const ScalpPatch& scalp)
+    : wispCount(layout.wispCount()), strandCount(layout.strandCount()), renderPointCount(layout.renderPointCount),
+      maxRenderPointsPerStrand(layout.maxRenderPointsPerStrand),
+      patch([&] {
+        const gpu::ScalpPatchGpu data = scalp.toGpu();
+        return engine::createDeviceBuffer(context, &data, sizeof(data), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                          "scalp patch");
+      }()),
+      wisps(upload(context, layout.wisps, "wisps")),
+      controlPoints(upload(context, layout.controlPoints, "control points")),
+      strands(upload(context, layout.strands, "strands")),
+      roots(working(context, std::uint64_t{strandCount} * sizeof(gpu::StrandRootGpu), "strand roots")),
+      frames(working(context, layout.controlPoints.size() * sizeof(gpu::FrameGpu), "skeleton frames")),
+      strandPoints(working(context, std::uint64_t{layout.strandPointCount} * sizeof(glm::vec4), "strand points")),
+      renderPoints(working(context, std::uint64_t{layout.renderPointCount} * sizeof(glm::vec4), "render points")) {}
+
+std::uint64_t HairBuffers::deviceBytes() const {
+  return patch.size() + wisps.size() + controlPoints.size() + strands.size() + roots.size() + frames.size() +
+         strandPoints.size() + renderPoints.size();
+}
+
+} // namespace hs::compute

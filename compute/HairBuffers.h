@@ -1,0 +1,40 @@
+// The device buffers of one hairstyle: inputs uploaded once from a HairLayout and the scalp patch,
+// and the working buffers the formation passes write (roots, frames, strand points, render points).
+// Render points stay on the device: the renderer draws straight from them.
+#pragma once
+
+#include <cstdint>
+
+#include "Buffer.h"
+#include "HairLayout.h"
+
+namespace hs::engine {
+class Context;
+}
+
+namespace hs::compute {
+
+class ScalpPatch;
+
+struct HairBuffers {
+  HairBuffers(const engine::Context& context, const HairLayout& layout, const ScalpPatch& patch);
+
+  std::uint32_t wispCount = 0;
+  std::uint32_t strandCount = 0;
+  std::uint32_t renderPointCount = 0;
+  std::uint32_t maxRenderPointsPerStrand = 0;
+
+  engine::Buffer patch;         // uniform ScalpPatchGpu
+  engine::Buffer wisps;         // WispGpu[]
+  engine::Buffer controlPoints; // ControlPointGpu[] (skeleton control points)
+  engine::Buffer strands;       // StrandGpu[]
+  engine::Buffer roots;         // StrandRootGpu[], written by SpiralRootsPass
+  engine::Buffer frames;        // FrameGpu[] per skeleton control point, written by SkeletonFramesPass
+  engine::Buffer strandPoints;  // vec4[] per strand control point, ImitatorOffsetsPass + FuzzinessPass
+  engine::Buffer renderPoints;  // vec4[] per render point, SplineExpandPass
+
+  // Bytes of device memory held.
+  std::uint64_t deviceBytes() const;
+};
+
+} // namespace hs::compute

@@ -1,0 +1,29 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// Imitator roots on the Archimedes spiral (§3.5, Eqs. 1-4): strand k of a wisp sits at
+// theta_k = k * spiralStep, (u,v) = root + c * theta_k * (cos theta_k, sin theta_k), where c is the
+// closeness at the root; the point and normal come from the scalp patch. One strand per invocation.
+#define HS_USE_PATCH
+#define HS_WRITE_ROOTS
+#include "formation_bindings.glsl"
+#include "scalp_patch.glsl"
+
+void main() {
+  uint index = gl_GlobalInvocationID.x;
+  if (index >= push.count) return;
+  StrandGpu strand = strands[index];
+  WispGpu wisp = wisps[strand.wisp];
+  float closeness = controlPoints[wisp.firstControlPoint].closeness;
+  float theta = float(strand.imitatorIndex) * wisp.spiralStep;
+  float radius = closeness * theta;
+  vec2 uv = clamp(wisp.rootUV + radius * vec2(cos(theta), sin(theta)), vec2(0.0), vec2(1.0));
+
+  vec3 position, dPdu, dPdv;
+  evaluatePatch(uv, position, dPdu, dPdv);
+  StrandRootGpu root;
+  root.position = vec4(position, 1.0);
+  root.normal = vec4(normalize(cross(dPdu, dPdv)), 0.0);
+  root.uv = uv;
+  root.pad0 = vec2(0.0);
+  roots[index] = root;
+}

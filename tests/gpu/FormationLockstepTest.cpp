@@ -1,0 +1,94 @@
+// Lockstep tests: each formation pass runs alone on the GPU from inputs computed by the CPU
+// reference, and its output is compared element by element with the reference step.
+#include <gtest/gtest.h>
+
+#include "Buffer.h"
+#include "FormationFixtures.h"
+#include "FuzzinessPass.h"
+#include "GpuTest.h"
+#include "HairBuffers.h"
+#include "ImitatorOffsetsPass.h"
+#include "SkeletonFramesPass.h"
+#include "SplineExpandPass.h"
+#include "SpiralRootsPass.h"
+#include "reference/FormationReference.h"
+
+namespace hs::test {
+namespace {
+
+using compute::HairBuffers;
+namespace reference = compute::reference;
+
+template <typename T>
+void upload(engine::Context& context, engine::Buffer& buffer, const std::vector<T>& data) {
+  engine::uploadBuffer(context, buffer, data.data(), data.size() * sizeof(T));
+}
+
+template <typename Pass>
+void runAlone(engine::Context& context, const HairBuffers& buffers) {
+  Pass pass(context, buffers);
+  context.submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd); });
+}
+
+struct Case {
+  const char* name;
+  std::vector<std::uint32_t> strands;
+  std::vector<std::uint32_t> points;
+  std::uint32_t seed;
+};
+
+class FormationLockstep : public GpuTest, public ::testing::WithParamInterface<Case> {};
+
+TEST_P(FormationLockstep, EveryPassMatchesItsReference) {
+  const compute::ScalpPatch patch = capPatch();
+  const Case& c = GetParam();
+  TestHair hair = makeTestHair(patch, c.strands, c.points, c.seed);
+  const compute::HairLayout& layout = hair.layout;
+  HairBuffers buffers(context(), layout, patch);
+
+  // Spiral roots.
+  const auto roots = reference::spiralRoots(layout, patch);
+  runAlone<compute::SpiralRootsPass>(context(), buffers);
+  EXPECT_TRUE(closeElements(engine::readBufferAs<gpu::StrandRootGpu>(context(), buffers.roots), roots, "strand root",
+                            2e-6f));
+
+  // Skeleton frames, from the reference roots.
+  upload(context(), buffers.roots, roots);
+  const auto frames = reference::skeletonFrames(layout, roots);
+  runAlone<compute::SkeletonFramesPass>(context(), buffers);
+  EXPECT_TRUE(closeElements(engine::readBufferAs<gpu::FrameGpu>(context(), buffers.frames), frames, "frame", 2e-5f));
+
+  // Imitator offsets, from the reference frames.
+  upload(context(), buffers.frames, frames);
+  const auto offsetPoints = reference::imitatorOffsets(layout, roots, frames);
+  runAlone<compute::ImitatorOffsetsPass>(context(), buffers);
+  EXPECT_TRUE(closeElements(engine::readBufferAs<glm::vec4>(context(), buffers.strandPoints), offsetPoints,
+                            "strand point", 2e-6f));
+
+  // Fuzziness, in place on the reference offsets.
+  upload(context(), buffers.strandPoints, offsetPoints);
+  auto fuzzyPoints = offsetPoints;
+  reference::fuzziness(layout, fuzzyPoints);
+  runAlone<compute::FuzzinessPass>(context(), buffers);
+  const auto gpuFuzzy = engine::readBufferAs<glm::vec4>(context(), buffers.strandPoints);
+  EXPECT_TRUE(closeElements(gpuFuzzy, fuzzyPoints, "fuzzy strand point", 2e-6f));
+  if (layout.strandCount() > layout.wispCount()) EXPECT_NE(fuzzyPoints, offsetPoints) << "the case must exercise fuzziness";
+
+  // Spline expansion, from the reference fuzzy points.
+  upload(context(), buffers.strandPoints, fuzzyPoints);
+  const auto renderPoints = reference::splineExpand(layout, fuzzyPoints);
+  runAlone<compute::SplineExpandPass>(context(), buffers);
+  EXPECT_TRUE(closeElements(engine::readBufferAs<glm::vec4>(context(), buffers.renderPoints), renderPoints,
+                            "render point", 5e-6f));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    SeededCases, FormationLockstep,
+    ::testing::Values(Case{"single", {1}, {2}, 7u},
+                      // 21 strands: not a multiple of the workgroup size, so the bounds guard runs.
+                      Case{"odd", {1, 7, 13}, {2, 5, 9}, 11u},
+                      Case{"many", {64, 3, 100, 29, 1, 50}, {12, 3, 30, 7, 2, 64}, 12345u}),
+    [](const ::testing::TestParamInfo<Case>& param) { return std::string(param.param.name); });
+
+} // namespace
+} // namespace hs::test
