@@ -1,1 +1,59 @@
-int main() { return 0; }
+// hairsketch: sketch hair on a 3D head and form it on the GPU. Subcommands render, export, demo
+// and info; see --help of each.
+#include <exception>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "Commands.h"
+
+int main(int argc, char** argv) {
+  using namespace hs::app;
+  CLI::App app{"hairsketch: sketch hair on a 3D head and form every strand on the GPU (Vulkan compute)"};
+  app.require_subcommand(0, 1);
+  DeviceOptions device;
+  app.add_option("--device", device.device, "Vulkan device name substring (default: $HAIRSKETCH_DEVICE, else the best GPU, else lavapipe)");
+  app.add_flag("--validation", device.validation, "Enable the Khronos validation layer");
+
+  std::string size;
+  RenderOptions render;
+  auto* renderCmd = app.add_subcommand("render", "Render a scene to a PNG picture");
+  renderCmd->add_option("scene", render.scene, "Scene file (JSON)")->required();
+  renderCmd->add_option("--out,-o", render.out, "PNG file to write")->required();
+  renderCmd->add_option("--size", size, "Picture size WIDTHxHEIGHT (default: the scene's camera)");
+
+  ExportOptions exportOptions;
+  auto* exportCmd = app.add_subcommand("export", "Write every expanded strand of a scene to a file");
+  exportCmd->add_option("scene", exportOptions.scene, "Scene file (JSON)")->required();
+  exportCmd->add_option("--format", exportOptions.format, "Output format: hair (cyHair)")->default_val("hair");
+  exportCmd->add_option("--out,-o", exportOptions.out, "File to write")->required();
+
+  DemoOptions demo;
+  std::string sceneOut;
+  auto* demoCmd = app.add_subcommand("demo", "Render the built-in head with its built-in sketched hairstyle");
+  demoCmd->add_option("--out,-o", demo.outDir, "Folder for the pictures")->default_val("hairsketch-demo");
+  demoCmd->add_option("--scene-out", sceneOut, "Also write the demo's scene (JSON) to this file");
+  demoCmd->add_option("--size", size, "Picture size WIDTHxHEIGHT (default 1280x720)");
+
+  InfoOptions info;
+  auto* infoCmd = app.add_subcommand("info", "Describe a scene: wisps, strands, points, head");
+  infoCmd->add_option("scene", info.scene, "Scene file (JSON)")->required();
+  infoCmd->add_flag("--json", info.json, "Print JSON");
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (*renderCmd) {
+      if (!size.empty()) render.size = parseSize(size);
+      return runRender(render, device);
+    }
+    if (*exportCmd) return runExport(exportOptions, device);
+    if (*infoCmd) return runInfo(info);
+    if (!sceneOut.empty()) demo.sceneOut = sceneOut;
+    if (!size.empty()) demo.size = parseSize(size);
+    // No subcommand: the demo, headless (a later version opens a window when there is a display).
+    return runDemo(demo, device);
+  } catch (const std::exception& e) {
+    std::cerr << "hairsketch: error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -11,7 +11,7 @@ namespace hs::compute {
 
 namespace {
 [[noreturn]] void fail(std::size_t wisp, const std::string& what) {
-  throw LayoutError("wisp " + std::to_string(wisp) + ": " + what);
+  throw LayoutError("wisps[" + std::to_string(wisp) + "]: " + what);
 }
 } // namespace
 

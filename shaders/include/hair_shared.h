@@ -123,8 +123,8 @@ struct CameraGpu {
   mat4 viewProjection;
   vec4 eye;          // xyz
   vec4 lightDir;     // xyz, unit, toward the light
-  vec2 viewport;     // pixels
-  float pixelWorld;  // scene units covered by one pixel at unit distance (for width clamping)
+  vec2 viewport;      // pixels
+  float focalPixels;  // pixels covered by one scene unit at unit view depth (projection[1][1] * height / 2)
   float pad0;
 };
 HS_SIZE_CHECK(CameraGpu, 112);
@@ -132,17 +132,20 @@ HS_SIZE_CHECK(CameraGpu, 112);
 struct HairShadingGpu {
   vec4 rootColor;
   vec4 tipColor;
-  float specularPower;
+  vec4 skinColor;
+  float specularPower;    // Kajiya-Kay primary highlight exponent
   float specularStrength;
-  float secondaryShift;
-  float opacity;
+  float secondaryShift;   // shift of the coloured secondary highlight along the tangent
+  float opacity;          // strand alpha at full pixel coverage
 };
-HS_SIZE_CHECK(HairShadingGpu, 48);
+HS_SIZE_CHECK(HairShadingGpu, 64);
 
 HS_CONST uint kBindingRenderCamera = 0u;   // uniform CameraGpu
 HS_CONST uint kBindingRenderPointsIn = 1u; // vec4[] render points (hair pipeline)
 HS_CONST uint kBindingRenderStrands = 2u;  // StrandGpu[] (hair pipeline)
 HS_CONST uint kBindingRenderShading = 3u;  // uniform HairShadingGpu
+HS_CONST uint kBindingHeadPositions = 4u;  // vec4[] head mesh positions (head pipeline)
+HS_CONST uint kBindingHeadNormals = 5u;    // vec4[] head mesh normals (head pipeline)
 
 #ifdef __cplusplus
 } // namespace hs::gpu

@@ -1,0 +1,168 @@
+#include "Commands.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <numeric>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "Context.h"
+#include "CyHairFile.h"
+#include "OfflineFrame.h"
+#include "PngFile.h"
+#include "PreparedScene.h"
+#include "Scene.h"
+
+namespace hs::app {
+
+namespace {
+
+engine::Context makeContext(const DeviceOptions& device) {
+  engine::ContextOptions options;
+  options.deviceFilter = device.device;
+  options.validation = device.validation;
+  return engine::Context(options);
+}
+
+RenderStyle styleOf(const compute::Scene& scene) {
+  RenderStyle style;
+  style.rootColor = scene.render.rootColor;
+  style.tipColor = scene.render.tipColor;
+  style.skinColor = scene.render.skinColor;
+  style.background = scene.render.background;
+  return style;
+}
+
+std::string withThousands(std::uint64_t n) {
+  std::string digits = std::to_string(n);
+  for (int i = static_cast<int>(digits.size()) - 3; i > 0; i -= 3) digits.insert(static_cast<std::size_t>(i), ",");
+  return digits;
+}
+
+void printSummary(const engine::Context& context, const compute::PreparedScene& scene) {
+  std::cout << "device: " << context.deviceName() << " (" << context.driverName() << ")\n";
+  std::cout << "head: " << scene.head->description() << "\n";
+  std::cout << "hair: " << scene.layout.wispCount() << " wisps, " << withThousands(scene.layout.strandCount())
+            << " strands, " << withThousands(scene.layout.strandPointCount) << " control points, "
+            << withThousands(scene.layout.renderPointCount) << " render points\n";
+}
+
+void printPassTimes(const std::vector<engine::PassTime>& times) {
+  double total = 0.0;
+  std::cout << "GPU time per pass:\n";
+  for (const auto& t : times) {
+    std::cout << "  " << std::left << std::setw(18) << t.name << std::right << std::fixed << std::setprecision(3)
+              << std::setw(9) << t.milliseconds << " ms\n";
+    total += t.milliseconds;
+  }
+  std::cout << "  " << std::left << std::setw(18) << "total" << std::right << std::setw(9) << total << " ms\n";
+  std::cout.unsetf(std::ios::floatfield);
+}
+
+} // namespace
+
+glm::uvec2 parseSize(const std::string& text) {
+  unsigned w = 0, h = 0;
+  char x = 0, extra = 0;
+  std::istringstream in(text);
+  if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || (in >> extra))
+    throw std::invalid_argument("--size: expected WIDTHxHEIGHT such as 1280x720, got \"" + text + "\"");
+  if (w < 16 || h < 16 || w > 16384 || h > 16384)
+    throw std::invalid_argument("--size: each side must be in [16, 16384], got \"" + text + "\"");
+  return {w, h};
+}
+
+int renderViews(const compute::Scene& scene, const std::string& sourceName, const std::vector<RenderView>& views,
+                std::optional<glm::uvec2> size, const DeviceOptions& device) {
+  const compute::PreparedScene prepared = compute::prepareScene(scene, sourceName);
+  engine::Context context = makeContext(device);
+  printSummary(context, prepared);
+  const glm::uvec2 pictureSize =
+      size.value_or(glm::uvec2(static_cast<unsigned>(scene.render.camera.width),
+                               static_cast<unsigned>(scene.render.camera.height)));
+  OfflineFrame frame(context, prepared, pictureSize);
+  for (const RenderView& view : views) {
+    const auto times = frame.run(view.camera, styleOf(scene));
+    writePng(view.out, frame.readPixels(), pictureSize.x, pictureSize.y);
+    std::cout << "picture: " << view.out.string() << " (" << pictureSize.x << "x" << pictureSize.y << ", "
+              << frame.renderer()->samples() << "x MSAA)\n";
+    printPassTimes(times);
+  }
+  return 0;
+}
+
+int runRender(const RenderOptions& options, const DeviceOptions& device) {
+  const compute::Scene scene = compute::loadScene(options.scene);
+  return renderViews(scene, options.scene.string(), {{scene.render.camera, options.out}}, options.size, device);
+}
+
+int runExport(const ExportOptions& options, const DeviceOptions& device) {
+  if (options.format != "hair")
+    throw std::invalid_argument("--format: expected \"hair\" (cyHair), got \"" + options.format + "\"");
+  const compute::Scene scene = compute::loadScene(options.scene);
+  const compute::PreparedScene prepared = compute::prepareScene(scene, options.scene.string());
+  engine::Context context = makeContext(device);
+  printSummary(context, prepared);
+  OfflineFrame frame(context, prepared, std::nullopt);
+  const auto times = frame.run(scene.render.camera, styleOf(scene));
+  const compute::StrandSet strands = frame.readStrands();
+  compute::writeCyHair(strands, options.out, "hairsketch export of " + options.scene.filename().string());
+  std::cout << "strands: " << options.out.string() << " (cyHair, " << withThousands(strands.pointCounts.size())
+            << " strands, " << withThousands(strands.points.size()) << " points)\n";
+  printPassTimes(times);
+  return 0;
+}
+
+int runInfo(const InfoOptions& options) {
+  const compute::Scene scene = compute::loadScene(options.scene);
+  const compute::PreparedScene prepared = compute::prepareScene(scene, options.scene.string());
+  const auto& layout = prepared.layout;
+  std::uint32_t minPoints = UINT32_MAX, maxPoints = 0;
+  std::size_t loops = 0;
+  for (const auto& w : layout.wisps) {
+    minPoints = std::min(minPoints, w.controlPointCount);
+    maxPoints = std::max(maxPoints, w.controlPointCount);
+  }
+  for (const auto& w : prepared.wisps) loops += w.loopCount;
+  std::size_t strokes = 0;
+  for (const auto& w : scene.wisps) strokes += w.stroke ? 1 : 0;
+  const double meanPoints = static_cast<double>(layout.strandPointCount) / layout.strandCount();
+  const double meanRender = static_cast<double>(layout.renderPointCount) / layout.strandCount();
+
+  nlohmann::ordered_json j;
+  j["scene"] = options.scene.string();
+  j["version"] = scene.version;
+  j["head"] = prepared.head->description();
+  j["wisps"] = layout.wispCount();
+  j["wispsFromStrokes"] = strokes;
+  j["loops"] = loops;
+  j["strands"] = layout.strandCount();
+  j["controlPointsPerStrand"] = {{"min", minPoints}, {"mean", meanPoints}, {"max", maxPoints}};
+  j["renderPointsPerStrand"] = {{"mean", meanRender}, {"max", layout.maxRenderPointsPerStrand}};
+  j["controlPoints"] = layout.strandPointCount;
+  j["renderPoints"] = layout.renderPointCount;
+  j["samplesPerSegment"] = scene.render.samplesPerSegment;
+  j["keyFrames"] = nlohmann::json::array();
+  j["physics"] = nullptr;
+  if (options.json) {
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << "scene: " << options.scene.string() << " (version " << scene.version << ")\n"
+            << "head: " << prepared.head->description() << "\n"
+            << "wisps: " << layout.wispCount() << " (" << strokes << " from raw strokes, " << loops
+            << " loops made into curls)\n"
+            << "strands: " << withThousands(layout.strandCount()) << "\n"
+            << "control points per strand: " << minPoints << " to " << maxPoints << " (mean " << std::fixed
+            << std::setprecision(1) << meanPoints << ")\n"
+            << "render points per strand: mean " << meanRender << ", max " << layout.maxRenderPointsPerStrand
+            << " (" << scene.render.samplesPerSegment << " per segment)\n"
+            << "render points: " << withThousands(layout.renderPointCount) << "\n"
+            << "key frames: none\nphysics: none\n";
+  return 0;
+}
+
+} // namespace hs::app

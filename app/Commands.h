@@ -1,0 +1,68 @@
+// The subcommands of the hairsketch program, each a function from parsed options to an exit code.
+// They print the device, the strand and point counts and the GPU time of each pass.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "Camera.h"
+
+namespace hs::compute {
+struct Scene;
+}
+
+namespace hs::app {
+
+struct DeviceOptions {
+  std::string device; // name substring; empty: $HAIRSKETCH_DEVICE or the best device
+  bool validation = false;
+};
+
+struct RenderOptions {
+  std::filesystem::path scene;
+  std::filesystem::path out;
+  std::optional<glm::uvec2> size;
+};
+
+struct ExportOptions {
+  std::filesystem::path scene;
+  std::filesystem::path out;
+  std::string format = "hair";
+};
+
+struct DemoOptions {
+  std::filesystem::path outDir = "hairsketch-demo";
+  std::optional<std::filesystem::path> sceneOut;
+  std::optional<glm::uvec2> size;
+};
+
+struct InfoOptions {
+  std::filesystem::path scene;
+  bool json = false;
+};
+
+struct RenderView {
+  compute::Camera camera;
+  std::filesystem::path out;
+};
+
+// Prepares the scene once and renders it from each view to its PNG file.
+int renderViews(const compute::Scene& scene, const std::string& sourceName, const std::vector<RenderView>& views,
+                std::optional<glm::uvec2> size, const DeviceOptions& device);
+
+int runRender(const RenderOptions& options, const DeviceOptions& device);
+int runExport(const ExportOptions& options, const DeviceOptions& device);
+int runDemo(const DemoOptions& options, const DeviceOptions& device);
+int runInfo(const InfoOptions& options);
+
+// "1280x720" -> (1280, 720); throws std::invalid_argument naming the text for anything else or a
+// side outside [16, 16384].
+glm::uvec2 parseSize(const std::string& text);
+
+} // namespace hs::app

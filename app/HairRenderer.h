@@ -1,0 +1,64 @@
+// Draws the head and every strand into an offscreen target, straight from the formation's device
+// buffers (no readback of strand data). record() only records; the caller orders it after the
+// formation passes with a compute-to-vertex barrier.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <vulkan/vulkan.h>
+
+#include "Buffer.h"
+#include "Camera.h"
+#include "DescriptorSet.h"
+#include "GraphicsPipeline.h"
+#include "Image.h"
+
+namespace hs::compute {
+struct HairBuffers;
+struct Mesh;
+} // namespace hs::compute
+
+namespace hs::app {
+
+struct RenderStyle {
+  glm::vec3 rootColor{0.16f, 0.09f, 0.05f};
+  glm::vec3 tipColor{0.38f, 0.24f, 0.13f};
+  glm::vec3 skinColor{0.86f, 0.68f, 0.56f};
+  glm::vec3 background{0.80f, 0.83f, 0.88f};
+  glm::vec3 lightDirection{0.45f, 0.75f, 0.5f}; // toward the light
+  float opacity = 0.85f;
+};
+
+class HairRenderer {
+public:
+  HairRenderer(const engine::Context& context, const compute::Mesh& head, const compute::HairBuffers& hair,
+               std::uint32_t width, std::uint32_t height);
+
+  // Updates the camera and shading uniforms (host writes: call before recording, not while a
+  // previous frame using them is in flight) and records the draw.
+  void record(VkCommandBuffer cmd, const compute::Camera& camera, const RenderStyle& style);
+  std::vector<std::uint8_t> readPixels() const { return mTarget.readPixels(); }
+  std::uint32_t width() const { return mTarget.width(); }
+  std::uint32_t height() const { return mTarget.height(); }
+  VkSampleCountFlagBits samples() const { return mTarget.samples(); }
+
+private:
+  const engine::Context& mContext;
+  engine::OffscreenTarget mTarget;
+  std::uint32_t mStrandCount;
+  std::uint32_t mVerticesPerStrand;
+  std::uint32_t mHeadIndexCount;
+  engine::Buffer mCamera;
+  engine::Buffer mShading;
+  engine::Buffer mHeadPositions;
+  engine::Buffer mHeadNormals;
+  engine::Buffer mHeadIndices;
+  engine::GraphicsPipeline mHeadPipeline;
+  engine::GraphicsPipeline mHairPipeline;
+  engine::DescriptorSet mHeadSet;
+  engine::DescriptorSet mHairSet;
+};
+
+} // namespace hs::app

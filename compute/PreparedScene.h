@@ -1,0 +1,33 @@
+// A scene made ready for the GPU: its head loaded, the scalp patch fitted, every raw stroke replayed
+// through StrokeCapture (the same code the live app runs under the pen), and the wisps packed into
+// a HairLayout.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include "HairLayout.h"
+#include "Head.h"
+#include "ScalpPatch.h"
+#include "Scene.h"
+#include "StrokeCapture.h"
+
+namespace hs::compute {
+
+struct PreparedScene {
+  std::unique_ptr<Head> head;
+  ScalpPatch patch;
+  std::vector<CapturedWisp> wisps;
+  HairLayout layout;
+};
+
+std::unique_ptr<Head> loadHead(const HeadDesc& desc);
+
+// Throws SceneError naming `sourceName` and the wisp ("scene.json: wisps[3].stroke: stroke starts
+// off the scalp at pixel (412, 80)"), or HeadError for the head file.
+PreparedScene prepareScene(const Scene& scene, const std::string& sourceName);
+
+FormationSettings formationSettings(const Scene& scene);
+
+} // namespace hs::compute
