@@ -47,6 +47,7 @@ struct CaptureOptions {
   float surfaceMargin = 0.004f;     // no point closer to the head than this (scene units)
   std::size_t maxControlPoints = 48;
   LoopOptions loops;
+  float helixPitchFactor = 1.2f; // helix pitch per loop, in loop radii (loopToHelix)
 };
 
 // Thrown for a stroke that cannot become a wisp ("stroke starts off the scalp at pixel (412, 80)").
@@ -57,6 +58,8 @@ public:
 
 class StrokeCapture {
 public:
+  // Throws std::invalid_argument for options that cannot work (spacing <= 0, fewer than 2 points,
+  // a negative margin).
   StrokeCapture(const Head& head, const ScalpPatch& patch, StyleMapping style = {},
                 CaptureOptions options = {});
 
@@ -68,6 +71,9 @@ public:
   // Style of already-captured points from a sample (same curves as capture()).
   float closenessFor(const StrokeSample& s) const;
   float fuzzinessFor(const StrokeSample& s) const;
+  // The pen's angle from vertical in degrees, combining both tilt components:
+  // atan(sqrt(tan^2 tiltX + tan^2 tiltY)), the angle between the pen and the tablet normal.
+  static float tiltMagnitudeDegrees(const StrokeSample& s);
 
 private:
   const Head& mHead;

@@ -72,7 +72,9 @@ TEST_P(FormationLockstep, EveryPassMatchesItsReference) {
   runAlone<compute::FuzzinessPass>(context(), buffers);
   const auto gpuFuzzy = engine::readBufferAs<glm::vec4>(context(), buffers.strandPoints);
   EXPECT_TRUE(closeElements(gpuFuzzy, fuzzyPoints, "fuzzy strand point", 2e-6f));
-  if (layout.strandCount() > layout.wispCount()) EXPECT_NE(fuzzyPoints, offsetPoints) << "the case must exercise fuzziness";
+  if (layout.strandCount() > layout.wispCount()) {
+    EXPECT_NE(fuzzyPoints, offsetPoints) << "the case must exercise fuzziness";
+  }
 
   // Spline expansion, from the reference fuzzy points.
   upload(context(), buffers.strandPoints, fuzzyPoints);
