@@ -1,0 +1,62 @@
+// The offscreen picture shows hair where the strands are: pixels at visible skeleton points are
+// hair coloured, pixels far from any strand keep the background.
+#include <gtest/gtest.h>
+
+#include "Barriers.h"
+#include "FormationFixtures.h"
+#include "GpuTest.h"
+#include "HairRenderer.h"
+#include "Head.h"
+#include "WispFormation.h"
+
+namespace hs::test {
+namespace {
+
+class HairRendererTest : public GpuTest {};
+
+TEST_F(HairRendererTest, HairAppearsWhereTheStrandsProject) {
+  const auto head = compute::makeProceduralHead();
+  const auto patch = compute::ScalpPatch::fit(*head);
+  const TestHair hair = makeTestHair(patch, {80, 80, 80, 80, 80, 80}, {10, 10, 10, 10, 10, 10}, 4u, true);
+  compute::WispFormation formation(context(), hair.layout, patch);
+  const std::uint32_t width = 320, height = 240;
+  app::HairRenderer renderer(context(), head->mesh(), formation.buffers(), width, height);
+  const compute::Camera camera = compute::orbitCamera(head->skull().center, 0.6f, 20.0f, 25.0f,
+                                                      static_cast<int>(width), static_cast<int>(height));
+  app::RenderStyle style;
+  context().submitAndWait([&](VkCommandBuffer cmd) {
+    formation.record(cmd, nullptr);
+    engine::computeToVertex(cmd);
+    renderer.record(cmd, camera, style);
+  });
+  const std::vector<std::uint8_t> pixels = renderer.readPixels();
+  ASSERT_EQ(pixels.size(), std::size_t{width} * height * 4);
+  auto at = [&](glm::ivec2 p) {
+    const std::size_t i = (static_cast<std::size_t>(p.y) * width + static_cast<std::size_t>(p.x)) * 4;
+    return glm::vec3(pixels[i], pixels[i + 1], pixels[i + 2]) / 255.0f;
+  };
+  auto isHair = [](glm::vec3 c) { return (c.r + c.g + c.b) / 3.0f < 0.42f && c.r >= c.b; };
+
+  std::size_t visible = 0, hairy = 0;
+  for (const auto& w : hair.layout.wisps)
+    for (std::uint32_t j = 2; j < w.controlPointCount; ++j) {
+      const glm::vec3 p(hair.layout.controlPoints[w.firstControlPoint + j].position);
+      const compute::Ray ray = camera.rayThroughPixel(camera.project(p));
+      const auto hit = head->mesh().raycast(ray.origin, ray.direction);
+      if (hit && hit->t < glm::length(p - ray.origin)) continue; // behind the head
+      const glm::ivec2 px(camera.project(p));
+      if (px.x < 0 || px.y < 0 || px.x >= static_cast<int>(width) || px.y >= static_cast<int>(height)) continue;
+      ++visible;
+      hairy += isHair(at(px)) ? 1 : 0;
+    }
+  ASSERT_GT(visible, 20u);
+  EXPECT_GE(static_cast<double>(hairy) / static_cast<double>(visible), 0.8) << hairy << " of " << visible;
+
+  // The corners show the background colour.
+  const glm::vec3 corner = at({2, 2});
+  EXPECT_NEAR(corner.r, style.background.r, 0.02f);
+  EXPECT_NEAR(corner.b, style.background.b, 0.02f);
+}
+
+} // namespace
+} // namespace hs::test
