@@ -11,6 +11,7 @@
 
 #include <array>
 #include <optional>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -63,6 +64,8 @@ public:
 
 private:
   std::array<glm::vec3, 36> mControlPoints;
+  // The surface sampled on a (48+1)^2 grid once, for ray casts and the closest-uv start point.
+  std::vector<glm::vec3> mTessellation;
 };
 
 } // namespace hs::compute

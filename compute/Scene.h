@@ -20,6 +20,9 @@ namespace hs::compute {
 
 inline constexpr int kSceneVersion = 1;
 inline constexpr std::uint32_t kMaxStrandsPerWisp = 20000;
+// Over all wisps of a scene; keeps a typo in a scene file from asking the GPU for gigabytes.
+inline constexpr std::uint64_t kMaxSceneStrands = 4000000;
+inline constexpr const char* kSceneFormatName = "hairsketch-scene";
 
 // A scene that cannot be read; the message names the file, the field path and what was expected:
 // "scene.json: wisps[3].stroke.samples[12].pressure: expected a number in [0,1], got NaN".
@@ -71,11 +74,18 @@ struct Scene {
 };
 
 // Throws SceneError for anything malformed or out of range. Names in messages use `path` as given.
+// A relative head.path in the file is relative to the file's folder; loadScene returns it joined
+// to that folder (so in memory it is relative to the working directory, or absolute).
 Scene loadScene(const std::filesystem::path& path);
+// As loadScene, from text; head.path is kept exactly as written. `sourceName` starts every message.
 Scene parseScene(const std::string& jsonText, const std::string& sourceName);
-// Writes atomically: a temporary file in the same folder, flushed, then renamed over `path`; on any
-// failure the previous file is untouched and SceneError is thrown.
+// Validates first (a scene holding NaN or an out-of-range value is refused with the field's path,
+// exactly as reading it back would refuse it), then writes atomically: a temporary file in the same
+// folder, flushed and closed, then renamed over `path`; on any failure the previous file is
+// untouched, the temporary is removed and SceneError is thrown. A relative head.path (relative to
+// the working directory) is written relative to the new file's folder.
 void saveScene(const Scene& scene, const std::filesystem::path& path);
+// The file's text; validates like saveScene (messages start with "scene"), head.path as is.
 std::string sceneToJson(const Scene& scene);
 
 } // namespace hs::compute

@@ -1,0 +1,43 @@
+#include <filesystem>
+#include <iostream>
+
+#include "Commands.h"
+#include "Context.h"
+#include "DemoScene.h"
+#include "OfflineFrame.h"
+#include "PngFile.h"
+#include "Scene.h"
+
+namespace hs::app {
+
+int runDemo(const DemoOptions& options, const DeviceOptions& device) {
+  compute::Scene scene = compute::makeDemoScene();
+  if (options.sceneOut) {
+    compute::saveScene(scene, *options.sceneOut);
+    std::cout << "scene: " << options.sceneOut->string() << "\n";
+  }
+  std::error_code error;
+  std::filesystem::create_directories(options.outDir, error);
+  if (error) throw std::runtime_error(options.outDir.string() + ": cannot create folder: " + error.message());
+
+  // The demo camera first, then the sides and back, so the whole sketched hairstyle is seen.
+  struct View {
+    const char* name;
+    float azimuth;
+    float elevation;
+  };
+  const View views[] = {{"front", 0.0f, 0.0f}, {"left", -90.0f, 8.0f}, {"back", 180.0f, 12.0f}, {"right", 90.0f, 8.0f}};
+  std::vector<RenderView> shots;
+  for (const View& view : views) {
+    const compute::Camera& c = scene.render.camera;
+    compute::Camera camera = c;
+    if (view.azimuth != 0.0f || view.elevation != 0.0f)
+      camera = compute::orbitCamera(c.target, glm::length(c.eye - c.target), view.azimuth, view.elevation, c.width,
+                                    c.height, c.fovYDegrees);
+    shots.push_back({camera, options.outDir / (std::string("demo-") + view.name + ".png")});
+  }
+  renderViews(scene, "built-in demo", shots, options.size, device);
+  return 0;
+}
+
+} // namespace hs::app

@@ -1,0 +1,794 @@
+// Scene files (docs/scene-format.md): JSON to Scene and back, with validation whose messages name
+// the file, the field path and what was expected. Writing validates by reading its own document
+// back through the same reader, so there is one set of rules and a scene that saves also loads.
+
+#include "Scene.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <span>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "AtomicFile.h"
+#include "hair_shared.h"
+
+namespace hs::compute {
+namespace {
+
+// Ordered, so files keep a readable key order and unknown keys are reported in file order.
+using Json = nlohmann::ordered_json;
+namespace fs = std::filesystem;
+
+// ------------------------------------------------------------------------------------------------
+// Describing values in messages
+
+std::string formatNumber(double v) {
+  if (std::isnan(v)) return "NaN";
+  if (std::isinf(v)) return v > 0 ? "Infinity" : "-Infinity";
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+std::string describe(const Json& v) {
+  switch (v.type()) {
+  case Json::value_t::null: return "null";
+  case Json::value_t::boolean: return v.get<bool>() ? "true" : "false";
+  case Json::value_t::number_integer: return std::to_string(v.get<std::int64_t>());
+  case Json::value_t::number_unsigned: return std::to_string(v.get<std::uint64_t>());
+  case Json::value_t::number_float: return formatNumber(v.get<double>());
+  case Json::value_t::string: {
+    const auto& s = v.get_ref<const std::string&>();
+    if (s.empty()) return "an empty string";
+    return "a string (\"" + (s.size() > 40 ? s.substr(0, 40) + "..." : s) + "\")";
+  }
+  case Json::value_t::array: {
+    const bool smallNumbers = v.size() <= 4 && std::all_of(v.begin(), v.end(), [](const Json& e) {
+                                return e.is_number();
+                              });
+    if (smallNumbers && !v.empty()) {
+      std::string out = "[";
+      for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + describe(v[i]);
+      return out + "]";
+    }
+    if (v.empty()) return "an empty array";
+    return "an array of " + std::to_string(v.size()) + (v.size() == 1 ? " element" : " elements");
+  }
+  case Json::value_t::object: return "an object";
+  default: return "nothing";
+  }
+}
+
+std::string childPath(const std::string& parent, const std::string& key) {
+  return parent.empty() ? key : parent + "." + key;
+}
+
+std::string indexPath(const std::string& parent, std::size_t i) {
+  return parent + "[" + std::to_string(i) + "]";
+}
+
+// An accepted interval of numbers, with the words the messages use for it.
+struct Range {
+  double lo = -std::numeric_limits<double>::max();
+  double hi = std::numeric_limits<double>::max();
+  bool loOpen = false;
+  bool hiOpen = false;
+  std::string text = "a finite number";
+
+  bool contains(double d) const {
+    return std::isfinite(d) && (loOpen ? d > lo : d >= lo) && (hiOpen ? d < hi : d <= hi);
+  }
+};
+
+Range anyFinite() { return {}; }
+Range closed(double lo, double hi) {
+  return {lo, hi, false, false, "a number in [" + formatNumber(lo) + "," + formatNumber(hi) + "]"};
+}
+Range openRange(double lo, double hi) {
+  return {lo, hi, true, true, "a number in (" + formatNumber(lo) + "," + formatNumber(hi) + ")"};
+}
+Range openClosed(double lo, double hi) {
+  return {lo, hi, true, false, "a number in (" + formatNumber(lo) + "," + formatNumber(hi) + "]"};
+}
+Range closedOpen(double lo, double hi) {
+  return {lo, hi, false, true, "a number in [" + formatNumber(lo) + "," + formatNumber(hi) + ")"};
+}
+Range atLeast(double lo) {
+  return {lo, std::numeric_limits<double>::max(), false, false,
+          "a finite number >= " + formatNumber(lo)};
+}
+Range greaterThan(double lo, const std::string& what = {}) {
+  return {lo, std::numeric_limits<double>::max(), true, false,
+          "a finite number > " + (what.empty() ? formatNumber(lo) : what)};
+}
+
+// ------------------------------------------------------------------------------------------------
+// Parsing text. nlohmann refuses a number that overflows a double (1e999) as a parse error; such a
+// number is a value problem, not a syntax problem, so it is reported at its field like a NaN would
+// be. The SAX wrapper tracks where in the document the parser is, so the overflowing token can be
+// blanked out (same length, so byte offsets stay right) and put back as an infinity afterwards.
+
+class TrackingSax {
+public:
+  explicit TrackingSax(Json& root) : mDom(root, true) {}
+
+  bool null() { return beginValue() && mDom.null(); }
+  bool boolean(bool v) { return beginValue() && mDom.boolean(v); }
+  bool number_integer(Json::number_integer_t v) { return beginValue() && mDom.number_integer(v); }
+  bool number_unsigned(Json::number_unsigned_t v) {
+    return beginValue() && mDom.number_unsigned(v);
+  }
+  bool number_float(Json::number_float_t v, const Json::string_t& s) {
+    return beginValue() && mDom.number_float(v, s);
+  }
+  bool string(Json::string_t& v) { return beginValue() && mDom.string(v); }
+  bool binary(Json::binary_t& v) { return beginValue() && mDom.binary(v); }
+  bool start_object(std::size_t n) {
+    beginValue();
+    mFrames.push_back({false, 0, {}});
+    return mDom.start_object(n);
+  }
+  bool key(Json::string_t& k) {
+    mFrames.back().key = k;
+    return mDom.key(k);
+  }
+  bool end_object() {
+    mFrames.pop_back();
+    return mDom.end_object();
+  }
+  bool start_array(std::size_t n) {
+    beginValue();
+    mFrames.push_back({true, 0, {}});
+    return mDom.start_array(n);
+  }
+  bool end_array() {
+    mFrames.pop_back();
+    return mDom.end_array();
+  }
+  bool parse_error(std::size_t position, const std::string& token,
+                   const nlohmann::detail::exception& ex) {
+    mErrorPosition = position;
+    mErrorToken = token;
+    mErrorId = ex.id;
+    mErrorMessage = ex.what();
+    if (ex.id == 406) mOverflowPointer = currentPointer();
+    return false;
+  }
+
+  std::size_t errorPosition() const { return mErrorPosition; }
+  const std::string& errorToken() const { return mErrorToken; }
+  int errorId() const { return mErrorId; }
+  const std::string& errorMessage() const { return mErrorMessage; }
+  const Json::json_pointer& overflowPointer() const { return mOverflowPointer; }
+
+private:
+  struct Frame {
+    bool isArray;
+    std::size_t count; // values started so far in an array
+    std::string key;   // current key in an object
+  };
+
+  bool beginValue() {
+    if (!mFrames.empty() && mFrames.back().isArray) ++mFrames.back().count;
+    return true;
+  }
+
+  // The value being parsed when the error came: its enclosing arrays have counted it already,
+  // except the innermost one when the failing value is a scalar directly inside it.
+  Json::json_pointer currentPointer() const {
+    Json::json_pointer p;
+    for (std::size_t i = 0; i < mFrames.size(); ++i) {
+      const Frame& f = mFrames[i];
+      if (!f.isArray) {
+        p /= f.key;
+      } else {
+        const bool innermost = i + 1 == mFrames.size();
+        p /= innermost ? f.count : f.count - 1;
+      }
+    }
+    return p;
+  }
+
+  nlohmann::detail::json_sax_dom_parser<Json> mDom;
+  std::vector<Frame> mFrames;
+  std::size_t mErrorPosition = 0;
+  std::string mErrorToken;
+  int mErrorId = 0;
+  std::string mErrorMessage;
+  Json::json_pointer mOverflowPointer;
+};
+
+Json parseText(std::string text, const std::string& source) {
+  std::vector<std::pair<Json::json_pointer, double>> overflows;
+  for (;;) {
+    Json root;
+    TrackingSax sax(root);
+    if (Json::sax_parse(text, &sax)) {
+      for (const auto& [pointer, value] : overflows) root[pointer] = value;
+      return root;
+    }
+    const std::string& token = sax.errorToken();
+    const std::size_t start =
+        token.empty() ? std::string::npos : text.rfind(token, sax.errorPosition());
+    if (sax.errorId() == 406 && start != std::string::npos) {
+      const double inf = std::numeric_limits<double>::infinity();
+      overflows.emplace_back(sax.overflowPointer(), token[0] == '-' ? -inf : inf);
+      std::string blank(token.size(), ' ');
+      blank[0] = '0';
+      text.replace(start, token.size(), blank);
+      continue;
+    }
+    // "[json.exception.parse_error.101] parse error at line 1, column 5: syntax error ..."
+    std::string detail = sax.errorMessage();
+    const std::string marker = "parse error at ";
+    if (const auto at = detail.find(marker); at != std::string::npos)
+      detail = detail.substr(at + marker.size());
+    throw SceneError(source + ": invalid JSON at byte " + std::to_string(sax.errorPosition()) +
+                     ": " + detail);
+  }
+}
+
+// ------------------------------------------------------------------------------------------------
+// Reading a document into a Scene
+
+// An object whose keys were checked against the ones its reader knows.
+struct Fields {
+  const Json& object;
+  std::string path;
+
+  const Json* find(const std::string& key) const {
+    const auto it = object.find(key);
+    return it == object.end() ? nullptr : &*it;
+  }
+  std::string pathOf(const std::string& key) const { return childPath(path, key); }
+};
+
+class Reader {
+public:
+  explicit Reader(std::string source) : mSource(std::move(source)) {}
+
+  [[noreturn]] void fail(const std::string& path, const std::string& expected,
+                         const std::string& got) const {
+    throw SceneError(mSource + ": " + (path.empty() ? "(top level)" : path) + ": expected " +
+                     expected + ", got " + got);
+  }
+
+  Fields object(const Json& v, const std::string& path,
+                std::initializer_list<const char*> keys) const {
+    if (!v.is_object()) fail(path, "an object", describe(v));
+    for (auto it = v.begin(); it != v.end(); ++it) {
+      if (std::none_of(keys.begin(), keys.end(), [&](const char* k) { return it.key() == k; })) {
+        std::string known;
+        for (const char* k : keys) known += (known.empty() ? "" : ", ") + std::string(k);
+        fail(path, "only the keys {" + known + "}", "unknown key \"" + it.key() + "\"");
+      }
+    }
+    return {v, path};
+  }
+
+  double number(const Json& v, const std::string& path, const Range& range) const {
+    if (!v.is_number()) fail(path, range.text, describe(v));
+    const double d = v.get<double>();
+    if (!range.contains(d)) fail(path, range.text, describe(v));
+    return d;
+  }
+
+  float floatNumber(const Json& v, const std::string& path, const Range& range) const {
+    const double d = number(v, path, range);
+    if (std::abs(d) > double(std::numeric_limits<float>::max()))
+      fail(path, range.text + " within 32-bit float range", describe(v));
+    return static_cast<float>(d);
+  }
+
+  std::uint64_t integer(const Json& v, const std::string& path, std::uint64_t lo,
+                        std::uint64_t hi) const {
+    const std::string text = "an integer in [" + std::to_string(lo) + "," + std::to_string(hi) + "]";
+    std::uint64_t u = 0;
+    if (v.is_number_unsigned()) {
+      u = v.get<std::uint64_t>();
+    } else if (v.is_number_integer()) {
+      const std::int64_t i = v.get<std::int64_t>();
+      if (i < 0) fail(path, text, describe(v));
+      u = static_cast<std::uint64_t>(i);
+    } else if (v.is_number_float()) {
+      const double d = v.get<double>();
+      if (!(d >= 0.0 && d < 18446744073709551616.0 && d == std::floor(d)))
+        fail(path, text, describe(v));
+      u = static_cast<std::uint64_t>(d);
+    } else {
+      fail(path, text, describe(v));
+    }
+    if (u < lo || u > hi) fail(path, text, describe(v));
+    return u;
+  }
+
+  template <int N>
+  glm::vec<N, float> vector(const Json& v, const std::string& path, const Range& element) const {
+    const std::string text = "an array of " + std::to_string(N) + " numbers";
+    if (!v.is_array() || v.size() != std::size_t(N)) fail(path, text, describe(v));
+    glm::vec<N, float> out;
+    for (int i = 0; i < N; ++i)
+      out[i] = floatNumber(v[std::size_t(i)], indexPath(path, std::size_t(i)), element);
+    return out;
+  }
+
+  // Optional fields: the default stays when the key is absent.
+  void read(const Fields& f, const char* key, float& out, const Range& range) const {
+    if (const Json* v = f.find(key)) out = floatNumber(*v, f.pathOf(key), range);
+  }
+  void read(const Fields& f, const char* key, double& out, const Range& range) const {
+    if (const Json* v = f.find(key)) out = number(*v, f.pathOf(key), range);
+  }
+  template <class Int>
+  void read(const Fields& f, const char* key, Int& out, std::uint64_t lo, std::uint64_t hi) const {
+    if (const Json* v = f.find(key)) out = static_cast<Int>(integer(*v, f.pathOf(key), lo, hi));
+  }
+  template <int N>
+  void read(const Fields& f, const char* key, glm::vec<N, float>& out, const Range& element) const {
+    if (const Json* v = f.find(key)) out = vector<N>(*v, f.pathOf(key), element);
+  }
+
+  const Json& required(const Fields& f, const char* key, const std::string& expected) const {
+    const Json* v = f.find(key);
+    if (!v) fail(f.pathOf(key), expected, "nothing");
+    return *v;
+  }
+
+  Camera camera(const Json& v, const std::string& path) const {
+    const Fields f =
+        object(v, path, {"eye", "target", "up", "fovYDegrees", "width", "height", "near", "far"});
+    Camera c;
+    read(f, "eye", c.eye, anyFinite());
+    read(f, "target", c.target, anyFinite());
+    read(f, "up", c.up, anyFinite());
+    read(f, "fovYDegrees", c.fovYDegrees, openRange(1, 179));
+    read(f, "width", c.width, 16, 16384);
+    read(f, "height", c.height, 16, 16384);
+    read(f, "near", c.nearPlane, greaterThan(0));
+    read(f, "far", c.farPlane, greaterThan(c.nearPlane, "near (" + formatNumber(c.nearPlane) + ")"));
+    const glm::vec3 forward = c.target - c.eye;
+    if (glm::length(forward) < 1e-6f)
+      fail(f.pathOf("target"), "a point away from eye",
+           describe(Json::array({c.target.x, c.target.y, c.target.z})));
+    if (glm::length(glm::cross(glm::normalize(forward), c.up)) < 1e-6f * glm::length(c.up) ||
+        glm::length(c.up) < 1e-12f)
+      fail(f.pathOf("up"), "a vector not parallel to target - eye",
+           describe(Json::array({c.up.x, c.up.y, c.up.z})));
+    return c;
+  }
+
+  StyleCurve curve(const Json& v, const std::string& path, const Range& output,
+                   StyleCurve c) const {
+    const Fields f = object(v, path, {"inputMin", "inputMax", "outputMin", "outputMax", "gamma"});
+    read(f, "inputMin", c.inputMin, anyFinite());
+    read(f, "inputMax", c.inputMax, anyFinite());
+    read(f, "outputMin", c.outputMin, output);
+    read(f, "outputMax", c.outputMax, output);
+    read(f, "gamma", c.gamma, greaterThan(0));
+    if (!(c.inputMax > c.inputMin))
+      fail(f.pathOf("inputMax"), "a number > inputMin (" + formatNumber(c.inputMin) + ")",
+           formatNumber(c.inputMax));
+    return c;
+  }
+
+  Stroke stroke(const Json& v, const std::string& path) const {
+    const Fields f = object(v, path, {"camera", "samples"});
+    Stroke s;
+    if (const Json* c = f.find("camera")) s.camera = camera(*c, f.pathOf("camera"));
+    const std::string samplesPath = f.pathOf("samples");
+    const Json& samples = required(f, "samples", "an array of at least 2 samples");
+    if (!samples.is_array() || samples.size() < 2)
+      fail(samplesPath, "an array of at least 2 samples", describe(samples));
+    s.samples.reserve(samples.size());
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      const Fields sf =
+          object(samples[i], indexPath(samplesPath, i),
+                 {"x", "y", "pressure", "tiltX", "tiltY", "t"});
+      StrokeSample sample;
+      const Range position = anyFinite();
+      sample.screen.x = floatNumber(required(sf, "x", position.text), sf.pathOf("x"), position);
+      sample.screen.y = floatNumber(required(sf, "y", position.text), sf.pathOf("y"), position);
+      read(sf, "pressure", sample.pressure, closed(0, 1));
+      read(sf, "tiltX", sample.tiltX, closed(-90, 90));
+      read(sf, "tiltY", sample.tiltY, closed(-90, 90));
+      read(sf, "t", sample.time, atLeast(0));
+      s.samples.push_back(sample);
+    }
+    return s;
+  }
+
+  std::vector<CapturedPoint> controlPoints(const Json& v, const std::string& path) const {
+    const std::string text =
+        "an array of 2 to " + std::to_string(gpu::kMaxControlPoints) + " control points";
+    if (!v.is_array() || v.size() < 2 || v.size() > gpu::kMaxControlPoints)
+      fail(path, text, describe(v));
+    std::vector<CapturedPoint> points;
+    points.reserve(v.size());
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const Fields f = object(v[i], indexPath(path, i), {"position", "closeness", "fuzziness"});
+      CapturedPoint p;
+      p.position =
+          vector<3>(required(f, "position", "an array of 3 numbers"), f.pathOf("position"),
+                    anyFinite());
+      read(f, "closeness", p.closeness, atLeast(0));
+      read(f, "fuzziness", p.fuzziness, closed(0, 1));
+      points.push_back(p);
+    }
+    return points;
+  }
+
+  WispDesc wisp(const Json& v, const std::string& path) const {
+    const Fields f = object(v, path, {"strands", "thicknessRoot", "thicknessTip", "thicknessJitter",
+                                      "seed", "rootUV", "stroke", "controlPoints"});
+    WispDesc w;
+    read(f, "strands", w.strandCount, 1, kMaxStrandsPerWisp);
+    read(f, "thicknessRoot", w.thicknessRoot, greaterThan(0));
+    read(f, "thicknessTip", w.thicknessTip, greaterThan(0));
+    read(f, "thicknessJitter", w.thicknessJitter, closedOpen(0, 1));
+    read(f, "seed", w.seed, 0, std::numeric_limits<std::uint32_t>::max());
+    if (const Json* uv = f.find("rootUV"))
+      w.rootUV = vector<2>(*uv, f.pathOf("rootUV"), closed(0, 1));
+    const Json* stroke = f.find("stroke");
+    const Json* points = f.find("controlPoints");
+    if (stroke && points)
+      fail(path, "exactly one of \"stroke\" and \"controlPoints\"", "both");
+    if (!stroke && !points)
+      fail(path, "exactly one of \"stroke\" and \"controlPoints\"", "neither");
+    if (stroke) w.stroke = this->stroke(*stroke, f.pathOf("stroke"));
+    if (points) w.controlPoints = controlPoints(*points, f.pathOf("controlPoints"));
+    return w;
+  }
+
+  HeadDesc head(const Json& v, const std::string& path) const {
+    const Fields f = object(v, path, {"kind", "path", "scale", "scalp"});
+    HeadDesc h;
+    if (const Json* kind = f.find("kind")) {
+      const std::string expected = "\"builtin\" or \"obj\"";
+      if (!kind->is_string()) fail(f.pathOf("kind"), expected, describe(*kind));
+      const auto& k = kind->get_ref<const std::string&>();
+      if (k == "builtin") h.kind = HeadDesc::Kind::Builtin;
+      else if (k == "obj") h.kind = HeadDesc::Kind::Obj;
+      else fail(f.pathOf("kind"), expected, describe(*kind));
+    }
+    if (const Json* p = f.find("path")) {
+      if (!p->is_string()) fail(f.pathOf("path"), "a file path string", describe(*p));
+      h.path = fs::path(p->get_ref<const std::string&>());
+    }
+    if (h.kind == HeadDesc::Kind::Obj && h.path.empty())
+      fail(f.pathOf("path"), "a path to an OBJ file (required when kind is \"obj\")",
+           f.find("path") ? describe(*f.find("path")) : "nothing");
+    read(f, "scale", h.scale, greaterThan(0));
+    if (const Json* s = f.find("scalp")) {
+      const Fields sf = object(*s, f.pathOf("scalp"),
+                               {"lateralDegrees", "sagittalDegrees", "backTiltDegrees", "lift"});
+      read(sf, "lateralDegrees", h.scalp.lateralDegrees, openClosed(0, 360));
+      read(sf, "sagittalDegrees", h.scalp.sagittalDegrees, openClosed(0, 360));
+      read(sf, "backTiltDegrees", h.scalp.backTiltDegrees, closed(-90, 90));
+      read(sf, "lift", h.scalp.lift, closed(0, 1));
+    }
+    return h;
+  }
+
+  CaptureOptions capture(const Json& v, const std::string& path) const {
+    const Fields f =
+        object(v, path, {"pointSpacingPixels", "surfaceMargin", "maxControlPoints", "loops",
+                         "helixPitchFactor"});
+    CaptureOptions c;
+    read(f, "pointSpacingPixels", c.pointSpacingPixels, closed(0.5, 1000));
+    read(f, "surfaceMargin", c.surfaceMargin, closed(0, 1));
+    read(f, "maxControlPoints", c.maxControlPoints, 2, gpu::kMaxControlPoints);
+    if (const Json* l = f.find("loops")) {
+      const Fields lf = object(*l, f.pathOf("loops"), {"minConvexity", "minPoints"});
+      read(lf, "minConvexity", c.loops.minConvexity, closed(0, 1));
+      read(lf, "minPoints", c.loops.minPoints, 3, 10000);
+    }
+    read(f, "helixPitchFactor", c.helixPitchFactor, openClosed(0, 10));
+    return c;
+  }
+
+  RenderDesc render(const Json& v, const std::string& path) const {
+    const Fields f = object(v, path, {"camera", "rootColor", "tipColor", "skinColor", "background",
+                                      "samplesPerSegment"});
+    RenderDesc r;
+    if (const Json* c = f.find("camera")) r.camera = camera(*c, f.pathOf("camera"));
+    read(f, "rootColor", r.rootColor, closed(0, 1));
+    read(f, "tipColor", r.tipColor, closed(0, 1));
+    read(f, "skinColor", r.skinColor, closed(0, 1));
+    read(f, "background", r.background, closed(0, 1));
+    read(f, "samplesPerSegment", r.samplesPerSegment, 1, gpu::kMaxSamplesPerSegment);
+    return r;
+  }
+
+  Scene scene(const Json& root) const {
+    if (!root.is_object()) fail("", "an object", describe(root));
+    // Format and version first: a newer file's new keys should be reported as a version problem.
+    const auto top = [&](const char* key) {
+      const auto it = root.find(key);
+      return it == root.end() ? nullptr : &*it;
+    };
+    const std::string formatText = std::string("\"") + kSceneFormatName + "\"";
+    const Json* format = top("format");
+    if (!format) fail("format", formatText, "nothing");
+    if (!format->is_string() || format->get_ref<const std::string&>() != kSceneFormatName)
+      fail("format", formatText, describe(*format));
+    const Json* version = top("version");
+    if (!version) fail("version", "an integer format version", "nothing");
+    if (!version->is_number_integer() || version->get<std::int64_t>() < 1)
+      fail("version", "an integer format version >= 1", describe(*version));
+    if (version->get<std::int64_t>() > kSceneVersion)
+      fail("version",
+           "a format version this build reads (up to " + std::to_string(kSceneVersion) + ")",
+           describe(*version) + ", from a newer hairsketch");
+    const Fields f = object(root, "", {"format", "version", "head", "style", "capture",
+                                       "fuzzinessRadius", "spiralStepDegrees", "render", "wisps"});
+
+    Scene s;
+    s.version = static_cast<int>(version->get<std::int64_t>());
+    if (const Json* h = f.find("head")) s.head = head(*h, "head");
+    if (const Json* st = f.find("style")) {
+      const Fields sf = object(*st, "style", {"pressureToCloseness", "tiltToFuzziness"});
+      if (const Json* c = sf.find("pressureToCloseness"))
+        s.style.pressureToCloseness = curve(*c, sf.pathOf("pressureToCloseness"), atLeast(0),
+                                            s.style.pressureToCloseness);
+      if (const Json* c = sf.find("tiltToFuzziness"))
+        s.style.tiltToFuzziness =
+            curve(*c, sf.pathOf("tiltToFuzziness"), closed(0, 1), s.style.tiltToFuzziness);
+    }
+    if (const Json* c = f.find("capture")) s.capture = capture(*c, "capture");
+    read(f, "fuzzinessRadius", s.fuzzinessRadius, atLeast(0));
+    read(f, "spiralStepDegrees", s.spiralStepDegrees, openRange(0, 360));
+    if (const Json* r = f.find("render")) s.render = render(*r, "render");
+
+    const Json& wisps = required(f, "wisps", "an array of wisps");
+    if (!wisps.is_array()) fail("wisps", "an array of wisps", describe(wisps));
+    std::uint64_t totalStrands = 0;
+    s.wisps.reserve(wisps.size());
+    for (std::size_t i = 0; i < wisps.size(); ++i) {
+      s.wisps.push_back(wisp(wisps[i], indexPath("wisps", i)));
+      totalStrands += s.wisps.back().strandCount;
+    }
+    if (totalStrands > kMaxSceneStrands)
+      fail("wisps", "at most " + std::to_string(kMaxSceneStrands) + " strands in total",
+           std::to_string(totalStrands) + " strands in total");
+    return s;
+  }
+
+private:
+  std::string mSource;
+};
+
+// ------------------------------------------------------------------------------------------------
+// Writing
+
+// The shortest decimal that reads back as the same float, so files say 0.0012 rather than
+// 0.0012000000569969416; falls back to the exact double when reading through double would round
+// differently.
+Json jsonNumber(float f) {
+  if (!std::isfinite(f)) return double(f);
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, f);
+  double d = 0.0;
+  std::from_chars(buf, r.ptr, d);
+  return static_cast<float>(d) == f ? d : double(f);
+}
+
+template <int N>
+Json jsonVector(const glm::vec<N, float>& v) {
+  Json a = Json::array();
+  for (int i = 0; i < N; ++i) a.push_back(jsonNumber(v[i]));
+  return a;
+}
+
+Json toJson(const Camera& c) {
+  return Json{{"eye", jsonVector(c.eye)},       {"target", jsonVector(c.target)},
+              {"up", jsonVector(c.up)},         {"fovYDegrees", jsonNumber(c.fovYDegrees)},
+              {"width", c.width},           {"height", c.height},
+              {"near", jsonNumber(c.nearPlane)}, {"far", jsonNumber(c.farPlane)}};
+}
+
+Json toJson(const StyleCurve& c) {
+  return Json{{"inputMin", jsonNumber(c.inputMin)},   {"inputMax", jsonNumber(c.inputMax)},
+              {"outputMin", jsonNumber(c.outputMin)}, {"outputMax", jsonNumber(c.outputMax)},
+              {"gamma", jsonNumber(c.gamma)}};
+}
+
+Json toJson(const WispDesc& w) {
+  Json j{{"strands", w.strandCount},
+         {"thicknessRoot", jsonNumber(w.thicknessRoot)},
+         {"thicknessTip", jsonNumber(w.thicknessTip)},
+         {"thicknessJitter", jsonNumber(w.thicknessJitter)},
+         {"seed", w.seed}};
+  if (w.rootUV) j["rootUV"] = jsonVector(*w.rootUV);
+  if (w.stroke) {
+    Json samples = Json::array();
+    for (const StrokeSample& s : w.stroke->samples)
+      samples.push_back(Json{{"x", jsonNumber(s.screen.x)},     {"y", jsonNumber(s.screen.y)},
+                             {"pressure", jsonNumber(s.pressure)}, {"tiltX", jsonNumber(s.tiltX)},
+                             {"tiltY", jsonNumber(s.tiltY)},    {"t", s.time}});
+    j["stroke"] = Json{{"camera", toJson(w.stroke->camera)}, {"samples", std::move(samples)}};
+  }
+  // Written when present even alongside a stroke, so validation can refuse the pair by name.
+  if (!w.controlPoints.empty()) {
+    Json points = Json::array();
+    for (const CapturedPoint& p : w.controlPoints)
+      points.push_back(Json{{"position", jsonVector(p.position)},
+                            {"closeness", jsonNumber(p.closeness)},
+                            {"fuzziness", jsonNumber(p.fuzziness)}});
+    j["controlPoints"] = std::move(points);
+  }
+  return j;
+}
+
+Json toJson(const Scene& s, const fs::path& headPath) {
+  const ScalpFitOptions& scalp = s.head.scalp;
+  Json head{{"kind", s.head.kind == HeadDesc::Kind::Obj ? "obj" : "builtin"}};
+  if (!headPath.empty()) head["path"] = headPath.generic_string();
+  head["scale"] = jsonNumber(s.head.scale);
+  head["scalp"] = Json{{"lateralDegrees", jsonNumber(scalp.lateralDegrees)},
+                       {"sagittalDegrees", jsonNumber(scalp.sagittalDegrees)},
+                       {"backTiltDegrees", jsonNumber(scalp.backTiltDegrees)},
+                       {"lift", jsonNumber(scalp.lift)}};
+
+  Json wisps = Json::array();
+  for (const WispDesc& w : s.wisps) wisps.push_back(toJson(w));
+
+  const RenderDesc& r = s.render;
+  return Json{
+      {"format", kSceneFormatName},
+      {"version", s.version},
+      {"head", std::move(head)},
+      {"style",
+       Json{{"pressureToCloseness", toJson(s.style.pressureToCloseness)},
+            {"tiltToFuzziness", toJson(s.style.tiltToFuzziness)}}},
+      {"capture",
+       Json{{"pointSpacingPixels", jsonNumber(s.capture.pointSpacingPixels)},
+            {"surfaceMargin", jsonNumber(s.capture.surfaceMargin)},
+            {"maxControlPoints", s.capture.maxControlPoints},
+            {"loops", Json{{"minConvexity", jsonNumber(s.capture.loops.minConvexity)},
+                           {"minPoints", s.capture.loops.minPoints}}},
+            {"helixPitchFactor", jsonNumber(s.capture.helixPitchFactor)}}},
+      {"fuzzinessRadius", jsonNumber(s.fuzzinessRadius)},
+      {"spiralStepDegrees", jsonNumber(s.spiralStepDegrees)},
+      {"render",
+       Json{{"camera", toJson(r.camera)},
+            {"rootColor", jsonVector(r.rootColor)},
+            {"tipColor", jsonVector(r.tipColor)},
+            {"skinColor", jsonVector(r.skinColor)},
+            {"background", jsonVector(r.background)},
+            {"samplesPerSegment", r.samplesPerSegment}}},
+      {"wisps", std::move(wisps)}};
+}
+
+// Containers go on one line when they fit in kLineWidth columns (a stroke sample, a vector, a
+// style curve), otherwise one element per line: thousands of samples stay readable and diffable.
+constexpr std::size_t kLineWidth = 100;
+
+// Appends v on one line; gives up (returns false) as soon as the line would pass `limit`, so
+// trying the whole document first costs no more than a line.
+bool printInline(const Json& v, std::string& out, std::size_t limit) {
+  if (v.is_object()) {
+    out += '{';
+    bool first = true;
+    for (auto it = v.begin(); it != v.end(); ++it) {
+      out += first ? "" : ", ";
+      out += Json(it.key()).dump() + ": ";
+      if (out.size() > limit || !printInline(it.value(), out, limit)) return false;
+      first = false;
+    }
+    out += '}';
+  } else if (v.is_array()) {
+    out += '[';
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      out += i ? ", " : "";
+      if (!printInline(v[i], out, limit)) return false;
+    }
+    out += ']';
+  } else {
+    out += v.dump();
+  }
+  return out.size() <= limit;
+}
+
+void print(const Json& v, std::size_t indent, std::size_t column, std::string& out) {
+  std::string line;
+  const std::size_t limit = column < kLineWidth ? kLineWidth - column : 0;
+  if (!v.is_structured() || v.empty() || printInline(v, line, limit)) {
+    if (!v.is_structured() || v.empty()) {
+      line.clear();
+      printInline(v, line, std::numeric_limits<std::size_t>::max());
+    }
+    out += line;
+    return;
+  }
+  const std::string pad(indent + 2, ' ');
+  out += v.is_object() ? "{\n" : "[\n";
+  std::size_t i = 0;
+  for (auto it = v.begin(); it != v.end(); ++it, ++i) {
+    out += pad;
+    std::size_t childColumn = pad.size();
+    if (v.is_object()) {
+      const std::string key = Json(it.key()).dump() + ": ";
+      out += key;
+      childColumn += key.size();
+    }
+    print(it.value(), indent + 2, childColumn, out);
+    out += i + 1 < v.size() ? ",\n" : "\n";
+  }
+  out += std::string(indent, ' ') + (v.is_object() ? "}" : "]");
+}
+
+std::string validatedText(const Json& document, const std::string& source) {
+  Reader(source).scene(document);
+  std::string out;
+  try {
+    print(document, 0, 0, out);
+  } catch (const nlohmann::json::exception& e) {
+    // dump() refuses strings that are not UTF-8; only head.path can hold one.
+    throw SceneError(source + ": head.path: expected UTF-8 text, got bytes that are not (" +
+                     std::string(e.what()) + ")");
+  }
+  return out + "\n";
+}
+
+// A relative path in memory is relative to the working directory; in a file, to the file's folder.
+fs::path headPathForFile(const fs::path& headPath, const fs::path& sceneFile) {
+  if (headPath.empty() || headPath.is_absolute()) return headPath;
+  std::error_code ec;
+  const fs::path head = fs::absolute(headPath, ec).lexically_normal();
+  if (ec) return headPath;
+  const fs::path folder = fs::absolute(sceneFile, ec).parent_path().lexically_normal();
+  if (ec) return headPath;
+  const fs::path relative = head.lexically_relative(folder);
+  return relative.empty() ? headPath : relative;
+}
+
+} // namespace
+
+Scene parseScene(const std::string& jsonText, const std::string& sourceName) {
+  return Reader(sourceName).scene(parseText(jsonText, sourceName));
+}
+
+Scene loadScene(const fs::path& path) {
+  const std::string source = path.string();
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw SceneError(source + ": cannot open: it is a directory");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    const int error = errno;
+    throw SceneError(source + ": cannot open: " +
+                     (error ? std::generic_category().message(error) : "unknown error"));
+  }
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw SceneError(source + ": cannot open: read failed");
+  Scene scene = parseScene(text, source);
+  if (!scene.head.path.empty() && scene.head.path.is_relative())
+    scene.head.path = path.parent_path() / scene.head.path;
+  return scene;
+}
+
+std::string sceneToJson(const Scene& scene) {
+  return validatedText(toJson(scene, scene.head.path), "scene");
+}
+
+void saveScene(const Scene& scene, const fs::path& path) {
+  const std::string source = path.string();
+  const std::string text =
+      validatedText(toJson(scene, headPathForFile(scene.head.path, path)), source);
+
+  try {
+    writeFileAtomically(path, std::as_bytes(std::span(text.data(), text.size())));
+  } catch (const FileWriteError& e) {
+    throw SceneError(e.what()); // already "PATH: cannot write: REASON"
+  }
+}
+
+} // namespace hs::compute

@@ -1,0 +1,108 @@
+// The built-in demo: big enough to look like hair, every stroke survives the capture a pen stroke
+// goes through, curls come out as helices, and it is a valid, deterministic scene file.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <memory>
+
+#include "DemoScene.h"
+#include "Head.h"
+#include "Scene.h"
+#include "StrokeCapture.h"
+
+namespace hs::compute {
+namespace {
+
+// Built once: generating the demo builds the procedural head.
+const Scene& demo() {
+  static const Scene scene = makeDemoScene();
+  return scene;
+}
+
+TEST(DemoScene, IsLargeEnough) {
+  const Scene& scene = demo();
+  EXPECT_GE(scene.wisps.size(), 60u);
+  std::uint64_t strands = 0;
+  for (const WispDesc& w : scene.wisps) strands += w.strandCount;
+  EXPECT_GE(strands, 6000u);
+  EXPECT_LE(strands, kMaxSceneStrands);
+  EXPECT_EQ(scene.head.kind, HeadDesc::Kind::Builtin);
+}
+
+TEST(DemoScene, WispsAreRawStrokesFromRealisticCameras) {
+  for (std::size_t i = 0; i < demo().wisps.size(); ++i) {
+    SCOPED_TRACE("wisp " + std::to_string(i));
+    const WispDesc& w = demo().wisps[i];
+    ASSERT_TRUE(w.stroke.has_value());
+    EXPECT_TRUE(w.controlPoints.empty());
+    EXPECT_EQ(w.stroke->camera.width, 1280);
+    EXPECT_EQ(w.stroke->camera.height, 720);
+    ASSERT_GE(w.stroke->samples.size(), 2u);
+    for (std::size_t k = 1; k < w.stroke->samples.size(); ++k)
+      EXPECT_GE(w.stroke->samples[k].time, w.stroke->samples[k - 1].time);
+  }
+}
+
+TEST(DemoScene, EveryStrokeCapturesAndCurlsBecomeHelices) {
+  const Scene& scene = demo();
+  const std::unique_ptr<Head> head = makeProceduralHead();
+  const ScalpPatch patch = ScalpPatch::fit(*head, scene.head.scalp);
+  const StrokeCapture capture(*head, patch, scene.style, scene.capture);
+
+  std::size_t curled = 0;
+  std::size_t fuzzy = 0;
+  std::size_t fanning = 0;
+  for (std::size_t i = 0; i < scene.wisps.size(); ++i) {
+    SCOPED_TRACE("wisp " + std::to_string(i));
+    CapturedWisp wisp;
+    try {
+      wisp = capture.capture(*scene.wisps[i].stroke);
+    } catch (const CaptureError& e) {
+      ADD_FAILURE() << "capture failed: " << e.what();
+      continue;
+    }
+    ASSERT_GE(wisp.points.size(), 2u);
+    EXPECT_GE(wisp.rootUV.x, 0.0f);
+    EXPECT_LE(wisp.rootUV.x, 1.0f);
+    EXPECT_GE(wisp.rootUV.y, 0.0f);
+    EXPECT_LE(wisp.rootUV.y, 1.0f);
+    if (wisp.loopCount >= 1) ++curled;
+    float maxFuzziness = 0.0f;
+    for (const CapturedPoint& p : wisp.points) maxFuzziness = std::max(maxFuzziness, p.fuzziness);
+    if (maxFuzziness > 0.4f) ++fuzzy;
+    if (wisp.points.back().closeness > wisp.points.front().closeness * 1.5f) ++fanning;
+  }
+  EXPECT_GE(curled, 5u);
+  EXPECT_GE(fuzzy, 3u);
+  EXPECT_GE(fanning, 3u);
+}
+
+TEST(DemoScene, RoundTripsThroughJson) {
+  const std::string text = sceneToJson(demo());
+  const Scene back = parseScene(text, "demo.json");
+  ASSERT_EQ(back.wisps.size(), demo().wisps.size());
+  for (std::size_t i = 0; i < back.wisps.size(); ++i) {
+    const WispDesc& a = demo().wisps[i];
+    const WispDesc& b = back.wisps[i];
+    ASSERT_TRUE(b.stroke.has_value());
+    EXPECT_EQ(a.strandCount, b.strandCount);
+    EXPECT_EQ(a.seed, b.seed);
+    EXPECT_EQ(a.stroke->camera.eye, b.stroke->camera.eye);
+    ASSERT_EQ(a.stroke->samples.size(), b.stroke->samples.size());
+    for (std::size_t k = 0; k < a.stroke->samples.size(); ++k) {
+      const StrokeSample& sa = a.stroke->samples[k];
+      const StrokeSample& sb = b.stroke->samples[k];
+      ASSERT_TRUE(sa.screen == sb.screen && sa.pressure == sb.pressure && sa.tiltX == sb.tiltX &&
+                  sa.tiltY == sb.tiltY && sa.time == sb.time)
+          << "wisp " << i << " sample " << k;
+    }
+  }
+  EXPECT_EQ(sceneToJson(back), text);
+}
+
+TEST(DemoScene, IsDeterministic) {
+  EXPECT_EQ(sceneToJson(makeDemoScene()), sceneToJson(demo()));
+}
+
+} // namespace
+} // namespace hs::compute
