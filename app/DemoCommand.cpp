@@ -12,13 +12,13 @@ namespace hs::app {
 
 int runDemo(const DemoOptions& options, const DeviceOptions& device) {
   compute::Scene scene = compute::makeDemoScene();
+  std::error_code error;
+  std::filesystem::create_directories(options.outDir, error);
+  if (error) throw std::runtime_error(options.outDir.string() + ": cannot create folder: " + error.message());
   if (options.sceneOut) {
     compute::saveScene(scene, *options.sceneOut);
     std::cout << "scene: " << options.sceneOut->string() << "\n";
   }
-  std::error_code error;
-  std::filesystem::create_directories(options.outDir, error);
-  if (error) throw std::runtime_error(options.outDir.string() + ": cannot create folder: " + error.message());
 
   // The demo camera first, then the sides and back, so the whole sketched hairstyle is seen.
   struct View {

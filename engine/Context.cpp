@@ -72,17 +72,25 @@ std::string rejection(VkPhysicalDevice device, std::uint32_t& queueFamily) {
 } // namespace
 
 Context::Context(const ContextOptions& options) : mValidation(options.validation) {
-  createInstance();
-  std::string filter = options.deviceFilter;
-  if (filter.empty()) {
-    if (const char* env = std::getenv("HAIRSKETCH_DEVICE")) filter = env;
+  try {
+    createInstance();
+    std::string filter = options.deviceFilter;
+    if (filter.empty()) {
+      if (const char* env = std::getenv("HAIRSKETCH_DEVICE")) filter = env;
+    }
+    choosePhysicalDevice(filter);
+    createDevice();
+  } catch (...) {
+    // The destructor does not run for a constructor that throws.
+    destroy();
+    throw;
   }
-  choosePhysicalDevice(filter);
-  createDevice();
   if (options.printDeviceReport) std::cerr << deviceReportText();
 }
 
-Context::~Context() {
+Context::~Context() { destroy(); }
+
+void Context::destroy() {
   if (mDevice) {
     vkDeviceWaitIdle(mDevice);
     vkDestroyCommandPool(mDevice, mCommandPool, nullptr);
@@ -94,6 +102,9 @@ Context::~Context() {
     if (destroy) destroy(mInstance, mMessenger, nullptr);
   }
   if (mInstance) vkDestroyInstance(mInstance, nullptr);
+  mDevice = VK_NULL_HANDLE;
+  mMessenger = VK_NULL_HANDLE;
+  mInstance = VK_NULL_HANDLE;
 }
 
 void Context::createInstance() {

@@ -70,6 +70,7 @@ private:
   void createInstance();
   void choosePhysicalDevice(const std::string& filter);
   void createDevice();
+  void destroy();
 
   bool mValidation = false;
   VkInstance mInstance = VK_NULL_HANDLE;
