@@ -16,3 +16,8 @@ add_executable(hs_gpu_tests ${HS_GPU_TEST_SOURCES})
 target_link_libraries(hs_gpu_tests PRIVATE hs_app hs_warnings GTest::gtest)
 target_compile_definitions(hs_gpu_tests PRIVATE HS_SHARED_DATA_DIR="${HS_SHARED_DATA_DIR}")
 gtest_discover_tests(hs_gpu_tests PROPERTIES LABELS gpu DISCOVERY_TIMEOUT 60)
+
+# The program end to end: subcommands on real files and bad input.
+add_test(NAME cli.commands
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:hairsketch> ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+set_tests_properties(cli.commands PROPERTIES LABELS cli TIMEOUT 300)

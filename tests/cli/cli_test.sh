@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# End-to-end checks of the hairsketch program: every subcommand on real files, and bad input that
+# must fail with a message naming what is wrong, without touching existing output.
+# Usage: cli_test.sh PATH/TO/hairsketch FOLDER/WITH/small_scene.json
+set -u
+hairsketch="$1"
+fixtures="$2"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+passes=0
+
+pass() { passes=$((passes + 1)); }
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+# expect_ok NAME COMMAND...: the command exits 0.
+expect_ok() {
+  local name="$1"; shift
+  if "$@" > "$work/out.txt" 2>&1; then pass; else fail "$name (exit $?)"; cat "$work/out.txt"; fi
+}
+
+# expect_error NAME TEXT COMMAND...: the command exits non-zero and its output contains TEXT.
+expect_error() {
+  local name="$1" text="$2"; shift 2
+  if "$@" > "$work/out.txt" 2>&1; then fail "$name: exited 0"; return; fi
+  if grep -qF -- "$text" "$work/out.txt"; then pass; else fail "$name: output lacks \"$text\""; cat "$work/out.txt"; fi
+}
+
+scene="$fixtures/small_scene.json"
+
+expect_ok "help" "$hairsketch" --help
+grep -q "render" "$work/out.txt" && pass || fail "help lists render"
+expect_ok "render --help" "$hairsketch" render --help
+
+expect_ok "demo" "$hairsketch" demo --out "$work/demo" --scene-out "$work/demo/demo.json" --size 320x180
+for view in front left back right; do
+  [ -s "$work/demo/demo-$view.png" ] && pass || fail "demo wrote demo-$view.png"
+done
+grep -q "GPU time per pass" "$work/out.txt" && pass || fail "demo prints pass times"
+grep -q "spline expand" "$work/out.txt" && pass || fail "demo prints the spline pass"
+
+expect_ok "info" "$hairsketch" info "$work/demo/demo.json"
+grep -q "^strands: " "$work/out.txt" && pass || fail "info prints strands"
+expect_ok "info --json" "$hairsketch" info "$work/demo/demo.json" --json
+grep -q '"strands":' "$work/out.txt" && pass || fail "info --json has strands"
+
+expect_ok "render" "$hairsketch" render "$scene" --out "$work/small.png" --size 200x120
+[ "$(head -c 4 "$work/small.png" | od -An -c | tr -d ' ')" = "211PNG" ] && pass || fail "render wrote a PNG"
+
+expect_ok "export" "$hairsketch" export "$scene" --format hair --out "$work/small.hair"
+[ "$(head -c 4 "$work/small.hair")" = "HAIR" ] && pass || fail "export wrote a cyHair file"
+
+# Bad input: clear messages, non-zero exits, existing output untouched.
+cp "$work/small.png" "$work/keep.png"
+expect_error "missing scene" "nope.json" "$hairsketch" render "$work/nope.json" --out "$work/small.png"
+sed 's/"pressure": 0.5, "tiltX"/"pressure": 2.5, "tiltX"/' "$scene" > "$work/pressure.json"
+expect_error "pressure out of range" "wisps[0].stroke.samples[1].pressure" "$hairsketch" render "$work/pressure.json" --out "$work/small.png"
+sed 's/"strands": 120/"strands": 0/' "$scene" > "$work/zero.json"
+expect_error "zero strands" "wisps[0].strands" "$hairsketch" info "$work/zero.json"
+sed 's/"strands": 120/"strands": 1000000000/' "$scene" > "$work/huge.json"
+expect_error "10^9 strands" "wisps[0].strands" "$hairsketch" export "$work/huge.json" --out "$work/small.hair"
+sed 's/{"x": 685.0, "y": 268.0,/{"x": 20.0, "y": 20.0,/' "$scene" > "$work/off.json"
+expect_error "stroke off the scalp" "off the scalp" "$hairsketch" render "$work/off.json" --out "$work/small.png"
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\n' > "$work/nofaces.obj"
+sed 's|"head": {"kind": "builtin"|"head": {"kind": "obj", "path": "nofaces.obj"|' "$scene" > "$work/obj.json"
+expect_error "OBJ without faces" "no faces" "$hairsketch" render "$work/obj.json" --out "$work/small.png"
+expect_error "bad size" "--size" "$hairsketch" render "$scene" --out "$work/small.png" --size 12xfoo
+expect_error "unwritable output" "cannot write" "$hairsketch" render "$scene" --out "$work/no/such/folder/x.png" --size 64x64
+cmp -s "$work/small.png" "$work/keep.png" && pass || fail "failed renders left the previous picture untouched"
+
+echo "cli: $passes passed, $failures failed"
+[ "$failures" -eq 0 ]
