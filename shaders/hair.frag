@@ -29,7 +29,7 @@ void main() {
   float diffuse = sqrt(max(0.0, 1.0 - tl * tl));
   float variation = 0.85 + 0.3 * unitFloat(pcgHash(vStrand));
   vec3 base = mix(shading.rootColor.rgb, shading.tipColor.rgb, vAlong) * variation;
-  float depthShade = mix(0.45, 1.0, smoothstep(0.0, 0.35, vAlong));
+  float depthShade = mix(0.7, 1.0, smoothstep(0.0, 0.25, vAlong));
 
   float primary = kajiyaKaySpecular(tangent, halfway, 0.0, shading.specularPower);
   float secondary = kajiyaKaySpecular(tangent, halfway, shading.secondaryShift, shading.specularPower * 0.5);
