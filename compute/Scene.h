@@ -62,6 +62,34 @@ struct RenderDesc {
   std::uint32_t samplesPerSegment = 4; // render points per control-point segment
 };
 
+// Physically based animation settings (§4.1). Units: scene units and seconds.
+struct PhysicsDesc {
+  bool enabled = false;
+  glm::vec3 gravity{0.0f, -9.81f, 0.0f};
+  float frameRate = 60.0f;           // frames per second of `play`; one frame = subSteps steps
+  std::uint32_t subSteps = 4;
+  std::uint32_t lengthIterations = 4; // length-constraint sweeps per step
+  float damping = 0.02f;             // fraction of velocity lost per step, [0,1)
+  float rootStiffness = 0.9f;        // how firmly the first segment keeps its sketched direction, [0,1]
+  float bendStiffness = 0.5f;        // how firmly each segment keeps its sketched bend, [0,1]
+  float shapeStiffness = 0.02f;      // pull of every mass back to its sketched place, [0,1]
+  float collisionMargin = 0.003f;    // nothing ends closer than this to the head
+  float friction = 0.3f;             // fraction of tangential motion removed on contact, [0,1]
+  std::uint32_t fieldResolution = 24; // GSFS grid cells along the longest side, [1, 256]
+  std::uint32_t fieldFalloffCells = 0; // cells around a crossed cell that also feel it, [0, 8]
+  std::uint32_t distanceResolution = 64; // head distance grid cells along the longest side, [8, 256]
+  bool fullStrands = false;          // simulate every strand, not only the skeletons
+};
+
+// A global simulation force stroke (GSFS, §4.1.2, Fig. 7): drawn on the screen in physics mode, it
+// becomes a force field along its path.
+struct ForceStrokeDesc {
+  Stroke stroke;              // screen samples and the camera they were drawn with
+  float strength = 40.0f;     // acceleration in scene units / s^2
+  float startTime = 0.0f;     // seconds on the timeline
+  float duration = 1.0f;      // a gust fades out linearly over this time; <= 0: a steady wind
+};
+
 struct Scene {
   int version = kSceneVersion;
   HeadDesc head;
@@ -71,6 +99,8 @@ struct Scene {
   float spiralStepDegrees = 30.0f;
   std::vector<WispDesc> wisps;
   RenderDesc render;
+  PhysicsDesc physics;
+  std::vector<ForceStrokeDesc> forceStrokes;
 };
 
 // Throws SceneError for anything malformed or out of range. Names in messages use `path` as given.

@@ -147,6 +147,61 @@ HS_CONST uint kBindingRenderShading = 3u;  // uniform HairShadingGpu
 HS_CONST uint kBindingHeadPositions = 4u;  // vec4[] head mesh positions (head pipeline)
 HS_CONST uint kBindingHeadNormals = 5u;    // vec4[] head mesh normals (head pipeline)
 
+// ---------------------------------------------------------------------------------------------
+// Physics (§4.1)
+
+// A 3D grid of cells over the head, shared by the head's signed distance field (values at cell
+// corners) and the GSFS force field (one force per cell).
+struct GridGpu {
+  vec4 origin;       // xyz: world position of corner (0,0,0)
+  vec4 cellSize;     // xyz: size of one cell
+  uint cellsX;
+  uint cellsY;
+  uint cellsZ;
+  uint pad0;
+};
+HS_SIZE_CHECK(GridGpu, 48);
+
+// One segment of a lifted force stroke between two consecutive intersections with grid walls
+// (Fig. 7): the cells the segment crosses receive its direction times strength.
+struct ForceSegmentGpu {
+  vec4 start;        // xyz
+  vec4 end;          // xyz
+  float strength;    // acceleration, scene units / s^2, at the start of the stroke's life
+  float startTime;   // seconds on the timeline
+  float duration;    // seconds the gust lasts (fading linearly); <= 0: a steady wind
+  float pad0;
+};
+HS_SIZE_CHECK(ForceSegmentGpu, 48);
+
+struct ForceFieldPush {
+  uint segmentCount;
+  float time;        // timeline seconds the field is evaluated at
+  uint pad0;
+  uint pad1;
+};
+HS_SIZE_CHECK(ForceFieldPush, 16);
+
+HS_CONST uint kBindingFieldGrid = 0u;      // uniform GridGpu
+HS_CONST uint kBindingFieldSegments = 1u;  // ForceSegmentGpu[]
+HS_CONST uint kBindingFieldForces = 2u;    // vec4[] one acceleration per cell (xyz)
+
+// Head collision against the signed distance field sampled on a GridGpu (values at cell corners,
+// index = (z * (cellsY + 1) + y) * (cellsX + 1) + x). A shader that includes head_sdf.glsl declares
+// `sdfGrid` (GridGpu) and `sdfValues` (float[]) at these bindings of its own set.
+struct CollisionPush {
+  uint count;        // strands
+  float margin;      // points end at least this far outside the head (scene units)
+  uint pad0;
+  uint pad1;
+};
+HS_SIZE_CHECK(CollisionPush, 16);
+
+HS_CONST uint kBindingCollisionStrands = 0u;      // StrandGpu[]
+HS_CONST uint kBindingCollisionPoints = 1u;       // vec4[] render points, pushed out in place
+HS_CONST uint kBindingCollisionSdfGrid = 2u;      // uniform GridGpu
+HS_CONST uint kBindingCollisionSdfValues = 3u;    // float[]
+
 #ifdef __cplusplus
 } // namespace hs::gpu
 #endif

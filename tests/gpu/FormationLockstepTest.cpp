@@ -37,6 +37,8 @@ struct Case {
   std::uint32_t seed;
 };
 
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
+
 class FormationLockstep : public GpuTest, public ::testing::WithParamInterface<Case> {};
 
 TEST_P(FormationLockstep, EveryPassMatchesItsReference) {
