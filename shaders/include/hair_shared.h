@@ -202,6 +202,50 @@ HS_CONST uint kBindingCollisionPoints = 1u;       // vec4[] render points, pushe
 HS_CONST uint kBindingCollisionSdfGrid = 2u;      // uniform GridGpu
 HS_CONST uint kBindingCollisionSdfValues = 3u;    // float[]
 
+// Dynamics of the physical masses (§4.1.1). One mass per skeleton control point, indexed like
+// controlPoints (WispGpu.firstControlPoint). Each mass carries a frame along the mass chain
+// (parallel transport from the wisp's fixed root frame); detail vectors live in those frames.
+struct MassGpu {
+  vec4 position; // xyz now
+  vec4 previous; // xyz one step ago (Verlet)
+};
+HS_SIZE_CHECK(MassGpu, 32);
+
+struct MassRestGpu {
+  vec4 target;        // xyz: where the shape pull takes the mass; w: rest length to the previous mass
+  vec4 restDirection; // xyz: unit direction from the previous mass, in the previous mass's frame
+  vec4 detail;        // xyz: detail vector (control point - mass) in this mass's frame at rest
+};
+HS_SIZE_CHECK(MassRestGpu, 48);
+
+struct DynamicsParamsGpu {
+  vec4 gravity;          // xyz, scene units / s^2
+  float stepSeconds;     // one sub-step
+  float damping;         // fraction of velocity lost per sub-step
+  float rootStiffness;   // pull of the first segment toward its rest direction, per sub-step
+  float bendStiffness;   // pull of later segments toward their rest directions, per sub-step
+  float shapeStiffness;  // pull of every mass toward its target, per sub-step
+  float collisionMargin;
+  float friction;        // fraction of tangential motion removed on contact
+  uint subSteps;
+  uint wispCount;
+  uint useForceField;    // 0 or 1
+  uint useCollision;     // 0 or 1
+  uint pad0;
+};
+HS_SIZE_CHECK(DynamicsParamsGpu, 64);
+
+HS_CONST uint kBindingDynamicsWisps = 0u;       // WispGpu[]
+HS_CONST uint kBindingDynamicsMasses = 1u;      // MassGpu[]
+HS_CONST uint kBindingDynamicsRest = 2u;        // MassRestGpu[]
+HS_CONST uint kBindingDynamicsRootFrames = 3u;  // FrameGpu[] per wisp, fixed to the head
+HS_CONST uint kBindingDynamicsParams = 4u;      // uniform DynamicsParamsGpu
+HS_CONST uint kBindingDynamicsSdfGrid = 5u;     // uniform GridGpu (head distance)
+HS_CONST uint kBindingDynamicsSdfValues = 6u;   // float[]
+HS_CONST uint kBindingDynamicsFieldGrid = 7u;   // uniform GridGpu (force field)
+HS_CONST uint kBindingDynamicsFieldForces = 8u; // vec4[]
+HS_CONST uint kBindingDynamicsControlPoints = 9u; // ControlPointGpu[], written by reconstruction
+
 #ifdef __cplusplus
 } // namespace hs::gpu
 #endif

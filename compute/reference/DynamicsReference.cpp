@@ -1,0 +1,97 @@
+#include "DynamicsReference.h"
+
+#include <cmath>
+
+namespace hs::compute::reference {
+
+using glm::vec3;
+using glm::vec4;
+
+namespace {
+struct Frame {
+  vec3 t, n, b;
+};
+
+Frame frameOf(const gpu::FrameGpu& f) { return {vec3(f.tangent), vec3(f.normal), vec3(f.binormal)}; }
+
+vec3 fromFrame(const Frame& f, vec3 local) { return local.x * f.t + local.y * f.n + local.z * f.b; }
+
+// The next frame along the chain: tangent along the segment, normal projected from the previous.
+Frame advance(const Frame& f, vec3 from, vec3 to) {
+  const vec3 d = to - from;
+  const float len = glm::length(d);
+  const vec3 t = len > 1e-12f ? d / len : f.t;
+  vec3 n = f.n - glm::dot(f.n, t) * t;
+  const float nLen = glm::length(n);
+  n = nLen > 1e-6f ? n / nLen : glm::normalize(glm::cross(f.b, t));
+  return {t, n, glm::cross(t, n)};
+}
+} // namespace
+
+void dynamicsStep(const HairLayout& layout, std::span<const gpu::MassRestGpu> rest,
+                  std::span<const gpu::FrameGpu> rootFrames, const gpu::DynamicsParamsGpu& params,
+                  std::uint32_t sweeps, const DynamicsEnvironment& env, std::vector<gpu::MassGpu>& masses) {
+  const float dt2 = params.stepSeconds * params.stepSeconds;
+  const vec3 gravity(params.gravity);
+  for (std::uint32_t w = 0; w < layout.wisps.size(); ++w) {
+    const std::uint32_t first = layout.wisps[w].firstControlPoint;
+    const std::uint32_t count = layout.wisps[w].controlPointCount;
+    for (std::uint32_t step = 0; step < params.subSteps; ++step) {
+      for (std::uint32_t j = 1; j < count; ++j) {
+        gpu::MassGpu& m = masses[first + j];
+        const vec3 x(m.position);
+        const vec3 v = (x - vec3(m.previous)) * (1.0f - params.damping);
+        vec3 a = gravity;
+        if (params.useForceField != 0u) a += env.field(x);
+        m.previous = vec4(x, 0.0f);
+        m.position = vec4(x + v + a * dt2, 0.0f);
+      }
+      for (std::uint32_t sweep = 0; sweep < sweeps; ++sweep) {
+        Frame frame = frameOf(rootFrames[w]);
+        for (std::uint32_t j = 1; j < count; ++j) {
+          gpu::MassGpu& m = masses[first + j];
+          const gpu::MassRestGpu& r = rest[first + j];
+          const vec3 parent(masses[first + j - 1].position);
+          const float restLength = r.target.w;
+          const vec3 direction = fromFrame(frame, vec3(r.restDirection));
+          vec3 p(m.position);
+          if (sweep == 0) {
+            const float k = j == 1 ? params.rootStiffness : params.bendStiffness;
+            p = p + k * (parent + restLength * direction - p);
+            p = p + params.shapeStiffness * (vec3(r.target) - p);
+          }
+          const vec3 d = p - parent;
+          const float len = glm::length(d);
+          p = len > 1e-12f ? parent + (restLength / len) * d : parent + restLength * direction;
+          if (params.useCollision != 0u) {
+            const vec3 q = env.pushOut(p);
+            if (q != p) {
+              const vec3 previous(m.previous);
+              m.previous = vec4(q - (1.0f - params.friction) * (p - previous), 0.0f);
+              p = q;
+            }
+          }
+          m.position = vec4(p, 0.0f);
+          frame = advance(frame, parent, p);
+        }
+      }
+    }
+  }
+}
+
+void reconstruct(const HairLayout& layout, std::span<const gpu::MassRestGpu> rest,
+                 std::span<const gpu::FrameGpu> rootFrames, std::span<const gpu::MassGpu> masses,
+                 std::vector<gpu::ControlPointGpu>& controlPoints) {
+  for (std::uint32_t w = 0; w < layout.wisps.size(); ++w) {
+    const std::uint32_t first = layout.wisps[w].firstControlPoint;
+    const std::uint32_t count = layout.wisps[w].controlPointCount;
+    Frame frame = frameOf(rootFrames[w]);
+    for (std::uint32_t j = 0; j < count; ++j) {
+      const vec3 p(masses[first + j].position);
+      if (j > 0) frame = advance(frame, vec3(masses[first + j - 1].position), p);
+      controlPoints[first + j].position = vec4(p + fromFrame(frame, vec3(rest[first + j].detail)), 1.0f);
+    }
+  }
+}
+
+} // namespace hs::compute::reference

@@ -1,0 +1,32 @@
+// Plain C++ of the dynamics kernels (dynamics.comp, reconstruct.comp), written independently of
+// the GLSL in the same order of operations. Also the load-time solver that pre-stresses the rest
+// shape, since it runs the same step.
+#pragma once
+
+#include <functional>
+#include <span>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "HairLayout.h"
+#include "hair_shared.h"
+
+namespace hs::compute::reference {
+
+struct DynamicsEnvironment {
+  std::function<glm::vec3(glm::vec3)> pushOut; // collision: a point moved outside the head (or unchanged)
+  std::function<glm::vec3(glm::vec3)> field;   // GSFS acceleration at a point
+};
+
+// One dispatch of dynamics.comp: params.subSteps sub-steps of every wisp.
+void dynamicsStep(const HairLayout& layout, std::span<const gpu::MassRestGpu> rest,
+                  std::span<const gpu::FrameGpu> rootFrames, const gpu::DynamicsParamsGpu& params,
+                  std::uint32_t sweeps, const DynamicsEnvironment& environment, std::vector<gpu::MassGpu>& masses);
+
+// One dispatch of reconstruct.comp: control point positions from masses and detail vectors.
+void reconstruct(const HairLayout& layout, std::span<const gpu::MassRestGpu> rest,
+                 std::span<const gpu::FrameGpu> rootFrames, std::span<const gpu::MassGpu> masses,
+                 std::vector<gpu::ControlPointGpu>& controlPoints);
+
+} // namespace hs::compute::reference
