@@ -7,9 +7,11 @@
 
 namespace hs::compute {
 
-// The built-in head with a sketched hairstyle: fringe swept over the forehead, top hair combed back,
-// sides falling over the ears, back falling to the neck; straight, wavy and curled wisps (curls are
-// loops in the stroke), pressure constant, rising or falling along a stroke, some wisps fuzzy.
+// The built-in head with a sketched hairstyle: shoulder-length, mostly wavy hair from a side
+// parting, a short fringe swept to the right that ends above the eyebrows or at the temple, the
+// top combed over the sides and back behind the ears, a few curls at the sides and the back;
+// straight, wavy and curled wisps (curls are loops in the stroke), pressure constant, rising or
+// falling along a stroke, a few wisps slightly fuzzy. About 150 wisps, 15,000 strands.
 // Deterministic: the same scene, bit for bit, on every call and with every standard library.
 Scene makeDemoScene();
 

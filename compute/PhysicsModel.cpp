@@ -22,27 +22,15 @@ void checkRange(const char* name, float value, float lo, float hi) {
                                 ", " + std::to_string(hi) + "], got " + std::to_string(value));
 }
 
-// Local direction of each segment in its parent's frame, for a chain of masses.
-std::vector<vec3> localDirections(std::span<const gpu::MassGpu> masses, const gpu::FrameGpu& root) {
-  std::vector<vec3> positions;
-  for (const auto& m : masses) positions.emplace_back(m.position);
-  const auto frames = chainFrames(positions, root);
-  std::vector<vec3> out(positions.size(), vec3(1, 0, 0));
-  for (std::size_t j = 1; j < positions.size(); ++j) {
-    const vec3 t(frames[j].tangent);
-    out[j] = {glm::dot(t, vec3(frames[j - 1].tangent)), glm::dot(t, vec3(frames[j - 1].normal)),
-              glm::dot(t, vec3(frames[j - 1].binormal))};
-  }
-  return out;
-}
-
 } // namespace
 
 gpu::DynamicsParamsGpu dynamicsParams(const PhysicsDesc& p, std::uint32_t wispCount) {
   checkRange("frameRate", p.frameRate, 1.0f, 1000.0f);
   checkRange("damping", p.damping, 0.0f, 0.999f);
   checkRange("rootStiffness", p.rootStiffness, 0.0f, 1.0f);
-  checkRange("bendStiffness", p.bendStiffness, 0.0f, 1.0f);
+  // Below about 0.5, the pulls of a long chain of masses on each other resonate and the strand
+  // runs away (seen on the demo's 30-mass wisps at 0.4); the range keeps every strand stable.
+  checkRange("bendStiffness", p.bendStiffness, 0.5f, 1.0f);
   checkRange("shapeStiffness", p.shapeStiffness, 0.0f, 1.0f);
   checkRange("friction", p.friction, 0.0f, 1.0f);
   checkRange("collisionMargin", p.collisionMargin, 0.0f, 1.0f);
@@ -81,7 +69,6 @@ PhysicsModel buildPhysicsModel(const HairLayout& layout, const std::vector<Captu
 
   DecompositionOptions options;
   options.headMargin = physics.collisionMargin;
-  std::vector<std::vector<vec3>> sketchedDirections(layout.wisps.size());
   for (std::size_t w = 0; w < layout.wisps.size(); ++w) {
     const gpu::WispGpu& g = layout.wisps[w];
     const Decomposition d = decomposeStrand(wisps[w].points, patch.normal(wisps[w].rootUV), &head, options);
@@ -90,37 +77,47 @@ PhysicsModel buildPhysicsModel(const HairLayout& layout, const std::vector<Captu
     for (std::uint32_t j = 0; j < g.controlPointCount; ++j) {
       model.rest[g.firstControlPoint + j] = d.rest[j];
       model.masses[g.firstControlPoint + j] = {vec4(d.masses[j], 0.0f), vec4(d.masses[j], 0.0f)};
-      sketchedDirections[w].push_back(vec3(d.rest[j].restDirection));
     }
   }
 
-  // Pre-stress: settle the hairstyle under gravity alone, then move every target and rest direction
-  // by the sag it showed, so that the equilibrium lands on the sketch. A few rounds converge.
-  reference::DynamicsEnvironment environment{pushOut, {}};
-  constexpr int kRounds = 6;
-  const std::uint32_t settleFrames = static_cast<std::uint32_t>(std::ceil(physics.frameRate * 1.5f));
-  for (int round = 0; round <= kRounds; ++round) {
-    std::vector<gpu::MassGpu> state = model.masses;
-    for (std::uint32_t f = 0; f < settleFrames; ++f)
-      reference::dynamicsStep(layout, model.rest, model.rootFrames, model.params, model.sweeps, environment, state);
-    float error = 0.0f;
-    for (std::size_t i = 0; i < state.size(); ++i)
-      error = std::max(error, glm::length(vec3(state[i].position) - vec3(model.masses[i].position)));
-    model.equilibriumError = error;
-    if (round == kRounds || error < 1e-5f) break;
-    for (std::size_t w = 0; w < layout.wisps.size(); ++w) {
-      const gpu::WispGpu& g = layout.wisps[w];
-      const std::span<const gpu::MassGpu> settled(state.data() + g.firstControlPoint, g.controlPointCount);
-      const std::vector<vec3> settledDirections = localDirections(settled, model.rootFrames[w]);
-      for (std::uint32_t j = 1; j < g.controlPointCount; ++j) {
-        gpu::MassRestGpu& r = model.rest[g.firstControlPoint + j];
-        const vec3 sketched(model.masses[g.firstControlPoint + j].position);
-        r.target = vec4(vec3(r.target) + (sketched - vec3(settled[j].position)), r.target.w);
-        const vec3 corrected = vec3(r.restDirection) + (sketchedDirections[w][j] - settledDirections[j]);
-        r.restDirection = vec4(glm::normalize(corrected), 0.0f);
-      }
+  // Pre-stress: choose every rest direction so that the sketched chain is a static solution of the
+  // step. With the parent at its sketched place, no velocity and u = sketched - parent, one step
+  // moves the mass to s + delta (delta = g dt^2) and the bend pull takes it to
+  // (1 - k)(s + delta) + k (parent + L dir). That point lies on the ray through s exactly when
+  // k L dir = a u - (1 - k) delta with |dir| = 1, which fixes a; the shape pull toward s and the
+  // length constraint then land it on s. So gravity holds the sketch instead of sagging it.
+  const vec3 delta = vec3(model.params.gravity) * model.params.stepSeconds * model.params.stepSeconds;
+  for (std::size_t w = 0; w < layout.wisps.size(); ++w) {
+    const gpu::WispGpu& g = layout.wisps[w];
+    std::vector<vec3> sketched;
+    for (std::uint32_t j = 0; j < g.controlPointCount; ++j) sketched.emplace_back(model.masses[g.firstControlPoint + j].position);
+    const gpu::FrameGpu& root = model.rootFrames[w];
+    for (std::uint32_t j = 1; j < g.controlPointCount; ++j) {
+      gpu::MassRestGpu& r = model.rest[g.firstControlPoint + j];
+      const float k = j == 1 ? model.params.rootStiffness : model.params.bendStiffness;
+      const float length = r.target.w;
+      if (k <= 0.0f || length <= 0.0f) continue;
+      const vec3 u = sketched[j] - sketched[j - 1];
+      const float ud = glm::dot(u, delta);
+      const float m = 1.0f - k;
+      const float discriminant = m * m * ud * ud - length * length * (m * m * glm::dot(delta, delta) - k * k * length * length);
+      if (discriminant < 0.0f) continue; // too weak to hold against gravity: left to sag
+      const float a = (m * ud + std::sqrt(discriminant)) / (length * length);
+      const vec3 dir = glm::normalize(a * u - m * delta);
+      r.restDirection = vec4(glm::dot(dir, vec3(root.tangent)), glm::dot(dir, vec3(root.normal)),
+                             glm::dot(dir, vec3(root.binormal)), 0.0f);
     }
   }
+
+  // Measure what is left: a second of simulated time from rest, the largest drift of any mass.
+  reference::DynamicsEnvironment environment{pushOut, {}};
+  std::vector<gpu::MassGpu> state = model.masses;
+  const std::uint32_t frames = static_cast<std::uint32_t>(std::ceil(physics.frameRate));
+  for (std::uint32_t f = 0; f < frames; ++f)
+    reference::dynamicsStep(layout, model.rest, model.rootFrames, model.params, model.sweeps, environment, state);
+  for (std::size_t i = 0; i < state.size(); ++i)
+    model.equilibriumError =
+        std::max(model.equilibriumError, glm::length(vec3(state[i].position) - vec3(model.masses[i].position)));
   return model;
 }
 

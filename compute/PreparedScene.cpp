@@ -3,6 +3,8 @@
 #include <cmath>
 #include <string>
 
+#include "ForceField.h"
+
 namespace hs::compute {
 
 std::unique_ptr<Head> loadHead(const HeadDesc& desc) {
@@ -62,7 +64,26 @@ PreparedScene prepareScene(const Scene& scene, const std::string& sourceName) {
   } catch (const LayoutError& e) {
     throw SceneError(sourceName + ": " + e.what());
   }
-  return PreparedScene{std::move(head), std::move(patch), std::move(wisps), std::move(layout)};
+  PreparedScene prepared{std::move(head), std::move(patch), std::move(wisps), std::move(layout), nullptr, {}, {}};
+  try {
+    prepared.distance = std::make_unique<HeadDistanceField>(*prepared.head, static_cast<int>(scene.physics.distanceResolution));
+  } catch (const std::invalid_argument& e) {
+    throw SceneError(sourceName + ": physics.distanceResolution: " + e.what());
+  }
+  try {
+    prepared.forceGrid = forceGrid(*prepared.head, scene.physics.fieldResolution);
+  } catch (const std::invalid_argument& e) {
+    throw SceneError(sourceName + ": physics.fieldResolution: " + e.what());
+  }
+  for (std::size_t i = 0; i < scene.forceStrokes.size(); ++i) {
+    try {
+      const auto segments = liftForceStroke(scene.forceStrokes[i], *prepared.head, prepared.forceGrid);
+      prepared.forceSegments.insert(prepared.forceSegments.end(), segments.begin(), segments.end());
+    } catch (const std::invalid_argument& e) {
+      throw SceneError(sourceName + ": forceStrokes[" + std::to_string(i) + "]: " + e.what());
+    }
+  }
+  return prepared;
 }
 
 } // namespace hs::compute

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "HairLayout.h"
+#include "HeadDistanceField.h"
 #include "Head.h"
 #include "ScalpPatch.h"
 #include "Scene.h"
@@ -20,6 +21,9 @@ struct PreparedScene {
   ScalpPatch patch;
   std::vector<CapturedWisp> wisps;
   HairLayout layout;
+  std::unique_ptr<HeadDistanceField> distance;   // the head's signed distance, sampled for the GPU
+  gpu::GridGpu forceGrid{};                      // the GSFS grid around the head
+  std::vector<gpu::ForceSegmentGpu> forceSegments; // every force stroke, lifted and cut at cell walls
 };
 
 std::unique_ptr<Head> loadHead(const HeadDesc& desc);

@@ -69,9 +69,9 @@ struct PhysicsDesc {
   float frameRate = 60.0f;           // frames per second of `play`; one frame = subSteps steps
   std::uint32_t subSteps = 4;
   std::uint32_t lengthIterations = 4; // length-constraint sweeps per step
-  float damping = 0.02f;             // fraction of velocity lost per step, [0,1)
+  float damping = 0.02f;             // fraction of velocity lost per step, [0,1]
   float rootStiffness = 0.9f;        // how firmly the first segment keeps its sketched direction, [0,1]
-  float bendStiffness = 0.5f;        // how firmly each segment keeps its sketched bend, [0,1]
+  float bendStiffness = 0.5f;        // how firmly each segment keeps its sketched direction, [0.5,1]
   float shapeStiffness = 0.02f;      // pull of every mass back to its sketched place, [0,1]
   float collisionMargin = 0.003f;    // nothing ends closer than this to the head
   float friction = 0.3f;             // fraction of tangential motion removed on contact, [0,1]

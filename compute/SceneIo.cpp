@@ -337,6 +337,13 @@ public:
     if (const Json* v = f.find(key)) out = vector<N>(*v, f.pathOf(key), element);
   }
 
+  void read(const Fields& f, const char* key, bool& out) const {
+    if (const Json* v = f.find(key)) {
+      if (!v->is_boolean()) fail(f.pathOf(key), "true or false", describe(*v));
+      out = v->get<bool>();
+    }
+  }
+
   const Json& required(const Fields& f, const char* key, const std::string& expected) const {
     const Json* v = f.find(key);
     if (!v) fail(f.pathOf(key), expected, "nothing");
@@ -508,6 +515,41 @@ public:
     return r;
   }
 
+  PhysicsDesc physics(const Json& v, const std::string& path) const {
+    const Fields f = object(v, path,
+                            {"enabled", "gravity", "frameRate", "subSteps", "lengthIterations", "damping",
+                             "rootStiffness", "bendStiffness", "shapeStiffness", "collisionMargin",
+                             "friction", "fieldResolution", "fieldFalloffCells", "distanceResolution",
+                             "fullStrands"});
+    PhysicsDesc p;
+    read(f, "enabled", p.enabled);
+    read(f, "gravity", p.gravity, anyFinite());
+    read(f, "frameRate", p.frameRate, openClosed(0, 1000));
+    read(f, "subSteps", p.subSteps, 1, 64);
+    read(f, "lengthIterations", p.lengthIterations, 1, 64);
+    read(f, "damping", p.damping, closed(0, 1));
+    read(f, "rootStiffness", p.rootStiffness, closed(0, 1));
+    read(f, "bendStiffness", p.bendStiffness, closed(0, 1));
+    read(f, "shapeStiffness", p.shapeStiffness, closed(0, 1));
+    read(f, "collisionMargin", p.collisionMargin, atLeast(0));
+    read(f, "friction", p.friction, closed(0, 1));
+    read(f, "fieldResolution", p.fieldResolution, 1, 256);
+    read(f, "fieldFalloffCells", p.fieldFalloffCells, 0, 8);
+    read(f, "distanceResolution", p.distanceResolution, 8, 256);
+    read(f, "fullStrands", p.fullStrands);
+    return p;
+  }
+
+  ForceStrokeDesc forceStroke(const Json& v, const std::string& path) const {
+    const Fields f = object(v, path, {"stroke", "strength", "startTime", "duration"});
+    ForceStrokeDesc d;
+    d.stroke = stroke(required(f, "stroke", "a stroke (an object with camera and samples)"), f.pathOf("stroke"));
+    read(f, "strength", d.strength, anyFinite());
+    read(f, "startTime", d.startTime, atLeast(0));
+    read(f, "duration", d.duration, anyFinite());
+    return d;
+  }
+
   Scene scene(const Json& root) const {
     if (!root.is_object()) fail("", "an object", describe(root));
     // Format and version first: a newer file's new keys should be reported as a version problem.
@@ -529,7 +571,8 @@ public:
            "a format version this build reads (up to " + std::to_string(kSceneVersion) + ")",
            describe(*version) + ", from a newer hairsketch");
     const Fields f = object(root, "", {"format", "version", "head", "style", "capture",
-                                       "fuzzinessRadius", "spiralStepDegrees", "render", "wisps"});
+                                       "fuzzinessRadius", "spiralStepDegrees", "render", "wisps",
+                                       "physics", "forceStrokes"});
 
     Scene s;
     s.version = static_cast<int>(version->get<std::int64_t>());
@@ -559,6 +602,14 @@ public:
     if (totalStrands > kMaxSceneStrands)
       fail("wisps", "at most " + std::to_string(kMaxSceneStrands) + " strands in total",
            std::to_string(totalStrands) + " strands in total");
+
+    if (const Json* p = f.find("physics")) s.physics = physics(*p, "physics");
+    if (const Json* strokes = f.find("forceStrokes")) {
+      if (!strokes->is_array()) fail("forceStrokes", "an array of force strokes", describe(*strokes));
+      s.forceStrokes.reserve(strokes->size());
+      for (std::size_t i = 0; i < strokes->size(); ++i)
+        s.forceStrokes.push_back(forceStroke((*strokes)[i], indexPath("forceStrokes", i)));
+    }
     return s;
   }
 
@@ -601,6 +652,40 @@ Json toJson(const StyleCurve& c) {
               {"gamma", jsonNumber(c.gamma)}};
 }
 
+Json toJson(const Stroke& stroke) {
+  Json samples = Json::array();
+  for (const StrokeSample& s : stroke.samples)
+    samples.push_back(Json{{"x", jsonNumber(s.screen.x)},     {"y", jsonNumber(s.screen.y)},
+                           {"pressure", jsonNumber(s.pressure)}, {"tiltX", jsonNumber(s.tiltX)},
+                           {"tiltY", jsonNumber(s.tiltY)},    {"t", s.time}});
+  return Json{{"camera", toJson(stroke.camera)}, {"samples", std::move(samples)}};
+}
+
+Json toJson(const PhysicsDesc& p) {
+  return Json{{"enabled", p.enabled},
+              {"gravity", jsonVector(p.gravity)},
+              {"frameRate", jsonNumber(p.frameRate)},
+              {"subSteps", p.subSteps},
+              {"lengthIterations", p.lengthIterations},
+              {"damping", jsonNumber(p.damping)},
+              {"rootStiffness", jsonNumber(p.rootStiffness)},
+              {"bendStiffness", jsonNumber(p.bendStiffness)},
+              {"shapeStiffness", jsonNumber(p.shapeStiffness)},
+              {"collisionMargin", jsonNumber(p.collisionMargin)},
+              {"friction", jsonNumber(p.friction)},
+              {"fieldResolution", p.fieldResolution},
+              {"fieldFalloffCells", p.fieldFalloffCells},
+              {"distanceResolution", p.distanceResolution},
+              {"fullStrands", p.fullStrands}};
+}
+
+Json toJson(const ForceStrokeDesc& f) {
+  return Json{{"stroke", toJson(f.stroke)},
+              {"strength", jsonNumber(f.strength)},
+              {"startTime", jsonNumber(f.startTime)},
+              {"duration", jsonNumber(f.duration)}};
+}
+
 Json toJson(const WispDesc& w) {
   Json j{{"strands", w.strandCount},
          {"thicknessRoot", jsonNumber(w.thicknessRoot)},
@@ -608,14 +693,7 @@ Json toJson(const WispDesc& w) {
          {"thicknessJitter", jsonNumber(w.thicknessJitter)},
          {"seed", w.seed}};
   if (w.rootUV) j["rootUV"] = jsonVector(*w.rootUV);
-  if (w.stroke) {
-    Json samples = Json::array();
-    for (const StrokeSample& s : w.stroke->samples)
-      samples.push_back(Json{{"x", jsonNumber(s.screen.x)},     {"y", jsonNumber(s.screen.y)},
-                             {"pressure", jsonNumber(s.pressure)}, {"tiltX", jsonNumber(s.tiltX)},
-                             {"tiltY", jsonNumber(s.tiltY)},    {"t", s.time}});
-    j["stroke"] = Json{{"camera", toJson(w.stroke->camera)}, {"samples", std::move(samples)}};
-  }
+  if (w.stroke) j["stroke"] = toJson(*w.stroke);
   // Written when present even alongside a stroke, so validation can refuse the pair by name.
   if (!w.controlPoints.empty()) {
     Json points = Json::array();
@@ -640,6 +718,8 @@ Json toJson(const Scene& s, const fs::path& headPath) {
 
   Json wisps = Json::array();
   for (const WispDesc& w : s.wisps) wisps.push_back(toJson(w));
+  Json forceStrokes = Json::array();
+  for (const ForceStrokeDesc& f : s.forceStrokes) forceStrokes.push_back(toJson(f));
 
   const RenderDesc& r = s.render;
   return Json{
@@ -665,7 +745,9 @@ Json toJson(const Scene& s, const fs::path& headPath) {
             {"skinColor", jsonVector(r.skinColor)},
             {"background", jsonVector(r.background)},
             {"samplesPerSegment", r.samplesPerSegment}}},
-      {"wisps", std::move(wisps)}};
+      {"wisps", std::move(wisps)},
+      {"physics", toJson(s.physics)},
+      {"forceStrokes", std::move(forceStrokes)}};
 }
 
 // Containers go on one line when they fit in kLineWidth columns (a stroke sample, a vector, a

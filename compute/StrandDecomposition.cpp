@@ -123,7 +123,7 @@ Decomposition decomposeStrand(std::span<const CapturedPoint> points, vec3 rootNo
     gpu::MassRestGpu& r = out.rest[j];
     const float restLength = j == 0 ? 0.0f : glm::length(out.masses[j] - out.masses[j - 1]);
     r.target = vec4(out.masses[j], restLength);
-    r.restDirection = j == 0 ? vec4(1, 0, 0, 0) : vec4(toFrame(frames[j - 1], vec3(frames[j].tangent)), 0.0f);
+    r.restDirection = j == 0 ? vec4(1, 0, 0, 0) : vec4(toFrame(out.rootFrame, vec3(frames[j].tangent)), 0.0f);
     r.detail = vec4(toFrame(frames[j], points[j].position - out.masses[j]), 0.0f);
   }
   return out;

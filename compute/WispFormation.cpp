@@ -5,18 +5,25 @@
 
 namespace hs::compute {
 
-WispFormation::WispFormation(const engine::Context& context, const HairLayout& layout, const ScalpPatch& patch)
+WispFormation::WispFormation(const engine::Context& context, const HairLayout& layout, const ScalpPatch& patch,
+                             const HeadDistanceBuffers* head, float collisionMargin)
     : mContext(context), mBuffers(context, layout, patch), mSpiralRoots(context, mBuffers),
       mSkeletonFrames(context, mBuffers), mImitatorOffsets(context, mBuffers), mFuzziness(context, mBuffers),
-      mSplineExpand(context, mBuffers), mTimer(context, kPassCount) {}
+      mSplineExpand(context, mBuffers), mTimer(context, kPassCount) {
+  if (head) mCollision.emplace(context, mBuffers, *head, collisionMargin);
+}
 
 void WispFormation::record(VkCommandBuffer cmd, engine::GpuTimer* timer) const {
+  mSpiralRoots.record(cmd); // roots of every strand on the patch
+  if (timer) timer->mark(cmd, "spiral roots");
+  engine::computeToCompute(cmd);
+  recordFollowers(cmd, timer);
+}
+
+void WispFormation::recordFollowers(VkCommandBuffer cmd, engine::GpuTimer* timer) const {
   auto mark = [&](const char* name) {
     if (timer) timer->mark(cmd, name);
   };
-  mSpiralRoots.record(cmd);     // roots of every strand on the patch
-  mark("spiral roots");
-  engine::computeToCompute(cmd);
   mSkeletonFrames.record(cmd);  // frames along skeletons, from the skeleton roots' normals
   mark("skeleton frames");
   engine::computeToCompute(cmd);
@@ -28,6 +35,11 @@ void WispFormation::record(VkCommandBuffer cmd, engine::GpuTimer* timer) const {
   engine::computeToCompute(cmd);
   mSplineExpand.record(cmd);    // render points
   mark("spline expand");
+  if (mCollision) {
+    engine::computeToCompute(cmd);
+    mCollision->record(cmd);    // render points out of the head
+    mark("head collision");
+  }
 }
 
 std::vector<engine::PassTime> WispFormation::run() {

@@ -3,6 +3,7 @@
 // barriers between them.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include <vulkan/vulkan.h>
@@ -10,6 +11,7 @@
 #include "FuzzinessPass.h"
 #include "GpuTimer.h"
 #include "HairBuffers.h"
+#include "HeadCollisionPass.h"
 #include "ImitatorOffsetsPass.h"
 #include "SkeletonFramesPass.h"
 #include "SplineExpandPass.h"
@@ -19,13 +21,20 @@ namespace hs::compute {
 
 class WispFormation {
 public:
-  static constexpr std::uint32_t kPassCount = 5;
+  static constexpr std::uint32_t kPassCount = 6;
 
-  WispFormation(const engine::Context& context, const HairLayout& layout, const ScalpPatch& patch);
+  // With `head`, render points are finally pushed out of the head by `collisionMargin`
+  // (HeadCollisionPass), so no rendered point ends inside it; `head` must outlive this object.
+  WispFormation(const engine::Context& context, const HairLayout& layout, const ScalpPatch& patch,
+                const HeadDistanceBuffers* head = nullptr, float collisionMargin = 0.0f);
 
   // Records all passes; with a timer, a timestamp after each ("spiral roots", "skeleton frames",
-  // "imitator offsets", "fuzziness", "spline expand"). Ends with the render points written.
+  // "imitator offsets", "fuzziness", "spline expand", "head collision"). Ends with the render points
+  // written.
   void record(VkCommandBuffer cmd, engine::GpuTimer* timer) const;
+  // The passes after the spiral roots, for frames in which only the skeletons moved (the roots are
+  // fixed to the scalp and stay in their buffer).
+  void recordFollowers(VkCommandBuffer cmd, engine::GpuTimer* timer) const;
   // Records, submits and waits; returns the GPU time of each pass.
   std::vector<engine::PassTime> run();
 
@@ -39,6 +48,7 @@ private:
   ImitatorOffsetsPass mImitatorOffsets;
   FuzzinessPass mFuzziness;
   SplineExpandPass mSplineExpand;
+  std::optional<HeadCollisionPass> mCollision;
   engine::GpuTimer mTimer;
 };
 

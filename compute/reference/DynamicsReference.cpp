@@ -46,14 +46,14 @@ void dynamicsStep(const HairLayout& layout, std::span<const gpu::MassRestGpu> re
         m.previous = vec4(x, 0.0f);
         m.position = vec4(x + v + a * dt2, 0.0f);
       }
+      const Frame root = frameOf(rootFrames[w]);
       for (std::uint32_t sweep = 0; sweep < sweeps; ++sweep) {
-        Frame frame = frameOf(rootFrames[w]);
         for (std::uint32_t j = 1; j < count; ++j) {
           gpu::MassGpu& m = masses[first + j];
           const gpu::MassRestGpu& r = rest[first + j];
           const vec3 parent(masses[first + j - 1].position);
           const float restLength = r.target.w;
-          const vec3 direction = fromFrame(frame, vec3(r.restDirection));
+          const vec3 direction = fromFrame(root, vec3(r.restDirection));
           vec3 p(m.position);
           if (sweep == 0) {
             const float k = j == 1 ? params.rootStiffness : params.bendStiffness;
@@ -72,7 +72,6 @@ void dynamicsStep(const HairLayout& layout, std::span<const gpu::MassRestGpu> re
             }
           }
           m.position = vec4(p, 0.0f);
-          frame = advance(frame, parent, p);
         }
       }
     }

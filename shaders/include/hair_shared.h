@@ -177,7 +177,7 @@ HS_SIZE_CHECK(ForceSegmentGpu, 48);
 struct ForceFieldPush {
   uint segmentCount;
   float time;        // timeline seconds the field is evaluated at
-  uint pad0;
+  uint falloffCells; // cells around a crossed cell that also feel it (weight 1 - d / (falloff + 1))
   uint pad1;
 };
 HS_SIZE_CHECK(ForceFieldPush, 16);
@@ -213,7 +213,7 @@ HS_SIZE_CHECK(MassGpu, 32);
 
 struct MassRestGpu {
   vec4 target;        // xyz: where the shape pull takes the mass; w: rest length to the previous mass
-  vec4 restDirection; // xyz: unit direction from the previous mass, in the previous mass's frame
+  vec4 restDirection; // xyz: unit direction from the previous mass, in the wisp's root frame
   vec4 detail;        // xyz: detail vector (control point - mass) in this mass's frame at rest
 };
 HS_SIZE_CHECK(MassRestGpu, 48);

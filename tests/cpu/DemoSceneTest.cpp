@@ -21,10 +21,14 @@ const Scene& demo() {
 
 TEST(DemoScene, IsLargeEnough) {
   const Scene& scene = demo();
-  EXPECT_GE(scene.wisps.size(), 60u);
+  // Enough overlapping wisps that no scalp shows between them from any side.
+  EXPECT_GE(scene.wisps.size(), 130u);
   std::uint64_t strands = 0;
-  for (const WispDesc& w : scene.wisps) strands += w.strandCount;
-  EXPECT_GE(strands, 6000u);
+  for (const WispDesc& w : scene.wisps) {
+    strands += w.strandCount;
+    EXPECT_LE(w.strandCount, 200u);
+  }
+  EXPECT_GE(strands, 12000u);
   EXPECT_LE(strands, kMaxSceneStrands);
   EXPECT_EQ(scene.head.kind, HeadDesc::Kind::Builtin);
 }
@@ -70,9 +74,10 @@ TEST(DemoScene, EveryStrokeCapturesAndCurlsBecomeHelices) {
     float maxFuzziness = 0.0f;
     for (const CapturedPoint& p : wisp.points) maxFuzziness = std::max(maxFuzziness, p.fuzziness);
     if (maxFuzziness > 0.4f) ++fuzzy;
+    EXPECT_LE(maxFuzziness, 0.5f) << "fuzzy wisps fray a little, they are not steel wool";
     if (wisp.points.back().closeness > wisp.points.front().closeness * 1.5f) ++fanning;
   }
-  EXPECT_GE(curled, 5u);
+  EXPECT_GE(curled, 12u);
   EXPECT_GE(fuzzy, 3u);
   EXPECT_GE(fanning, 3u);
 }

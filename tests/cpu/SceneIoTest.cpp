@@ -42,6 +42,38 @@ void expectSameCurve(const StyleCurve& a, const StyleCurve& b) {
   EXPECT_EQ(a.gamma, b.gamma);
 }
 
+void expectSameStroke(const Stroke& a, const Stroke& b) {
+  expectSameCamera(a.camera, b.camera, "stroke.camera");
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  for (std::size_t j = 0; j < a.samples.size(); ++j) {
+    const StrokeSample& sa = a.samples[j];
+    const StrokeSample& sb = b.samples[j];
+    EXPECT_EQ(sa.screen, sb.screen) << "sample " << j;
+    EXPECT_EQ(sa.pressure, sb.pressure) << "sample " << j;
+    EXPECT_EQ(sa.tiltX, sb.tiltX) << "sample " << j;
+    EXPECT_EQ(sa.tiltY, sb.tiltY) << "sample " << j;
+    EXPECT_EQ(sa.time, sb.time) << "sample " << j;
+  }
+}
+
+void expectSamePhysics(const PhysicsDesc& a, const PhysicsDesc& b) {
+  EXPECT_EQ(a.enabled, b.enabled);
+  EXPECT_EQ(a.gravity, b.gravity);
+  EXPECT_EQ(a.frameRate, b.frameRate);
+  EXPECT_EQ(a.subSteps, b.subSteps);
+  EXPECT_EQ(a.lengthIterations, b.lengthIterations);
+  EXPECT_EQ(a.damping, b.damping);
+  EXPECT_EQ(a.rootStiffness, b.rootStiffness);
+  EXPECT_EQ(a.bendStiffness, b.bendStiffness);
+  EXPECT_EQ(a.shapeStiffness, b.shapeStiffness);
+  EXPECT_EQ(a.collisionMargin, b.collisionMargin);
+  EXPECT_EQ(a.friction, b.friction);
+  EXPECT_EQ(a.fieldResolution, b.fieldResolution);
+  EXPECT_EQ(a.fieldFalloffCells, b.fieldFalloffCells);
+  EXPECT_EQ(a.distanceResolution, b.distanceResolution);
+  EXPECT_EQ(a.fullStrands, b.fullStrands);
+}
+
 void expectSameScene(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.version, b.version);
   EXPECT_EQ(a.head.kind, b.head.kind);
@@ -100,6 +132,16 @@ void expectSameScene(const Scene& a, const Scene& b) {
       EXPECT_EQ(wa.controlPoints[j].fuzziness, wb.controlPoints[j].fuzziness) << "point " << j;
     }
   }
+
+  expectSamePhysics(a.physics, b.physics);
+  ASSERT_EQ(a.forceStrokes.size(), b.forceStrokes.size());
+  for (std::size_t i = 0; i < a.forceStrokes.size(); ++i) {
+    SCOPED_TRACE("force stroke " + std::to_string(i));
+    expectSameStroke(a.forceStrokes[i].stroke, b.forceStrokes[i].stroke);
+    EXPECT_EQ(a.forceStrokes[i].strength, b.forceStrokes[i].strength);
+    EXPECT_EQ(a.forceStrokes[i].startTime, b.forceStrokes[i].startTime);
+    EXPECT_EQ(a.forceStrokes[i].duration, b.forceStrokes[i].duration);
+  }
 }
 
 // Every field away from its default, values that are not short decimals (1/3, 0.1f) included.
@@ -150,6 +192,36 @@ Scene sampleScene() {
     points.controlPoints.push_back(
         {{0.01f * float(i), 0.12f - 0.03f * float(i), 0.05f}, 0.001f, 0.1f * float(i)});
   s.wisps.push_back(points);
+
+  s.physics.enabled = true;
+  s.physics.gravity = {0.1f, -9.8f, 1.0f / 3.0f};
+  s.physics.frameRate = 30.0f;
+  s.physics.subSteps = 8;
+  s.physics.lengthIterations = 6;
+  s.physics.damping = 0.05f;
+  s.physics.rootStiffness = 0.7f;
+  s.physics.bendStiffness = 0.4f;
+  s.physics.shapeStiffness = 0.01f;
+  s.physics.collisionMargin = 0.002f;
+  s.physics.friction = 0.2f;
+  s.physics.fieldResolution = 32;
+  s.physics.fieldFalloffCells = 2;
+  s.physics.distanceResolution = 96;
+  s.physics.fullStrands = true;
+  for (int k = 0; k < 2; ++k) {
+    ForceStrokeDesc f;
+    f.stroke.camera = orbitCamera({0.0f, 0.05f, 0.0f}, 0.7f, 20.0f * float(k), 5.0f, 1280, 720);
+    for (int i = 0; i < 4; ++i) {
+      StrokeSample sample;
+      sample.screen = {300.0f + 101.1f * float(i), 350.0f - 2.5f * float(i * k)};
+      sample.time = 0.02 * i;
+      f.stroke.samples.push_back(sample);
+    }
+    f.strength = k == 0 ? 35.5f : -12.0f;
+    f.startTime = 0.25f * float(k);
+    f.duration = k == 0 ? 1.5f : 0.0f;
+    s.forceStrokes.push_back(f);
+  }
   return s;
 }
 
@@ -234,6 +306,8 @@ TEST(SceneIo, MinimalSceneTakesDefaults) {
   EXPECT_EQ(s.wisps[0].strandCount, WispDesc{}.strandCount);
   EXPECT_FALSE(s.wisps[0].rootUV.has_value());
   EXPECT_EQ(s.wisps[0].controlPoints[1].position, glm::vec3(0.0f, 0.0f, 0.1f));
+  expectSamePhysics(s.physics, defaults.physics);
+  EXPECT_TRUE(s.forceStrokes.empty());
 }
 
 TEST(SceneIo, NanInSavedSceneIsRefusedWithItsPath) {
@@ -402,6 +476,117 @@ TEST(SceneIo, HeadIsChecked) {
                   "head.scalp.lateralDegrees: expected a number in (0,360], got 0");
   EXPECT_CONTAINS(parseEdited([](Json& j) { j["style"]["tiltToFuzziness"]["inputMax"] = 0; }),
                   "style.tiltToFuzziness.inputMax: expected a number > inputMin (10), got 0");
+}
+
+TEST(SceneIo, PhysicsRoundTripsAndTakesDefaults) {
+  const Scene original = sampleScene();
+  const Scene back = parseScene(sceneToJson(original), "scene.json");
+  expectSamePhysics(original.physics, back.physics);
+  ASSERT_EQ(back.forceStrokes.size(), 2u);
+  EXPECT_EQ(back.forceStrokes[1].duration, 0.0f);
+  EXPECT_EQ(back.forceStrokes[1].stroke.samples[3].screen, original.forceStrokes[1].stroke.samples[3].screen);
+
+  // A partial physics object keeps the struct's defaults for the rest; a bare force stroke too.
+  const Scene partial = parseScene(R"({"format": "hairsketch-scene", "version": 1, "wisps": [],
+      "physics": {"subSteps": 2, "fullStrands": true},
+      "forceStrokes": [{"stroke": {"samples": [{"x": 10, "y": 20}, {"x": 30, "y": 20}]}}]})",
+                                   "partial.json");
+  PhysicsDesc expected;
+  expected.subSteps = 2;
+  expected.fullStrands = true;
+  expectSamePhysics(partial.physics, expected);
+  ASSERT_EQ(partial.forceStrokes.size(), 1u);
+  const ForceStrokeDesc defaults;
+  EXPECT_EQ(partial.forceStrokes[0].strength, defaults.strength);
+  EXPECT_EQ(partial.forceStrokes[0].startTime, defaults.startTime);
+  EXPECT_EQ(partial.forceStrokes[0].duration, defaults.duration);
+  expectSameCamera(partial.forceStrokes[0].stroke.camera, Camera{}, "default camera");
+  EXPECT_EQ(partial.forceStrokes[0].stroke.samples[1].screen, glm::vec2(30.0f, 20.0f));
+}
+
+TEST(SceneIo, PhysicsRanges) {
+  EXPECT_EQ(parseEdited([](Json& j) { j["physics"]["subSteps"] = 0; }),
+            "scene.json: physics.subSteps: expected an integer in [1,64], got 0");
+  EXPECT_EQ(parseEdited([](Json& j) { j["physics"]["lengthIterations"] = 65; }),
+            "scene.json: physics.lengthIterations: expected an integer in [1,64], got 65");
+  EXPECT_EQ(parseEdited([](Json& j) { j["physics"]["frameRate"] = 0; }),
+            "scene.json: physics.frameRate: expected a number in (0,1000], got 0");
+  EXPECT_CONTAINS(parseEdited([](Json& j) { j["physics"]["frameRate"] = 1001; }),
+                  "physics.frameRate: expected a number in (0,1000], got 1001");
+  for (const char* key : {"damping", "rootStiffness", "bendStiffness", "shapeStiffness", "friction"}) {
+    EXPECT_EQ(parseEdited([&](Json& j) { j["physics"][key] = 1.5; }),
+              std::string("scene.json: physics.") + key + ": expected a number in [0,1], got 1.5");
+    EXPECT_CONTAINS(parseEdited([&](Json& j) { j["physics"][key] = -0.1; }), "got -0.1");
+  }
+  EXPECT_EQ(parseEdited([](Json& j) { j["physics"]["collisionMargin"] = -0.001; }),
+            "scene.json: physics.collisionMargin: expected a finite number >= 0, got -0.001");
+  EXPECT_EQ(parseEdited([](Json& j) { j["physics"]["fieldResolution"] = 0; }),
+            "scene.json: physics.fieldResolution: expected an integer in [1,256], got 0");
+  EXPECT_CONTAINS(parseEdited([](Json& j) { j["physics"]["fieldResolution"] = 10000; }),
+                  "physics.fieldResolution: expected an integer in [1,256], got 10000");
+  EXPECT_EQ(parseEdited([](Json& j) { j["physics"]["fieldFalloffCells"] = 9; }),
+            "scene.json: physics.fieldFalloffCells: expected an integer in [0,8], got 9");
+  EXPECT_EQ(parseEdited([](Json& j) { j["physics"]["distanceResolution"] = 4; }),
+            "scene.json: physics.distanceResolution: expected an integer in [8,256], got 4");
+  EXPECT_EQ(parseEdited([](Json& j) { j["physics"]["enabled"] = "yes"; }),
+            "scene.json: physics.enabled: expected true or false, got a string (\"yes\")");
+  EXPECT_CONTAINS(parseEdited([](Json& j) { j["physics"]["fullStrands"] = 1; }),
+                  "physics.fullStrands: expected true or false, got 1");
+  EXPECT_CONTAINS(parseEdited([](Json& j) { j["physics"]["gravity"] = Json::array({0, -9.8}); }),
+                  "physics.gravity: expected an array of 3 numbers, got [0, -9.8]");
+  EXPECT_CONTAINS(parseEdited([](Json& j) { j["physics"]["substeps"] = 2; }),
+                  "physics: expected only the keys {enabled, gravity, frameRate, subSteps");
+  EXPECT_CONTAINS(parseEdited([](Json& j) { j["physics"] = 3; }), "physics: expected an object, got 3");
+
+  // NaN and infinities in a scene built in C++ are refused by name when saving.
+  Scene s = sampleScene();
+  s.physics.friction = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_EQ(messageOf([&] { sceneToJson(s); }), "scene: physics.friction: expected a number in [0,1], got NaN");
+  s = sampleScene();
+  s.physics.gravity.y = -std::numeric_limits<float>::infinity();
+  EXPECT_EQ(messageOf([&] { sceneToJson(s); }),
+            "scene: physics.gravity[1]: expected a finite number, got -Infinity");
+  s = sampleScene();
+  s.physics.collisionMargin = std::numeric_limits<float>::infinity();
+  EXPECT_CONTAINS(messageOf([&] { sceneToJson(s); }), "physics.collisionMargin: expected a finite number >= 0");
+  s = sampleScene();
+  s.physics.subSteps = 0;
+  EXPECT_EQ(messageOf([&] { sceneToJson(s); }), "scene: physics.subSteps: expected an integer in [1,64], got 0");
+}
+
+TEST(SceneIo, ForceStrokesAreChecked) {
+  EXPECT_EQ(parseEdited([](Json& j) {
+              auto& p = j["forceStrokes"][1]["stroke"]["samples"];
+              p.erase(p.begin() + 1, p.end());
+            }),
+            "scene.json: forceStrokes[1].stroke.samples: expected an array of at least 2 samples, got an "
+            "array of 1 element");
+  EXPECT_EQ(parseEdited([](Json& j) { j["forceStrokes"][0].erase("stroke"); }),
+            "scene.json: forceStrokes[0].stroke: expected a stroke (an object with camera and samples), got "
+            "nothing");
+  EXPECT_EQ(parseEdited([](Json& j) { j["forceStrokes"][0]["startTime"] = -1; }),
+            "scene.json: forceStrokes[0].startTime: expected a finite number >= 0, got -1");
+  EXPECT_CONTAINS(parseEdited([](Json& j) { j["forceStrokes"][0]["stroke"]["samples"][2]["x"] = "left"; }),
+                  "forceStrokes[0].stroke.samples[2].x: expected a finite number, got a string (\"left\")");
+  EXPECT_CONTAINS(parseEdited([](Json& j) { j["forceStrokes"][1]["stroke"]["camera"]["width"] = 2; }),
+                  "forceStrokes[1].stroke.camera.width: expected an integer in [16,16384], got 2");
+  EXPECT_CONTAINS(parseEdited([](Json& j) { j["forceStrokes"][1]["gust"] = true; }),
+                  "forceStrokes[1]: expected only the keys {stroke, strength, startTime, duration}, got unknown "
+                  "key \"gust\"");
+  EXPECT_EQ(parseEdited([](Json& j) { j["forceStrokes"] = Json::object(); }),
+            "scene.json: forceStrokes: expected an array of force strokes, got an object");
+
+  Scene s = sampleScene();
+  s.forceStrokes[1].strength = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_EQ(messageOf([&] { sceneToJson(s); }), "scene: forceStrokes[1].strength: expected a finite number, got NaN");
+  s = sampleScene();
+  s.forceStrokes[0].duration = std::numeric_limits<float>::infinity();
+  EXPECT_EQ(messageOf([&] { sceneToJson(s); }),
+            "scene: forceStrokes[0].duration: expected a finite number, got Infinity");
+  s = sampleScene();
+  s.forceStrokes[0].stroke.samples[1].screen.x = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_EQ(messageOf([&] { sceneToJson(s); }),
+            "scene: forceStrokes[0].stroke.samples[1].x: expected a finite number, got NaN");
 }
 
 TEST(SceneIo, MissingFileSaysWhy) {

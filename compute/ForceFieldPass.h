@@ -1,0 +1,39 @@
+// Splats the GSFS segments into one force per grid cell (force_field.comp, §4.1.2). Owns the
+// field's buffers, its pipeline and descriptor set; record() only records, so the caller (the
+// simulation step) places the barrier before the dynamics kernel reads buffers().forces.
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+#include <vulkan/vulkan.h>
+
+#include "ComputePipeline.h"
+#include "DescriptorSet.h"
+#include "ForceFieldBuffers.h"
+#include "hair_shared.h"
+
+namespace hs::compute {
+
+class ForceFieldPass {
+public:
+  // `segments`: every stroke's segments (liftForceStrokes), uploaded once. `falloffCells`: cells
+  // around a crossed cell that also feel it, in [0, kMaxForceFalloffCells]; else
+  // std::invalid_argument.
+  ForceFieldPass(const engine::Context& context, const gpu::GridGpu& grid,
+                 std::span<const gpu::ForceSegmentGpu> segments, std::uint32_t falloffCells);
+
+  // The field at timeline `time` (seconds), one invocation per cell.
+  void record(VkCommandBuffer cmd, float time) const;
+
+  const ForceFieldBuffers& buffers() const { return mBuffers; }
+  std::uint32_t falloffCells() const { return mFalloffCells; }
+
+private:
+  std::uint32_t mFalloffCells;
+  ForceFieldBuffers mBuffers;
+  engine::ComputePipeline mPipeline;
+  engine::DescriptorSet mSet;
+};
+
+} // namespace hs::compute

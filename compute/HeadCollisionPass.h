@@ -1,0 +1,48 @@
+// Pushes every render point but each strand's root out of the head, to at least `margin` outside
+// its sampled signed distance (head_collision.comp). Owns its pipeline and descriptor set (built with
+// engine::ComputePipeline/DescriptorSet directly, since ComputePass is tied to FormationPush) and
+// binds the strands, the render points (updated in place) and a HeadDistanceBuffers.
+#pragma once
+
+#include <cstdint>
+
+#include <vulkan/vulkan.h>
+
+#include "ComputePipeline.h"
+#include "DescriptorSet.h"
+
+namespace hs::engine {
+class Buffer;
+class Context;
+} // namespace hs::engine
+
+namespace hs::compute {
+
+struct HairBuffers;
+struct HeadDistanceBuffers;
+
+class HeadCollisionPass {
+public:
+  // `strands`: StrandGpu[strandCount]; `renderPoints`: vec4[] addressed by the strands'
+  // firstRenderPoint/renderPointCount. `margin` (scene units, finite, >= 0) or std::invalid_argument.
+  // The buffers must outlive the pass.
+  HeadCollisionPass(const engine::Context& context, const engine::Buffer& strands, const engine::Buffer& renderPoints,
+                    std::uint32_t strandCount, const HeadDistanceBuffers& head, float margin);
+  // The formation's strands and render points.
+  HeadCollisionPass(const engine::Context& context, const HairBuffers& hair, const HeadDistanceBuffers& head,
+                    float margin);
+
+  void setMargin(float margin);
+  float margin() const { return mMargin; }
+
+  // Records the dispatch only: no barriers, no submit. Reads and writes the render points.
+  void record(VkCommandBuffer cmd) const;
+
+private:
+  engine::ComputePipeline mPipeline;
+  engine::DescriptorSet mSet;
+  std::uint32_t mCount;
+  float mMargin = 0.0f;
+};
+
+} // namespace hs::compute

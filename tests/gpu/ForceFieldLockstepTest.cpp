@@ -1,0 +1,135 @@
+// Lockstep test of the GSFS field splat: ForceFieldPass (force_field.comp) runs alone on the GPU
+// over seeded strokes on a grid whose cell count is not a multiple of the workgroup size, and
+// every cell is compared with compute/reference/ForceFieldReference at the same time and falloff.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "Buffer.h"
+#include "ForceField.h"
+#include "ForceFieldPass.h"
+#include "FormationFixtures.h"
+#include "GpuTest.h"
+#include "reference/ForceFieldReference.h"
+
+namespace hs::test {
+namespace {
+
+namespace reference = compute::reference;
+
+// 7 x 5 x 3 = 105 cells: one full workgroup and a partial one, so the bounds guard runs.
+gpu::GridGpu oddGrid() {
+  gpu::GridGpu g{};
+  g.origin = glm::vec4(-0.2f, -0.1f, -0.1f, 1.0f);
+  g.cellSize = glm::vec4(0.05f, 0.05f, 0.05f, 0.0f);
+  g.cellsX = 7;
+  g.cellsY = 5;
+  g.cellsZ = 3;
+  return g;
+}
+
+// Four wandering strokes through (and partly out of) the grid: a gust from t = 1 for 2 s, a short
+// gust from t = 0.5 for 1 s, a steady wind from t = 0, a steady wind that starts at t = 5.
+std::vector<gpu::ForceSegmentGpu> seededSegments(const gpu::GridGpu& grid, std::uint32_t seed) {
+  SeededRandom random{seed};
+  const glm::vec3 lo(grid.origin);
+  const glm::vec3 extent = glm::vec3(grid.cellsX, grid.cellsY, grid.cellsZ) * glm::vec3(grid.cellSize);
+  struct Timing {
+    float strength, startTime, duration;
+  };
+  const Timing timings[] = {{40.0f, 1.0f, 2.0f}, {-25.0f, 0.5f, 1.0f}, {12.0f, 0.0f, 0.0f}, {30.0f, 5.0f, -1.0f}};
+  std::vector<gpu::ForceSegmentGpu> all;
+  for (const Timing& timing : timings) {
+    std::vector<glm::vec3> points;
+    glm::vec3 p = lo + glm::vec3(-0.1f, random.next(), random.next()) * extent;
+    for (int i = 0; i < 12; ++i) {
+      points.push_back(p);
+      p += glm::vec3(0.12f + 0.05f * random.next(), random.next() - 0.5f, 0.6f * (random.next() - 0.5f)) *
+           (0.3f * extent);
+    }
+    const auto segments = compute::splitAtCellWalls(points, grid, timing.strength, timing.startTime, timing.duration);
+    all.insert(all.end(), segments.begin(), segments.end());
+  }
+  return all;
+}
+
+std::vector<glm::vec4> runPass(engine::Context& context, const gpu::GridGpu& grid,
+                               const std::vector<gpu::ForceSegmentGpu>& segments, std::uint32_t falloff,
+                               float time) {
+  const compute::ForceFieldPass pass(context, grid, segments, falloff);
+  context.submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd, time); });
+  return engine::readBufferAs<glm::vec4>(context, pass.buffers().forces);
+}
+
+struct FieldCase {
+  const char* name;
+  std::uint32_t falloffCells;
+  float time;
+  bool expectForce;
+};
+
+void PrintTo(const FieldCase& c, std::ostream* os) { *os << c.name; }
+
+class ForceFieldLockstep : public GpuTest, public ::testing::WithParamInterface<FieldCase> {};
+
+TEST_P(ForceFieldLockstep, EveryCellMatchesTheReference) {
+  const FieldCase& c = GetParam();
+  const gpu::GridGpu grid = oddGrid();
+  const auto segments = seededSegments(grid, 20240611u);
+  ASSERT_GT(segments.size(), 20u);
+
+  const auto gpuForces = runPass(context(), grid, segments, c.falloffCells, c.time);
+  const auto cpuForces = reference::forceField(grid, segments, c.time, c.falloffCells);
+  ASSERT_EQ(gpuForces.size(), 105u);
+  ASSERT_EQ(cpuForces.size(), 105u);
+  EXPECT_TRUE(closeElements(gpuForces, cpuForces, "cell", 1e-4f, 1e-5f));
+
+  std::size_t pushed = 0;
+  for (const glm::vec4& f : cpuForces) pushed += glm::length(glm::vec3(f)) > 0.0f ? 1 : 0;
+  if (c.expectForce) {
+    EXPECT_GT(pushed, 3u) << "the case must exercise the field";
+  } else {
+    EXPECT_EQ(pushed, 0u);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    ForceFieldSeededStrokes, ForceFieldLockstep,
+    ::testing::Values(FieldCase{"gustHalfFaded", 0, 2.0f, true},    // first gust at 1/2, short gust gone
+                      FieldCase{"shortGustFading", 0, 0.75f, true},  // short gust at 3/4, first not started
+                      FieldCase{"beforeEveryStart", 0, -1.0f, false},
+                      FieldCase{"steadyOnly", 0, 100.0f, true},      // gusts gone, both winds blowing
+                      FieldCase{"falloffOne", 1, 2.0f, true},
+                      FieldCase{"falloffThree", 3, 1.5f, true}),
+    [](const ::testing::TestParamInfo<FieldCase>& param) { return std::string(param.param.name); });
+
+class ForceFieldPassTest : public GpuTest {};
+
+TEST_F(ForceFieldPassTest, NoStrokesGiveAStillField) {
+  const gpu::GridGpu grid = oddGrid();
+  const auto forces = runPass(context(), grid, {}, 2, 1.0f);
+  ASSERT_EQ(forces.size(), 105u);
+  for (std::size_t i = 0; i < forces.size(); ++i) EXPECT_EQ(forces[i], glm::vec4(0.0f)) << "cell " << i;
+}
+
+TEST_F(ForceFieldPassTest, ReRecordingAtAnotherTimeRewritesTheField) {
+  const gpu::GridGpu grid = oddGrid();
+  const auto segments = seededSegments(grid, 7u);
+  const compute::ForceFieldPass pass(context(), grid, segments, 0);
+  for (const float time : {2.0f, -1.0f, 100.0f}) {
+    context().submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd, time); });
+    const auto gpuForces = engine::readBufferAs<glm::vec4>(context(), pass.buffers().forces);
+    EXPECT_TRUE(closeElements(gpuForces, reference::forceField(grid, segments, time, 0), "cell", 1e-4f, 1e-5f))
+        << "time " << time;
+  }
+}
+
+TEST_F(ForceFieldPassTest, FalloffBeyondTheLimitIsRefused) {
+  EXPECT_THROW(compute::ForceFieldPass(context(), oddGrid(), {}, compute::kMaxForceFalloffCells + 1),
+               std::invalid_argument);
+}
+
+} // namespace
+} // namespace hs::test
