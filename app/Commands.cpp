@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <iomanip>
+#include <map>
 #include <iostream>
 #include <numeric>
 #include <sstream>
@@ -50,6 +51,13 @@ void printSummary(const engine::Context& context, const compute::PreparedScene& 
             << withThousands(scene.layout.renderPointCount) << " render points\n";
 }
 
+void printProgress(std::uint32_t done, std::uint32_t total) {
+  constexpr int kWidth = 30;
+  const int filled = static_cast<int>(static_cast<double>(done) / total * kWidth);
+  std::cerr << "\r[" << std::string(static_cast<std::size_t>(filled), '#') << std::string(static_cast<std::size_t>(kWidth - filled), ' ')
+            << "] " << done << "/" << total << std::flush;
+}
+
 void printPassTimes(const std::vector<engine::PassTime>& times) {
   double total = 0.0;
   std::cout << "GPU time per pass:\n";
@@ -83,7 +91,7 @@ int renderViews(const compute::Scene& scene, const std::string& sourceName, cons
   const glm::uvec2 pictureSize =
       size.value_or(glm::uvec2(static_cast<unsigned>(scene.render.camera.width),
                                static_cast<unsigned>(scene.render.camera.height)));
-  OfflineFrame frame(context, prepared, pictureSize);
+  OfflineFrame frame(context, prepared, scene, pictureSize, false);
   for (const RenderView& view : views) {
     const auto times = frame.run(view.camera, styleOf(scene));
     writePng(view.out, frame.readPixels(), pictureSize.x, pictureSize.y);
@@ -106,13 +114,72 @@ int runExport(const ExportOptions& options, const DeviceOptions& device) {
   const compute::PreparedScene prepared = compute::prepareScene(scene, options.scene.string());
   engine::Context context = makeContext(device);
   printSummary(context, prepared);
-  OfflineFrame frame(context, prepared, std::nullopt);
-  const auto times = frame.run(scene.render.camera, styleOf(scene));
+  const bool animate = options.frame.has_value();
+  OfflineFrame frame(context, prepared, scene, std::nullopt, animate);
+  std::vector<engine::PassTime> times;
+  if (!animate) {
+    times = frame.run(scene.render.camera, styleOf(scene));
+  } else {
+    for (std::uint32_t f = 0; f <= *options.frame; ++f) times = frame.runAnimationFrame(f, scene.render.camera, styleOf(scene));
+    std::cout << "frame: " << *options.frame << " (" << std::fixed << std::setprecision(3)
+              << static_cast<float>(*options.frame) * frame.simulation()->frameSeconds() << " s)\n";
+    std::cout.unsetf(std::ios::floatfield);
+  }
   const compute::StrandSet strands = frame.readStrands();
   compute::writeCyHair(strands, options.out, "hairsketch export of " + options.scene.filename().string());
   std::cout << "strands: " << options.out.string() << " (cyHair, " << withThousands(strands.pointCounts.size())
             << " strands, " << withThousands(strands.points.size()) << " points)\n";
   printPassTimes(times);
+  return 0;
+}
+
+int runPlay(const PlayOptions& options, const DeviceOptions& device) {
+  if (options.frames < 1 || options.frames > 100000)
+    throw std::invalid_argument("--frames: expected an integer in [1, 100000], got " + std::to_string(options.frames));
+  const compute::Scene scene = compute::loadScene(options.scene);
+  return playScene(scene, options.scene.string(), options, device);
+}
+
+int playScene(const compute::Scene& scene, const std::string& sourceName, const PlayOptions& options,
+              const DeviceOptions& device) {
+  const compute::PreparedScene prepared = compute::prepareScene(scene, sourceName);
+  engine::Context context = makeContext(device);
+  printSummary(context, prepared);
+  const glm::uvec2 pictureSize =
+      options.size.value_or(glm::uvec2(static_cast<unsigned>(scene.render.camera.width),
+                                       static_cast<unsigned>(scene.render.camera.height)));
+  std::error_code error;
+  std::filesystem::create_directories(options.outDir, error);
+  if (error) throw std::runtime_error(options.outDir.string() + ": cannot create folder: " + error.message());
+
+  OfflineFrame frame(context, prepared, scene, pictureSize, true);
+  const compute::Simulation& simulation = *frame.simulation();
+  std::cout << "physics: " << scene.physics.subSteps << " sub-steps a frame at " << scene.physics.frameRate
+            << " fps, " << prepared.forceSegments.size() << " force segments from " << scene.forceStrokes.size()
+            << " strokes; rest equilibrium within " << simulation.model().equilibriumError * 1000.0f << " mm\n";
+  std::map<std::string, std::vector<double>> samples;
+  std::vector<std::string> order;
+  for (std::uint32_t f = 0; f < options.frames; ++f) {
+    const auto times = frame.runAnimationFrame(f, scene.render.camera, styleOf(scene));
+    for (const auto& t : times) {
+      if (!samples.count(t.name)) order.push_back(t.name);
+      samples[t.name].push_back(t.milliseconds);
+    }
+    char name[32];
+    std::snprintf(name, sizeof(name), "frame-%05u.png", f);
+    writePng(options.outDir / name, frame.readPixels(), pictureSize.x, pictureSize.y);
+    printProgress(f + 1, options.frames);
+  }
+  std::cerr << "\n";
+  std::cout << "frames: " << options.frames << " in " << options.outDir.string() << " (frame-00000.png ...)\n";
+  std::vector<engine::PassTime> medians;
+  for (const auto& name : order) {
+    auto v = samples[name];
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    medians.push_back({name, v[v.size() / 2]});
+  }
+  std::cout << "median over frames, ";
+  printPassTimes(medians);
   return 0;
 }
 
@@ -146,7 +213,19 @@ int runInfo(const InfoOptions& options) {
   j["renderPoints"] = layout.renderPointCount;
   j["samplesPerSegment"] = scene.render.samplesPerSegment;
   j["keyFrames"] = nlohmann::json::array();
-  j["physics"] = nullptr;
+  const compute::PhysicsDesc& p = scene.physics;
+  j["physics"] = {{"enabled", p.enabled},           {"frameRate", p.frameRate},
+                  {"subSteps", p.subSteps},         {"lengthIterations", p.lengthIterations},
+                  {"gravity", {p.gravity.x, p.gravity.y, p.gravity.z}},
+                  {"damping", p.damping},           {"rootStiffness", p.rootStiffness},
+                  {"bendStiffness", p.bendStiffness}, {"shapeStiffness", p.shapeStiffness},
+                  {"collisionMargin", p.collisionMargin}, {"friction", p.friction},
+                  {"fieldResolution", p.fieldResolution}, {"fieldFalloffCells", p.fieldFalloffCells},
+                  {"distanceResolution", p.distanceResolution}, {"fullStrands", p.fullStrands}};
+  j["forceStrokes"] = nlohmann::json::array();
+  for (const auto& f : scene.forceStrokes)
+    j["forceStrokes"].push_back({{"samples", f.stroke.samples.size()}, {"strength", f.strength},
+                                 {"startTime", f.startTime}, {"duration", f.duration}});
   if (options.json) {
     std::cout << j.dump(2) << "\n";
     return 0;
@@ -161,7 +240,11 @@ int runInfo(const InfoOptions& options) {
             << "render points per strand: mean " << meanRender << ", max " << layout.maxRenderPointsPerStrand
             << " (" << scene.render.samplesPerSegment << " per segment)\n"
             << "render points: " << withThousands(layout.renderPointCount) << "\n"
-            << "key frames: none\nphysics: none\n";
+            << "key frames: none\n"
+            << "physics: " << (p.enabled ? "on" : "off") << ", " << p.frameRate << " fps, " << p.subSteps
+            << " sub-steps, gravity (" << p.gravity.x << ", " << p.gravity.y << ", " << p.gravity.z << "), bend "
+            << p.bendStiffness << ", root " << p.rootStiffness << ", shape " << p.shapeStiffness << "\n"
+            << "force strokes: " << scene.forceStrokes.size() << "\n";
   return 0;
 }
 

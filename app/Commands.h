@@ -34,12 +34,21 @@ struct ExportOptions {
   std::filesystem::path scene;
   std::filesystem::path out;
   std::string format = "hair";
+  std::optional<std::uint32_t> frame; // animation frame to export (simulated from rest); none: at rest
+};
+
+struct PlayOptions {
+  std::filesystem::path scene;
+  std::filesystem::path outDir;
+  std::uint32_t frames = 120;
+  std::optional<glm::uvec2> size;
 };
 
 struct DemoOptions {
   std::filesystem::path outDir = "hairsketch-demo";
   std::optional<std::filesystem::path> sceneOut;
   std::optional<glm::uvec2> size;
+  std::uint32_t frames = 48; // animation frames written to OUT/animation (0: stills only)
 };
 
 struct InfoOptions {
@@ -58,6 +67,10 @@ int renderViews(const compute::Scene& scene, const std::string& sourceName, cons
 
 int runRender(const RenderOptions& options, const DeviceOptions& device);
 int runExport(const ExportOptions& options, const DeviceOptions& device);
+int runPlay(const PlayOptions& options, const DeviceOptions& device);
+// Simulates and renders `options.frames` frames of a scene to numbered PNG files.
+int playScene(const compute::Scene& scene, const std::string& sourceName, const PlayOptions& options,
+              const DeviceOptions& device);
 int runDemo(const DemoOptions& options, const DeviceOptions& device);
 int runInfo(const InfoOptions& options);
 

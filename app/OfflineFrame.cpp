@@ -1,22 +1,27 @@
 #include "OfflineFrame.h"
 
+#include <stdexcept>
+
 #include "Barriers.h"
 #include "Buffer.h"
 #include "Context.h"
 
 namespace hs::app {
 
-OfflineFrame::OfflineFrame(const engine::Context& context, const compute::PreparedScene& scene,
-                           std::optional<glm::uvec2> pictureSize)
-    : mContext(context), mScene(scene), mFormation(context, scene.layout, scene.patch),
-      mTimer(context, compute::WispFormation::kPassCount + 1) {
-  if (pictureSize) mRenderer.emplace(context, scene.head->mesh(), mFormation.buffers(), pictureSize->x, pictureSize->y);
+OfflineFrame::OfflineFrame(const engine::Context& context, const compute::PreparedScene& prepared,
+                           const compute::Scene& scene, std::optional<glm::uvec2> pictureSize, bool animate)
+    : mContext(context), mScene(prepared), mHeadDistance(context, *prepared.distance),
+      mFormation(context, prepared.layout, prepared.patch, &mHeadDistance, scene.physics.collisionMargin),
+      mTimer(context, compute::WispFormation::kPassCount + compute::Simulation::kPassCount + 1) {
+  if (animate) mSimulation.emplace(context, prepared, scene, mFormation, *prepared.distance, mHeadDistance);
+  if (pictureSize) mRenderer.emplace(context, prepared.head->mesh(), mFormation.buffers(), pictureSize->x, pictureSize->y);
 }
 
-std::vector<engine::PassTime> OfflineFrame::run(const compute::Camera& camera, const RenderStyle& style) {
+std::vector<engine::PassTime> OfflineFrame::submit(const std::function<void(VkCommandBuffer)>& passes,
+                                                   const compute::Camera& camera, const RenderStyle& style) {
   mContext.submitAndWait([&](VkCommandBuffer cmd) {
     mTimer.begin(cmd);
-    mFormation.record(cmd, &mTimer);
+    passes(cmd);
     if (mRenderer) {
       engine::computeToVertex(cmd);
       mRenderer->record(cmd, camera, style);
@@ -24,6 +29,27 @@ std::vector<engine::PassTime> OfflineFrame::run(const compute::Camera& camera, c
     }
   });
   return mTimer.passTimes();
+}
+
+std::vector<engine::PassTime> OfflineFrame::run(const compute::Camera& camera, const RenderStyle& style) {
+  mRootsFormed = true;
+  return submit([&](VkCommandBuffer cmd) { mFormation.record(cmd, &mTimer); }, camera, style);
+}
+
+std::vector<engine::PassTime> OfflineFrame::runAnimationFrame(std::uint32_t frame, const compute::Camera& camera,
+                                                              const RenderStyle& style) {
+  if (!mSimulation) throw std::logic_error("OfflineFrame was made without animation");
+  const bool formRoots = !mRootsFormed;
+  mRootsFormed = true;
+  return submit(
+      [&](VkCommandBuffer cmd) {
+        if (formRoots) {
+          mFormation.recordRoots(cmd, &mTimer);
+          engine::computeToCompute(cmd);
+        }
+        mSimulation->recordFrame(cmd, &mTimer, frame);
+      },
+      camera, style);
 }
 
 std::vector<std::uint8_t> OfflineFrame::readPixels() const {

@@ -1,6 +1,7 @@
-// One headless frame of a prepared scene: every formation pass and the render, recorded into one
-// command buffer in order with the barriers between them and a GPU timestamp after each pass, then
-// submitted once. Pictures and strands are read back only after the frame has finished.
+// Headless frames of a prepared scene: every pass of a frame — the simulation when animating, the
+// formation passes, the render — recorded into one command buffer in order with the barriers
+// between them and a GPU timestamp after each pass, then submitted once. Pictures and strands are
+// read back only after the frame has finished.
 #pragma once
 
 #include <cstdint>
@@ -10,31 +11,44 @@
 #include "CyHairFile.h"
 #include "GpuTimer.h"
 #include "HairRenderer.h"
+#include "HeadDistanceBuffers.h"
 #include "PreparedScene.h"
+#include "Simulation.h"
 #include "WispFormation.h"
 
 namespace hs::app {
 
 class OfflineFrame {
 public:
-  // Without a size, no renderer is created (export needs only the strands).
-  OfflineFrame(const engine::Context& context, const compute::PreparedScene& scene,
-               std::optional<glm::uvec2> pictureSize);
+  // Without a size, no renderer is created (export needs only the strands). With `animate`, a
+  // Simulation is built from the scene's physics settings and force strokes.
+  OfflineFrame(const engine::Context& context, const compute::PreparedScene& prepared, const compute::Scene& scene,
+               std::optional<glm::uvec2> pictureSize, bool animate);
 
-  // Forms the hair and, if there is a renderer, draws it. Returns the GPU time of each pass.
+  // The hairstyle at rest: forms the hair and, if there is a renderer, draws it.
   std::vector<engine::PassTime> run(const compute::Camera& camera, const RenderStyle& style);
+  // Animation frame `frame` (0, 1, 2, ... in order): simulates one frame, forms and draws the hair.
+  std::vector<engine::PassTime> runAnimationFrame(std::uint32_t frame, const compute::Camera& camera,
+                                                  const RenderStyle& style);
 
   std::vector<std::uint8_t> readPixels() const;
   compute::StrandSet readStrands() const;
   const compute::WispFormation& formation() const { return mFormation; }
+  const compute::Simulation* simulation() const { return mSimulation ? &*mSimulation : nullptr; }
   const HairRenderer* renderer() const { return mRenderer ? &*mRenderer : nullptr; }
 
 private:
+  std::vector<engine::PassTime> submit(const std::function<void(VkCommandBuffer)>& passes,
+                                       const compute::Camera& camera, const RenderStyle& style);
+
   const engine::Context& mContext;
   const compute::PreparedScene& mScene;
+  compute::HeadDistanceBuffers mHeadDistance;
   compute::WispFormation mFormation;
+  std::optional<compute::Simulation> mSimulation;
   std::optional<HairRenderer> mRenderer;
   engine::GpuTimer mTimer;
+  bool mRootsFormed = false;
 };
 
 } // namespace hs::app

@@ -1,5 +1,5 @@
-// hairsketch: sketch hair on a 3D head and form it on the GPU. Subcommands render, export, demo
-// and info; see --help of each.
+// hairsketch: sketch hair on a 3D head, form it and animate it on the GPU. Subcommands render,
+// export, play, demo and info; see --help of each.
 #include <exception>
 #include <iostream>
 
@@ -27,6 +27,15 @@ int main(int argc, char** argv) {
   exportCmd->add_option("scene", exportOptions.scene, "Scene file (JSON)")->required();
   exportCmd->add_option("--format", exportOptions.format, "Output format: hair (cyHair)")->default_val("hair");
   exportCmd->add_option("--out,-o", exportOptions.out, "File to write")->required();
+  std::int64_t exportFrame = -1;
+  exportCmd->add_option("--frame", exportFrame, "Animation frame to export, simulated from rest (default: at rest)");
+
+  PlayOptions play;
+  auto* playCmd = app.add_subcommand("play", "Simulate a scene's physics and render the frames to PNG files");
+  playCmd->add_option("scene", play.scene, "Scene file (JSON)")->required();
+  playCmd->add_option("--frames", play.frames, "Number of frames")->default_val(120);
+  playCmd->add_option("--out,-o", play.outDir, "Folder for frame-00000.png ...")->required();
+  playCmd->add_option("--size", size, "Picture size WIDTHxHEIGHT (default: the scene's camera)");
 
   DemoOptions demo;
   std::string sceneOut;
@@ -34,6 +43,7 @@ int main(int argc, char** argv) {
   demoCmd->add_option("--out,-o", demo.outDir, "Folder for the pictures")->default_val("hairsketch-demo");
   demoCmd->add_option("--scene-out", sceneOut, "Also write the demo's scene (JSON) to this file");
   demoCmd->add_option("--size", size, "Picture size WIDTHxHEIGHT (default 1280x720)");
+  demoCmd->add_option("--frames", demo.frames, "Animation frames written to OUT/animation (0: stills only)")->default_val(48);
 
   InfoOptions info;
   auto* infoCmd = app.add_subcommand("info", "Describe a scene: wisps, strands, points, head");
@@ -46,7 +56,16 @@ int main(int argc, char** argv) {
       if (!size.empty()) render.size = parseSize(size);
       return runRender(render, device);
     }
-    if (*exportCmd) return runExport(exportOptions, device);
+    if (*exportCmd) {
+      if (exportFrame < -1 || exportFrame > 100000)
+        throw std::invalid_argument("--frame: expected an integer in [0, 100000], got " + std::to_string(exportFrame));
+      if (exportFrame >= 0) exportOptions.frame = static_cast<std::uint32_t>(exportFrame);
+      return runExport(exportOptions, device);
+    }
+    if (*playCmd) {
+      if (!size.empty()) play.size = parseSize(size);
+      return runPlay(play, device);
+    }
     if (*infoCmd) return runInfo(info);
     if (!sceneOut.empty()) demo.sceneOut = sceneOut;
     if (!size.empty()) demo.size = parseSize(size);

@@ -530,6 +530,26 @@ Scene makeDemoScene() {
       if (made) scene.wisps.push_back(std::move(*made));
     }
   }
+  // The animation: the hair rests, a gust drawn across the face from the left blows through it
+  // from 0.25 s to 0.75 s, and it settles again.
+  scene.physics.enabled = true;
+  scene.physics.fieldFalloffCells = 2;
+  ForceStrokeDesc gust;
+  gust.stroke.camera = scene.render.camera;
+  constexpr int kGustSamples = 12;
+  for (int i = 0; i < kGustSamples; ++i) {
+    const float t = static_cast<float>(i) / static_cast<float>(kGustSamples - 1);
+    StrokeSample sample;
+    sample.screen = {0.2f * static_cast<float>(kWidth) + t * 0.6f * static_cast<float>(kWidth),
+                     0.45f * static_cast<float>(kHeight) + 0.05f * static_cast<float>(kHeight) * std::sin(3.0f * t)};
+    sample.pressure = 0.6f;
+    sample.time = 0.02 * i;
+    gust.stroke.samples.push_back(sample);
+  }
+  gust.strength = 150.0f;
+  gust.startTime = 0.25f;
+  gust.duration = 0.5f;
+  scene.forceStrokes.push_back(gust);
   return scene;
 }
 

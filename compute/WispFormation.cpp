@@ -14,10 +14,14 @@ WispFormation::WispFormation(const engine::Context& context, const HairLayout& l
 }
 
 void WispFormation::record(VkCommandBuffer cmd, engine::GpuTimer* timer) const {
-  mSpiralRoots.record(cmd); // roots of every strand on the patch
-  if (timer) timer->mark(cmd, "spiral roots");
+  recordRoots(cmd, timer);
   engine::computeToCompute(cmd);
   recordFollowers(cmd, timer);
+}
+
+void WispFormation::recordRoots(VkCommandBuffer cmd, engine::GpuTimer* timer) const {
+  mSpiralRoots.record(cmd); // roots of every strand on the patch
+  if (timer) timer->mark(cmd, "spiral roots");
 }
 
 void WispFormation::recordFollowers(VkCommandBuffer cmd, engine::GpuTimer* timer) const {

@@ -32,6 +32,8 @@ public:
   // "imitator offsets", "fuzziness", "spline expand", "head collision"). Ends with the render points
   // written.
   void record(VkCommandBuffer cmd, engine::GpuTimer* timer) const;
+  // Only the spiral roots (the first frame of an animation; they never move afterwards).
+  void recordRoots(VkCommandBuffer cmd, engine::GpuTimer* timer) const;
   // The passes after the spiral roots, for frames in which only the skeletons moved (the roots are
   // fixed to the scalp and stay in their buffer).
   void recordFollowers(VkCommandBuffer cmd, engine::GpuTimer* timer) const;
