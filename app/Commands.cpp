@@ -19,14 +19,14 @@
 
 namespace hs::app {
 
-namespace {
-
 engine::Context makeContext(const DeviceOptions& device) {
   engine::ContextOptions options;
   options.deviceFilter = device.device;
   options.validation = device.validation;
   return engine::Context(options);
 }
+
+namespace {
 
 RenderStyle styleOf(const compute::Scene& scene) {
   RenderStyle style;
@@ -43,6 +43,8 @@ std::string withThousands(std::uint64_t n) {
   return digits;
 }
 
+} // namespace
+
 void printSummary(const engine::Context& context, const compute::PreparedScene& scene) {
   std::cout << "device: " << context.deviceName() << " (" << context.driverName() << ")\n";
   std::cout << "head: " << scene.head->description() << "\n";
@@ -50,6 +52,8 @@ void printSummary(const engine::Context& context, const compute::PreparedScene& 
             << " strands, " << withThousands(scene.layout.strandPointCount) << " control points, "
             << withThousands(scene.layout.renderPointCount) << " render points\n";
 }
+
+namespace {
 
 void printProgress(std::uint32_t done, std::uint32_t total) {
   constexpr int kWidth = 30;
@@ -88,6 +92,11 @@ int renderViews(const compute::Scene& scene, const std::string& sourceName, cons
   const compute::PreparedScene prepared = compute::prepareScene(scene, sourceName);
   engine::Context context = makeContext(device);
   printSummary(context, prepared);
+  return renderViews(context, prepared, scene, views, size);
+}
+
+int renderViews(const engine::Context& context, const compute::PreparedScene& prepared, const compute::Scene& scene,
+                const std::vector<RenderView>& views, std::optional<glm::uvec2> size) {
   const glm::uvec2 pictureSize =
       size.value_or(glm::uvec2(static_cast<unsigned>(scene.render.camera.width),
                                static_cast<unsigned>(scene.render.camera.height)));
@@ -104,7 +113,8 @@ int renderViews(const compute::Scene& scene, const std::string& sourceName, cons
 
 int runRender(const RenderOptions& options, const DeviceOptions& device) {
   const compute::Scene scene = compute::loadScene(options.scene);
-  return renderViews(scene, options.scene.string(), {{scene.render.camera, options.out}}, options.size, device);
+  return renderViews(scene, options.scene.string(), std::vector<RenderView>{{scene.render.camera, options.out}},
+                     options.size, device);
 }
 
 int runExport(const ExportOptions& options, const DeviceOptions& device) {
@@ -145,6 +155,11 @@ int playScene(const compute::Scene& scene, const std::string& sourceName, const 
   const compute::PreparedScene prepared = compute::prepareScene(scene, sourceName);
   engine::Context context = makeContext(device);
   printSummary(context, prepared);
+  return playScene(context, prepared, scene, options);
+}
+
+int playScene(const engine::Context& context, const compute::PreparedScene& prepared, const compute::Scene& scene,
+              const PlayOptions& options) {
   const glm::uvec2 pictureSize =
       options.size.value_or(glm::uvec2(static_cast<unsigned>(scene.render.camera.width),
                                        static_cast<unsigned>(scene.render.camera.height)));

@@ -14,7 +14,12 @@
 #include "Camera.h"
 
 namespace hs::compute {
+struct PreparedScene;
 struct Scene;
+} // namespace hs::compute
+
+namespace hs::engine {
+class Context;
 }
 
 namespace hs::app {
@@ -65,12 +70,21 @@ struct RenderView {
 int renderViews(const compute::Scene& scene, const std::string& sourceName, const std::vector<RenderView>& views,
                 std::optional<glm::uvec2> size, const DeviceOptions& device);
 
+int renderViews(const engine::Context& context, const compute::PreparedScene& prepared, const compute::Scene& scene,
+                const std::vector<RenderView>& views, std::optional<glm::uvec2> size);
+
 int runRender(const RenderOptions& options, const DeviceOptions& device);
 int runExport(const ExportOptions& options, const DeviceOptions& device);
 int runPlay(const PlayOptions& options, const DeviceOptions& device);
 // Simulates and renders `options.frames` frames of a scene to numbered PNG files.
 int playScene(const compute::Scene& scene, const std::string& sourceName, const PlayOptions& options,
               const DeviceOptions& device);
+int playScene(const engine::Context& context, const compute::PreparedScene& prepared, const compute::Scene& scene,
+              const PlayOptions& options);
+
+engine::Context makeContext(const DeviceOptions& device);
+void printSummary(const engine::Context& context, const compute::PreparedScene& prepared);
+
 int runDemo(const DemoOptions& options, const DeviceOptions& device);
 int runInfo(const InfoOptions& options);
 

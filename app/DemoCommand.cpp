@@ -5,6 +5,7 @@
 #include "Context.h"
 #include "DemoScene.h"
 #include "OfflineFrame.h"
+#include "PreparedScene.h"
 #include "PngFile.h"
 #include "Scene.h"
 
@@ -36,7 +37,19 @@ int runDemo(const DemoOptions& options, const DeviceOptions& device) {
                                     c.height, c.fovYDegrees);
     shots.push_back({camera, options.outDir / (std::string("demo-") + view.name + ".png")});
   }
-  renderViews(scene, "built-in demo", shots, options.size, device);
+  const compute::PreparedScene prepared = compute::prepareScene(scene, "built-in demo");
+  engine::Context context = makeContext(device);
+  printSummary(context, prepared);
+  renderViews(context, prepared, scene, shots, options.size);
+  if (options.frames > 0) {
+    // The animation: at rest, a gust blows through, the hair settles (half size by default).
+    PlayOptions play;
+    play.outDir = options.outDir / "animation";
+    play.frames = options.frames;
+    play.size = options.size.value_or(glm::uvec2(static_cast<unsigned>(scene.render.camera.width / 2),
+                                                 static_cast<unsigned>(scene.render.camera.height / 2)));
+    playScene(context, prepared, scene, play);
+  }
   return 0;
 }
 

@@ -4,6 +4,7 @@
 
 #include "Context.h"
 #include "HairBuffers.h"
+#include "HairLayout.h"
 #include "Mesh.h"
 #include "hair_shared.h"
 #include "spirv/hair_frag.h"
@@ -62,11 +63,9 @@ engine::GraphicsPipelineDesc hairDesc(VkSampleCountFlagBits samples) {
 
 } // namespace
 
-HairRenderer::HairRenderer(const engine::Context& context, const compute::Mesh& head,
+HairRenderer::HairRenderer(const engine::Context& context, const compute::Mesh& head, const compute::HairLayout& layout,
                            const compute::HairBuffers& hair, std::uint32_t width, std::uint32_t height)
-    : mContext(context), mTarget(context, width, height, VK_SAMPLE_COUNT_8_BIT), mStrandCount(hair.strandCount),
-      mVerticesPerStrand(2 * hair.maxRenderPointsPerStrand),
-      mHeadIndexCount(static_cast<std::uint32_t>(head.indices.size())),
+    : mContext(context), mTarget(context, width, height, VK_SAMPLE_COUNT_8_BIT), mHeadIndexCount(static_cast<std::uint32_t>(head.indices.size())),
       mCamera(context, sizeof(gpu::CameraGpu), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, engine::MemoryIntent::Upload,
               "camera"),
       mShading(context, sizeof(gpu::HairShadingGpu), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
@@ -89,6 +88,10 @@ HairRenderer::HairRenderer(const engine::Context& context, const compute::Mesh& 
                                                           {kHairBindings[2], &hair.renderPoints},
                                                           {kHairBindings[3], &hair.strands}}) {
   if (head.normals.size() != head.positions.size()) throw std::invalid_argument("head mesh has no normals");
+  for (const gpu::WispGpu& w : layout.wisps) {
+    const std::uint32_t renderPoints = layout.strands[w.firstStrand].renderPointCount;
+    mDraws.push_back({2 * renderPoints, w.strandCount, w.firstStrand});
+  }
 }
 
 void HairRenderer::record(VkCommandBuffer cmd, const compute::Camera& camera, const RenderStyle& style) {
@@ -126,7 +129,7 @@ void HairRenderer::record(VkCommandBuffer cmd, const compute::Camera& camera, co
   set = mHairSet.handle();
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mHairPipeline.pipeline());
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mHairPipeline.layout(), 0, 1, &set, 0, nullptr);
-  vkCmdDraw(cmd, mVerticesPerStrand, mStrandCount, 0, 0);
+  for (const WispDraw& draw : mDraws) vkCmdDraw(cmd, draw.vertexCount, draw.strandCount, 0, draw.firstStrand);
 
   mTarget.endRendering(cmd);
 }

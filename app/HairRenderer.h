@@ -17,6 +17,7 @@
 
 namespace hs::compute {
 struct HairBuffers;
+struct HairLayout;
 struct Mesh;
 } // namespace hs::compute
 
@@ -33,8 +34,8 @@ struct RenderStyle {
 
 class HairRenderer {
 public:
-  HairRenderer(const engine::Context& context, const compute::Mesh& head, const compute::HairBuffers& hair,
-               std::uint32_t width, std::uint32_t height);
+  HairRenderer(const engine::Context& context, const compute::Mesh& head, const compute::HairLayout& layout,
+               const compute::HairBuffers& hair, std::uint32_t width, std::uint32_t height);
 
   // Updates the camera and shading uniforms (host writes: call before recording, not while a
   // previous frame using them is in flight) and records the draw.
@@ -47,8 +48,13 @@ public:
 private:
   const engine::Context& mContext;
   engine::OffscreenTarget mTarget;
-  std::uint32_t mStrandCount;
-  std::uint32_t mVerticesPerStrand;
+  // One instanced draw per wisp: its strands all have the same number of render points.
+  struct WispDraw {
+    std::uint32_t vertexCount;
+    std::uint32_t strandCount;
+    std::uint32_t firstStrand;
+  };
+  std::vector<WispDraw> mDraws;
   std::uint32_t mHeadIndexCount;
   engine::Buffer mCamera;
   engine::Buffer mShading;

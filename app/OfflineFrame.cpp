@@ -8,13 +8,20 @@
 
 namespace hs::app {
 
+namespace {
+// Rendered strands rest on the skin, not in it: half a percent of the skull radius (0.44 mm on the
+// built-in head), thinner than the physical masses' margin, which keeps whole segments clear.
+float renderCollisionMargin(const compute::PreparedScene& prepared) { return 0.005f * prepared.head->skull().radius; }
+} // namespace
+
 OfflineFrame::OfflineFrame(const engine::Context& context, const compute::PreparedScene& prepared,
                            const compute::Scene& scene, std::optional<glm::uvec2> pictureSize, bool animate)
     : mContext(context), mScene(prepared), mHeadDistance(context, *prepared.distance),
-      mFormation(context, prepared.layout, prepared.patch, &mHeadDistance, scene.physics.collisionMargin),
+      mFormation(context, prepared.layout, prepared.patch, &mHeadDistance, renderCollisionMargin(prepared)),
       mTimer(context, compute::WispFormation::kPassCount + compute::Simulation::kPassCount + 1) {
   if (animate) mSimulation.emplace(context, prepared, scene, mFormation, *prepared.distance, mHeadDistance);
-  if (pictureSize) mRenderer.emplace(context, prepared.head->mesh(), mFormation.buffers(), pictureSize->x, pictureSize->y);
+  if (pictureSize) mRenderer.emplace(context, prepared.head->mesh(), prepared.layout, mFormation.buffers(), pictureSize->x,
+                      pictureSize->y);
 }
 
 std::vector<engine::PassTime> OfflineFrame::submit(const std::function<void(VkCommandBuffer)>& passes,

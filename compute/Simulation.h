@@ -38,6 +38,8 @@ public:
   void reset();
 
   const PhysicsModel& model() const { return mModel; }
+  // The simulation state on the device (masses, rest data), for tests and tools to read back.
+  const DynamicsBuffers& buffers() const { return mBuffers; }
   float frameSeconds() const { return mFrameSeconds; }
   std::size_t forceSegmentCount() const { return mForceSegments; }
 

@@ -1,9 +1,9 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// Strands as camera-facing ribbons pulled from the render points: instance = strand, two vertices
-// per render point in a triangle strip. Ribbons narrower than a pixel are drawn one pixel wide with
-// alpha scaled by their true coverage, so thousands of thin strands blend into hair, not noise.
-// Vertices past a strand's last point collapse onto it (zero-area triangles).
+// Strands as camera-facing ribbons pulled from the render points: one instanced draw per wisp,
+// instance = strand, two vertices per render point in a triangle strip. Ribbons narrower than a
+// pixel are drawn one pixel wide with alpha scaled by their true coverage, so thousands of thin
+// strands blend into hair, not noise.
 #include "render_bindings.glsl"
 
 layout(std430, set = 0, binding = kBindingRenderPointsIn) readonly buffer RenderPoints { vec4 renderPoints[]; };

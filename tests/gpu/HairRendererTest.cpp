@@ -20,7 +20,7 @@ TEST_F(HairRendererTest, HairAppearsWhereTheStrandsProject) {
   const TestHair hair = makeTestHair(patch, {80, 80, 80, 80, 80, 80}, {10, 10, 10, 10, 10, 10}, 4u, true);
   compute::WispFormation formation(context(), hair.layout, patch);
   const std::uint32_t width = 320, height = 240;
-  app::HairRenderer renderer(context(), head->mesh(), formation.buffers(), width, height);
+  app::HairRenderer renderer(context(), head->mesh(), hair.layout, formation.buffers(), width, height);
   const compute::Camera camera = compute::orbitCamera(head->skull().center, 0.6f, 20.0f, 25.0f,
                                                       static_cast<int>(width), static_cast<int>(height));
   app::RenderStyle style;
