@@ -32,12 +32,14 @@ expect_ok "help" "$hairsketch" --help
 grep -q "render" "$work/out.txt" && pass || fail "help lists render"
 expect_ok "render --help" "$hairsketch" render --help
 
-expect_ok "demo" "$hairsketch" demo --out "$work/demo" --scene-out "$work/demo/demo.json" --size 320x180
+expect_ok "demo" "$hairsketch" demo --out "$work/demo" --scene-out "$work/demo/demo.json" --size 320x180 --frames 2
 for view in front left back right; do
   [ -s "$work/demo/demo-$view.png" ] && pass || fail "demo wrote demo-$view.png"
 done
 grep -q "GPU time per pass" "$work/out.txt" && pass || fail "demo prints pass times"
 grep -q "spline expand" "$work/out.txt" && pass || fail "demo prints the spline pass"
+[ -s "$work/demo/animation/frame-00001.png" ] && pass || fail "demo wrote its animation"
+grep -q "dynamics" "$work/out.txt" && pass || fail "demo prints the dynamics pass"
 
 expect_ok "info" "$hairsketch" info "$work/demo/demo.json"
 grep -q "^strands: " "$work/out.txt" && pass || fail "info prints strands"
@@ -49,6 +51,13 @@ expect_ok "render" "$hairsketch" render "$scene" --out "$work/small.png" --size 
 
 expect_ok "export" "$hairsketch" export "$scene" --format hair --out "$work/small.hair"
 [ "$(head -c 4 "$work/small.hair")" = "HAIR" ] && pass || fail "export wrote a cyHair file"
+
+expect_ok "play" "$hairsketch" play "$scene" --frames 3 --out "$work/play" --size 160x90
+[ -s "$work/play/frame-00002.png" ] && pass || fail "play wrote frame-00002.png"
+grep -q "median over frames" "$work/out.txt" && pass || fail "play prints median pass times"
+expect_ok "export --frame" "$hairsketch" export "$scene" --format hair --frame 5 --out "$work/frame5.hair"
+[ "$(head -c 4 "$work/frame5.hair")" = "HAIR" ] && pass || fail "export --frame wrote a cyHair file"
+expect_error "play without frames" "--frames" "$hairsketch" play "$scene" --frames 0 --out "$work/play"
 
 # Bad input: clear messages, non-zero exits, existing output untouched.
 cp "$work/small.png" "$work/keep.png"
