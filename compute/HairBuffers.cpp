@@ -8,11 +8,6 @@ namespace hs::compute {
 namespace {
 constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
 
-template <typename T>
-engine::Buffer upload(const engine::Context& context, const std::vector<T>& data, const char* name) {
-  engine::checkStorageRange(context, data.size() * sizeof(T), name);
-  return engine::createDeviceBuffer(context, std::span<const T>(data), kStorage, name);
-}
 
 engine::Buffer working(const engine::Context& context, std::uint64_t bytes, const char* name) {
   // Check before allocating, so an oversized hairstyle fails with the limit's name, not out of memory.
@@ -29,9 +24,9 @@ HairBuffers::HairBuffers(const engine::Context& context, const HairLayout& layou
         return engine::createDeviceBuffer(context, &data, sizeof(data), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                           "scalp patch");
       }()),
-      wisps(upload(context, layout.wisps, "wisps")),
-      controlPoints(upload(context, layout.controlPoints, "control points")),
-      strands(upload(context, layout.strands, "strands")),
+      wisps(engine::createStorageBuffer(context, layout.wisps, "wisps")),
+      controlPoints(engine::createStorageBuffer(context, layout.controlPoints, "control points")),
+      strands(engine::createStorageBuffer(context, layout.strands, "strands")),
       roots(working(context, std::uint64_t{strandCount} * sizeof(gpu::StrandRootGpu), "strand roots")),
       frames(working(context, layout.controlPoints.size() * sizeof(gpu::FrameGpu), "skeleton frames")),
       strandPoints(working(context, std::uint64_t{layout.strandPointCount} * sizeof(glm::vec4), "strand points")),

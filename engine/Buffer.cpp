@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "Barriers.h"
 #include "Context.h"
 #include "VulkanCheck.h"
 
@@ -121,15 +122,8 @@ void uploadBuffer(const Context& context, Buffer& buffer, const void* data, std:
 std::vector<std::byte> readBuffer(const Context& context, const Buffer& buffer) {
   Buffer readback(context, buffer.size(), 0, MemoryIntent::Readback, buffer.name() + " (readback)");
   context.submitAndWait([&](VkCommandBuffer cmd) {
-    VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-    barrier.srcStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
-    barrier.srcAccessMask = VK_ACCESS_2_MEMORY_WRITE_BIT;
-    barrier.dstStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-    barrier.dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
-    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dep.memoryBarrierCount = 1;
-    dep.pMemoryBarriers = &barrier;
-    vkCmdPipelineBarrier2(cmd, &dep);
+    memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                  VK_ACCESS_2_TRANSFER_READ_BIT);
     VkBufferCopy region{0, 0, buffer.size()};
     vkCmdCopyBuffer(cmd, buffer.handle(), readback.handle(), 1, &region);
   });

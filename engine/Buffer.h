@@ -59,6 +59,10 @@ Buffer createDeviceBuffer(const Context& context, std::span<const T> data, VkBuf
   return createDeviceBuffer(context, data.data(), data.size_bytes(), usage, std::move(name));
 }
 
+// A storage buffer holding `data`, refused (naming it and the limit) if it cannot be bound whole.
+template <typename T>
+Buffer createStorageBuffer(const Context& context, const std::vector<T>& data, std::string name);
+
 // Copies a Device buffer back to the host (test and export time only; never inside a frame).
 std::vector<std::byte> readBuffer(const Context& context, const Buffer& buffer);
 
@@ -73,6 +77,12 @@ std::vector<T> readBufferAs(const Context& context, const Buffer& buffer) {
 // Throws if `bytes` cannot be bound as one storage buffer on this device, naming the data and the
 // limit (lavapipe: maxStorageBufferRange = 128 MiB).
 void checkStorageRange(const Context& context, VkDeviceSize bytes, const std::string& name);
+
+template <typename T>
+Buffer createStorageBuffer(const Context& context, const std::vector<T>& data, std::string name) {
+  checkStorageRange(context, data.size() * sizeof(T), name);
+  return createDeviceBuffer(context, std::span<const T>(data), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, std::move(name));
+}
 
 } // namespace hs::engine
 
