@@ -16,6 +16,7 @@
 #include "PngFile.h"
 #include "PreparedScene.h"
 #include "Scene.h"
+#include "VideoEncoder.h"
 
 namespace hs::app {
 
@@ -146,6 +147,9 @@ int runExport(const ExportOptions& options, const DeviceOptions& device) {
 int runPlay(const PlayOptions& options, const DeviceOptions& device) {
   if (options.frames < 1 || options.frames > 100000)
     throw std::invalid_argument("--frames: expected an integer in [1, 100000], got " + std::to_string(options.frames));
+  if (options.video && !findFfmpeg())
+    throw std::runtime_error("--video: ffmpeg is not installed (Debian: apt-get install ffmpeg); the PNG frames "
+                             "can be written without --video");
   const compute::Scene scene = compute::loadScene(options.scene);
   return playScene(scene, options.scene.string(), options, device);
 }
@@ -195,6 +199,12 @@ int playScene(const engine::Context& context, const compute::PreparedScene& prep
   }
   std::cout << "median over frames, ";
   printPassTimes(medians);
+  if (options.video) {
+    const auto ffmpeg = findFfmpeg();
+    if (!ffmpeg) throw std::runtime_error("--video: ffmpeg is not installed (Debian: apt-get install ffmpeg)");
+    encodeVideo(*ffmpeg, options.outDir, scene.physics.frameRate, *options.video);
+    std::cout << "video: " << options.video->string() << "\n";
+  }
   return 0;
 }
 

@@ -47,6 +47,7 @@ struct PlayOptions {
   std::filesystem::path outDir;
   std::uint32_t frames = 120;
   std::optional<glm::uvec2> size;
+  std::optional<std::filesystem::path> video; // MP4 through ffmpeg
 };
 
 struct DemoOptions {

@@ -36,6 +36,8 @@ int main(int argc, char** argv) {
   playCmd->add_option("--frames", play.frames, "Number of frames")->default_val(120);
   playCmd->add_option("--out,-o", play.outDir, "Folder for frame-00000.png ...")->required();
   playCmd->add_option("--size", size, "Picture size WIDTHxHEIGHT (default: the scene's camera)");
+  std::string video;
+  playCmd->add_option("--video", video, "Also encode the frames to this MP4 file (needs ffmpeg)");
 
   DemoOptions demo;
   std::string sceneOut;
@@ -64,6 +66,7 @@ int main(int argc, char** argv) {
     }
     if (*playCmd) {
       if (!size.empty()) play.size = parseSize(size);
+      if (!video.empty()) play.video = video;
       return runPlay(play, device);
     }
     if (*infoCmd) return runInfo(info);
