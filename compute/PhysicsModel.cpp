@@ -71,7 +71,19 @@ PhysicsModel buildPhysicsModel(const HairLayout& layout, const std::vector<Captu
   options.headMargin = physics.collisionMargin;
   for (std::size_t w = 0; w < layout.wisps.size(); ++w) {
     const gpu::WispGpu& g = layout.wisps[w];
-    const Decomposition d = decomposeStrand(wisps[w].points, patch.normal(wisps[w].rootUV), &head, options);
+    Decomposition d = decomposeStrand(wisps[w].points, patch.normal(wisps[w].rootUV), &head, options);
+    // Masses start where the collision leaves them (outside the sampled head by the margin), so the
+    // first step does not push them and the rest state is exact; the detail vectors take up the
+    // difference, so the control points are still where they were sketched.
+    if (pushOut) {
+      bool moved = false;
+      for (std::size_t j = 1; j < d.masses.size(); ++j) {
+        const vec3 outside = pushOut(d.masses[j]);
+        moved = moved || outside != d.masses[j];
+        d.masses[j] = outside;
+      }
+      if (moved) d.rest = restData(wisps[w].points, d.masses, d.rootFrame);
+    }
     model.rootFrames[w] = d.rootFrame;
     model.axisPieces += d.axisPieces;
     for (std::uint32_t j = 0; j < g.controlPointCount; ++j) {
@@ -109,15 +121,22 @@ PhysicsModel buildPhysicsModel(const HairLayout& layout, const std::vector<Captu
     }
   }
 
-  // Measure what is left: a second of simulated time from rest, the largest drift of any mass.
+  // Measure what is left: a second of simulated time from rest, the largest drift of any mass at
+  // any frame, on the first kCheckedWisps wisps (a check, not a solve: full-strand hair has a wisp
+  // per strand).
+  constexpr std::size_t kCheckedWisps = 256;
+  HairLayout checked;
+  checked.wisps.assign(layout.wisps.begin(), layout.wisps.begin() + static_cast<std::ptrdiff_t>(
+                                                                        std::min(kCheckedWisps, layout.wisps.size())));
   reference::DynamicsEnvironment environment{pushOut, {}};
   std::vector<gpu::MassGpu> state = model.masses;
   const std::uint32_t frames = static_cast<std::uint32_t>(std::ceil(physics.frameRate));
-  for (std::uint32_t f = 0; f < frames; ++f)
-    reference::dynamicsStep(layout, model.rest, model.rootFrames, model.params, model.sweeps, environment, state);
-  for (std::size_t i = 0; i < state.size(); ++i)
-    model.equilibriumError =
-        std::max(model.equilibriumError, glm::length(vec3(state[i].position) - vec3(model.masses[i].position)));
+  for (std::uint32_t f = 0; f < frames; ++f) {
+    reference::dynamicsStep(checked, model.rest, model.rootFrames, model.params, model.sweeps, environment, state);
+    for (std::size_t i = 0; i < state.size(); ++i)
+      model.equilibriumError =
+          std::max(model.equilibriumError, glm::length(vec3(state[i].position) - vec3(model.masses[i].position)));
+  }
   return model;
 }
 

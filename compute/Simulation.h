@@ -40,6 +40,8 @@ public:
   const PhysicsModel& model() const { return mModel; }
   // The simulation state on the device (masses, rest data), for tests and tools to read back.
   const DynamicsBuffers& buffers() const { return mBuffers; }
+  // The GSFS field pass; its buffers().forces hold the field of the last recorded frame.
+  const ForceFieldPass& field() const { return mField; }
   float frameSeconds() const { return mFrameSeconds; }
   std::size_t forceSegmentCount() const { return mForceSegments; }
 

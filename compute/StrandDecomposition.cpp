@@ -117,16 +117,22 @@ Decomposition decomposeStrand(std::span<const CapturedPoint> points, vec3 rootNo
   n0 = glm::normalize(n0);
   out.rootFrame = {vec4(t0, 0.0f), vec4(n0, 0.0f), vec4(glm::cross(t0, n0), 0.0f)};
 
-  const std::vector<gpu::FrameGpu> frames = chainFrames(out.masses, out.rootFrame);
-  out.rest.resize(n);
-  for (std::size_t j = 0; j < n; ++j) {
-    gpu::MassRestGpu& r = out.rest[j];
-    const float restLength = j == 0 ? 0.0f : glm::length(out.masses[j] - out.masses[j - 1]);
-    r.target = vec4(out.masses[j], restLength);
-    r.restDirection = j == 0 ? vec4(1, 0, 0, 0) : vec4(toFrame(out.rootFrame, vec3(frames[j].tangent)), 0.0f);
-    r.detail = vec4(toFrame(frames[j], points[j].position - out.masses[j]), 0.0f);
-  }
+  out.rest = restData(points, out.masses, out.rootFrame);
   return out;
+}
+
+std::vector<gpu::MassRestGpu> restData(std::span<const CapturedPoint> points, std::span<const vec3> masses,
+                                       const gpu::FrameGpu& rootFrame) {
+  const std::vector<gpu::FrameGpu> frames = chainFrames(masses, rootFrame);
+  std::vector<gpu::MassRestGpu> rest(masses.size());
+  for (std::size_t j = 0; j < masses.size(); ++j) {
+    gpu::MassRestGpu& r = rest[j];
+    const float restLength = j == 0 ? 0.0f : glm::length(masses[j] - masses[j - 1]);
+    r.target = vec4(masses[j], restLength);
+    r.restDirection = j == 0 ? vec4(1, 0, 0, 0) : vec4(toFrame(rootFrame, vec3(frames[j].tangent)), 0.0f);
+    r.detail = vec4(toFrame(frames[j], points[j].position - masses[j]), 0.0f);
+  }
+  return rest;
 }
 
 std::vector<vec3> reconstructControlPoints(std::span<const vec3> masses, std::span<const gpu::MassRestGpu> rest,

@@ -39,6 +39,11 @@ struct Decomposition {
 Decomposition decomposeStrand(std::span<const CapturedPoint> points, glm::vec3 rootNormal, const Head* head,
                               const DecompositionOptions& options = {});
 
+// Rest lengths, rest directions (in the root frame) and detail vectors of masses placed along
+// `points` (used again when masses are moved after decomposition).
+std::vector<gpu::MassRestGpu> restData(std::span<const CapturedPoint> points, std::span<const glm::vec3> masses,
+                                       const gpu::FrameGpu& rootFrame);
+
 // Frame of every mass of a chain, by projection transport from `rootFrame` (the rule the GPU uses).
 std::vector<gpu::FrameGpu> chainFrames(std::span<const glm::vec3> masses, const gpu::FrameGpu& rootFrame);
 
