@@ -14,6 +14,7 @@
 #include "CyHairFile.h"
 #include "OfflineFrame.h"
 #include "PngFile.h"
+#include "FullStrands.h"
 #include "PreparedScene.h"
 #include "Scene.h"
 #include "VideoEncoder.h"
@@ -122,10 +123,11 @@ int runExport(const ExportOptions& options, const DeviceOptions& device) {
   if (options.format != "hair")
     throw std::invalid_argument("--format: expected \"hair\" (cyHair), got \"" + options.format + "\"");
   const compute::Scene scene = compute::loadScene(options.scene);
-  const compute::PreparedScene prepared = compute::prepareScene(scene, options.scene.string());
-  engine::Context context = makeContext(device);
-  printSummary(context, prepared);
   const bool animate = options.frame.has_value();
+  engine::Context context = makeContext(device);
+  const compute::PreparedScene prepared = animate ? prepareForAnimation(context, scene, options.scene.string())
+                                                  : compute::prepareScene(scene, options.scene.string());
+  printSummary(context, prepared);
   OfflineFrame frame(context, prepared, scene, std::nullopt, animate);
   std::vector<engine::PassTime> times;
   if (!animate) {
@@ -154,10 +156,18 @@ int runPlay(const PlayOptions& options, const DeviceOptions& device) {
   return playScene(scene, options.scene.string(), options, device);
 }
 
+compute::PreparedScene prepareForAnimation(const engine::Context& context, const compute::Scene& scene,
+                                           const std::string& sourceName) {
+  compute::PreparedScene prepared = compute::prepareScene(scene, sourceName);
+  if (!scene.physics.fullStrands) return prepared;
+  std::cout << "full-strand mode: every strand is simulated\n";
+  return compute::expandToFullStrands(context, std::move(prepared), scene);
+}
+
 int playScene(const compute::Scene& scene, const std::string& sourceName, const PlayOptions& options,
               const DeviceOptions& device) {
-  const compute::PreparedScene prepared = compute::prepareScene(scene, sourceName);
   engine::Context context = makeContext(device);
+  const compute::PreparedScene prepared = prepareForAnimation(context, scene, sourceName);
   printSummary(context, prepared);
   return playScene(context, prepared, scene, options);
 }
@@ -171,7 +181,7 @@ int playScene(const engine::Context& context, const compute::PreparedScene& prep
   std::filesystem::create_directories(options.outDir, error);
   if (error) throw std::runtime_error(options.outDir.string() + ": cannot create folder: " + error.message());
 
-  OfflineFrame frame(context, prepared, scene, pictureSize, true);
+  OfflineFrame frame(context, prepared, scene, pictureSize, true, options.showField);
   const compute::Simulation& simulation = *frame.simulation();
   std::cout << "physics: " << scene.physics.subSteps << " sub-steps a frame at " << scene.physics.frameRate
             << " fps, " << prepared.forceSegments.size() << " force segments from " << scene.forceStrokes.size()

@@ -48,6 +48,7 @@ struct PlayOptions {
   std::uint32_t frames = 120;
   std::optional<glm::uvec2> size;
   std::optional<std::filesystem::path> video; // MP4 through ffmpeg
+  bool showField = false; // draw the GSFS force field as arrows over every frame
 };
 
 struct DemoOptions {
@@ -84,6 +85,9 @@ int playScene(const engine::Context& context, const compute::PreparedScene& prep
               const PlayOptions& options);
 
 engine::Context makeContext(const DeviceOptions& device);
+// prepareScene, then, in full-strand mode (physics.fullStrands), one simulated wisp per strand.
+compute::PreparedScene prepareForAnimation(const engine::Context& context, const compute::Scene& scene,
+                                           const std::string& sourceName);
 void printSummary(const engine::Context& context, const compute::PreparedScene& prepared);
 
 int runDemo(const DemoOptions& options, const DeviceOptions& device);

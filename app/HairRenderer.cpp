@@ -94,7 +94,8 @@ HairRenderer::HairRenderer(const engine::Context& context, const compute::Mesh& 
   }
 }
 
-void HairRenderer::record(VkCommandBuffer cmd, const compute::Camera& camera, const RenderStyle& style) {
+void HairRenderer::record(VkCommandBuffer cmd, const compute::Camera& camera, const RenderStyle& style,
+                          const std::function<void(VkCommandBuffer)>& overlay) {
   compute::Camera view = camera;
   view.width = static_cast<int>(mTarget.width());
   view.height = static_cast<int>(mTarget.height());
@@ -131,6 +132,7 @@ void HairRenderer::record(VkCommandBuffer cmd, const compute::Camera& camera, co
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mHairPipeline.layout(), 0, 1, &set, 0, nullptr);
   for (const WispDraw& draw : mDraws) vkCmdDraw(cmd, draw.vertexCount, draw.strandCount, 0, draw.firstStrand);
 
+  if (overlay) overlay(cmd);
   mTarget.endRendering(cmd);
 }
 

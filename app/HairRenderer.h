@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -38,12 +39,17 @@ public:
                const compute::HairBuffers& hair, std::uint32_t width, std::uint32_t height);
 
   // Updates the camera and shading uniforms (host writes: call before recording, not while a
-  // previous frame using them is in flight) and records the draw.
-  void record(VkCommandBuffer cmd, const compute::Camera& camera, const RenderStyle& style);
+  // previous frame using them is in flight) and records the draw. `overlay`, when given, records
+  // more draws into the same rendering scope after the hair (debug views such as
+  // FieldArrowRenderer), with the target's viewport and depth and cameraBuffer() already current.
+  void record(VkCommandBuffer cmd, const compute::Camera& camera, const RenderStyle& style,
+              const std::function<void(VkCommandBuffer)>& overlay = {});
   std::vector<std::uint8_t> readPixels() const { return mTarget.readPixels(); }
   std::uint32_t width() const { return mTarget.width(); }
   std::uint32_t height() const { return mTarget.height(); }
   VkSampleCountFlagBits samples() const { return mTarget.samples(); }
+  // The uniform CameraGpu that record() writes, for overlays to bind.
+  const engine::Buffer& cameraBuffer() const { return mCamera; }
 
 private:
   const engine::Context& mContext;

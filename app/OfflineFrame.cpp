@@ -15,13 +15,19 @@ float renderCollisionMargin(const compute::PreparedScene& prepared) { return 0.0
 } // namespace
 
 OfflineFrame::OfflineFrame(const engine::Context& context, const compute::PreparedScene& prepared,
-                           const compute::Scene& scene, std::optional<glm::uvec2> pictureSize, bool animate)
+                           const compute::Scene& scene, std::optional<glm::uvec2> pictureSize, bool animate,
+                           bool showField)
     : mContext(context), mScene(prepared), mHeadDistance(context, *prepared.distance),
       mFormation(context, prepared.layout, prepared.patch, &mHeadDistance, renderCollisionMargin(prepared)),
       mTimer(context, compute::WispFormation::kPassCount + compute::Simulation::kPassCount + 1) {
+  if (showField && (!pictureSize || !animate))
+    throw std::invalid_argument("showing the force field needs an animated, rendered frame");
   if (animate) mSimulation.emplace(context, prepared, scene, mFormation, *prepared.distance, mHeadDistance);
   if (pictureSize) mRenderer.emplace(context, prepared.head->mesh(), prepared.layout, mFormation.buffers(), pictureSize->x,
                       pictureSize->y);
+  if (showField)
+    mFieldArrows.emplace(context, *mRenderer, mSimulation->field().buffers(),
+                         FieldArrowRenderer::maxStrength(prepared.forceSegments));
 }
 
 std::vector<engine::PassTime> OfflineFrame::submit(const std::function<void(VkCommandBuffer)>& passes,
@@ -31,7 +37,10 @@ std::vector<engine::PassTime> OfflineFrame::submit(const std::function<void(VkCo
     passes(cmd);
     if (mRenderer) {
       engine::computeToVertex(cmd);
-      mRenderer->record(cmd, camera, style);
+      if (mFieldArrows)
+        mRenderer->record(cmd, camera, style, [this](VkCommandBuffer c) { mFieldArrows->record(c); });
+      else
+        mRenderer->record(cmd, camera, style);
       mTimer.mark(cmd, "render");
     }
   });

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "CyHairFile.h"
+#include "FieldArrowRenderer.h"
 #include "GpuTimer.h"
 #include "HairRenderer.h"
 #include "HeadDistanceBuffers.h"
@@ -21,9 +22,11 @@ namespace hs::app {
 class OfflineFrame {
 public:
   // Without a size, no renderer is created (export needs only the strands). With `animate`, a
-  // Simulation is built from the scene's physics settings and force strokes.
+  // Simulation is built from the scene's physics settings and force strokes. With `showField`
+  // (needs both a size and `animate`, else std::invalid_argument), the simulation's GSFS field is
+  // drawn as arrows over every frame (FieldArrowRenderer).
   OfflineFrame(const engine::Context& context, const compute::PreparedScene& prepared, const compute::Scene& scene,
-               std::optional<glm::uvec2> pictureSize, bool animate);
+               std::optional<glm::uvec2> pictureSize, bool animate, bool showField = false);
 
   // The hairstyle at rest: forms the hair and, if there is a renderer, draws it.
   std::vector<engine::PassTime> run(const compute::Camera& camera, const RenderStyle& style);
@@ -47,6 +50,7 @@ private:
   compute::WispFormation mFormation;
   std::optional<compute::Simulation> mSimulation;
   std::optional<HairRenderer> mRenderer;
+  std::optional<FieldArrowRenderer> mFieldArrows; // binds the renderer's camera and the simulation's field
   engine::GpuTimer mTimer;
   bool mRootsFormed = false;
 };

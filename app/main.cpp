@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   playCmd->add_option("--size", size, "Picture size WIDTHxHEIGHT (default: the scene's camera)");
   std::string video;
   playCmd->add_option("--video", video, "Also encode the frames to this MP4 file (needs ffmpeg)");
+  playCmd->add_flag("--show-field", play.showField, "Draw the GSFS force field as arrows over every frame (debug)");
 
   DemoOptions demo;
   std::string sceneOut;
