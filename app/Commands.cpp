@@ -49,6 +49,8 @@ std::string withThousands(std::uint64_t n) {
 
 void printSummary(const engine::Context& context, const compute::PreparedScene& scene) {
   std::cout << "device: " << context.deviceName() << " (" << context.driverName() << ")\n";
+  for (const auto& candidate : context.deviceReport())
+    if (!candidate.chosen) std::cout << "  also found: " << candidate.name << ": " << candidate.verdict << "\n";
   std::cout << "head: " << scene.head->description() << "\n";
   std::cout << "hair: " << scene.layout.wispCount() << " wisps, " << withThousands(scene.layout.strandCount())
             << " strands, " << withThousands(scene.layout.strandPointCount) << " control points, "

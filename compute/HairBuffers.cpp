@@ -18,7 +18,6 @@ engine::Buffer working(const engine::Context& context, std::uint64_t bytes, cons
 
 HairBuffers::HairBuffers(const engine::Context& context, const HairLayout& layout, const ScalpPatch& scalp)
     : wispCount(layout.wispCount()), strandCount(layout.strandCount()), renderPointCount(layout.renderPointCount),
-      maxRenderPointsPerStrand(layout.maxRenderPointsPerStrand),
       patch([&] {
         const gpu::ScalpPatchGpu data = scalp.toGpu();
         return engine::createDeviceBuffer(context, &data, sizeof(data), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,

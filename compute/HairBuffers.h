@@ -22,7 +22,6 @@ struct HairBuffers {
   std::uint32_t wispCount = 0;
   std::uint32_t strandCount = 0;
   std::uint32_t renderPointCount = 0;
-  std::uint32_t maxRenderPointsPerStrand = 0;
 
   engine::Buffer patch;         // uniform ScalpPatchGpu
   engine::Buffer wisps;         // WispGpu[]

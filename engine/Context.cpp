@@ -85,7 +85,6 @@ Context::Context(const ContextOptions& options) : mValidation(options.validation
     destroy();
     throw;
   }
-  if (options.printDeviceReport) std::cerr << deviceReportText();
 }
 
 Context::~Context() { destroy(); }

@@ -16,7 +16,6 @@ namespace hs::engine {
 struct ContextOptions {
   bool validation = false;  // VK_LAYER_KHRONOS_validation + synchronization validation
   std::string deviceFilter; // substring of the device name; empty: $HAIRSKETCH_DEVICE, else best
-  bool printDeviceReport = false;
 };
 
 struct DeviceCandidate {
