@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <iomanip>
-#include <map>
 #include <iostream>
+#include <map>
 #include <numeric>
 #include <sstream>
 
@@ -12,9 +12,9 @@
 
 #include "Context.h"
 #include "CyHairFile.h"
+#include "FullStrands.h"
 #include "OfflineFrame.h"
 #include "PngFile.h"
-#include "FullStrands.h"
 #include "PreparedScene.h"
 #include "Scene.h"
 #include "VideoEncoder.h"

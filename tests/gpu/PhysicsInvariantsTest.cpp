@@ -90,9 +90,9 @@ double kineticProxy(const std::vector<gpu::MassGpu>& masses) {
   return sum;
 }
 
-// 200 frames of the steady wind (strength 300, falloff 2 cells), run once for the three tests that
-// look at it: masses and render points after frame 0 and after every 5th frame. Validation
-// messages of the run count against the test that ran it first.
+// 250 frames (1,000 steps) of the steady wind (strength 300, falloff 2 cells), run once for the
+// three tests that look at it: masses and render points after frame 0 and after every 5th frame.
+// Validation messages of the run count against the test that ran it first.
 struct WindRun {
   compute::Scene scene;
   std::vector<gpu::MassRestGpu> rest;
@@ -112,7 +112,7 @@ const WindRun& windRun(engine::Context& context) {
   result->scene = p.scene;
   result->rest = rig.simulation().model().rest;
   result->restMasses = rig.simulation().model().masses;
-  while (rig.frame() < 200) {
+  while (rig.frame() < 250) { // 1,000 sub-steps
     rig.advance(rig.frame() == 0 ? 1 : rig.frame() == 1 ? 4 : 5);
     result->framesDone.push_back(rig.frame());
     result->masses.push_back(rig.masses());
@@ -130,7 +130,7 @@ TEST_F(PhysicsInvariants, AtRestNothingMoves) {
   const compute::PhysicsModel& model = rig.simulation().model();
   Drift worst;
   std::uint32_t worstFrame = 0;
-  while (rig.frame() < 120) {
+  while (rig.frame() < 250) { // 1,000 sub-steps
     rig.advance(5);
     const Drift drift = maxDrift(rig.masses(), model);
     if (drift.distance > worst.distance) worst = drift, worstFrame = rig.frame();
@@ -138,8 +138,8 @@ TEST_F(PhysicsInvariants, AtRestNothingMoves) {
                                       << wispOf(p.prepared->layout, drift.mass) << ")";
   }
   const Drift last = maxDrift(rig.masses(), model);
-  std::printf("[ measured ] at rest, 120 frames: largest mass drift %.3g m (mass %zu, wisp %zu, after frame %u), "
-              "%.3g m after frame 120; load-time estimate %.3g m\n",
+  std::printf("[ measured ] at rest, 250 frames: largest mass drift %.3g m (mass %zu, wisp %zu, after frame %u), "
+              "%.3g m after frame 250; load-time estimate %.3g m\n",
               static_cast<double>(worst.distance), worst.mass, wispOf(p.prepared->layout, worst.mass), worstFrame,
               static_cast<double>(last.distance), static_cast<double>(model.equilibriumError));
 }
@@ -165,7 +165,7 @@ TEST_F(PhysicsInvariants, RootsStayPinned) {
       rootMoved = std::max(rootMoved, glm::length(glm::vec3(render[i]) - glm::vec3(firstRender[i])));
     }
   }
-  std::printf("[ measured ] steady wind 300, 200 frames: root masses moved %.3g m, strand roots moved %.3g m, "
+  std::printf("[ measured ] steady wind 300, 250 frames: root masses moved %.3g m, strand roots moved %.3g m, "
               "largest mass swing %.3g m\n",
               static_cast<double>(massMoved), static_cast<double>(rootMoved), static_cast<double>(swing));
   EXPECT_EQ(massMoved, 0.0f);
@@ -196,7 +196,7 @@ TEST_F(PhysicsInvariants, LengthsHoldWithin1Percent) {
     }
   }
   ASSERT_GT(segments, 0u);
-  std::printf("[ measured ] steady wind 300, 200 frames: largest relative segment length error %.3g\n",
+  std::printf("[ measured ] steady wind 300, 250 frames: largest relative segment length error %.3g\n",
               static_cast<double>(worst));
 }
 
@@ -228,7 +228,7 @@ TEST_F(PhysicsInvariants, NothingInsideTheHead) {
       EXPECT_GE(d, -1e-4f) << "render point " << i << " after frame " << run.framesDone[f];
     }
   }
-  std::printf("[ measured ] steady wind 300, 200 frames: smallest head distance of a mass %.3g m (roots %.3g m), "
+  std::printf("[ measured ] steady wind 300, 250 frames: smallest head distance of a mass %.3g m (roots %.3g m), "
               "of a render point %.3g m (margin %.3g m)\n",
               static_cast<double>(minMass), static_cast<double>(minRootMass), static_cast<double>(minRender),
               static_cast<double>(run.scene.physics.collisionMargin));
