@@ -1,6 +1,6 @@
 #include "ComputePass.h"
 
-#include <vector>
+#include <stdexcept>
 
 #include "hair_shared.h"
 
@@ -13,18 +13,19 @@ std::vector<engine::BufferBinding> ComputePass::slots(std::span<const engine::Bo
 }
 
 ComputePass::ComputePass(const engine::Context& context, std::span<const std::uint32_t> spirv,
-                         std::span<const engine::BoundBuffer> buffers)
-    : mPipeline(context, spirv, slots(buffers), sizeof(gpu::FormationPush)),
-      mSet(context, mPipeline.setLayout(), buffers) {}
+                         std::span<const engine::BoundBuffer> buffers, std::uint32_t pushConstantBytes)
+    : mPipeline(context, spirv, slots(buffers), pushConstantBytes), mSet(context, mPipeline.setLayout(), buffers),
+      mPushBytes(pushConstantBytes) {}
 
-void ComputePass::dispatch(VkCommandBuffer cmd, std::uint32_t count) const {
-  if (count == 0) return;
-  const gpu::FormationPush push{count, 0, 0, 0};
+void ComputePass::dispatch(VkCommandBuffer cmd, std::uint32_t invocations, const void* push,
+                           std::uint32_t bytes) const {
+  if (bytes != mPushBytes) throw std::logic_error("compute pass dispatched with push constants of the wrong size");
+  if (invocations == 0) return;
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, mPipeline.pipeline());
   const VkDescriptorSet set = mSet.handle();
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, mPipeline.layout(), 0, 1, &set, 0, nullptr);
-  vkCmdPushConstants(cmd, mPipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
-  vkCmdDispatch(cmd, engine::divideRoundUp(count, gpu::kWorkgroupSize), 1, 1);
+  if (bytes > 0) vkCmdPushConstants(cmd, mPipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, bytes, push);
+  vkCmdDispatch(cmd, engine::divideRoundUp(invocations, gpu::kWorkgroupSize), 1, 1);
 }
 
 } // namespace hs::compute

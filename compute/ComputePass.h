@@ -1,10 +1,11 @@
 // What every compute pass shares: a pipeline from embedded SPIR-V, its descriptor set over the
-// buffers it uses, and a 1D dispatch of `count` invocations with the bounds in push constants.
-// Passes own one of these; record() only records, never submits and never places barriers.
+// buffers it uses, and a bounded 1D dispatch with the pass's push constants. Passes own one of
+// these; their record() only records, never submits and never places barriers.
 #pragma once
 
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include "ComputePipeline.h"
 #include "DescriptorSet.h"
@@ -14,15 +15,23 @@ namespace hs::compute {
 class ComputePass {
 public:
   ComputePass(const engine::Context& context, std::span<const std::uint32_t> spirv,
-              std::span<const engine::BoundBuffer> buffers);
+              std::span<const engine::BoundBuffer> buffers, std::uint32_t pushConstantBytes);
 
-  void dispatch(VkCommandBuffer cmd, std::uint32_t count) const;
+  // Binds and dispatches enough workgroups for `invocations` (none for 0), with `push` as the push
+  // constants (its size must be the one given to the constructor).
+  template <typename Push>
+  void dispatch(VkCommandBuffer cmd, std::uint32_t invocations, const Push& push) const {
+    dispatch(cmd, invocations, &push, sizeof(Push));
+  }
+  void dispatch(VkCommandBuffer cmd, std::uint32_t invocations) const { dispatch(cmd, invocations, nullptr, 0); }
 
 private:
+  void dispatch(VkCommandBuffer cmd, std::uint32_t invocations, const void* push, std::uint32_t bytes) const;
   static std::vector<engine::BufferBinding> slots(std::span<const engine::BoundBuffer> buffers);
 
   engine::ComputePipeline mPipeline;
   engine::DescriptorSet mSet;
+  std::uint32_t mPushBytes;
 };
 
 } // namespace hs::compute

@@ -24,31 +24,20 @@ struct SweepPush {
   std::uint32_t sweeps;
 };
 
-void dispatchWisps(VkCommandBuffer cmd, const engine::ComputePipeline& pipeline, const engine::DescriptorSet& set,
-                   std::uint32_t wisps) {
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.pipeline());
-  const VkDescriptorSet handle = set.handle();
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.layout(), 0, 1, &handle, 0, nullptr);
-  vkCmdDispatch(cmd, engine::divideRoundUp(wisps, gpu::kWorkgroupSize), 1, 1);
-}
 } // namespace
 
 DynamicsPass::DynamicsPass(const engine::Context& context, const HairBuffers& hair, const DynamicsBuffers& d,
                            const HeadDistanceBuffers& head, const ForceFieldBuffers& field, std::uint32_t sweeps)
-    : mPipeline(context, dynamics_comp_spv, kDynamicsBindings, sizeof(SweepPush)),
-      mSet(context, mPipeline.setLayout(),
-           std::initializer_list<engine::BoundBuffer>{
+    : mPass(context, dynamics_comp_spv,
+            std::initializer_list<engine::BoundBuffer>{
                {kDynamicsBindings[0], &hair.wisps}, {kDynamicsBindings[1], &d.masses},
                {kDynamicsBindings[2], &d.rest},     {kDynamicsBindings[3], &d.rootFrames},
                {kDynamicsBindings[4], &d.params},   {kDynamicsBindings[5], &head.grid},
                {kDynamicsBindings[6], &head.values}, {kDynamicsBindings[7], &field.grid},
-               {kDynamicsBindings[8], &field.forces}}),
+               {kDynamicsBindings[8], &field.forces}},
+            sizeof(SweepPush)),
       mWispCount(hair.wispCount), mSweeps(sweeps) {}
 
-void DynamicsPass::record(VkCommandBuffer cmd) const {
-  const SweepPush push{mSweeps};
-  vkCmdPushConstants(cmd, mPipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
-  dispatchWisps(cmd, mPipeline, mSet, mWispCount);
-}
+void DynamicsPass::record(VkCommandBuffer cmd) const { mPass.dispatch(cmd, mWispCount, SweepPush{mSweeps}); }
 
 } // namespace hs::compute

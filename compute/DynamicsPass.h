@@ -4,8 +4,7 @@
 
 #include <vulkan/vulkan.h>
 
-#include "ComputePipeline.h"
-#include "DescriptorSet.h"
+#include "ComputePass.h"
 
 namespace hs::compute {
 
@@ -21,8 +20,7 @@ public:
   void record(VkCommandBuffer cmd) const;
 
 private:
-  engine::ComputePipeline mPipeline;
-  engine::DescriptorSet mSet;
+  ComputePass mPass;
   std::uint32_t mWispCount;
   std::uint32_t mSweeps;
 };

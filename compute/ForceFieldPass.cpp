@@ -33,24 +33,20 @@ std::uint32_t checkedFalloff(std::uint32_t falloffCells) {
 ForceFieldPass::ForceFieldPass(const engine::Context& context, const gpu::GridGpu& grid,
                                std::span<const gpu::ForceSegmentGpu> segments, std::uint32_t falloffCells)
     : mFalloffCells(checkedFalloff(falloffCells)), mBuffers(context, grid, segments),
-      mPipeline(context, force_field_comp_spv, kSlots, sizeof(gpu::ForceFieldPush)),
-      mSet(context, mPipeline.setLayout(),
-           std::initializer_list<engine::BoundBuffer>{
-               {kSlots[0], &mBuffers.grid},
-               {kSlots[1], &mBuffers.segments},
-               {kSlots[2], &mBuffers.forces},
-           }) {}
+      mPass(context, force_field_comp_spv,
+            std::initializer_list<engine::BoundBuffer>{
+                {kSlots[0], &mBuffers.grid},
+                {kSlots[1], &mBuffers.segments},
+                {kSlots[2], &mBuffers.forces},
+            },
+            sizeof(gpu::ForceFieldPush)) {}
 
 void ForceFieldPass::record(VkCommandBuffer cmd, float time) const {
   gpu::ForceFieldPush push{};
   push.segmentCount = mBuffers.segmentCount;
   push.time = time;
   push.falloffCells = mFalloffCells;
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, mPipeline.pipeline());
-  const VkDescriptorSet set = mSet.handle();
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, mPipeline.layout(), 0, 1, &set, 0, nullptr);
-  vkCmdPushConstants(cmd, mPipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
-  vkCmdDispatch(cmd, engine::divideRoundUp(mBuffers.cellCount, gpu::kWorkgroupSize), 1, 1);
+  mPass.dispatch(cmd, mBuffers.cellCount, push);
 }
 
 } // namespace hs::compute

@@ -8,8 +8,7 @@
 
 #include <vulkan/vulkan.h>
 
-#include "ComputePipeline.h"
-#include "DescriptorSet.h"
+#include "ComputePass.h"
 #include "ForceFieldBuffers.h"
 #include "hair_shared.h"
 
@@ -32,8 +31,7 @@ public:
 private:
   std::uint32_t mFalloffCells;
   ForceFieldBuffers mBuffers;
-  engine::ComputePipeline mPipeline;
-  engine::DescriptorSet mSet;
+  ComputePass mPass;
 };
 
 } // namespace hs::compute

@@ -18,9 +18,10 @@ FuzzinessPass::FuzzinessPass(const engine::Context& context, const HairBuffers& 
                 {{gpu::kBindingStrands, kStorage}, &b.strands},
                 {{gpu::kBindingStrandRoots, kStorage}, &b.roots},
                 {{gpu::kBindingStrandPoints, kStorage}, &b.strandPoints},
-            }),
+            },
+            sizeof(gpu::FormationPush)),
       mCount(b.strandCount) {}
 
-void FuzzinessPass::record(VkCommandBuffer cmd) const { mPass.dispatch(cmd, mCount); }
+void FuzzinessPass::record(VkCommandBuffer cmd) const { mPass.dispatch(cmd, mCount, gpu::FormationPush{mCount, 0, 0, 0}); }
 
 } // namespace hs::compute

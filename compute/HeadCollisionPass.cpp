@@ -36,14 +36,14 @@ float checkedMargin(float margin) {
 HeadCollisionPass::HeadCollisionPass(const engine::Context& context, const engine::Buffer& strands,
                                      const engine::Buffer& renderPoints, std::uint32_t strandCount,
                                      const HeadDistanceBuffers& head, float margin)
-    : mPipeline(context, head_collision_comp_spv, kSlots, sizeof(gpu::CollisionPush)),
-      mSet(context, mPipeline.setLayout(),
-           std::initializer_list<engine::BoundBuffer>{
-               {kSlots[0], &strands},
-               {kSlots[1], &renderPoints},
-               {kSlots[2], &head.grid},
-               {kSlots[3], &head.values},
-           }),
+    : mPass(context, head_collision_comp_spv,
+            std::initializer_list<engine::BoundBuffer>{
+                {kSlots[0], &strands},
+                {kSlots[1], &renderPoints},
+                {kSlots[2], &head.grid},
+                {kSlots[3], &head.values},
+            },
+            sizeof(gpu::CollisionPush)),
       mCount(strandCount), mMargin(checkedMargin(margin)) {}
 
 HeadCollisionPass::HeadCollisionPass(const engine::Context& context, const HairBuffers& hair,
@@ -53,13 +53,7 @@ HeadCollisionPass::HeadCollisionPass(const engine::Context& context, const HairB
 void HeadCollisionPass::setMargin(float margin) { mMargin = checkedMargin(margin); }
 
 void HeadCollisionPass::record(VkCommandBuffer cmd) const {
-  if (mCount == 0) return;
-  const gpu::CollisionPush push{mCount, mMargin, 0u, 0u};
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, mPipeline.pipeline());
-  const VkDescriptorSet set = mSet.handle();
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, mPipeline.layout(), 0, 1, &set, 0, nullptr);
-  vkCmdPushConstants(cmd, mPipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
-  vkCmdDispatch(cmd, engine::divideRoundUp(mCount, gpu::kWorkgroupSize), 1, 1);
+  mPass.dispatch(cmd, mCount, gpu::CollisionPush{mCount, mMargin, 0u, 0u});
 }
 
 } // namespace hs::compute

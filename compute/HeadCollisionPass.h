@@ -8,8 +8,7 @@
 
 #include <vulkan/vulkan.h>
 
-#include "ComputePipeline.h"
-#include "DescriptorSet.h"
+#include "ComputePass.h"
 
 namespace hs::engine {
 class Buffer;
@@ -39,8 +38,7 @@ public:
   void record(VkCommandBuffer cmd) const;
 
 private:
-  engine::ComputePipeline mPipeline;
-  engine::DescriptorSet mSet;
+  ComputePass mPass;
   std::uint32_t mCount;
   float mMargin = 0.0f;
 };

@@ -19,9 +19,10 @@ ImitatorOffsetsPass::ImitatorOffsetsPass(const engine::Context& context, const H
                 {{gpu::kBindingStrandRoots, kStorage}, &b.roots},
                 {{gpu::kBindingFrames, kStorage}, &b.frames},
                 {{gpu::kBindingStrandPoints, kStorage}, &b.strandPoints},
-            }),
+            },
+            sizeof(gpu::FormationPush)),
       mCount(b.strandCount) {}
 
-void ImitatorOffsetsPass::record(VkCommandBuffer cmd) const { mPass.dispatch(cmd, mCount); }
+void ImitatorOffsetsPass::record(VkCommandBuffer cmd) const { mPass.dispatch(cmd, mCount, gpu::FormationPush{mCount, 0, 0, 0}); }
 
 } // namespace hs::compute

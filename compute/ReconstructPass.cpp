@@ -19,19 +19,14 @@ const engine::BufferBinding kReconstructBindings[] = {
 } // namespace
 
 ReconstructPass::ReconstructPass(const engine::Context& context, const HairBuffers& hair, const DynamicsBuffers& d)
-    : mPipeline(context, reconstruct_comp_spv, kReconstructBindings, 0),
-      mSet(context, mPipeline.setLayout(),
-           std::initializer_list<engine::BoundBuffer>{
+    : mPass(context, reconstruct_comp_spv,
+            std::initializer_list<engine::BoundBuffer>{
                {kReconstructBindings[0], &hair.wisps}, {kReconstructBindings[1], &d.masses},
                {kReconstructBindings[2], &d.rest},     {kReconstructBindings[3], &d.rootFrames},
-               {kReconstructBindings[4], &d.params},   {kReconstructBindings[5], &hair.controlPoints}}),
+               {kReconstructBindings[4], &d.params},   {kReconstructBindings[5], &hair.controlPoints}},
+            0),
       mWispCount(hair.wispCount) {}
 
-void ReconstructPass::record(VkCommandBuffer cmd) const {
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, mPipeline.pipeline());
-  const VkDescriptorSet set = mSet.handle();
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, mPipeline.layout(), 0, 1, &set, 0, nullptr);
-  vkCmdDispatch(cmd, engine::divideRoundUp(mWispCount, gpu::kWorkgroupSize), 1, 1);
-}
+void ReconstructPass::record(VkCommandBuffer cmd) const { mPass.dispatch(cmd, mWispCount); }
 
 } // namespace hs::compute

@@ -3,8 +3,7 @@
 
 #include <vulkan/vulkan.h>
 
-#include "ComputePipeline.h"
-#include "DescriptorSet.h"
+#include "ComputePass.h"
 
 namespace hs::compute {
 
@@ -17,8 +16,7 @@ public:
   void record(VkCommandBuffer cmd) const;
 
 private:
-  engine::ComputePipeline mPipeline;
-  engine::DescriptorSet mSet;
+  ComputePass mPass;
   std::uint32_t mWispCount;
 };
 

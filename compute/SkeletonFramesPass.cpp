@@ -18,9 +18,10 @@ SkeletonFramesPass::SkeletonFramesPass(const engine::Context& context, const Hai
                 {{gpu::kBindingStrands, kStorage}, &b.strands},
                 {{gpu::kBindingStrandRoots, kStorage}, &b.roots},
                 {{gpu::kBindingFrames, kStorage}, &b.frames},
-            }),
+            },
+            sizeof(gpu::FormationPush)),
       mCount(b.wispCount) {}
 
-void SkeletonFramesPass::record(VkCommandBuffer cmd) const { mPass.dispatch(cmd, mCount); }
+void SkeletonFramesPass::record(VkCommandBuffer cmd) const { mPass.dispatch(cmd, mCount, gpu::FormationPush{mCount, 0, 0, 0}); }
 
 } // namespace hs::compute

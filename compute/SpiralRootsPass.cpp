@@ -18,9 +18,10 @@ SpiralRootsPass::SpiralRootsPass(const engine::Context& context, const HairBuffe
                 {{gpu::kBindingControlPoints, kStorage}, &b.controlPoints},
                 {{gpu::kBindingStrands, kStorage}, &b.strands},
                 {{gpu::kBindingStrandRoots, kStorage}, &b.roots},
-            }),
+            },
+            sizeof(gpu::FormationPush)),
       mCount(b.strandCount) {}
 
-void SpiralRootsPass::record(VkCommandBuffer cmd) const { mPass.dispatch(cmd, mCount); }
+void SpiralRootsPass::record(VkCommandBuffer cmd) const { mPass.dispatch(cmd, mCount, gpu::FormationPush{mCount, 0, 0, 0}); }
 
 } // namespace hs::compute

@@ -19,9 +19,10 @@ SplineExpandPass::SplineExpandPass(const engine::Context& context, const HairBuf
                 {{gpu::kBindingStrandRoots, kStorage}, &b.roots},
                 {{gpu::kBindingStrandPoints, kStorage}, &b.strandPoints},
                 {{gpu::kBindingRenderPoints, kStorage}, &b.renderPoints},
-            }),
+            },
+            sizeof(gpu::FormationPush)),
       mCount(b.strandCount) {}
 
-void SplineExpandPass::record(VkCommandBuffer cmd) const { mPass.dispatch(cmd, mCount); }
+void SplineExpandPass::record(VkCommandBuffer cmd) const { mPass.dispatch(cmd, mCount, gpu::FormationPush{mCount, 0, 0, 0}); }
 
 } // namespace hs::compute
