@@ -48,24 +48,13 @@ std::vector<engine::PassTime> OfflineFrame::submit(const std::function<void(VkCo
 }
 
 std::vector<engine::PassTime> OfflineFrame::run(const compute::Camera& camera, const RenderStyle& style) {
-  mRootsFormed = true;
   return submit([&](VkCommandBuffer cmd) { mFormation.record(cmd, &mTimer); }, camera, style);
 }
 
 std::vector<engine::PassTime> OfflineFrame::runAnimationFrame(std::uint32_t frame, const compute::Camera& camera,
                                                               const RenderStyle& style) {
   if (!mSimulation) throw std::logic_error("OfflineFrame was made without animation");
-  const bool formRoots = !mRootsFormed;
-  mRootsFormed = true;
-  return submit(
-      [&](VkCommandBuffer cmd) {
-        if (formRoots) {
-          mFormation.recordRoots(cmd, &mTimer);
-          engine::computeToCompute(cmd);
-        }
-        mSimulation->recordFrame(cmd, &mTimer, frame);
-      },
-      camera, style);
+  return submit([&](VkCommandBuffer cmd) { mSimulation->recordFrame(cmd, &mTimer, frame); }, camera, style);
 }
 
 std::vector<std::uint8_t> OfflineFrame::readPixels() const {

@@ -52,7 +52,6 @@ private:
   std::optional<HairRenderer> mRenderer;
   std::optional<FieldArrowRenderer> mFieldArrows; // binds the renderer's camera and the simulation's field
   engine::GpuTimer mTimer;
-  bool mRootsFormed = false;
 };
 
 } // namespace hs::app

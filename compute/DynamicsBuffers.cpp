@@ -8,8 +8,5 @@ DynamicsBuffers::DynamicsBuffers(const engine::Context& context, const PhysicsMo
       params(engine::createDeviceBuffer(context, &model.params, sizeof(model.params),
                                         VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "dynamics parameters")) {}
 
-void DynamicsBuffers::reset(const engine::Context& context, const PhysicsModel& model) {
-  engine::uploadBuffer(context, masses, model.masses.data(), model.masses.size() * sizeof(gpu::MassGpu));
-}
 
 } // namespace hs::compute

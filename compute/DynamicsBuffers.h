@@ -10,9 +10,6 @@ namespace hs::compute {
 struct DynamicsBuffers {
   DynamicsBuffers(const engine::Context& context, const PhysicsModel& model);
 
-  // Puts every mass back at rest (setup time: staging copy and wait).
-  void reset(const engine::Context& context, const PhysicsModel& model);
-
   engine::Buffer masses;     // MassGpu[], read and written by DynamicsPass
   engine::Buffer rest;       // MassRestGpu[]
   engine::Buffer rootFrames; // FrameGpu[] per wisp

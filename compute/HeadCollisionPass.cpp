@@ -50,7 +50,6 @@ HeadCollisionPass::HeadCollisionPass(const engine::Context& context, const HairB
                                      const HeadDistanceBuffers& head, float margin)
     : HeadCollisionPass(context, hair.strands, hair.renderPoints, hair.strandCount, head, margin) {}
 
-void HeadCollisionPass::setMargin(float margin) { mMargin = checkedMargin(margin); }
 
 void HeadCollisionPass::record(VkCommandBuffer cmd) const {
   mPass.dispatch(cmd, mCount, gpu::CollisionPush{mCount, mMargin, 0u, 0u});

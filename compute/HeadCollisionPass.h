@@ -31,7 +31,6 @@ public:
   HeadCollisionPass(const engine::Context& context, const HairBuffers& hair, const HeadDistanceBuffers& head,
                     float margin);
 
-  void setMargin(float margin);
   float margin() const { return mMargin; }
 
   // Records the dispatch only: no barriers, no submit. Reads and writes the render points.

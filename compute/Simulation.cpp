@@ -26,9 +26,9 @@ PhysicsModel makeModel(const PreparedScene& prepared, const Scene& scene, const 
 Simulation::Simulation(const engine::Context& context, const PreparedScene& prepared, const Scene& scene,
                        const WispFormation& formation, const HeadDistanceField& field,
                        const HeadDistanceBuffers& head)
-    : mContext(context), mFormation(formation),
+    : mFormation(formation),
       mModel(makeModel(prepared, scene, field, prepared.forceSegments.size())),
-      mFrameSeconds(1.0f / scene.physics.frameRate), mForceSegments(prepared.forceSegments.size()),
+      mFrameSeconds(1.0f / scene.physics.frameRate),
       mBuffers(context, mModel),
       mField(context, prepared.forceGrid, prepared.forceSegments, scene.physics.fieldFalloffCells),
       mDynamics(context, formation.buffers(), mBuffers, head, mField.buffers(), mModel.sweeps),
@@ -38,6 +38,10 @@ void Simulation::recordFrame(VkCommandBuffer cmd, engine::GpuTimer* timer, std::
   auto mark = [&](const char* name) {
     if (timer) timer->mark(cmd, name);
   };
+  if (frame == 0) {
+    mFormation.recordRoots(cmd, timer); // the roots never move afterwards
+    engine::computeToCompute(cmd);
+  }
   mField.record(cmd, static_cast<float>(frame) * mFrameSeconds); // the GSFS field at this time
   mark("force field");
   engine::computeToCompute(cmd);
@@ -49,7 +53,5 @@ void Simulation::recordFrame(VkCommandBuffer cmd, engine::GpuTimer* timer, std::
   engine::computeToCompute(cmd);
   mFormation.recordFollowers(cmd, timer); // imitators, fuzziness, render points, collision
 }
-
-void Simulation::reset() { mBuffers.reset(mContext, mModel); }
 
 } // namespace hs::compute

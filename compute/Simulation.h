@@ -26,16 +26,15 @@ class WispFormation;
 
 class Simulation {
 public:
-  static constexpr std::uint32_t kPassCount = 3; // + the formation's followers
+  static constexpr std::uint32_t kPassCount = 4; // roots, field, dynamics, reconstruct + followers
 
   Simulation(const engine::Context& context, const PreparedScene& prepared, const Scene& scene,
              const WispFormation& formation, const HeadDistanceField& field, const HeadDistanceBuffers& head);
 
-  // Records frame `frame` (time = frame / frameRate): "force field", "dynamics", "reconstruct",
-  // then the formation's followers, with a timestamp after each pass when `timer` is given.
+  // Records frame `frame` (time = frame / frameRate; frames are recorded in order from 0): on frame
+  // 0 the spiral roots, then "force field", "dynamics", "reconstruct" and the formation's
+  // followers, with a timestamp after each pass when `timer` is given.
   void recordFrame(VkCommandBuffer cmd, engine::GpuTimer* timer, std::uint32_t frame) const;
-  // Puts the hair back at rest.
-  void reset();
 
   const PhysicsModel& model() const { return mModel; }
   // The simulation state on the device (masses, rest data), for tests and tools to read back.
@@ -43,14 +42,11 @@ public:
   // The GSFS field pass; its buffers().forces hold the field of the last recorded frame.
   const ForceFieldPass& field() const { return mField; }
   float frameSeconds() const { return mFrameSeconds; }
-  std::size_t forceSegmentCount() const { return mForceSegments; }
 
 private:
-  const engine::Context& mContext;
   const WispFormation& mFormation;
   PhysicsModel mModel;
   float mFrameSeconds;
-  std::size_t mForceSegments;
   DynamicsBuffers mBuffers;
   ForceFieldPass mField;
   DynamicsPass mDynamics;

@@ -41,7 +41,6 @@ public:
   std::uint32_t subgroupSize() const { return mSubgroupSize; }
   const std::string& deviceName() const { return mDeviceName; }
   const std::string& driverName() const { return mDriverName; } // "llvmpipe: Mesa 22.3.6 (LLVM 15.0.6)"
-  bool isCpuDevice() const { return mProperties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU; }
   const std::vector<DeviceCandidate>& deviceReport() const { return mCandidates; }
   std::string deviceReportText() const;
 
@@ -59,7 +58,6 @@ public:
   // Validation messages (warnings and errors) seen since creation; printed to stderr as they come.
   std::size_t validationMessageCount() const;
   std::vector<std::string> validationMessages() const;
-  bool validationEnabled() const { return mValidation; }
 
 private:
   static VKAPI_ATTR VkBool32 VKAPI_CALL debugCallback(VkDebugUtilsMessageSeverityFlagBitsEXT severity,

@@ -123,16 +123,11 @@ public:
         mFormation(context, prepared.layout, prepared.patch, &mHead, scene.physics.collisionMargin),
         mSimulation(context, prepared, scene, mFormation, *prepared.distance, mHead) {}
 
-  // Records the next `frames` frames into one command buffer (the spiral roots first, once).
+  // Records the next `frames` frames into one command buffer.
   void advance(std::uint32_t frames) {
     mContext.submitAndWait([&](VkCommandBuffer cmd) {
       for (std::uint32_t i = 0; i < frames; ++i) {
-        if (mFrame == 0) {
-          mFormation.recordRoots(cmd, nullptr);
-          engine::computeToCompute(cmd);
-        } else {
-          engine::computeToCompute(cmd);
-        }
+        if (mFrame > 0) engine::computeToCompute(cmd); // the previous frame's render points
         mSimulation.recordFrame(cmd, nullptr, mFrame);
         ++mFrame;
       }
