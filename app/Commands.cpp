@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "AnimationExport.h"
 #include "Context.h"
 #include "CyHairFile.h"
 #include "FullStrands.h"
@@ -17,6 +18,7 @@
 #include "PngFile.h"
 #include "PreparedScene.h"
 #include "Scene.h"
+#include "UsdExport.h"
 #include "VideoEncoder.h"
 
 namespace hs::app {
@@ -122,8 +124,11 @@ int runRender(const RenderOptions& options, const DeviceOptions& device) {
 }
 
 int runExport(const ExportOptions& options, const DeviceOptions& device) {
-  if (options.format != "hair")
-    throw std::invalid_argument("--format: expected \"hair\" (cyHair), got \"" + options.format + "\"");
+  if (options.format != "hair" && options.format != "usd")
+    throw std::invalid_argument("--format: expected \"hair\" (cyHair) or \"usd\" (USD text), got \"" + options.format + "\"");
+  if (options.points != "render" && options.points != "control")
+    throw std::invalid_argument("--points: expected \"render\" or \"control\", got \"" + options.points + "\"");
+  if (options.frames) return runUsdAnimationExport(options, device);
   const compute::Scene scene = compute::loadScene(options.scene);
   const bool animate = options.frame.has_value();
   engine::Context context = makeContext(device);
@@ -137,20 +142,26 @@ int runExport(const ExportOptions& options, const DeviceOptions& device) {
   } else {
     for (std::uint32_t f = 0; f <= *options.frame; ++f) times = frame.runAnimationFrame(f, scene.render.camera, styleOf(scene));
     std::cout << "frame: " << *options.frame << " (" << std::fixed << std::setprecision(3)
-              << static_cast<float>(*options.frame) * frame.simulation()->frameSeconds() << " s)\n";
+              << static_cast<float>(*options.frame) * frame.frameSeconds() << " s)\n";
     std::cout.unsetf(std::ios::floatfield);
   }
-  const compute::StrandSet strands = frame.readStrands();
-  compute::writeCyHair(strands, options.out, "hairsketch export of " + options.scene.filename().string());
-  std::cout << "strands: " << options.out.string() << " (cyHair, " << withThousands(strands.pointCounts.size())
-            << " strands, " << withThousands(strands.points.size()) << " points)\n";
+  const compute::StrandSet strands = options.points == "control" ? frame.readControlPoints() : frame.readStrands();
+  const std::string info = "hairsketch export of " + options.scene.filename().string();
+  if (options.format == "usd")
+    compute::writeUsda(std::span<const compute::StrandSet>(&strands, 1), options.out,
+                       {scene.physics.frameRate, 1.0, info});
+  else
+    compute::writeCyHair(strands, options.out, info);
+  std::cout << "strands: " << options.out.string() << " (" << (options.format == "usd" ? "USD" : "cyHair") << ", "
+            << options.points << " points, " << withThousands(strands.pointCounts.size()) << " strands, "
+            << withThousands(strands.points.size()) << " points)\n";
   printPassTimes(times);
   return 0;
 }
 
 int runPlay(const PlayOptions& options, const DeviceOptions& device) {
-  if (options.frames < 1 || options.frames > 100000)
-    throw std::invalid_argument("--frames: expected an integer in [1, 100000], got " + std::to_string(options.frames));
+  if (options.frames && (*options.frames < 1 || *options.frames > 100000))
+    throw std::invalid_argument("--frames: expected an integer in [1, 100000], got " + std::to_string(*options.frames));
   if (options.video && !findFfmpeg())
     throw std::runtime_error("--video: ffmpeg is not installed (Debian: apt-get install ffmpeg); the PNG frames "
                              "can be written without --video");
@@ -184,13 +195,26 @@ int playScene(const engine::Context& context, const compute::PreparedScene& prep
   if (error) throw std::runtime_error(options.outDir.string() + ": cannot create folder: " + error.message());
 
   OfflineFrame frame(context, prepared, scene, pictureSize, true, options.showField);
-  const compute::Simulation& simulation = *frame.simulation();
-  std::cout << "physics: " << scene.physics.subSteps << " sub-steps a frame at " << scene.physics.frameRate
-            << " fps, " << prepared.forceSegments.size() << " force segments from " << scene.forceStrokes.size()
-            << " strokes; rest equilibrium within " << simulation.model().equilibriumError * 1000.0f << " mm\n";
+  if (const compute::KeyFramePlayer* player = frame.player()) {
+    const compute::KeyFrameTimeline& timeline = player->timeline();
+    std::cout << "key frames: " << timeline.keyCount() << " keys, " << timeline.trackCount() << " tracks, "
+              << timeline.frameCount() << " frames at " << scene.physics.frameRate << " fps";
+    if (player->hybrid())
+      std::cout << "; hybrid with physics (weight " << scene.keyFrames.physicsWeight << ", "
+                << prepared.forceSegments.size() << " force segments)";
+    std::cout << "\n";
+  } else {
+    std::cout << "physics: " << scene.physics.subSteps << " sub-steps a frame at " << scene.physics.frameRate
+              << " fps, " << prepared.forceSegments.size() << " force segments from " << scene.forceStrokes.size()
+              << " strokes; rest equilibrium within " << frame.simulation()->model().equilibriumError * 1000.0f
+              << " mm\n";
+  }
+  const std::uint32_t frames = options.frames.value_or(
+      prepared.keyFrames ? static_cast<std::uint32_t>(std::min<std::uint64_t>(prepared.keyFrames->frameCount(), 100000))
+                         : 120u);
   std::map<std::string, std::vector<double>> samples;
   std::vector<std::string> order;
-  for (std::uint32_t f = 0; f < options.frames; ++f) {
+  for (std::uint32_t f = 0; f < frames; ++f) {
     const auto times = frame.runAnimationFrame(f, scene.render.camera, styleOf(scene));
     for (const auto& t : times) {
       if (!samples.count(t.name)) order.push_back(t.name);
@@ -199,10 +223,10 @@ int playScene(const engine::Context& context, const compute::PreparedScene& prep
     char name[32];
     std::snprintf(name, sizeof(name), "frame-%05u.png", f);
     writePng(options.outDir / name, frame.readPixels(), pictureSize.x, pictureSize.y);
-    printProgress(f + 1, options.frames);
+    printProgress(f + 1, frames);
   }
   std::cerr << "\n";
-  std::cout << "frames: " << options.frames << " in " << options.outDir.string() << " (frame-00000.png ...)\n";
+  std::cout << "frames: " << frames << " in " << options.outDir.string() << " (frame-00000.png ...)\n";
   std::vector<engine::PassTime> medians;
   for (const auto& name : order) {
     auto v = samples[name];
@@ -250,6 +274,45 @@ int runInfo(const InfoOptions& options) {
   j["renderPoints"] = layout.renderPointCount;
   j["samplesPerSegment"] = scene.render.samplesPerSegment;
   j["keyFrames"] = nlohmann::json::array();
+  std::string keyFrameText = "none\n";
+  if (prepared.keyFrames) {
+    const compute::KeyFrameTimeline& timeline = *prepared.keyFrames;
+    const auto keyWisps = compute::resolveKeyFrames(scene, options.scene.string());
+    std::ostringstream text;
+    text << timeline.keyCount() << " keys over " << timeline.frameCount() << " frames ("
+         << std::fixed << std::setprecision(2)
+         << static_cast<double>(timeline.frameCount() - 1) / scene.physics.frameRate << " s), " << std::defaultfloat
+         << timeline.trackCount() << " tracks, drag noise " << scene.keyFrames.dragNoise << ", "
+         << (scene.keyFrames.physicsWeight > 0.0f ? "hybrid with physics, weight " + std::to_string(scene.keyFrames.physicsWeight)
+                                                  : std::string("pure key frames"))
+         << "\n";
+    for (std::uint32_t k = 0; k < timeline.keyCount(); ++k) {
+      std::uint64_t strands = 0;
+      for (const auto& w : keyWisps[k]) strands += w.strandCount;
+      nlohmann::ordered_json key{{"key", k}, {"frame", timeline.keyStarts[k]}, {"wisps", keyWisps[k].size()},
+                                 {"strands", strands}};
+      text << "  key " << k << " at frame " << timeline.keyStarts[k] << ": " << keyWisps[k].size() << " wisps, "
+           << withThousands(strands) << " strands";
+      if (k > 0) {
+        const compute::KeyFrameDesc& d = scene.keyFrames.keys[k - 1];
+        key["inbetweens"] = d.inbetweens;
+        if (d.wisps) {
+          key["change"] = "hairstyle";
+          text << " (a new hairstyle)";
+        } else {
+          key["change"] = {{"replaced", d.replace.size()}, {"removed", d.remove.size()}, {"added", d.add.size()}};
+          text << " (" << d.replace.size() << " re-sketched, " << d.remove.size() << " removed, " << d.add.size()
+               << " added)";
+        }
+      }
+      text << "\n";
+      j["keyFrames"].push_back(std::move(key));
+    }
+    j["keyFrameTimeline"] = {{"frames", timeline.frameCount()}, {"tracks", timeline.trackCount()},
+                             {"dragNoise", scene.keyFrames.dragNoise}, {"seed", scene.keyFrames.seed},
+                             {"physicsWeight", scene.keyFrames.physicsWeight}};
+    keyFrameText = text.str();
+  }
   const compute::PhysicsDesc& p = scene.physics;
   j["physics"] = {{"enabled", p.enabled},           {"frameRate", p.frameRate},
                   {"subSteps", p.subSteps},         {"lengthIterations", p.lengthIterations},
@@ -277,7 +340,7 @@ int runInfo(const InfoOptions& options) {
             << "render points per strand: mean " << meanRender << ", max " << layout.maxRenderPointsPerStrand
             << " (" << scene.render.samplesPerSegment << " per segment)\n"
             << "render points: " << withThousands(layout.renderPointCount) << "\n"
-            << "key frames: none\n"
+            << "key frames: " << keyFrameText
             << "physics: " << (p.enabled ? "on" : "off") << ", " << p.frameRate << " fps, " << p.subSteps
             << " sub-steps, gravity (" << p.gravity.x << ", " << p.gravity.y << ", " << p.gravity.z << "), bend "
             << p.bendStiffness << ", root " << p.rootStiffness << ", shape " << p.shapeStiffness << "\n"

@@ -38,14 +38,16 @@ struct RenderOptions {
 struct ExportOptions {
   std::filesystem::path scene;
   std::filesystem::path out;
-  std::string format = "hair";
+  std::string format = "hair";          // "hair" (cyHair) or "usd" (USD text, .usda)
   std::optional<std::uint32_t> frame; // animation frame to export (simulated from rest); none: at rest
+  std::optional<std::uint32_t> frames; // USD only: frames 0 .. frames-1 as time samples
+  std::string points = "render";       // "render" (spline-expanded) or "control" (every strand's control points)
 };
 
 struct PlayOptions {
   std::filesystem::path scene;
   std::filesystem::path outDir;
-  std::uint32_t frames = 120;
+  std::optional<std::uint32_t> frames; // none: the whole key-frame timeline, else 120
   std::optional<glm::uvec2> size;
   std::optional<std::filesystem::path> video; // MP4 through ffmpeg
   bool showField = false; // draw the GSFS force field as arrows over every frame

@@ -1,5 +1,6 @@
 #include "OfflineFrame.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "Barriers.h"
@@ -19,10 +20,14 @@ OfflineFrame::OfflineFrame(const engine::Context& context, const compute::Prepar
                            bool showField)
     : mContext(context), mScene(prepared), mHeadDistance(context, *prepared.distance),
       mFormation(context, prepared.layout, prepared.patch, &mHeadDistance, renderCollisionMargin(prepared)),
-      mTimer(context, compute::WispFormation::kPassCount + compute::Simulation::kPassCount + 1) {
-  if (showField && (!pictureSize || !animate))
-    throw std::invalid_argument("showing the force field needs an animated, rendered frame");
-  if (animate) mSimulation.emplace(context, prepared, scene, mFormation, *prepared.distance, mHeadDistance);
+      mTimer(context, compute::WispFormation::kPassCount +
+                          std::max(compute::Simulation::kPassCount, compute::KeyFramePlayer::kPassCount) + 1) {
+  if (showField && (!pictureSize || !animate || prepared.keyFrames))
+    throw std::invalid_argument("showing the force field needs an animated, rendered physics scene");
+  if (animate && prepared.keyFrames)
+    mPlayer.emplace(context, prepared, scene, mFormation, mHeadDistance);
+  else if (animate)
+    mSimulation.emplace(context, prepared, scene, mFormation, *prepared.distance, mHeadDistance);
   if (pictureSize) mRenderer.emplace(context, prepared.head->mesh(), prepared.layout, mFormation.buffers(), pictureSize->x,
                       pictureSize->y);
   if (showField)
@@ -53,8 +58,15 @@ std::vector<engine::PassTime> OfflineFrame::run(const compute::Camera& camera, c
 
 std::vector<engine::PassTime> OfflineFrame::runAnimationFrame(std::uint32_t frame, const compute::Camera& camera,
                                                               const RenderStyle& style) {
+  if (mPlayer) return submit([&](VkCommandBuffer cmd) { mPlayer->recordFrame(cmd, &mTimer, frame); }, camera, style);
   if (!mSimulation) throw std::logic_error("OfflineFrame was made without animation");
   return submit([&](VkCommandBuffer cmd) { mSimulation->recordFrame(cmd, &mTimer, frame); }, camera, style);
+}
+
+float OfflineFrame::frameSeconds() const {
+  if (mPlayer) return mPlayer->frameSeconds();
+  if (!mSimulation) throw std::logic_error("OfflineFrame was made without animation");
+  return mSimulation->frameSeconds();
 }
 
 std::vector<std::uint8_t> OfflineFrame::readPixels() const {
@@ -72,6 +84,23 @@ compute::StrandSet OfflineFrame::readStrands() const {
     set.pointCounts.push_back(s.renderPointCount);
     for (std::uint32_t i = 0; i < s.renderPointCount; ++i) {
       const glm::vec4& p = points[s.firstRenderPoint + i];
+      set.points.emplace_back(p);
+      set.thickness.push_back(p.w);
+    }
+  }
+  return set;
+}
+
+compute::StrandSet OfflineFrame::readControlPoints() const {
+  const auto points = engine::readBufferAs<glm::vec4>(mContext, mFormation.buffers().strandPoints);
+  compute::StrandSet set;
+  set.pointCounts.reserve(mScene.layout.strands.size());
+  set.points.reserve(points.size());
+  set.thickness.reserve(points.size());
+  for (const gpu::StrandGpu& s : mScene.layout.strands) {
+    set.pointCounts.push_back(s.pointCount);
+    for (std::uint32_t i = 0; i < s.pointCount; ++i) {
+      const glm::vec4& p = points[s.firstPoint + i];
       set.points.emplace_back(p);
       set.thickness.push_back(p.w);
     }

@@ -13,6 +13,7 @@
 #include "GpuTimer.h"
 #include "HairRenderer.h"
 #include "HeadDistanceBuffers.h"
+#include "KeyFramePlayer.h"
 #include "PreparedScene.h"
 #include "Simulation.h"
 #include "WispFormation.h"
@@ -22,7 +23,8 @@ namespace hs::app {
 class OfflineFrame {
 public:
   // Without a size, no renderer is created (export needs only the strands). With `animate`, a
-  // Simulation is built from the scene's physics settings and force strokes. With `showField`
+  // scene with key frames gets a KeyFramePlayer (key frames, or the hybrid with physics), any
+  // other a Simulation built from the scene's physics settings and force strokes. With `showField`
   // (needs both a size and `animate`, else std::invalid_argument), the simulation's GSFS field is
   // drawn as arrows over every frame (FieldArrowRenderer).
   OfflineFrame(const engine::Context& context, const compute::PreparedScene& prepared, const compute::Scene& scene,
@@ -30,14 +32,21 @@ public:
 
   // The hairstyle at rest: forms the hair and, if there is a renderer, draws it.
   std::vector<engine::PassTime> run(const compute::Camera& camera, const RenderStyle& style);
-  // Animation frame `frame` (0, 1, 2, ... in order): simulates one frame, forms and draws the hair.
+  // Animation frame `frame` (0, 1, 2, ... in order): plays or simulates one frame, forms and draws
+  // the hair.
   std::vector<engine::PassTime> runAnimationFrame(std::uint32_t frame, const compute::Camera& camera,
                                                   const RenderStyle& style);
 
   std::vector<std::uint8_t> readPixels() const;
   compute::StrandSet readStrands() const;
+  // Every strand's control points (the formation's strand points, before spline expansion and head
+  // collision), thickness = width at each point.
+  compute::StrandSet readControlPoints() const;
   const compute::WispFormation& formation() const { return mFormation; }
   const compute::Simulation* simulation() const { return mSimulation ? &*mSimulation : nullptr; }
+  const compute::KeyFramePlayer* player() const { return mPlayer ? &*mPlayer : nullptr; }
+  // Seconds between animation frames (needs `animate`).
+  float frameSeconds() const;
   const HairRenderer* renderer() const { return mRenderer ? &*mRenderer : nullptr; }
 
 private:
@@ -49,6 +58,7 @@ private:
   compute::HeadDistanceBuffers mHeadDistance;
   compute::WispFormation mFormation;
   std::optional<compute::Simulation> mSimulation;
+  std::optional<compute::KeyFramePlayer> mPlayer;
   std::optional<HairRenderer> mRenderer;
   std::optional<FieldArrowRenderer> mFieldArrows; // binds the renderer's camera and the simulation's field
   engine::GpuTimer mTimer;

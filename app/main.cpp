@@ -1,11 +1,14 @@
 // hairsketch: sketch hair on a 3D head, form it and animate it on the GPU. Subcommands render,
-// export, play, demo and info; see --help of each.
+// export, play, demo, info and bench; see --help of each.
 #include <exception>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
 
+#include "Bench.h"
 #include "Commands.h"
+#include "ImportCommand.h"
+#include "UpAxis.h"
 
 int main(int argc, char** argv) {
   using namespace hs::app;
@@ -25,7 +28,10 @@ int main(int argc, char** argv) {
   ExportOptions exportOptions;
   auto* exportCmd = app.add_subcommand("export", "Write every expanded strand of a scene to a file");
   exportCmd->add_option("scene", exportOptions.scene, "Scene file (JSON)")->required();
-  exportCmd->add_option("--format", exportOptions.format, "Output format: hair (cyHair)")->default_val("hair");
+  exportCmd->add_option("--format", exportOptions.format, "Output format: hair (cyHair) or usd (USD text, .usda)")->default_val("hair");
+  exportCmd->add_option("--points", exportOptions.points, "render (spline-expanded points) or control (every strand's control points)")->default_val("render");
+  std::int64_t exportFrames = -1;
+  exportCmd->add_option("--frames", exportFrames, "USD: simulate and write frames 0 .. N-1 as time samples");
   exportCmd->add_option("--out,-o", exportOptions.out, "File to write")->required();
   std::int64_t exportFrame = -1;
   exportCmd->add_option("--frame", exportFrame, "Animation frame to export, simulated from rest (default: at rest)");
@@ -33,7 +39,8 @@ int main(int argc, char** argv) {
   PlayOptions play;
   auto* playCmd = app.add_subcommand("play", "Simulate a scene's physics and render the frames to PNG files");
   playCmd->add_option("scene", play.scene, "Scene file (JSON)")->required();
-  playCmd->add_option("--frames", play.frames, "Number of frames")->default_val(120);
+  std::int64_t playFrames = -1;
+  playCmd->add_option("--frames", playFrames, "Number of frames (default: the whole key-frame timeline, else 120)");
   playCmd->add_option("--out,-o", play.outDir, "Folder for frame-00000.png ...")->required();
   playCmd->add_option("--size", size, "Picture size WIDTHxHEIGHT (default: the scene's camera)");
   std::string video;
@@ -48,10 +55,45 @@ int main(int argc, char** argv) {
   demoCmd->add_option("--size", size, "Picture size WIDTHxHEIGHT (default 1280x720)");
   demoCmd->add_option("--frames", demo.frames, "Animation frames written to OUT/animation (0: stills only)")->default_val(48);
 
+  ImportOptions importOptions;
+  std::string importUp = "y";
+  auto* importCmd = app.add_subcommand("import", "Turn a groom (.hair, .data) into a scene of wisps on a head (.obj, .ply)");
+  importCmd->add_option("groom", importOptions.groom, "Groom file: cyHair .hair or USC-HairSalon .data")->required();
+  importCmd->add_option("--head", importOptions.head, "Head mesh (.obj or .ply) in the groom's units and axes")->required();
+  importCmd->add_option("--out,-o", importOptions.out, "Scene file (JSON) to write")->required();
+  importCmd->add_option("--scale", importOptions.groomOptions.scale, "File units to metres (0.001 for millimetres)")->default_val(1.0f);
+  importCmd->add_option("--up", importUp, "The files' up axis: x, y, z, -x, -y or -z")->default_val("y");
+  importCmd->add_option("--cluster-radius", importOptions.groomOptions.clusterRadius, "Roots this close (metres) form one wisp")->default_val(0.01f);
+  importCmd->add_option("--root-tolerance", importOptions.groomOptions.rootTolerance, "Roots this close to the head (metres) stay exactly where they are")->default_val(0.002f);
+  importCmd->add_option("--max-root-distance", importOptions.groomOptions.maxRootDistance, "Strands rooted farther from the head (metres) are skipped")->default_val(0.02f);
+
   InfoOptions info;
   auto* infoCmd = app.add_subcommand("info", "Describe a scene: wisps, strands, points, head");
   infoCmd->add_option("scene", info.scene, "Scene file (JSON)")->required();
   infoCmd->add_flag("--json", info.json, "Print JSON");
+
+  BenchOptions bench;
+  std::string benchJson, benchCsv, benchPlot;
+  std::uint32_t benchSubSteps = 0, benchIterations = 0, benchSamples = 0, benchMaxBinding = 0, benchWorkgroup = 0;
+  auto* benchCmd = app.add_subcommand("bench", "Measure every per-frame pass over a sweep of hairstyles (docs/performance.md)");
+  benchCmd->add_flag("--quick", bench.quick, "The smallest rows and few frames (seconds; what CI runs)");
+  benchCmd->add_option("--json", benchJson, "Also write the run as JSON to this file");
+  benchCmd->add_option("--csv", benchCsv, "Also write the run as CSV (one line per row and pass)");
+  benchCmd->add_option("--plot", benchPlot, "Also draw GPU time against strand count as SVG");
+  benchCmd->add_option("--frames", bench.frames, "Measured frames per row (default 10, quick 3)");
+  benchCmd->add_option("--warmup", bench.warmup, "Frames before measuring (default 3, quick 1)");
+  benchCmd->add_option("--cpu-frames", bench.cpuFrames, "CPU reference frames per row (default 3, quick 1)");
+  benchCmd->add_option("--threads", bench.threads, "CPU reference threads (default: every hardware thread)");
+  benchCmd->add_flag("--no-cpu", bench.noCpu, "Skip the CPU reference baseline");
+  benchCmd->add_option("--only", bench.only, "Only rows whose name contains this (table1, render, strands, points, full, ...)");
+  benchCmd->add_option("--strands", bench.strands, "Strand counts of the strand sweep (default 1000 10000 100000 1000000)")
+      ->delimiter(',');
+  benchCmd->add_option("--sub-steps", benchSubSteps, "Variant: physics sub-steps per frame (default: the scene's 4)");
+  benchCmd->add_option("--iterations", benchIterations, "Variant: length-constraint sweeps per step (default: the scene's 4)");
+  benchCmd->add_option("--samples", benchSamples, "Variant: render points per control-point segment (default 4)");
+  benchCmd->add_option("--workgroup-size", benchWorkgroup, "Variant: invocations per workgroup of every hair kernel (default 64)");
+  benchCmd->add_option("--max-binding-mib", benchMaxBinding,
+                       "Variant: split hair into batches of at most this many MiB per binding (default: the device limit)");
 
   CLI11_PARSE(app, argc, argv);
   try {
@@ -63,14 +105,39 @@ int main(int argc, char** argv) {
       if (exportFrame < -1 || exportFrame > 100000)
         throw std::invalid_argument("--frame: expected an integer in [0, 100000], got " + std::to_string(exportFrame));
       if (exportFrame >= 0) exportOptions.frame = static_cast<std::uint32_t>(exportFrame);
+      if (exportFrames != -1 && (exportFrames < 1 || exportFrames > 100000))
+        throw std::invalid_argument("--frames: expected an integer in [1, 100000], got " + std::to_string(exportFrames));
+      if (exportFrames >= 1) exportOptions.frames = static_cast<std::uint32_t>(exportFrames);
       return runExport(exportOptions, device);
     }
     if (*playCmd) {
       if (!size.empty()) play.size = parseSize(size);
       if (!video.empty()) play.video = video;
+      if (playFrames != -1) {
+        if (playFrames < 1 || playFrames > 100000)
+          throw std::invalid_argument("--frames: expected an integer in [1, 100000], got " + std::to_string(playFrames));
+        play.frames = static_cast<std::uint32_t>(playFrames);
+      }
       return runPlay(play, device);
     }
+    if (*benchCmd) {
+      if (!benchJson.empty()) bench.json = benchJson;
+      if (!benchCsv.empty()) bench.csv = benchCsv;
+      if (!benchPlot.empty()) bench.plot = benchPlot;
+      if (benchCmd->count("--sub-steps")) bench.subSteps = benchSubSteps;
+      if (benchCmd->count("--iterations")) bench.iterations = benchIterations;
+      if (benchCmd->count("--samples")) bench.samplesPerSegment = benchSamples;
+      if (benchCmd->count("--max-binding-mib")) bench.maxBindingMiB = benchMaxBinding;
+      if (benchCmd->count("--workgroup-size")) bench.workgroupSize = benchWorkgroup;
+      return runBench(bench, device);
+    }
     if (*infoCmd) return runInfo(info);
+    if (*importCmd) {
+      const auto up = hs::compute::parseAxis(importUp);
+      if (!up) throw std::invalid_argument("--up: expected x, y, z, -x, -y or -z, got \"" + importUp + "\"");
+      importOptions.groomOptions.up = *up;
+      return runImport(importOptions);
+    }
     if (!sceneOut.empty()) demo.sceneOut = sceneOut;
     if (!size.empty()) demo.size = parseSize(size);
     // No subcommand: the demo, headless (a later version opens a window when there is a display).

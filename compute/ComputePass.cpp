@@ -1,10 +1,35 @@
 #include "ComputePass.h"
 
+#include <algorithm>
+#include <atomic>
+#include <string>
 #include <stdexcept>
 
+#include "Context.h"
 #include "hair_shared.h"
 
 namespace hs::compute {
+
+namespace {
+std::atomic<std::uint32_t> gWorkgroupSize{0};
+
+std::uint32_t sizeFor(const engine::Context& context, std::span<const std::uint32_t> spirv) {
+  const std::uint32_t size = gWorkgroupSize.load();
+  if (size == 0 || !engine::declaresSpecConstant(spirv, 0)) return gpu::kWorkgroupSize;
+  const std::uint32_t limit =
+      std::min(context.limits().maxComputeWorkGroupSize[0], context.limits().maxComputeWorkGroupInvocations);
+  if (size > limit)
+    throw std::invalid_argument("workgroup size " + std::to_string(size) + " exceeds this device's limit of " +
+                                std::to_string(limit) + " (" + context.deviceName() + ")");
+  return size;
+}
+} // namespace
+
+void ComputePass::setWorkgroupSize(std::uint32_t size) { gWorkgroupSize.store(size); }
+std::uint32_t ComputePass::workgroupSize() {
+  const std::uint32_t size = gWorkgroupSize.load();
+  return size > 0 ? size : gpu::kWorkgroupSize;
+}
 
 std::vector<engine::BufferBinding> ComputePass::slots(std::span<const engine::BoundBuffer> buffers) {
   std::vector<engine::BufferBinding> out;
@@ -14,8 +39,9 @@ std::vector<engine::BufferBinding> ComputePass::slots(std::span<const engine::Bo
 
 ComputePass::ComputePass(const engine::Context& context, std::span<const std::uint32_t> spirv,
                          std::span<const engine::BoundBuffer> buffers, std::uint32_t pushConstantBytes)
-    : mPipeline(context, spirv, slots(buffers), pushConstantBytes), mSet(context, mPipeline.setLayout(), buffers),
-      mPushBytes(pushConstantBytes) {}
+    : mWorkgroupSize(sizeFor(context, spirv)),
+      mPipeline(context, spirv, slots(buffers), pushConstantBytes, std::span<const std::uint32_t>(&mWorkgroupSize, 1)),
+      mSet(context, mPipeline.setLayout(), buffers), mPushBytes(pushConstantBytes) {}
 
 void ComputePass::dispatch(VkCommandBuffer cmd, std::uint32_t invocations, const void* push,
                            std::uint32_t bytes) const {
@@ -25,7 +51,7 @@ void ComputePass::dispatch(VkCommandBuffer cmd, std::uint32_t invocations, const
   const VkDescriptorSet set = mSet.handle();
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, mPipeline.layout(), 0, 1, &set, 0, nullptr);
   if (bytes > 0) vkCmdPushConstants(cmd, mPipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, bytes, push);
-  vkCmdDispatch(cmd, engine::divideRoundUp(invocations, gpu::kWorkgroupSize), 1, 1);
+  vkCmdDispatch(cmd, engine::divideRoundUp(invocations, mWorkgroupSize), 1, 1);
 }
 
 } // namespace hs::compute

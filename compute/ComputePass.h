@@ -17,6 +17,15 @@ public:
   ComputePass(const engine::Context& context, std::span<const std::uint32_t> spirv,
               std::span<const engine::BoundBuffer> buffers, std::uint32_t pushConstantBytes);
 
+  // A kernel variant for studies (`hairsketch bench --workgroup-size`): the workgroup size of every
+  // pass built after the call whose shader declares it as specialization constant 0
+  // (local_size_x_id = 0); other shaders keep their own. 0 restores gpu::kWorkgroupSize. Results
+  // do not depend on it: every kernel works on one strand (or wisp, or cell) per invocation.
+  static void setWorkgroupSize(std::uint32_t size);
+  static std::uint32_t workgroupSize();
+  // The size this pass dispatches with.
+  std::uint32_t passWorkgroupSize() const { return mWorkgroupSize; }
+
   // Binds and dispatches enough workgroups for `invocations` (none for 0), with `push` as the push
   // constants (its size must be the one given to the constructor).
   template <typename Push>
@@ -29,6 +38,7 @@ private:
   void dispatch(VkCommandBuffer cmd, std::uint32_t invocations, const void* push, std::uint32_t bytes) const;
   static std::vector<engine::BufferBinding> slots(std::span<const engine::BoundBuffer> buffers);
 
+  std::uint32_t mWorkgroupSize; // before mPipeline: the pipeline is specialized with it
   engine::ComputePipeline mPipeline;
   engine::DescriptorSet mSet;
   std::uint32_t mPushBytes;

@@ -29,11 +29,14 @@ HairBuffers::HairBuffers(const engine::Context& context, const HairLayout& layou
       roots(working(context, std::uint64_t{strandCount} * sizeof(gpu::StrandRootGpu), "strand roots")),
       frames(working(context, layout.controlPoints.size() * sizeof(gpu::FrameGpu), "skeleton frames")),
       strandPoints(working(context, std::uint64_t{layout.strandPointCount} * sizeof(glm::vec4), "strand points")),
-      renderPoints(working(context, std::uint64_t{layout.renderPointCount} * sizeof(glm::vec4), "render points")) {}
+      renderPoints(working(context, std::uint64_t{layout.renderPointCount} * sizeof(glm::vec4), "render points")),
+      explicitOffsets(engine::createStorageBuffer(
+          context, layout.explicitOffsets.empty() ? std::vector<glm::vec4>(1, glm::vec4(0.0f)) : layout.explicitOffsets,
+          "explicit strand offsets")) {}
 
 std::uint64_t HairBuffers::deviceBytes() const {
   return patch.size() + wisps.size() + controlPoints.size() + strands.size() + roots.size() + frames.size() +
-         strandPoints.size() + renderPoints.size();
+         strandPoints.size() + renderPoints.size() + explicitOffsets.size();
 }
 
 } // namespace hs::compute

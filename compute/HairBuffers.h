@@ -31,6 +31,7 @@ struct HairBuffers {
   engine::Buffer frames;        // FrameGpu[] per skeleton control point, written by SkeletonFramesPass
   engine::Buffer strandPoints;  // vec4[] per strand control point, ImitatorOffsetsPass + FuzzinessPass
   engine::Buffer renderPoints;  // vec4[] per render point, SplineExpandPass
+  engine::Buffer explicitOffsets; // vec4[] per strand control point of explicit strands (one element when none)
 
   // Bytes of device memory held.
   std::uint64_t deviceBytes() const;

@@ -4,6 +4,7 @@
 #include <limits>
 #include <string>
 
+#include "ExplicitStrands.h"
 #include "Hash.h"
 #include "Scene.h"
 
@@ -64,21 +65,56 @@ HairLayout buildHairLayout(std::span<const WispInput> wisps, const FormationSett
       layout.controlPoints.push_back(cp);
     }
 
-    const std::uint32_t perStrandRender = static_cast<std::uint32_t>((pointCount - 1) * settings.samplesPerSegment + 1);
-    layout.maxRenderPointsPerStrand = std::max(layout.maxRenderPointsPerStrand, perStrandRender);
+    std::vector<glm::vec3> skeleton;
+    std::vector<gpu::FrameGpu> restFrames;
+    if (wisps[w].explicitStrands) {
+      if (style.strandCount != 1 + wisps[w].imitators.size())
+        fail(w, "an explicit wisp's strand count must be 1 + its " + std::to_string(wisps[w].imitators.size()) +
+                    " imitators, got " + std::to_string(style.strandCount));
+      for (std::size_t k = 0; k < wisps[w].imitators.size(); ++k) {
+        const std::size_t n = wisps[w].imitators[k].size();
+        if (n < 2 || n > gpu::kMaxControlPoints)
+          fail(w, "imitator " + std::to_string(k) + " has " + std::to_string(n) + " points, expected 2 to " +
+                      std::to_string(gpu::kMaxControlPoints));
+      }
+      for (const CapturedPoint& p : wisp.points) skeleton.push_back(p.position);
+      restFrames = skeletonRestFrames(skeleton, wisps[w].rootNormal);
+      // Explicit offsets are indexed like strand points: formed strands before this one get zeros.
+      layout.explicitOffsets.resize(static_cast<std::size_t>(strandPoints), glm::vec4(0.0f));
+    }
+
     for (std::uint32_t k = 0; k < style.strandCount; ++k) {
+      const bool isExplicit = wisps[w].explicitStrands;
+      const std::size_t strandPointsHere = isExplicit && k > 0 ? wisps[w].imitators[k - 1].size() : pointCount;
+      const std::uint32_t perStrandRender =
+          static_cast<std::uint32_t>((strandPointsHere - 1) * settings.samplesPerSegment + 1);
+      layout.maxRenderPointsPerStrand = std::max(layout.maxRenderPointsPerStrand, perStrandRender);
       gpu::StrandGpu s{};
       s.wisp = static_cast<std::uint32_t>(w);
       s.imitatorIndex = k;
       s.firstPoint = static_cast<std::uint32_t>(strandPoints);
-      s.pointCount = static_cast<std::uint32_t>(pointCount);
+      s.pointCount = static_cast<std::uint32_t>(strandPointsHere);
       s.firstRenderPoint = static_cast<std::uint32_t>(renderPoints);
       s.renderPointCount = perStrandRender;
+      if (isExplicit) {
+        s.flags = gpu::kStrandExplicit;
+        if (k == 0) {
+          // The skeleton follows itself: its root, then zero offsets at its own control points.
+          layout.explicitOffsets.emplace_back(skeleton[0], 0.0f);
+          for (std::size_t j = 1; j < pointCount; ++j)
+            layout.explicitOffsets.emplace_back(0.0f, 0.0f, 0.0f, static_cast<float>(j));
+        } else {
+          const std::vector<glm::vec4> offsets = explicitOffsets(skeleton, restFrames, wisps[w].imitators[k - 1]);
+          layout.explicitOffsets.insert(layout.explicitOffsets.end(), offsets.begin(), offsets.end());
+        }
+      } else if (!layout.explicitOffsets.empty()) {
+        layout.explicitOffsets.resize(layout.explicitOffsets.size() + strandPointsHere, glm::vec4(0.0f));
+      }
       // The skeleton keeps the nominal width; imitators vary around it (the thickness distribution t_ij).
       const float jitter = k == 0 ? 0.0f : 2.0f * unitFloat(pcgHash(style.seed * 0x85EBCA6Bu ^ pcgHash(k))) - 1.0f;
       s.thicknessScale = 1.0f + style.thicknessJitter * jitter;
       layout.strands.push_back(s);
-      strandPoints += pointCount;
+      strandPoints += strandPointsHere;
       renderPoints += perStrandRender;
       if (renderPoints > std::numeric_limits<std::uint32_t>::max())
         throw LayoutError("more than 2^32 render points: reduce strands, control points or samplesPerSegment");

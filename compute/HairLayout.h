@@ -25,6 +25,13 @@ struct WispStyle {
 struct WispInput {
   const CapturedWisp* wisp = nullptr;
   WispStyle style;
+  // An explicit (imported) wisp: every strand, the skeleton included, keeps the points it was given
+  // (kStrandExplicit). `imitators` are the strands after the skeleton (each 2 to kMaxControlPoints
+  // points, root first); style.strandCount must be 1 + imitators.size(). `rootNormal` is the scalp
+  // normal at the skeleton's root (the patch's at wisp->rootUV, as the spiral-roots pass finds it).
+  bool explicitStrands = false;
+  std::span<const std::vector<glm::vec3>> imitators;
+  glm::vec3 rootNormal{0.0f, 1.0f, 0.0f};
 };
 
 struct FormationSettings {
@@ -42,6 +49,8 @@ struct HairLayout {
   std::vector<gpu::WispGpu> wisps;
   std::vector<gpu::ControlPointGpu> controlPoints;
   std::vector<gpu::StrandGpu> strands;
+  // One per strand point when any strand is explicit (zero for formed strands), else empty.
+  std::vector<glm::vec4> explicitOffsets;
   std::uint32_t strandPointCount = 0;
   std::uint32_t renderPointCount = 0;
   std::uint32_t maxRenderPointsPerStrand = 0;
@@ -52,7 +61,8 @@ struct HairLayout {
 
 // Throws LayoutError naming the wisp for a strand count outside [1, 20000], fewer than 2 or more
 // than kMaxControlPoints control points, samplesPerSegment outside [1, kMaxSamplesPerSegment], or
-// totals that overflow 32-bit indices.
+// totals that overflow 32-bit indices; for an explicit wisp also for a strand count that is not
+// 1 + its imitators or an imitator with fewer than 2 or more than kMaxControlPoints points.
 HairLayout buildHairLayout(std::span<const WispInput> wisps, const FormationSettings& settings);
 
 } // namespace hs::compute

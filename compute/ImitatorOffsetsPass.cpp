@@ -17,6 +17,7 @@ ImitatorOffsetsPass::ImitatorOffsetsPass(const engine::Context& context, const H
                 {{gpu::kBindingControlPoints, kStorage}, &b.controlPoints},
                 {{gpu::kBindingStrands, kStorage}, &b.strands},
                 {{gpu::kBindingStrandRoots, kStorage}, &b.roots},
+                {{gpu::kBindingExplicitOffsets, kStorage}, &b.explicitOffsets},
                 {{gpu::kBindingFrames, kStorage}, &b.frames},
                 {{gpu::kBindingStrandPoints, kStorage}, &b.strandPoints},
             },

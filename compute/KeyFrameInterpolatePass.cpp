@@ -15,50 +15,60 @@ namespace {
 
 constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 
-constexpr std::array<engine::BufferBinding, 4> kSlots{{
+constexpr std::array<engine::BufferBinding, 5> kSlots{{
+    {gpu::kBindingKeyPatch, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},
     {gpu::kBindingKeyTransitions, kStorage},
-    {gpu::kBindingKeyFrom, kStorage},
-    {gpu::kBindingKeyTo, kStorage},
-    {gpu::kBindingKeyOut, kStorage},
+    {gpu::kBindingKeyNodes, kStorage},
+    {gpu::kBindingKeyControlPoints, kStorage},
+    {gpu::kBindingKeyWisps, kStorage},
 }};
 
-std::uint32_t checkedCount(const engine::Buffer& transitions, std::uint32_t transitionCount,
-                           const engine::Buffer& from, const engine::Buffer& to, const engine::Buffer& out) {
-  const VkDeviceSize needed = VkDeviceSize{transitionCount} * sizeof(gpu::KeyTransitionGpu);
-  if (transitions.size() < needed)
-    throw std::invalid_argument("key-frame interpolation: '" + transitions.name() + "' holds " +
-                                std::to_string(transitions.size()) + " bytes, expected at least " +
-                                std::to_string(needed) + " for " + std::to_string(transitionCount) +
-                                " transitions");
-  if (from.size() != to.size() || out.size() != from.size())
-    throw std::invalid_argument("key-frame interpolation: node buffers '" + from.name() + "' (" +
-                                std::to_string(from.size()) + " bytes), '" + to.name() + "' (" +
-                                std::to_string(to.size()) + "), '" + out.name() + "' (" +
-                                std::to_string(out.size()) + ") must have the same size");
-  return transitionCount;
+const KeyFrameBuffers& checked(const KeyFrameBuffers& b, std::uint32_t tracks, std::uint32_t transitions,
+                               std::uint32_t nodesPerKey) {
+  const auto need = [](const engine::Buffer* buffer, const char* role, VkDeviceSize bytes) {
+    if (!buffer) throw std::invalid_argument(std::string("key-frame interpolation: no ") + role + " buffer");
+    if (buffer->size() < bytes)
+      throw std::invalid_argument("key-frame interpolation: '" + buffer->name() + "' (" + role + ") holds " +
+                                  std::to_string(buffer->size()) + " bytes, expected at least " +
+                                  std::to_string(bytes));
+  };
+  need(b.patch, "scalp patch", sizeof(gpu::ScalpPatchGpu));
+  need(b.transitions, "transitions", VkDeviceSize{transitions} * tracks * sizeof(gpu::KeyTransitionGpu));
+  need(b.keyNodes, "key nodes", VkDeviceSize{transitions + 1} * nodesPerKey * sizeof(gpu::ControlPointGpu));
+  need(b.controlPoints, "control points", VkDeviceSize{nodesPerKey} * sizeof(gpu::ControlPointGpu));
+  need(b.wisps, "wisps", VkDeviceSize{tracks} * sizeof(gpu::WispGpu));
+  return b;
 }
 
 } // namespace
 
-KeyFrameInterpolatePass::KeyFrameInterpolatePass(const engine::Context& context, const engine::Buffer& transitions,
-                                                 std::uint32_t transitionCount, const engine::Buffer& from,
-                                                 const engine::Buffer& to, const engine::Buffer& out)
-    : mTransitionCount(checkedCount(transitions, transitionCount, from, to, out)),
+KeyFrameInterpolatePass::KeyFrameInterpolatePass(const engine::Context& context, const KeyFrameBuffers& buffers,
+                                                 std::uint32_t trackCount, std::uint32_t transitionCount,
+                                                 std::uint32_t nodesPerKey)
+    : mTrackCount(trackCount),
+      mTransitionCount(transitionCount),
+      mNodesPerKey(nodesPerKey),
       mPass(context, keyframe_interpolate_comp_spv,
             std::initializer_list<engine::BoundBuffer>{
-                {kSlots[0], &transitions},
-                {kSlots[1], &from},
-                {kSlots[2], &to},
-                {kSlots[3], &out},
+                {kSlots[0], checked(buffers, trackCount, transitionCount, nodesPerKey).patch},
+                {kSlots[1], buffers.transitions},
+                {kSlots[2], buffers.keyNodes},
+                {kSlots[3], buffers.controlPoints},
+                {kSlots[4], buffers.wisps},
             },
             sizeof(gpu::KeyFramePush)) {}
 
-void KeyFrameInterpolatePass::record(VkCommandBuffer cmd, float t, float seconds) const {
+void KeyFrameInterpolatePass::record(VkCommandBuffer cmd, std::uint32_t transition, float t, float seconds) const {
+  if (transition >= mTransitionCount)
+    throw std::out_of_range("key-frame interpolation: transition " + std::to_string(transition) + " of " +
+                            std::to_string(mTransitionCount));
   gpu::KeyFramePush push{};
-  push.transitionCount = mTransitionCount;
+  push.trackCount = mTrackCount;
+  push.transition = transition;
+  push.nodesPerKey = mNodesPerKey;
   push.t = t;
   push.seconds = seconds;
-  mPass.dispatch(cmd, mTransitionCount, push);
+  mPass.dispatch(cmd, mTrackCount, push);
 }
 
 } // namespace hs::compute

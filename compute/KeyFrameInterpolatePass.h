@@ -1,7 +1,8 @@
 // Key-frame in-betweens on the GPU (keyframe_interpolate.comp, §4.2.3-4.2.4): one invocation per
-// matched wisp moves its nodes from key A toward key B with per-axis slow-in/slow-out and the drag
-// noise. The buffers belong to the caller (the timeline); the pass owns its pipeline and
-// descriptor set over them, and record() only records, so the caller places every barrier.
+// track moves its nodes from key A toward key B with per-axis slow-in/slow-out and the drag noise,
+// writing the hair's skeleton control points and every wisp's root (u,v). The buffers belong to
+// the caller (KeyFramePlayer); the pass owns its pipeline and descriptor set over them, and
+// record() only records, so the caller places every barrier.
 #pragma once
 
 #include <cstdint>
@@ -16,24 +17,33 @@ class Buffer;
 
 namespace hs::compute {
 
+struct KeyFrameBuffers {
+  const engine::Buffer* patch = nullptr;         // uniform ScalpPatchGpu
+  const engine::Buffer* transitions = nullptr;   // KeyTransitionGpu[transitionCount * trackCount]
+  const engine::Buffer* keyNodes = nullptr;      // ControlPointGpu[(transitionCount + 1) * nodesPerKey]
+  const engine::Buffer* controlPoints = nullptr; // ControlPointGpu[>= nodesPerKey], written
+  const engine::Buffer* wisps = nullptr;         // WispGpu[>= trackCount], rootUV written
+};
+
 class KeyFrameInterpolatePass {
 public:
-  // `transitions`: transitionCount gpu::KeyTransitionGpu; `from`/`to`: vec4 nodes at key A and B
-  // (w = along at A); `out`: vec4 nodes written by record(). Every buffer must outlive the pass.
-  // Throws std::invalid_argument if `transitions` holds fewer than transitionCount entries or the
-  // node buffers differ in size.
-  KeyFrameInterpolatePass(const engine::Context& context, const engine::Buffer& transitions,
-                          std::uint32_t transitionCount, const engine::Buffer& from, const engine::Buffer& to,
-                          const engine::Buffer& out);
+  // Every buffer must outlive the pass. Throws std::invalid_argument naming the buffer if one is
+  // missing or smaller than the counts need.
+  KeyFrameInterpolatePass(const engine::Context& context, const KeyFrameBuffers& buffers, std::uint32_t trackCount,
+                          std::uint32_t transitionCount, std::uint32_t nodesPerKey);
 
-  // The in-between at fraction t of the transition (0 = key A, 1 = key B); `seconds` is the
-  // timeline time the drag noise is evaluated at.
-  void record(VkCommandBuffer cmd, float t, float seconds) const;
+  // The in-between at fraction t of transition `transition` (0 = its key A, 1 = key B);
+  // `seconds` is the timeline time the drag noise is evaluated at. Throws std::out_of_range for a
+  // transition past the last.
+  void record(VkCommandBuffer cmd, std::uint32_t transition, float t, float seconds) const;
 
+  std::uint32_t trackCount() const { return mTrackCount; }
   std::uint32_t transitionCount() const { return mTransitionCount; }
 
 private:
+  std::uint32_t mTrackCount;
   std::uint32_t mTransitionCount;
+  std::uint32_t mNodesPerKey;
   ComputePass mPass;
 };
 

@@ -12,6 +12,7 @@
 
 #include "Head.h"
 #include "MeshDistanceGrid.h"
+#include "UpAxis.h"
 
 namespace hs::compute {
 namespace {
@@ -192,9 +193,12 @@ private:
 
 class ObjHead final : public Head {
 public:
-  ObjHead(const std::string& fileName, ObjData data, float scale) {
+  ObjHead(const std::string& fileName, ObjData data, float scale, glm::vec3 up) {
     for (glm::vec3& p : data.positions) {
-      p *= scale;
+      p = toYUp(p * scale, up);
+    }
+    for (glm::vec3& n : data.normals) {
+      n = toYUp(n, up);
     }
     // Only referenced vertices count (stray ones would skew the bounds and the skull estimate).
     std::vector<std::int64_t> compact(data.positions.size(), -1);
@@ -306,7 +310,23 @@ private:
 
 } // namespace
 
-std::unique_ptr<Head> loadObjHead(const std::filesystem::path& path, float scale) {
+std::unique_ptr<Head> makeMeshHead(const std::string& fileName, std::vector<glm::vec3> positions,
+                                   std::vector<std::uint32_t> triangles, float scale, glm::vec3 up) {
+  if (!(scale > 0.0f) || !std::isfinite(scale)) {
+    throw HeadError(fileName + ": expected a positive finite scale, got " + std::to_string(scale));
+  }
+  if (triangles.empty()) {
+    throw HeadError(fileName + ": no faces");
+  }
+  if (!isAxis(up)) throw HeadError(fileName + ": expected an up axis (+-x, +-y or +-z)");
+  ObjData data;
+  data.positions = std::move(positions);
+  data.cornerPositions = std::move(triangles);
+  data.cornerNormals.assign(data.cornerPositions.size(), -1);
+  return std::make_unique<ObjHead>(fileName, std::move(data), scale, up);
+}
+
+std::unique_ptr<Head> loadObjHead(const std::filesystem::path& path, float scale, glm::vec3 up) {
   const std::string fileName = path.filename().string();
   if (!(scale > 0.0f) || !std::isfinite(scale)) {
     throw HeadError(fileName + ": expected a positive finite scale, got " + std::to_string(scale));
@@ -315,8 +335,9 @@ std::unique_ptr<Head> loadObjHead(const std::filesystem::path& path, float scale
   if (!in) {
     throw HeadError(path.string() + ": cannot open the head file (does it exist and is it readable?)");
   }
+  if (!isAxis(up)) throw HeadError(fileName + ": expected an up axis (+-x, +-y or +-z)");
   ObjData data = ObjParser(path.string(), in).parse();
-  return std::make_unique<ObjHead>(fileName, std::move(data), scale);
+  return std::make_unique<ObjHead>(fileName, std::move(data), scale, up);
 }
 
 } // namespace hs::compute

@@ -8,7 +8,8 @@
 namespace hs::compute {
 
 std::unique_ptr<Head> loadHead(const HeadDesc& desc) {
-  if (desc.kind == HeadDesc::Kind::Obj) return loadObjHead(desc.path, desc.scale);
+  if (desc.kind == HeadDesc::Kind::Obj) return loadObjHead(desc.path, desc.scale, desc.up);
+  if (desc.kind == HeadDesc::Kind::Ply) return loadPlyHead(desc.path, desc.scale, desc.up);
   return makeProceduralHead();
 }
 
@@ -20,16 +21,15 @@ FormationSettings formationSettings(const Scene& scene) {
   return settings;
 }
 
-PreparedScene prepareScene(const Scene& scene, const std::string& sourceName) {
-  std::unique_ptr<Head> head = loadHead(scene.head);
-  ScalpPatch patch = ScalpPatch::fit(*head, scene.head.scalp);
-  const StrokeCapture capture(*head, patch, scene.style, scene.capture);
+namespace {
 
+std::vector<CapturedWisp> captureWisps(const std::vector<WispDesc>& descs, const StrokeCapture& capture,
+                                       const ScalpPatch& patch, const Head& head, const std::string& prefix) {
   std::vector<CapturedWisp> wisps;
-  wisps.reserve(scene.wisps.size());
-  for (std::size_t i = 0; i < scene.wisps.size(); ++i) {
-    const WispDesc& desc = scene.wisps[i];
-    const std::string where = sourceName + ": wisps[" + std::to_string(i) + "]";
+  wisps.reserve(descs.size());
+  for (std::size_t i = 0; i < descs.size(); ++i) {
+    const WispDesc& desc = descs[i];
+    const std::string where = prefix + "wisps[" + std::to_string(i) + "]";
     if (desc.stroke) {
       try {
         wisps.push_back(capture.capture(*desc.stroke));
@@ -45,26 +45,71 @@ PreparedScene prepareScene(const Scene& scene, const std::string& sourceName) {
     // The root lives on the patch (§3.1): snap the first point onto it.
     const glm::vec3 onPatch = patch.position(wisp.rootUV);
     const float distance = glm::length(onPatch - wisp.points.front().position);
-    if (!std::isfinite(distance) || distance > 0.25f * head->skull().radius)
+    // An imported wisp's root was checked against the head itself on import; the patch only gives it
+    // its (u,v) and the normal its frames start from.
+    if (!std::isfinite(distance) || (!desc.imitators && distance > 0.25f * head.skull().radius))
       throw SceneError(where + ".controlPoints[0]: the root is " + std::to_string(distance) +
                        " scene units from the scalp patch; a root must lie on the scalp");
-    wisp.points.front().position = onPatch;
+    if (!desc.imitators) wisp.points.front().position = onPatch;
     wisps.push_back(std::move(wisp));
   }
+  return wisps;
+}
 
-  std::vector<WispInput> inputs;
-  inputs.reserve(wisps.size());
-  for (std::size_t i = 0; i < wisps.size(); ++i) {
-    const WispDesc& d = scene.wisps[i];
-    inputs.push_back({&wisps[i], WispStyle{d.strandCount, d.thicknessRoot, d.thicknessTip, d.thicknessJitter, d.seed}});
-  }
+WispStyle styleOf(const WispDesc& d) {
+  return WispStyle{d.strandCount, d.thicknessRoot, d.thicknessTip, d.thicknessJitter, d.seed};
+}
+
+} // namespace
+
+PreparedScene prepareScene(const Scene& scene, const std::string& sourceName) {
+  std::unique_ptr<Head> head = loadHead(scene.head);
+  ScalpPatch patch = ScalpPatch::fit(*head, scene.head.scalp);
+  const StrokeCapture capture(*head, patch, scene.style, scene.capture);
+
+  std::vector<CapturedWisp> wisps = captureWisps(scene.wisps, capture, patch, *head, sourceName + ": ");
   HairLayout layout;
+  std::optional<KeyFrameTimeline> keyFrames;
   try {
-    layout = buildHairLayout(inputs, formationSettings(scene));
+    if (scene.keyFrames.enabled()) {
+      if (scene.physics.fullStrands)
+        throw SceneError(sourceName + ": physics.fullStrands: key-frame scenes simulate their skeletons only");
+      const std::vector<std::vector<WispDesc>> keyDescs = resolveKeyFrames(scene, sourceName);
+      std::vector<std::vector<KeyedWisp>> keys(keyDescs.size());
+      for (std::size_t k = 0; k < keyDescs.size(); ++k) {
+        std::vector<CapturedWisp> captured =
+            k == 0 ? wisps
+                   : captureWisps(keyDescs[k], capture, patch, *head, sourceName + ": key " + std::to_string(k) + ": ");
+        for (std::size_t i = 0; i < captured.size(); ++i)
+          keys[k].push_back({std::move(captured[i]), styleOf(keyDescs[k][i])});
+      }
+      std::vector<std::uint32_t> inbetweens;
+      for (const KeyFrameDesc& k : scene.keyFrames.keys) inbetweens.push_back(k.inbetweens);
+      KeyFrameSetup setup = buildKeyFrameTimeline(keys, inbetweens, scene.keyFrames.dragNoise, scene.keyFrames.seed,
+                                                  scene.keyFrames.matchDistance, formationSettings(scene));
+      wisps = std::move(setup.restWisps);
+      layout = std::move(setup.layout);
+      keyFrames = std::move(setup.timeline);
+    } else {
+      std::vector<WispInput> inputs;
+      inputs.reserve(wisps.size());
+      for (std::size_t i = 0; i < wisps.size(); ++i) {
+        inputs.push_back({&wisps[i], styleOf(scene.wisps[i])});
+        if (const auto& imitators = scene.wisps[i].imitators) {
+          inputs.back().explicitStrands = true;
+          inputs.back().imitators = *imitators;
+          inputs.back().rootNormal = patch.normal(wisps[i].rootUV);
+        }
+      }
+      layout = buildHairLayout(inputs, formationSettings(scene));
+    }
   } catch (const LayoutError& e) {
     throw SceneError(sourceName + ": " + e.what());
+  } catch (const std::invalid_argument& e) {
+    throw SceneError(sourceName + ": keyFrames: " + e.what());
   }
-  PreparedScene prepared{std::move(head), std::move(patch), std::move(wisps), std::move(layout), nullptr, {}, {}};
+  PreparedScene prepared{std::move(head), std::move(patch), std::move(wisps), std::move(layout), nullptr, {}, {},
+                         std::move(keyFrames)};
   try {
     prepared.distance = std::make_unique<HeadDistanceField>(*prepared.head, static_cast<int>(scene.physics.distanceResolution));
   } catch (const std::invalid_argument& e) {

@@ -1,15 +1,18 @@
 // A scene made ready for the GPU: its head loaded, the scalp patch fitted, every raw stroke replayed
 // through StrokeCapture (the same code the live app runs under the pen), and the wisps packed into
-// a HairLayout.
+// a HairLayout. A scene with key frames captures every key and follows its wisps as tracks
+// (KeyFrameTimeline): the layout then holds one wisp per track, shown as it is at key 0.
 #pragma once
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "HairLayout.h"
 #include "HeadDistanceField.h"
 #include "Head.h"
+#include "KeyFrameTimeline.h"
 #include "ScalpPatch.h"
 #include "Scene.h"
 #include "StrokeCapture.h"
@@ -24,6 +27,7 @@ struct PreparedScene {
   std::unique_ptr<HeadDistanceField> distance;   // the head's signed distance, sampled for the GPU
   gpu::GridGpu forceGrid{};                      // the GSFS grid around the head
   std::vector<gpu::ForceSegmentGpu> forceSegments; // every force stroke, lifted and cut at cell walls
+  std::optional<KeyFrameTimeline> keyFrames;      // set when the scene has key frames
 };
 
 std::unique_ptr<Head> loadHead(const HeadDesc& desc);

@@ -32,10 +32,11 @@ public:
 };
 
 struct HeadDesc {
-  enum class Kind { Builtin, Obj };
+  enum class Kind { Builtin, Obj, Ply };
   Kind kind = Kind::Builtin;
-  std::filesystem::path path; // OBJ file, relative paths resolved against the scene's folder
+  std::filesystem::path path; // OBJ or PLY file, relative paths resolved against the scene's folder
   float scale = 1.0f;
+  glm::vec3 up{0.0f, 1.0f, 0.0f}; // the file's up axis (+-x, +-y or +-z), turned to +y on loading
   ScalpFitOptions scalp;
 };
 
@@ -45,6 +46,10 @@ struct WispDesc {
   std::optional<Stroke> stroke;
   std::vector<CapturedPoint> controlPoints;
   std::optional<glm::vec2> rootUV;
+  // An imported wisp (with controlPoints): its other strands as given, root first, scene units. When
+  // present (even empty) every strand of the wisp keeps its exact points at rest and follows the
+  // skeleton; strandCount is 1 + imitators->size() (docs/import.md).
+  std::optional<std::vector<std::vector<glm::vec3>>> imitators;
 
   std::uint32_t strandCount = 100;  // n_i, skeleton included
   float thicknessRoot = 0.0012f;    // strand width at the root, scene units
@@ -90,6 +95,39 @@ struct ForceStrokeDesc {
   float duration = 1.0f;      // a gust fades out linearly over this time; <= 0: a steady wind
 };
 
+// Key-frame animation (§4.2). Key 0 is the scene's `wisps`; every later key is either a whole new
+// hairstyle (`wisps`) or the previous key with some wisps re-sketched, removed or added, applied in
+// that order (indices refer to the previous key's wisps).
+struct WispEdit {
+  std::uint32_t wisp = 0; // index into the previous key's wisps
+  WispDesc with;
+};
+
+inline constexpr std::uint32_t kMaxInbetweens = 10000;     // n_ib of one transition
+inline constexpr std::uint64_t kMaxTimelineFrames = 1000000; // over all transitions
+
+struct KeyFrameDesc {
+  std::uint32_t inbetweens = 24; // n_ib: frames between the previous key and this one, [1, kMaxInbetweens]
+  std::optional<std::vector<WispDesc>> wisps; // the whole hairstyle of this key, or:
+  std::vector<WispEdit> replace;              // re-sketched wisps of the previous key
+  std::vector<std::uint32_t> remove;          // wisps of the previous key that shrink away
+  std::vector<WispDesc> add;                  // new wisps, growing out of their roots
+};
+
+struct KeyFrameTimelineDesc {
+  std::vector<KeyFrameDesc> keys; // keys 1, 2, ...; empty: no key-frame animation
+  float dragNoise = 0.004f;       // drag-noise amplitude at the tip, scene units (0: none)
+  std::uint32_t seed = 1;         // drag-noise stream; the same seed replays the same motion
+  // Wisps of consecutive keys whose roots are further apart than this in patch (u,v) are not
+  // matched: one shrinks into its root, the other grows out of its own.
+  float matchDistance = 0.15f;
+  // 0: pure key frames. Above 0, the hybrid: the skeletons are simulated (gravity, GSFS strokes,
+  // head collision) and pulled toward the key-frame path, less firmly the closer this is to 1.
+  float physicsWeight = 0.0f;
+
+  bool enabled() const { return !keys.empty(); }
+};
+
 struct Scene {
   int version = kSceneVersion;
   HeadDesc head;
@@ -101,7 +139,15 @@ struct Scene {
   RenderDesc render;
   PhysicsDesc physics;
   std::vector<ForceStrokeDesc> forceStrokes;
+  KeyFrameTimelineDesc keyFrames;
 };
+
+// The wisps of every key: [0] is scene.wisps, [k] key k with its edits applied. Throws SceneError
+// naming `sourceName` and the key for a key with no wisps or an edit of a wisp the previous key
+// does not have.
+std::vector<std::vector<WispDesc>> resolveKeyFrames(const Scene& scene, const std::string& sourceName);
+// The timeline frame each key lands on: [0] = 0, [k] = [k-1] + keys[k-1].inbetweens + 1.
+std::vector<std::uint64_t> keyFrameStarts(const KeyFrameTimelineDesc& timeline);
 
 // Throws SceneError for anything malformed or out of range. Names in messages use `path` as given.
 // A relative head.path in the file is relative to the file's folder; loadScene returns it joined

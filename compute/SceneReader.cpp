@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "SceneJson.h"
+#include "UpAxis.h"
 #include "hair_shared.h"
 
 namespace hs::compute {
@@ -433,9 +434,24 @@ public:
     return points;
   }
 
+  std::vector<std::vector<glm::vec3>> imitators(const Json& v, const std::string& path) const {
+    const std::string text = "an array of at most " + std::to_string(kMaxStrandsPerWisp - 1) + " strands";
+    if (!v.is_array() || v.size() > kMaxStrandsPerWisp - 1) fail(path, text, describe(v));
+    std::vector<std::vector<glm::vec3>> strands(v.size());
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const std::string strandPath = indexPath(path, i);
+      const Json& s = v[i];
+      if (!s.is_array() || s.size() < 2 || s.size() > gpu::kMaxControlPoints)
+        fail(strandPath, "an array of 2 to " + std::to_string(gpu::kMaxControlPoints) + " points [x,y,z]", describe(s));
+      strands[i].reserve(s.size());
+      for (std::size_t j = 0; j < s.size(); ++j) strands[i].push_back(vector<3>(s[j], indexPath(strandPath, j), anyFinite()));
+    }
+    return strands;
+  }
+
   WispDesc wisp(const Json& v, const std::string& path) const {
     const Fields f = object(v, path, {"strands", "thicknessRoot", "thicknessTip", "thicknessJitter",
-                                      "seed", "rootUV", "stroke", "controlPoints"});
+                                      "seed", "rootUV", "stroke", "controlPoints", "imitators"});
     WispDesc w;
     read(f, "strands", w.strandCount, 1, kMaxStrandsPerWisp);
     read(f, "thicknessRoot", w.thicknessRoot, greaterThan(0));
@@ -452,28 +468,41 @@ public:
       fail(path, "exactly one of \"stroke\" and \"controlPoints\"", "neither");
     if (stroke) w.stroke = this->stroke(*stroke, f.pathOf("stroke"));
     if (points) w.controlPoints = controlPoints(*points, f.pathOf("controlPoints"));
+    if (const Json* im = f.find("imitators")) {
+      if (!points) fail(f.pathOf("imitators"), "imitators only on a wisp given by \"controlPoints\"", "a stroke");
+      w.imitators = imitators(*im, f.pathOf("imitators"));
+      const std::uint64_t strands = 1 + w.imitators->size();
+      if (f.find("strands") && w.strandCount != strands)
+        fail(f.pathOf("strands"), std::to_string(strands) + " (the skeleton and its imitators), or no \"strands\"",
+             std::to_string(w.strandCount));
+      w.strandCount = static_cast<std::uint32_t>(strands);
+    }
     return w;
   }
 
   HeadDesc head(const Json& v, const std::string& path) const {
-    const Fields f = object(v, path, {"kind", "path", "scale", "scalp"});
+    const Fields f = object(v, path, {"kind", "path", "scale", "up", "scalp"});
     HeadDesc h;
     if (const Json* kind = f.find("kind")) {
-      const std::string expected = "\"builtin\" or \"obj\"";
+      const std::string expected = "\"builtin\", \"obj\" or \"ply\"";
       if (!kind->is_string()) fail(f.pathOf("kind"), expected, describe(*kind));
       const auto& k = kind->get_ref<const std::string&>();
       if (k == "builtin") h.kind = HeadDesc::Kind::Builtin;
       else if (k == "obj") h.kind = HeadDesc::Kind::Obj;
+      else if (k == "ply") h.kind = HeadDesc::Kind::Ply;
       else fail(f.pathOf("kind"), expected, describe(*kind));
     }
     if (const Json* p = f.find("path")) {
       if (!p->is_string()) fail(f.pathOf("path"), "a file path string", describe(*p));
       h.path = fs::path(p->get_ref<const std::string&>());
     }
-    if (h.kind == HeadDesc::Kind::Obj && h.path.empty())
-      fail(f.pathOf("path"), "a path to an OBJ file (required when kind is \"obj\")",
+    if (h.kind != HeadDesc::Kind::Builtin && h.path.empty())
+      fail(f.pathOf("path"), "a path to a mesh file (required when kind is \"obj\" or \"ply\")",
            f.find("path") ? describe(*f.find("path")) : "nothing");
     read(f, "scale", h.scale, greaterThan(0));
+    read(f, "up", h.up, anyFinite());
+    if (!isAxis(h.up))
+      fail(f.pathOf("up"), "an axis: [0,1,0], [0,0,1], [1,0,0] or one of them negated", describe(*f.find("up")));
     if (const Json* s = f.find("scalp")) {
       const Fields sf = object(*s, f.pathOf("scalp"),
                                {"lateralDegrees", "sagittalDegrees", "backTiltDegrees", "lift"});
@@ -550,6 +579,62 @@ public:
     return d;
   }
 
+  std::vector<WispDesc> wispList(const Json& v, const std::string& path) const {
+    if (!v.is_array()) fail(path, "an array of wisps", describe(v));
+    std::vector<WispDesc> out;
+    out.reserve(v.size());
+    for (std::size_t i = 0; i < v.size(); ++i) out.push_back(wisp(v[i], indexPath(path, i)));
+    return out;
+  }
+
+  KeyFrameDesc keyFrame(const Json& v, const std::string& path) const {
+    const Fields f = object(v, path, {"inbetweens", "wisps", "replace", "remove", "add"});
+    KeyFrameDesc k;
+    read(f, "inbetweens", k.inbetweens, 1, kMaxInbetweens);
+    if (const Json* w = f.find("wisps")) {
+      if (f.find("replace") || f.find("remove") || f.find("add"))
+        fail(path, "either \"wisps\" (a whole hairstyle) or edits (\"replace\", \"remove\", \"add\")",
+             "both");
+      k.wisps = wispList(*w, f.pathOf("wisps"));
+    }
+    if (const Json* r = f.find("replace")) {
+      const std::string rp = f.pathOf("replace");
+      if (!r->is_array()) fail(rp, "an array of {\"wisp\": index, \"with\": wisp}", describe(*r));
+      for (std::size_t i = 0; i < r->size(); ++i) {
+        const Fields ef = object((*r)[i], indexPath(rp, i), {"wisp", "with"});
+        WispEdit edit;
+        edit.wisp = static_cast<std::uint32_t>(
+            integer(required(ef, "wisp", "the index of a wisp of the previous key"), ef.pathOf("wisp"), 0,
+                    std::numeric_limits<std::uint32_t>::max()));
+        edit.with = wisp(required(ef, "with", "a wisp"), ef.pathOf("with"));
+        k.replace.push_back(std::move(edit));
+      }
+    }
+    if (const Json* r = f.find("remove")) {
+      const std::string rp = f.pathOf("remove");
+      if (!r->is_array()) fail(rp, "an array of wisp indices of the previous key", describe(*r));
+      for (std::size_t i = 0; i < r->size(); ++i)
+        k.remove.push_back(static_cast<std::uint32_t>(
+            integer((*r)[i], indexPath(rp, i), 0, std::numeric_limits<std::uint32_t>::max())));
+    }
+    if (const Json* a = f.find("add")) k.add = wispList(*a, f.pathOf("add"));
+    return k;
+  }
+
+  KeyFrameTimelineDesc keyFrames(const Json& v, const std::string& path) const {
+    const Fields f = object(v, path, {"keys", "dragNoise", "seed", "matchDistance", "physicsWeight"});
+    KeyFrameTimelineDesc t;
+    read(f, "dragNoise", t.dragNoise, atLeast(0));
+    read(f, "seed", t.seed, 0, std::numeric_limits<std::uint32_t>::max());
+    read(f, "matchDistance", t.matchDistance, openClosed(0, 2));
+    read(f, "physicsWeight", t.physicsWeight, closed(0, 1));
+    const std::string kp = f.pathOf("keys");
+    const Json& keys = required(f, "keys", "an array of key frames");
+    if (!keys.is_array()) fail(kp, "an array of key frames", describe(keys));
+    for (std::size_t i = 0; i < keys.size(); ++i) t.keys.push_back(keyFrame(keys[i], indexPath(kp, i)));
+    return t;
+  }
+
   Scene scene(const Json& root) const {
     if (!root.is_object()) fail("", "an object", describe(root));
     // Format and version first: a newer file's new keys should be reported as a version problem.
@@ -572,7 +657,7 @@ public:
            describe(*version) + ", from a newer hairsketch");
     const Fields f = object(root, "", {"format", "version", "head", "style", "capture",
                                        "fuzzinessRadius", "spiralStepDegrees", "render", "wisps",
-                                       "physics", "forceStrokes"});
+                                       "physics", "forceStrokes", "keyFrames"});
 
     Scene s;
     s.version = static_cast<int>(version->get<std::int64_t>());
@@ -609,6 +694,10 @@ public:
       s.forceStrokes.reserve(strokes->size());
       for (std::size_t i = 0; i < strokes->size(); ++i)
         s.forceStrokes.push_back(forceStroke((*strokes)[i], indexPath("forceStrokes", i)));
+    }
+    if (const Json* k = f.find("keyFrames")) {
+      s.keyFrames = keyFrames(*k, "keyFrames");
+      resolveKeyFrames(s, mSource); // a key with no wisps or an edit of a missing wisp, by name
     }
     return s;
   }

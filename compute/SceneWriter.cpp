@@ -105,14 +105,56 @@ Json toJson(const WispDesc& w) {
                             {"fuzziness", jsonNumber(p.fuzziness)}});
     j["controlPoints"] = std::move(points);
   }
+  if (w.imitators) {
+    Json strands = Json::array();
+    for (const std::vector<glm::vec3>& strand : *w.imitators) {
+      Json points = Json::array();
+      for (const glm::vec3& p : strand) points.push_back(jsonVector(p));
+      strands.push_back(std::move(points));
+    }
+    j["imitators"] = std::move(strands);
+  }
   return j;
+}
+
+Json toJson(const KeyFrameTimelineDesc& t) {
+  Json keys = Json::array();
+  for (const KeyFrameDesc& k : t.keys) {
+    Json key{{"inbetweens", k.inbetweens}};
+    if (k.wisps) {
+      Json wisps = Json::array();
+      for (const WispDesc& w : *k.wisps) wisps.push_back(toJson(w));
+      key["wisps"] = std::move(wisps);
+    }
+    // Edits are written when present even alongside "wisps", so validation refuses the pair by name.
+    if (!k.replace.empty()) {
+      Json replace = Json::array();
+      for (const WispEdit& e : k.replace) replace.push_back(Json{{"wisp", e.wisp}, {"with", toJson(e.with)}});
+      key["replace"] = std::move(replace);
+    }
+    if (!k.remove.empty()) key["remove"] = k.remove;
+    if (!k.add.empty()) {
+      Json add = Json::array();
+      for (const WispDesc& w : k.add) add.push_back(toJson(w));
+      key["add"] = std::move(add);
+    }
+    keys.push_back(std::move(key));
+  }
+  return Json{{"dragNoise", jsonNumber(t.dragNoise)},
+              {"seed", t.seed},
+              {"matchDistance", jsonNumber(t.matchDistance)},
+              {"physicsWeight", jsonNumber(t.physicsWeight)},
+              {"keys", std::move(keys)}};
 }
 
 Json toJson(const Scene& s, const fs::path& headPath) {
   const ScalpFitOptions& scalp = s.head.scalp;
-  Json head{{"kind", s.head.kind == HeadDesc::Kind::Obj ? "obj" : "builtin"}};
+  Json head{{"kind", s.head.kind == HeadDesc::Kind::Obj   ? "obj"
+                    : s.head.kind == HeadDesc::Kind::Ply ? "ply"
+                                                         : "builtin"}};
   if (!headPath.empty()) head["path"] = headPath.generic_string();
   head["scale"] = jsonNumber(s.head.scale);
+  head["up"] = jsonVector(s.head.up);
   head["scalp"] = Json{{"lateralDegrees", jsonNumber(scalp.lateralDegrees)},
                        {"sagittalDegrees", jsonNumber(scalp.sagittalDegrees)},
                        {"backTiltDegrees", jsonNumber(scalp.backTiltDegrees)},
@@ -124,7 +166,7 @@ Json toJson(const Scene& s, const fs::path& headPath) {
   for (const ForceStrokeDesc& f : s.forceStrokes) forceStrokes.push_back(toJson(f));
 
   const RenderDesc& r = s.render;
-  return Json{
+  Json document{
       {"format", kSceneFormatName},
       {"version", s.version},
       {"head", std::move(head)},
@@ -150,6 +192,8 @@ Json toJson(const Scene& s, const fs::path& headPath) {
       {"wisps", std::move(wisps)},
       {"physics", toJson(s.physics)},
       {"forceStrokes", std::move(forceStrokes)}};
+  if (s.keyFrames.enabled()) document["keyFrames"] = toJson(s.keyFrames);
+  return document;
 }
 
 // Containers go on one line when they fit in kLineWidth columns (a stroke sample, a vector, a

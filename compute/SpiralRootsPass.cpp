@@ -18,6 +18,7 @@ SpiralRootsPass::SpiralRootsPass(const engine::Context& context, const HairBuffe
                 {{gpu::kBindingControlPoints, kStorage}, &b.controlPoints},
                 {{gpu::kBindingStrands, kStorage}, &b.strands},
                 {{gpu::kBindingStrandRoots, kStorage}, &b.roots},
+                {{gpu::kBindingExplicitOffsets, kStorage}, &b.explicitOffsets},
             },
             sizeof(gpu::FormationPush)),
       mCount(b.strandCount) {}

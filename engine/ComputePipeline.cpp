@@ -36,7 +36,8 @@ VkDescriptorSetLayout createSetLayout(const Context& context, std::span<const Bu
 }
 
 ComputePipeline::ComputePipeline(const Context& context, std::span<const std::uint32_t> spirv,
-                                 std::span<const BufferBinding> bindings, std::uint32_t pushConstantBytes)
+                                 std::span<const BufferBinding> bindings, std::uint32_t pushConstantBytes,
+                                 std::span<const std::uint32_t> specialization)
     : mContext(&context), mBindings(bindings.begin(), bindings.end()) {
   mSetLayout = createSetLayout(context, bindings, VK_SHADER_STAGE_COMPUTE_BIT);
 
@@ -54,10 +55,30 @@ ComputePipeline::ComputePipeline(const Context& context, std::span<const std::ui
   info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
   info.stage.module = module;
   info.stage.pName = "main";
+  std::vector<VkSpecializationMapEntry> entries;
+  for (std::uint32_t i = 0; i < specialization.size(); ++i)
+    entries.push_back({i, i * static_cast<std::uint32_t>(sizeof(std::uint32_t)), sizeof(std::uint32_t)});
+  const VkSpecializationInfo specializationInfo{static_cast<std::uint32_t>(entries.size()), entries.data(),
+                                                specialization.size_bytes(), specialization.data()};
+  if (!specialization.empty()) info.stage.pSpecializationInfo = &specializationInfo;
   info.layout = mLayout;
   const VkResult result = vkCreateComputePipelines(context.device(), VK_NULL_HANDLE, 1, &info, nullptr, &mPipeline);
   vkDestroyShaderModule(context.device(), module, nullptr);
   check(result, "vkCreateComputePipelines");
+}
+
+bool declaresSpecConstant(std::span<const std::uint32_t> spirv, std::uint32_t id) {
+  constexpr std::uint32_t kOpDecorate = 71, kDecorationSpecId = 1;
+  // Instructions start after the 5-word header; each gives its word count in the high half-word.
+  for (std::size_t i = 5; i < spirv.size();) {
+    const std::uint32_t words = spirv[i] >> 16, opcode = spirv[i] & 0xffffu;
+    if (words == 0) break;
+    if (opcode == kOpDecorate && words >= 4 && i + 3 < spirv.size() && spirv[i + 2] == kDecorationSpecId &&
+        spirv[i + 3] == id)
+      return true;
+    i += words;
+  }
+  return false;
 }
 
 ComputePipeline::ComputePipeline(ComputePipeline&& other) noexcept

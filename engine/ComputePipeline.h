@@ -22,10 +22,12 @@ VkShaderModule createShaderModule(const Context& context, std::span<const std::u
 VkDescriptorSetLayout createSetLayout(const Context& context, std::span<const BufferBinding> bindings,
                                       VkShaderStageFlags stages);
 
+// `specialization` holds the values of the shader's specialization constants 0, 1, ... (32-bit).
 class ComputePipeline {
 public:
   ComputePipeline(const Context& context, std::span<const std::uint32_t> spirv,
-                  std::span<const BufferBinding> bindings, std::uint32_t pushConstantBytes);
+                  std::span<const BufferBinding> bindings, std::uint32_t pushConstantBytes,
+                  std::span<const std::uint32_t> specialization = {});
   ~ComputePipeline();
   ComputePipeline(ComputePipeline&& other) noexcept;
   ComputePipeline& operator=(ComputePipeline&&) = delete;
@@ -44,6 +46,10 @@ private:
   VkPipelineLayout mLayout = VK_NULL_HANDLE;
   VkPipeline mPipeline = VK_NULL_HANDLE;
 };
+
+// Whether `spirv` decorates some constant with SpecId `id` (a specialization constant the pipeline
+// can set, such as a workgroup size declared with local_size_x_id).
+bool declaresSpecConstant(std::span<const std::uint32_t> spirv, std::uint32_t id);
 
 constexpr std::uint32_t divideRoundUp(std::uint32_t n, std::uint32_t d) { return (n + d - 1) / d; }
 

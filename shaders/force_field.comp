@@ -10,7 +10,7 @@
 // CPU twin: compute/reference/ForceFieldReference.cpp, forceField().
 #include "hair_shared.h"
 
-layout(local_size_x = kWorkgroupSize) in;
+layout(local_size_x = kWorkgroupSize, local_size_x_id = 0) in; // size: ComputePass::setWorkgroupSize
 layout(push_constant) uniform Push { ForceFieldPush push; };
 
 layout(std140, set = 0, binding = kBindingFieldGrid) uniform FieldGridBlock { GridGpu fieldGrid; };

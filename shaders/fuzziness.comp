@@ -3,7 +3,8 @@
 // Fuzziness (§3.5, Fig. 5): each imitator control point after the root moves to a random point
 // inside a sphere of radius fuzziness * fuzzinessRadius, uniform in volume. The random stream is a
 // hash of (wisp seed, imitator index, point index), so a strand never flickers between frames or
-// runs. The skeleton strand is never perturbed. One strand per invocation.
+// runs. The skeleton strand and explicit (imported) strands are never perturbed. One strand per
+// invocation.
 #define HS_USE_STRAND_POINTS
 #include "formation_bindings.glsl"
 #include "hash.glsl"
@@ -12,7 +13,7 @@ void main() {
   uint index = gl_GlobalInvocationID.x;
   if (index >= push.count) return;
   StrandGpu strand = strands[index];
-  if (strand.imitatorIndex == 0u) return;
+  if (strand.imitatorIndex == 0u || (strand.flags & kStrandExplicit) != 0u) return;
   WispGpu wisp = wisps[strand.wisp];
   uint first = wisp.firstControlPoint;
 

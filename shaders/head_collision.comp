@@ -5,7 +5,7 @@
 // outside. One strand per invocation; points are read and written straight in the buffer.
 #include "hair_shared.h"
 
-layout(local_size_x = kWorkgroupSize) in;
+layout(local_size_x = kWorkgroupSize, local_size_x_id = 0) in; // size: ComputePass::setWorkgroupSize
 layout(push_constant) uniform Push { CollisionPush push; };
 
 layout(std430, set = 0, binding = kBindingCollisionStrands) readonly buffer StrandBuffer { StrandGpu strands[]; };

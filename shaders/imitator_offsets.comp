@@ -4,9 +4,12 @@
 // its offset; it is expressed in the skeleton's root frame, carried along the strand in the
 // skeleton's frames, and scaled by the closeness at each control point relative to the root's
 // (constant closeness keeps the offset distance; rising closeness fans the wisp out, Fig. 2a-c).
-// Widths taper from root to tip. One strand per invocation.
+// Widths taper from root to tip. An explicit (imported) strand instead places each point from its
+// stored offset in the frame of the skeleton control point it follows (hair_shared.h), so it keeps
+// its exact shape at rest and follows the skeleton when it moves. One strand per invocation.
 #define HS_USE_FRAMES
 #define HS_USE_STRAND_POINTS
+#define HS_USE_EXPLICIT_OFFSETS
 #include "formation_bindings.glsl"
 
 void main() {
@@ -18,6 +21,20 @@ void main() {
   uint count = wisp.controlPointCount;
 
   vec3 rootPosition = roots[index].position.xyz;
+  if ((strand.flags & kStrandExplicit) != 0u) {
+    uint n = strand.pointCount;
+    float invLastExplicit = n > 1u ? 1.0 / float(n - 1u) : 0.0;
+    for (uint j = 0u; j < n; ++j) {
+      vec4 o = explicitOffsets[strand.firstPoint + j];
+      uint s = min(uint(o.w), count - 1u);
+      FrameGpu frame = frames[first + s];
+      vec3 carried = o.x * frame.normal.xyz + o.y * frame.binormal.xyz + o.z * frame.tangent.xyz;
+      vec3 position = j == 0u ? rootPosition : controlPoints[first + s].position.xyz + carried;
+      float width = mix(wisp.thicknessRoot, wisp.thicknessTip, float(j) * invLastExplicit) * strand.thicknessScale;
+      strandPoints[strand.firstPoint + j] = vec4(position, width);
+    }
+    return;
+  }
   vec3 offset = rootPosition - roots[wisp.firstStrand].position.xyz;
   FrameGpu rootFrame = frames[first];
   float alongNormal = dot(offset, rootFrame.normal.xyz);

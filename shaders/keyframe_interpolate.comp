@@ -1,10 +1,12 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_control_flow_attributes : require
-// Key-frame in-betweens (§4.2.3-4.2.4): every node of a matched wisp moves from its position at key
-// A toward key B by the eased fraction of its axis (slow-in/slow-out only where the direction
-// reverses at that key), plus the drag noise, faded to zero on both keys so each key plays back as
-// sketched. One transition (wisp) per invocation.
+// Key-frame in-betweens (§4.2.3-4.2.4): every node of a track moves from its place at key A toward
+// key B by the eased fraction of its axis (slow-in/slow-out only where the direction reverses at
+// that key), plus the drag noise, faded to zero on both keys so each key plays back as sketched.
+// The root moves in patch (u,v), so it stays on the scalp; closeness and fuzziness follow the
+// root's fraction. Writes the hair's skeleton control points and each wisp's root (u,v), which the
+// formation passes then read. One track per invocation.
 //
 // CPU twin: compute/reference/KeyFrameReference.cpp, interpolateKeyFrames().
 #include "keyframe_shared.h"
@@ -14,27 +16,48 @@
 layout(local_size_x = kWorkgroupSize) in;
 layout(push_constant) uniform Push { KeyFramePush push; };
 
+layout(std140, set = 0, binding = kBindingKeyPatch) uniform PatchBlock { ScalpPatchGpu scalp; } uScalp;
 layout(std430, set = 0, binding = kBindingKeyTransitions) readonly buffer Transitions { KeyTransitionGpu transitions[]; };
-layout(std430, set = 0, binding = kBindingKeyFrom) readonly buffer KeyFrom { vec4 keyFrom[]; };
-layout(std430, set = 0, binding = kBindingKeyTo) readonly buffer KeyTo { vec4 keyTo[]; };
-layout(std430, set = 0, binding = kBindingKeyOut) writeonly buffer KeyOut { vec4 keyOut[]; };
+layout(std430, set = 0, binding = kBindingKeyNodes) readonly buffer KeyNodes { ControlPointGpu keyNodes[]; };
+layout(std430, set = 0, binding = kBindingKeyControlPoints) writeonly buffer ControlPoints { ControlPointGpu controlPoints[]; };
+layout(std430, set = 0, binding = kBindingKeyWisps) buffer Wisps { WispGpu wisps[]; };
+
+#include "scalp_patch.glsl"
 
 bool maskBit(uint mask, uint axis) { return ((mask >> axis) & 1u) != 0u; }
 
+// a (1 - f) + b f: exactly a at f = 0 and exactly b at f = 1.
+vec3 blend(vec3 a, vec3 b, vec3 f) { return a * (vec3(1.0) - f) + b * f; }
+
 void main() {
-  uint wisp = gl_GlobalInvocationID.x;
-  if (wisp >= push.transitionCount) return;
-  KeyTransitionGpu k = transitions[wisp];
+  uint track = gl_GlobalInvocationID.x;
+  if (track >= push.trackCount) return;
+  KeyTransitionGpu k = transitions[push.transition * push.trackCount + track];
   vec3 f = vec3(easedFraction(push.t, maskBit(k.easeStartMask, 0u), maskBit(k.easeEndMask, 0u)),
                 easedFraction(push.t, maskBit(k.easeStartMask, 1u), maskBit(k.easeEndMask, 1u)),
                 easedFraction(push.t, maskBit(k.easeStartMask, 2u), maskBit(k.easeEndMask, 2u)));
+  float fRoot = easedFraction(push.t, k.easeStartMask != 0u, k.easeEndMask != 0u);
+  vec2 uv = k.rootUV.xy * (1.0 - fRoot) + k.rootUV.zw * fRoot;
+  bool rootMoves = k.rootUV.xy != k.rootUV.zw;
+  wisps[track].rootUV = uv;
   float fade = keyFade(push.t);
+  uint baseA = push.transition * push.nodesPerKey + k.firstNode;
+  uint baseB = baseA + push.nodesPerKey;
   for (uint j = 0u; j < k.nodeCount; ++j) {
-    uint node = k.firstNode + j;
-    vec4 a = keyFrom[node];
-    vec3 b = keyTo[node].xyz;
-    vec3 p = a.xyz + (b - a.xyz) * f;
-    p += dragNoise(k.seed, wisp, a.w, push.seconds, k.noiseAmplitude) * fade;
-    keyOut[node] = vec4(p, a.w);
+    ControlPointGpu a = keyNodes[baseA + j];
+    ControlPointGpu b = keyNodes[baseB + j];
+    vec3 p = blend(a.position.xyz, b.position.xyz, f);
+    if (j == 0u && rootMoves) {
+      vec3 dPdu, dPdv;
+      evaluatePatch(uv, p, dPdu, dPdv);
+    }
+    p += dragNoise(k.seed, track, a.position.w, push.seconds, k.noiseAmplitude) * fade;
+    ControlPointGpu c;
+    c.position = vec4(p, 1.0);
+    c.closeness = a.closeness * (1.0 - fRoot) + b.closeness * fRoot;
+    c.fuzziness = a.fuzziness * (1.0 - fRoot) + b.fuzziness * fRoot;
+    c.pad0 = 0.0;
+    c.pad1 = 0.0;
+    controlPoints[k.firstNode + j] = c;
   }
 }

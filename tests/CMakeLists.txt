@@ -21,3 +21,7 @@ gtest_discover_tests(hs_gpu_tests PROPERTIES LABELS gpu DISCOVERY_TIMEOUT 60)
 add_test(NAME cli.commands
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:hairsketch> ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 set_tests_properties(cli.commands PROPERTIES LABELS cli TIMEOUT 300)
+
+# `hairsketch bench --quick`: well-formed table, JSON, CSV and plot with every pass timed (not timed itself).
+add_test(NAME cli.bench COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_test.sh $<TARGET_FILE:hairsketch>)
+set_tests_properties(cli.bench PROPERTIES LABELS cli TIMEOUT 300)

@@ -39,12 +39,14 @@ std::vector<gpu::StrandRootGpu> spiralRoots(const HairLayout& layout, const Scal
   for (std::size_t i = 0; i < layout.strands.size(); ++i) {
     const gpu::StrandGpu& s = layout.strands[i];
     const gpu::WispGpu& w = layout.wisps[s.wisp];
+    const bool isExplicit = (s.flags & gpu::kStrandExplicit) != 0;
     const float c = layout.controlPoints[w.firstControlPoint].closeness;
     const float theta = static_cast<float>(s.imitatorIndex) * w.spiralStep;
-    const float r = c * theta; // Eq. 2
+    const float r = isExplicit ? 0.0f : c * theta; // Eq. 2; an explicit strand stays at the wisp's (u,v)
     glm::vec2 uv = w.rootUV + r * glm::vec2(std::cos(theta), std::sin(theta)); // Eq. 4
     uv = glm::clamp(uv, glm::vec2(0.0f), glm::vec2(1.0f));
-    roots[i].position = vec4(patch.position(uv), 1.0f);
+    // An explicit strand's root is the one it was given.
+    roots[i].position = isExplicit ? vec4(vec3(layout.explicitOffsets[s.firstPoint]), 1.0f) : vec4(patch.position(uv), 1.0f);
     roots[i].normal = vec4(patch.normal(uv), 0.0f);
     roots[i].uv = uv;
     roots[i].pad0 = glm::vec2(0.0f);
@@ -97,6 +99,20 @@ std::vector<vec4> imitatorOffsets(const HairLayout& layout, std::span<const gpu:
     const gpu::StrandGpu& s = layout.strands[i];
     const gpu::WispGpu& w = layout.wisps[s.wisp];
     const vec3 root = vec3(roots[i].position);
+    if (s.flags & gpu::kStrandExplicit) {
+      const float invLastExplicit = s.pointCount > 1 ? 1.0f / static_cast<float>(s.pointCount - 1) : 0.0f;
+      for (std::uint32_t j = 0; j < s.pointCount; ++j) {
+        const vec4 o = layout.explicitOffsets[s.firstPoint + j];
+        const std::uint32_t followed = std::min(static_cast<std::uint32_t>(o.w), w.controlPointCount - 1);
+        const gpu::FrameGpu& f = frames[w.firstControlPoint + followed];
+        const vec3 carried = o.x * vec3(f.normal) + o.y * vec3(f.binormal) + o.z * vec3(f.tangent);
+        const vec3 p = j == 0 ? root : vec3(layout.controlPoints[w.firstControlPoint + followed].position) + carried;
+        const float along = static_cast<float>(j) * invLastExplicit;
+        const float width = (w.thicknessRoot + (w.thicknessTip - w.thicknessRoot) * along) * s.thicknessScale;
+        points[s.firstPoint + j] = vec4(p, width);
+      }
+      continue;
+    }
     const vec3 offset = root - vec3(roots[w.firstStrand].position);
     const gpu::FrameGpu& f0 = frames[w.firstControlPoint];
     const float a = glm::dot(offset, vec3(f0.normal));
@@ -120,7 +136,7 @@ std::vector<vec4> imitatorOffsets(const HairLayout& layout, std::span<const gpu:
 
 void fuzziness(const HairLayout& layout, std::vector<vec4>& points) {
   for (const gpu::StrandGpu& s : layout.strands) {
-    if (s.imitatorIndex == 0) continue;
+    if (s.imitatorIndex == 0 || (s.flags & gpu::kStrandExplicit)) continue;
     const gpu::WispGpu& w = layout.wisps[s.wisp];
     const std::uint32_t key = hash(w.seed ^ hash(s.imitatorIndex));
     for (std::uint32_t j = 1; j < w.controlPointCount; ++j) {

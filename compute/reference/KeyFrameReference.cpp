@@ -1,12 +1,13 @@
-// CPU twin of keyframe_interpolate.comp; see KeyFrameReference.h.
+// CPU twin of keyframe_interpolate.comp and keyframe_targets.comp; see KeyFrameReference.h.
 #include "KeyFrameReference.h"
 
-#include <cstdint>
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
 #include "DragNoise.h"
 #include "KeyFrameEasing.h"
+#include "ScalpPatch.h"
 
 namespace hs::compute::reference {
 namespace {
@@ -15,30 +16,76 @@ glm::bvec3 axisMask(std::uint32_t mask) {
   return {(mask & 1u) != 0u, (mask & 2u) != 0u, (mask & 4u) != 0u};
 }
 
+void requireInside(std::size_t end, std::size_t size, const char* what, std::size_t index) {
+  if (end > size)
+    throw std::invalid_argument(std::string("key-frame reference: ") + what + " " + std::to_string(index) +
+                                " reaches element " + std::to_string(end) + " of " + std::to_string(size));
+}
+
 } // namespace
 
-void interpolateKeyFrames(std::span<const gpu::KeyTransitionGpu> transitions, std::span<const glm::vec4> from,
-                          std::span<const glm::vec4> to, float t, float seconds, std::span<glm::vec4> out) {
-  if (to.size() != from.size() || out.size() != from.size())
-    throw std::invalid_argument("interpolateKeyFrames: from, to and out must have the same node count (got " +
-                                std::to_string(from.size()) + ", " + std::to_string(to.size()) + ", " +
-                                std::to_string(out.size()) + ")");
+void interpolateKeyFrames(const ScalpPatch& patch, std::span<const gpu::KeyTransitionGpu> transitions,
+                          std::span<const gpu::ControlPointGpu> keyNodes, std::uint32_t trackCount,
+                          std::uint32_t transition, std::uint32_t nodesPerKey, float t, float seconds,
+                          std::span<gpu::ControlPointGpu> controlPoints, std::span<gpu::WispGpu> wisps) {
+  requireInside(std::size_t{transition + 1} * trackCount, transitions.size(), "transition", transition);
+  requireInside(std::size_t{transition + 2} * nodesPerKey, keyNodes.size(), "transition", transition);
+  requireInside(trackCount, wisps.size(), "track count", trackCount);
   const float fade = keyFade(t);
-  for (std::size_t w = 0; w < transitions.size(); ++w) {
-    const gpu::KeyTransitionGpu& k = transitions[w];
-    if (std::size_t{k.firstNode} + k.nodeCount > from.size())
-      throw std::invalid_argument("interpolateKeyFrames: transition " + std::to_string(w) + " covers nodes " +
-                                  std::to_string(k.firstNode) + " .. +" + std::to_string(k.nodeCount) +
-                                  ", beyond the " + std::to_string(from.size()) + " nodes");
+  for (std::uint32_t track = 0; track < trackCount; ++track) {
+    const gpu::KeyTransitionGpu& k = transitions[std::size_t{transition} * trackCount + track];
+    requireInside(std::size_t{k.firstNode} + k.nodeCount, std::min<std::size_t>(nodesPerKey, controlPoints.size()),
+                  "track", track);
     const glm::vec3 f = easedFractions(t, axisMask(k.easeStartMask), axisMask(k.easeEndMask));
-    const auto wisp = static_cast<std::uint32_t>(w);
+    const float fRoot = easedFraction(t, k.easeStartMask != 0u, k.easeEndMask != 0u);
+    const glm::vec2 uvA(k.rootUV.x, k.rootUV.y);
+    const glm::vec2 uvB(k.rootUV.z, k.rootUV.w);
+    const glm::vec2 uv = uvA * (1.0f - fRoot) + uvB * fRoot;
+    wisps[track].rootUV = uv;
+    const std::size_t baseA = std::size_t{transition} * nodesPerKey + k.firstNode;
+    const std::size_t baseB = baseA + nodesPerKey;
     for (std::uint32_t j = 0; j < k.nodeCount; ++j) {
-      const std::size_t node = std::size_t{k.firstNode} + j;
-      const glm::vec4 a = from[node];
-      const glm::vec3 b(to[node]);
-      glm::vec3 p = glm::vec3(a) + (b - glm::vec3(a)) * f;
-      p += dragNoise(k.seed, wisp, a.w, seconds, k.noiseAmplitude) * fade;
-      out[node] = glm::vec4(p, a.w);
+      const gpu::ControlPointGpu& a = keyNodes[baseA + j];
+      const gpu::ControlPointGpu& b = keyNodes[baseB + j];
+      glm::vec3 p = glm::vec3(a.position) * (glm::vec3(1.0f) - f) + glm::vec3(b.position) * f;
+      if (j == 0 && uvA != uvB) p = patch.position(uv);
+      p += dragNoise(k.seed, track, a.position.w, seconds, k.noiseAmplitude) * fade;
+      gpu::ControlPointGpu& c = controlPoints[std::size_t{k.firstNode} + j];
+      c.position = glm::vec4(p, 1.0f);
+      c.closeness = a.closeness * (1.0f - fRoot) + b.closeness * fRoot;
+      c.fuzziness = a.fuzziness * (1.0f - fRoot) + b.fuzziness * fRoot;
+      c.pad0 = 0.0f;
+      c.pad1 = 0.0f;
+    }
+  }
+}
+
+void keyFrameTargets(std::span<const gpu::WispGpu> wisps, std::span<const gpu::ControlPointGpu> controlPoints,
+                     std::span<const gpu::FrameGpu> rootFrames, std::span<gpu::MassGpu> masses,
+                     std::span<gpu::MassRestGpu> rest) {
+  requireInside(wisps.size(), rootFrames.size(), "wisp count", wisps.size());
+  for (std::size_t w = 0; w < wisps.size(); ++w) {
+    const std::size_t first = wisps[w].firstControlPoint;
+    const std::size_t count = wisps[w].controlPointCount;
+    requireInside(first + count, std::min({controlPoints.size(), masses.size(), rest.size()}), "wisp", w);
+    const glm::vec3 tangent(rootFrames[w].tangent);
+    const glm::vec3 normal(rootFrames[w].normal);
+    const glm::vec3 binormal(rootFrames[w].binormal);
+    const glm::vec3 root(controlPoints[first].position);
+    masses[first].position = glm::vec4(root, 0.0f);
+    masses[first].previous = glm::vec4(root, 0.0f);
+    rest[first].target = glm::vec4(root, 0.0f);
+    rest[first].restDirection = glm::vec4(0.0f);
+    rest[first].detail = glm::vec4(0.0f);
+    for (std::size_t j = 1; j < count; ++j) {
+      const glm::vec3 p(controlPoints[first + j].position);
+      const glm::vec3 d = p - glm::vec3(controlPoints[first + j - 1].position);
+      const float length = glm::length(d);
+      const glm::vec3 u = length > 1e-12f ? d / length : glm::vec3(0.0f);
+      rest[first + j].target = glm::vec4(p, length);
+      rest[first + j].restDirection =
+          glm::vec4(glm::dot(u, tangent), glm::dot(u, normal), glm::dot(u, binormal), 0.0f);
+      rest[first + j].detail = glm::vec4(0.0f);
     }
   }
 }

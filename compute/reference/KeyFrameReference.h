@@ -1,21 +1,37 @@
-// Plain C++ of the key-frame interpolation kernel (keyframe_interpolate.comp), built on the host
-// rules themselves (KeyFrameEasing, DragNoise) in the kernel's order of operations, so the lockstep
-// test compares the GLSL restatement with them and only rounding (GLSL sin) differs.
+// Plain C++ of the key-frame kernels (keyframe_interpolate.comp, keyframe_targets.comp), built on
+// the host rules themselves (KeyFrameEasing, DragNoise, ScalpPatch) in the kernels' order of
+// operations, so the lockstep tests compare the GLSL restatements with them and only rounding
+// (GLSL sin, the patch evaluation) differs.
 #pragma once
 
+#include <cstdint>
 #include <span>
 
 #include <glm/glm.hpp>
 
 #include "keyframe_shared.h"
 
+namespace hs::compute {
+class ScalpPatch;
+}
+
 namespace hs::compute::reference {
 
-// Writes out[firstNode .. +nodeCount) of every transition (wisp index = its position in
-// `transitions`) at fraction t of the transition and timeline time `seconds`; other nodes of `out`
-// are left as they are. Throws std::invalid_argument if a transition's nodes lie outside the
-// spans or the spans differ in size.
-void interpolateKeyFrames(std::span<const gpu::KeyTransitionGpu> transitions, std::span<const glm::vec4> from,
-                          std::span<const glm::vec4> to, float t, float seconds, std::span<glm::vec4> out);
+// The in-between at fraction t of transition `transition` (key A = transition, key B = next) and
+// timeline time `seconds`: writes controlPoints[firstNode .. +nodeCount) of every track and
+// wisps[track].rootUV; other entries are left as they are. `transitions` holds trackCount entries
+// per transition, `keyNodes` nodesPerKey nodes per key. Throws std::invalid_argument if an index
+// falls outside the spans.
+void interpolateKeyFrames(const ScalpPatch& patch, std::span<const gpu::KeyTransitionGpu> transitions,
+                          std::span<const gpu::ControlPointGpu> keyNodes, std::uint32_t trackCount,
+                          std::uint32_t transition, std::uint32_t nodesPerKey, float t, float seconds,
+                          std::span<gpu::ControlPointGpu> controlPoints, std::span<gpu::WispGpu> wisps);
+
+// The hybrid's rest state from this frame's key-frame path (keyframe_targets.comp): for every
+// wisp, the root mass placed on the path's root (not moving), and every later mass's target, rest
+// length and rest direction (in the wisp's root frame) taken from the path; detail vectors zero.
+void keyFrameTargets(std::span<const gpu::WispGpu> wisps, std::span<const gpu::ControlPointGpu> controlPoints,
+                     std::span<const gpu::FrameGpu> rootFrames, std::span<gpu::MassGpu> masses,
+                     std::span<gpu::MassRestGpu> rest);
 
 } // namespace hs::compute::reference

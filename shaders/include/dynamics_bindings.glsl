@@ -4,7 +4,7 @@
 
 #include "hair_shared.h"
 
-layout(local_size_x = kWorkgroupSize) in;
+layout(local_size_x = kWorkgroupSize, local_size_x_id = 0) in; // size: ComputePass::setWorkgroupSize
 
 layout(std430, set = 0, binding = kBindingDynamicsWisps) readonly buffer WispBuffer { WispGpu wisps[]; };
 layout(std430, set = 0, binding = kBindingDynamicsMasses) buffer MassBuffer { MassGpu masses[]; };

@@ -6,7 +6,7 @@
 #extension GL_EXT_control_flow_attributes : require
 #include "hair_shared.h"
 
-layout(local_size_x = kWorkgroupSize) in;
+layout(local_size_x = kWorkgroupSize, local_size_x_id = 0) in; // size: ComputePass::setWorkgroupSize
 layout(push_constant) uniform Push { FormationPush push; };
 
 #ifdef HS_USE_PATCH
@@ -29,6 +29,9 @@ layout(std430, set = 0, binding = kBindingFrames) readonly buffer FrameBuffer { 
 #endif
 #ifdef HS_USE_STRAND_POINTS
 layout(std430, set = 0, binding = kBindingStrandPoints) buffer StrandPointBuffer { vec4 strandPoints[]; };
+#endif
+#ifdef HS_USE_EXPLICIT_OFFSETS
+layout(std430, set = 0, binding = kBindingExplicitOffsets) readonly buffer ExplicitOffsetBuffer { vec4 explicitOffsets[]; };
 #endif
 #ifdef HS_USE_RENDER_POINTS
 layout(std430, set = 0, binding = kBindingRenderPoints) writeonly buffer RenderPointBuffer { vec4 renderPoints[]; };

@@ -72,9 +72,16 @@ struct StrandGpu {
   uint firstRenderPoint;
   uint renderPointCount;
   float thicknessScale; // per-strand variation of the wisp's thickness
-  uint pad0;
+  uint flags;           // kStrandExplicit
 };
 HS_SIZE_CHECK(StrandGpu, 32);
+
+// An explicit (imported) strand: its root and its points' offsets from the skeleton are given, in
+// explicitOffsets[firstPoint .. +pointCount), instead of coming from the spiral and the closeness.
+// explicitOffsets[firstPoint] is the root (xyz, scene units); point j > 0 is
+// controlPoints[first + s] + o.x * normal_s + o.y * binormal_s + o.z * tangent_s with s = uint(o.w),
+// the skeleton control point it follows, in that point's rotation-minimising frame.
+HS_CONST uint kStrandExplicit = 1u;
 
 // Written by the spiral-roots pass: where a strand leaves the scalp.
 struct StrandRootGpu {
@@ -116,6 +123,7 @@ HS_CONST uint kBindingStrandRoots = 4u;  // StrandRootGpu[]
 HS_CONST uint kBindingFrames = 5u;       // FrameGpu[] (one per skeleton control point)
 HS_CONST uint kBindingStrandPoints = 6u; // vec4[] (one per strand control point)
 HS_CONST uint kBindingRenderPoints = 7u; // vec4[] (one per render point)
+HS_CONST uint kBindingExplicitOffsets = 8u; // vec4[] (one per strand control point; one element when no strand is explicit)
 
 // ---------------------------------------------------------------------------------------------
 // Rendering

@@ -1,4 +1,4 @@
-// Data layouts of the key-frame interpolation kernel (keyframe_interpolate.comp, §4.2.3-4.2.4),
+// Data layouts of the key-frame kernels (keyframe_interpolate.comp, keyframe_targets.comp; §4.2.3-4.2.4),
 // shared by the C++ host and GLSL like hair_shared.h, whose types and macros it uses.
 #ifndef HAIRSKETCH_KEYFRAME_SHARED_H
 #define HAIRSKETCH_KEYFRAME_SHARED_H
@@ -9,32 +9,55 @@
 namespace hs::gpu {
 #endif
 
-// One matched wisp between key A and key B, both resampled to nodeCount nodes (MassSampling):
-// its nodes are keyFrom/keyTo/keyOut[firstNode .. +nodeCount).
+// One track (a wisp followed over the keys, docs/keyframes.md) over one transition, from key A to
+// key B; both keys hold the track's nodeCount nodes at keyNodes[key * nodesPerKey + firstNode ..].
+// firstNode is also where the track's skeleton control points start in the hair buffers.
 struct KeyTransitionGpu {
   uint firstNode;
   uint nodeCount;
   uint easeStartMask;    // bit 0, 1, 2 = x, y, z: slow-in at key A on that axis (directionReverses)
   uint easeEndMask;      // bit 0, 1, 2 = x, y, z: slow-out at key B on that axis
-  uint seed;             // drag-noise stream of the wisp
+  uint seed;             // drag-noise stream
   float noiseAmplitude;  // drag-noise amplitude at the tip, scene units
   uint pad0;
   uint pad1;
+  vec4 rootUV;           // xy: the root's patch (u,v) at key A, zw: at key B
 };
-HS_SIZE_CHECK(KeyTransitionGpu, 32);
+HS_SIZE_CHECK(KeyTransitionGpu, 48);
 
 struct KeyFramePush {
-  uint transitionCount;
-  float t;        // fraction of the transition in [0,1]: 0 = key A, 1 = key B
-  float seconds;  // timeline time, for the drag noise (continuous across keys)
+  uint trackCount;
+  uint transition;   // key A's index; transitions[transition * trackCount + track]
+  uint nodesPerKey;  // nodes of one key in keyNodes (= skeleton control points of the hair)
+  float t;           // fraction of the transition in [0,1]: 0 = key A, 1 = key B
+  float seconds;     // timeline time, for the drag noise (continuous across keys)
   uint pad0;
+  uint pad1;
+  uint pad2;
 };
-HS_SIZE_CHECK(KeyFramePush, 16);
+HS_SIZE_CHECK(KeyFramePush, 32);
 
-HS_CONST uint kBindingKeyTransitions = 0u; // KeyTransitionGpu[]
-HS_CONST uint kBindingKeyFrom = 1u;        // vec4[] node positions at key A; w = along in [0,1]
-HS_CONST uint kBindingKeyTo = 2u;          // vec4[] node positions at key B
-HS_CONST uint kBindingKeyOut = 3u;         // vec4[] interpolated positions; w copied from key A
+HS_CONST uint kBindingKeyPatch = 0u;         // uniform ScalpPatchGpu
+HS_CONST uint kBindingKeyTransitions = 1u;   // KeyTransitionGpu[]
+HS_CONST uint kBindingKeyNodes = 2u;         // ControlPointGpu[] of every key; position.w = along in [0,1]
+HS_CONST uint kBindingKeyControlPoints = 3u; // ControlPointGpu[] skeleton control points, written
+HS_CONST uint kBindingKeyWisps = 4u;         // WispGpu[]: rootUV written
+
+// The hybrid (keyframe_targets.comp): the key-frame path becomes the rest state the dynamics
+// pull toward. One track per invocation.
+struct KeyTargetsPush {
+  uint trackCount;
+  uint pad0;
+  uint pad1;
+  uint pad2;
+};
+HS_SIZE_CHECK(KeyTargetsPush, 16);
+
+HS_CONST uint kBindingTargetWisps = 0u;         // WispGpu[]
+HS_CONST uint kBindingTargetControlPoints = 1u; // ControlPointGpu[]: the key-frame path of this frame
+HS_CONST uint kBindingTargetMasses = 2u;        // MassGpu[]: root masses placed on the path
+HS_CONST uint kBindingTargetRest = 3u;          // MassRestGpu[]: targets, rest lengths and directions
+HS_CONST uint kBindingTargetRootFrames = 4u;    // FrameGpu[] per track
 
 #ifdef __cplusplus
 } // namespace hs::gpu

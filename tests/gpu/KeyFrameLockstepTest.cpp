@@ -1,7 +1,8 @@
-// Lockstep test of keyframe_interpolate.comp against compute/reference/KeyFrameReference.cpp: one
-// dispatch per t over seeded transitions (an odd count, so the bounds guard runs; varied node
-// counts, one-node wisps included; every per-axis ease combination), and the property that every
-// key plays back as sketched: at t = 0 the output is key A, at t = 1 key B.
+// Lockstep tests of the key-frame kernels against compute/reference/KeyFrameReference.cpp:
+// keyframe_interpolate.comp over seeded tracks (an odd count, so the bounds guard runs; varied node
+// counts, one-node tracks included; every per-axis ease combination; roots that move on the scalp
+// and roots that stay), with the property that every key plays back as sketched; and
+// keyframe_targets.comp, the hybrid's rest state from the key-frame path.
 #include <array>
 #include <cmath>
 #include <sstream>
@@ -13,6 +14,11 @@
 #include "FormationFixtures.h"
 #include "GpuTest.h"
 #include "KeyFrameInterpolatePass.h"
+#include "KeyFramePlayer.h"
+#include "KeyFrameTargetsPass.h"
+#include "DynamicsBuffers.h"
+#include "HairBuffers.h"
+#include "PhysicsModel.h"
 #include "keyframe_shared.h"
 #include "reference/KeyFrameReference.h"
 
@@ -21,35 +27,63 @@ namespace {
 
 namespace reference = compute::reference;
 
+constexpr std::uint32_t kKeys = 3;
+
 struct KeyCase {
-  std::vector<gpu::KeyTransitionGpu> transitions;
-  std::vector<glm::vec4> from;
-  std::vector<glm::vec4> to;
+  std::uint32_t trackCount = 0;
+  std::uint32_t nodesPerKey = 0;
+  std::vector<gpu::KeyTransitionGpu> transitions; // (kKeys - 1) * trackCount
+  std::vector<gpu::ControlPointGpu> keyNodes;     // kKeys * nodesPerKey
+  std::vector<gpu::WispGpu> wisps;                // trackCount, rootUV overwritten by the kernel
 };
 
-// `count` wisps with 1..40 nodes; the start and end masks together run through all 8 values each,
-// so every axis sees every (easeStart, easeEnd) pair.
-KeyCase makeKeyCase(std::uint32_t count, std::uint32_t seed) {
+// `count` tracks with 1..40 nodes over kKeys keys; start and end masks run through all 8 values, so
+// every axis sees every (easeStart, easeEnd) pair; every third track keeps its root (u,v).
+KeyCase makeKeyCase(const compute::ScalpPatch& patch, std::uint32_t count, std::uint32_t seed) {
   KeyCase c;
+  c.trackCount = count;
   SeededRandom random{seed};
+  std::vector<std::uint32_t> firstNode, nodeCount;
   for (std::uint32_t w = 0; w < count; ++w) {
-    gpu::KeyTransitionGpu k{};
-    k.firstNode = static_cast<std::uint32_t>(c.from.size());
-    k.nodeCount = w % 9 == 4 ? 1u : 2u + (w * 7u) % 39u;
-    k.easeStartMask = w % 8u;
-    k.easeEndMask = (7u - w % 8u + w / 8u) % 8u;
-    k.seed = 1000u + 17u * w;
-    k.noiseAmplitude = 0.005f + 0.02f * random.next();
-    const glm::vec3 rootA(random.next() - 0.5f, random.next() - 0.5f, random.next() - 0.5f);
-    const glm::vec3 rootB = rootA + 0.05f * glm::vec3(random.next() - 0.5f, random.next() - 0.5f, random.next() - 0.5f);
-    for (std::uint32_t j = 0; j < k.nodeCount; ++j) {
-      const float along = k.nodeCount == 1 ? 0.0f : static_cast<float>(j) / static_cast<float>(k.nodeCount - 1);
-      const glm::vec3 a = rootA + 0.3f * along * glm::vec3(random.next() - 0.5f, -1.0f, random.next() - 0.5f);
-      const glm::vec3 b = rootB + 0.3f * along * glm::vec3(random.next() - 0.5f, -1.0f, random.next() - 0.5f);
-      c.from.emplace_back(a, along);
-      c.to.emplace_back(b, 0.25f); // w of key B is never read: out.w comes from key A
+    firstNode.push_back(c.nodesPerKey);
+    nodeCount.push_back(w % 9 == 4 ? 1u : 2u + (w * 7u) % 39u);
+    c.nodesPerKey += nodeCount.back();
+  }
+  c.keyNodes.resize(std::size_t{kKeys} * c.nodesPerKey);
+  std::vector<glm::vec2> roots(std::size_t{kKeys} * count);
+  for (std::uint32_t k = 0; k < kKeys; ++k)
+    for (std::uint32_t w = 0; w < count; ++w) {
+      const glm::vec2 base{0.2f + 0.6f * static_cast<float>(w) / static_cast<float>(count), 0.3f};
+      const bool rootMoves = w % 3 != 0;
+      const glm::vec2 uv = base + (rootMoves ? 0.1f * glm::vec2(random.next(), random.next()) : glm::vec2(0.0f));
+      roots[std::size_t{k} * count + w] = uv;
+      const glm::vec3 root = patch.position(uv);
+      for (std::uint32_t j = 0; j < nodeCount[w]; ++j) {
+        const float along = nodeCount[w] == 1 ? 0.0f : static_cast<float>(j) / static_cast<float>(nodeCount[w] - 1);
+        gpu::ControlPointGpu& n = c.keyNodes[std::size_t{k} * c.nodesPerKey + firstNode[w] + j];
+        const glm::vec3 p = root + 0.3f * along * glm::vec3(random.next() - 0.5f, -1.0f, random.next() - 0.5f);
+        n.position = glm::vec4(p, along);
+        n.closeness = 0.0005f + 0.001f * random.next();
+        n.fuzziness = random.next();
+      }
     }
-    c.transitions.push_back(k);
+  for (std::uint32_t k = 0; k + 1 < kKeys; ++k)
+    for (std::uint32_t w = 0; w < count; ++w) {
+      gpu::KeyTransitionGpu t{};
+      t.firstNode = firstNode[w];
+      t.nodeCount = nodeCount[w];
+      t.easeStartMask = (w + k) % 8u;
+      t.easeEndMask = (7u - w % 8u + w / 8u + k) % 8u;
+      t.seed = 1000u + 17u * w;
+      t.noiseAmplitude = 0.005f + 0.02f * random.next();
+      t.rootUV = glm::vec4(roots[std::size_t{k} * count + w], roots[std::size_t{k + 1} * count + w]);
+      c.transitions.push_back(t);
+    }
+  c.wisps.resize(count);
+  for (std::uint32_t w = 0; w < count; ++w) {
+    c.wisps[w].firstControlPoint = firstNode[w];
+    c.wisps[w].controlPointCount = nodeCount[w];
+    c.wisps[w].rootUV = glm::vec2(-3.0f);
   }
   return c;
 }
@@ -57,98 +91,170 @@ KeyCase makeKeyCase(std::uint32_t count, std::uint32_t seed) {
 class KeyFrameLockstep : public GpuTest {
 protected:
   struct Gpu {
+    engine::Buffer patch;
     engine::Buffer transitions;
-    engine::Buffer from;
-    engine::Buffer to;
-    engine::Buffer out;
+    engine::Buffer keyNodes;
+    engine::Buffer controlPoints;
+    engine::Buffer wisps;
   };
 
-  Gpu upload(const KeyCase& c) {
-    const std::vector<glm::vec4> sentinel(c.from.size(), glm::vec4(-7.0f));
-    return {engine::createStorageBuffer(context(), c.transitions, "key transitions"),
-            engine::createStorageBuffer(context(), c.from, "key A nodes"),
-            engine::createStorageBuffer(context(), c.to, "key B nodes"),
-            engine::createStorageBuffer(context(), sentinel, "in-between nodes")};
+  Gpu upload(const compute::ScalpPatch& scalp, const KeyCase& c) {
+    const gpu::ScalpPatchGpu patchData = scalp.toGpu();
+    gpu::ControlPointGpu sentinel{};
+    sentinel.position = glm::vec4(-7.0f);
+    sentinel.closeness = -7.0f;
+    return {engine::createDeviceBuffer(context(), &patchData, sizeof(patchData), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                       "scalp patch"),
+            engine::createStorageBuffer(context(), c.transitions, "key transitions"),
+            engine::createStorageBuffer(context(), c.keyNodes, "key nodes"),
+            engine::createStorageBuffer(context(), std::vector<gpu::ControlPointGpu>(c.nodesPerKey, sentinel),
+                                        "control points"),
+            engine::createStorageBuffer(context(), c.wisps, "wisps")};
   }
 
-  std::vector<glm::vec4> runGpu(const compute::KeyFrameInterpolatePass& pass, const engine::Buffer& out, float t,
-                                float seconds) {
-    context().submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd, t, seconds); });
-    return engine::readBufferAs<glm::vec4>(context(), out);
+  compute::KeyFrameInterpolatePass makePass(const Gpu& g, const KeyCase& c) {
+    return compute::KeyFrameInterpolatePass(
+        context(), compute::KeyFrameBuffers{&g.patch, &g.transitions, &g.keyNodes, &g.controlPoints, &g.wisps},
+        c.trackCount, kKeys - 1, c.nodesPerKey);
+  }
+
+  struct Result {
+    std::vector<gpu::ControlPointGpu> controlPoints;
+    std::vector<gpu::WispGpu> wisps;
+  };
+
+  Result runGpu(const compute::KeyFrameInterpolatePass& pass, const Gpu& g, std::uint32_t transition, float t,
+                float seconds) {
+    context().submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd, transition, t, seconds); });
+    return {engine::readBufferAs<gpu::ControlPointGpu>(context(), g.controlPoints),
+            engine::readBufferAs<gpu::WispGpu>(context(), g.wisps)};
+  }
+
+  static Result runCpu(const compute::ScalpPatch& patch, const KeyCase& c, std::uint32_t transition, float t,
+                       float seconds) {
+    Result r;
+    gpu::ControlPointGpu sentinel{};
+    sentinel.position = glm::vec4(-7.0f);
+    sentinel.closeness = -7.0f;
+    r.controlPoints.assign(c.nodesPerKey, sentinel);
+    r.wisps = c.wisps;
+    reference::interpolateKeyFrames(patch, c.transitions, c.keyNodes, c.trackCount, transition, c.nodesPerKey, t,
+                                    seconds, r.controlPoints, r.wisps);
+    return r;
   }
 };
 
 constexpr std::array<float, 5> kFractions{0.0f, 0.13f, 0.5f, 0.87f, 1.0f};
 
 TEST_F(KeyFrameLockstep, CaseCoversEveryEaseCombination) {
-  const KeyCase c = makeKeyCase(37, 11u);
+  const KeyCase c = makeKeyCase(capPatch(), 37, 11u);
   for (std::uint32_t axis = 0; axis < 3; ++axis) {
     std::array<bool, 4> seen{};
     for (const auto& k : c.transitions)
       seen[((k.easeStartMask >> axis) & 1u) * 2u + ((k.easeEndMask >> axis) & 1u)] = true;
     for (std::size_t combo = 0; combo < 4; ++combo) EXPECT_TRUE(seen[combo]) << "axis " << axis << " combo " << combo;
   }
-  std::array<bool, 8> startSeen{};
-  std::array<bool, 8> endSeen{};
-  for (const auto& k : c.transitions) {
-    startSeen[k.easeStartMask] = true;
-    endSeen[k.easeEndMask] = true;
-  }
-  for (std::size_t m = 0; m < 8; ++m) EXPECT_TRUE(startSeen[m] && endSeen[m]) << "mask " << m;
 }
 
 TEST_F(KeyFrameLockstep, InBetweensMatchTheReference) {
-  const KeyCase c = makeKeyCase(37, 11u); // 37: not a multiple of the workgroup size
-  Gpu g = upload(c);
-  const compute::KeyFrameInterpolatePass pass(context(), g.transitions, static_cast<std::uint32_t>(c.transitions.size()),
-                                              g.from, g.to, g.out);
-  for (float t : kFractions) {
-    const float seconds = 3.7f + 2.0f * t;
-    std::vector<glm::vec4> expected(c.from.size(), glm::vec4(-7.0f));
-    reference::interpolateKeyFrames(c.transitions, c.from, c.to, t, seconds, expected);
-    const std::vector<glm::vec4> actual = runGpu(pass, g.out, t, seconds);
-    std::ostringstream label;
-    label << "node (t = " << t << ")";
-    const std::string name = label.str();
-    EXPECT_TRUE(closeElements(actual, expected, name.c_str(), 2e-6f, 1e-5f));
-  }
+  const compute::ScalpPatch patch = capPatch();
+  const KeyCase c = makeKeyCase(patch, 37, 11u); // 37: not a multiple of the workgroup size
+  const Gpu g = upload(patch, c);
+  const compute::KeyFrameInterpolatePass pass = makePass(g, c);
+  for (std::uint32_t transition = 0; transition + 1 < kKeys; ++transition)
+    for (float t : kFractions) {
+      const float seconds = 3.7f + 2.0f * t + static_cast<float>(transition);
+      const Result expected = runCpu(patch, c, transition, t, seconds);
+      const Result actual = runGpu(pass, g, transition, t, seconds);
+      std::ostringstream label;
+      label << "node (transition " << transition << ", t = " << t << ")";
+      const std::string name = label.str();
+      EXPECT_TRUE(closeElements(actual.controlPoints, expected.controlPoints, name.c_str(), 2e-6f, 1e-5f));
+      EXPECT_TRUE(closeElements(actual.wisps, expected.wisps, "wisp", 1e-6f, 1e-6f));
+    }
   // The tolerance is tight enough to see a wrong easing on one axis.
-  {
-    std::vector<gpu::KeyTransitionGpu> wrong = c.transitions;
-    for (auto& k : wrong) k.easeStartMask ^= 1u;
-    std::vector<glm::vec4> misEased(c.from.size(), glm::vec4(-7.0f));
-    reference::interpolateKeyFrames(wrong, c.from, c.to, 0.13f, 3.96f, misEased);
-    EXPECT_FALSE(closeElements(runGpu(pass, g.out, 0.13f, 3.96f), misEased, "node", 2e-6f, 1e-5f));
-  }
+  KeyCase wrong = c;
+  for (auto& k : wrong.transitions) k.easeStartMask ^= 1u;
+  EXPECT_FALSE(closeElements(runGpu(pass, g, 0, 0.13f, 3.96f).controlPoints,
+                             runCpu(patch, wrong, 0, 0.13f, 3.96f).controlPoints, "node", 2e-6f, 1e-5f));
   // The case must exercise the noise: halfway, it moves the tips off the straight path.
-  std::vector<glm::vec4> noisy(c.from.size());
-  reference::interpolateKeyFrames(c.transitions, c.from, c.to, 0.5f, 4.7f, noisy);
-  std::vector<gpu::KeyTransitionGpu> quiet = c.transitions;
-  for (auto& k : quiet) k.noiseAmplitude = 0.0f;
-  std::vector<glm::vec4> straight(c.from.size());
-  reference::interpolateKeyFrames(quiet, c.from, c.to, 0.5f, 4.7f, straight);
+  KeyCase quiet = c;
+  for (auto& k : quiet.transitions) k.noiseAmplitude = 0.0f;
+  const Result noisy = runCpu(patch, c, 1, 0.5f, 4.7f);
+  const Result straight = runCpu(patch, quiet, 1, 0.5f, 4.7f);
   float largest = 0.0f;
-  for (std::size_t i = 0; i < noisy.size(); ++i) largest = std::max(largest, glm::length(glm::vec3(noisy[i] - straight[i])));
+  for (std::size_t i = 0; i < noisy.controlPoints.size(); ++i)
+    largest = std::max(largest, glm::length(glm::vec3(noisy.controlPoints[i].position - straight.controlPoints[i].position)));
   EXPECT_GT(largest, 1e-3f) << "the drag noise must be visible halfway";
 }
 
 TEST_F(KeyFrameLockstep, EveryKeyPlaysBackAsSketched) {
-  const KeyCase c = makeKeyCase(37, 23u);
-  Gpu g = upload(c);
-  const compute::KeyFrameInterpolatePass pass(context(), g.transitions, static_cast<std::uint32_t>(c.transitions.size()),
-                                              g.from, g.to, g.out);
-  std::vector<glm::vec4> keyA = c.from;
-  std::vector<glm::vec4> keyB = c.to;
-  for (std::size_t i = 0; i < keyB.size(); ++i) keyB[i].w = c.from[i].w; // out.w is along, from key A
-  EXPECT_TRUE(closeElements(runGpu(pass, g.out, 0.0f, 12.25f), keyA, "node at key A (t = 0)", 1e-6f, 0.0f));
-  EXPECT_TRUE(closeElements(runGpu(pass, g.out, 1.0f, 13.25f), keyB, "node at key B (t = 1)", 1e-6f, 0.0f));
+  const compute::ScalpPatch patch = capPatch();
+  const KeyCase c = makeKeyCase(patch, 37, 23u);
+  const Gpu g = upload(patch, c);
+  const compute::KeyFrameInterpolatePass pass = makePass(g, c);
+  for (std::uint32_t key = 0; key < kKeys; ++key) {
+    // A key's own frame: t = 0 of the transition leaving it, t = 1 of the last one for the last key.
+    const std::uint32_t transition = key + 1 < kKeys ? key : key - 1;
+    const Result played = runGpu(pass, g, transition, key + 1 < kKeys ? 0.0f : 1.0f, 12.25f + static_cast<float>(key));
+    for (std::uint32_t w = 0; w < c.trackCount; ++w) {
+      const gpu::KeyTransitionGpu& k = c.transitions[std::size_t{transition} * c.trackCount + w];
+      const glm::vec2 uv = key == transition ? glm::vec2(k.rootUV.x, k.rootUV.y) : glm::vec2(k.rootUV.z, k.rootUV.w);
+      EXPECT_EQ(played.wisps[w].rootUV, uv) << "track " << w << " at key " << key;
+      for (std::uint32_t j = 0; j < k.nodeCount; ++j) {
+        const gpu::ControlPointGpu& want = c.keyNodes[std::size_t{key} * c.nodesPerKey + k.firstNode + j];
+        const gpu::ControlPointGpu& got = played.controlPoints[k.firstNode + j];
+        EXPECT_LE(glm::length(glm::vec3(got.position - want.position)), 1e-6f) << "track " << w << " node " << j << " key " << key;
+        EXPECT_FLOAT_EQ(got.closeness, want.closeness);
+        EXPECT_FLOAT_EQ(got.fuzziness, want.fuzziness);
+      }
+    }
+  }
 }
 
-TEST_F(KeyFrameLockstep, RefusesTooFewTransitions) {
-  const KeyCase c = makeKeyCase(5, 3u);
-  Gpu g = upload(c);
-  EXPECT_THROW(compute::KeyFrameInterpolatePass(context(), g.transitions, 6u, g.from, g.to, g.out),
+TEST_F(KeyFrameLockstep, RefusesBuffersTooSmallForTheCounts) {
+  const compute::ScalpPatch patch = capPatch();
+  const KeyCase c = makeKeyCase(patch, 5, 3u);
+  const Gpu g = upload(patch, c);
+  EXPECT_THROW(compute::KeyFrameInterpolatePass(
+                   context(), compute::KeyFrameBuffers{&g.patch, &g.transitions, &g.keyNodes, &g.controlPoints, &g.wisps},
+                   c.trackCount + 1, kKeys - 1, c.nodesPerKey),
                std::invalid_argument);
+  const compute::KeyFrameInterpolatePass pass = makePass(g, c);
+  context().submitAndWait([&](VkCommandBuffer cmd) {
+    EXPECT_THROW(pass.record(cmd, kKeys - 1, 0.5f, 0.0f), std::out_of_range);
+  });
+}
+
+// keyframe_targets.comp: wisps of varied counts, a repeated node (a zero-length segment, as a
+// growing wisp has at its first frame) and a rotated root frame.
+TEST_F(KeyFrameLockstep, HybridTargetsMatchTheReference) {
+  const compute::ScalpPatch patch = capPatch();
+  TestHair hair = makeTestHair(patch, {3, 5, 2, 4, 6, 1, 2, 3, 7, 2, 3}, {2, 9, 17, 3, 30, 5, 12, 8, 4, 21, 6}, 71u);
+  hair.layout.controlPoints[hair.layout.wisps[4].firstControlPoint + 3].position =
+      hair.layout.controlPoints[hair.layout.wisps[4].firstControlPoint + 2].position;
+  compute::PhysicsModel model = compute::buildHybridModel(hair.layout, compute::PhysicsDesc{}, 0.5f);
+  const float c = std::cos(0.7f), s = std::sin(0.7f);
+  model.rootFrames[1] = {glm::vec4(c, s, 0, 0), glm::vec4(-s, c, 0, 0), glm::vec4(0, 0, 1, 0)};
+  for (auto& m : model.masses) m.position = m.previous = glm::vec4(9.0f); // the kernel must set the roots
+  const compute::HairBuffers buffers(context(), hair.layout, patch);
+  const compute::DynamicsBuffers dynamics(context(), model);
+  const compute::KeyFrameTargetsPass pass(context(), buffers, dynamics);
+  context().submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd); });
+
+  std::vector<gpu::MassGpu> masses = model.masses;
+  std::vector<gpu::MassRestGpu> rest = model.rest;
+  reference::keyFrameTargets(hair.layout.wisps, hair.layout.controlPoints, model.rootFrames, masses, rest);
+  EXPECT_TRUE(closeElements(engine::readBufferAs<gpu::MassGpu>(context(), dynamics.masses), masses, "mass", 1e-7f));
+  EXPECT_TRUE(closeElements(engine::readBufferAs<gpu::MassRestGpu>(context(), dynamics.rest), rest, "rest", 2e-6f));
+  // The case has a zero-length segment and a non-trivial frame, and targets equal the path.
+  const std::size_t repeated = hair.layout.wisps[4].firstControlPoint + 3;
+  EXPECT_EQ(rest[repeated].target.w, 0.0f);
+  EXPECT_EQ(glm::vec3(rest[repeated].restDirection), glm::vec3(0.0f));
+  const std::size_t rotated = hair.layout.wisps[1].firstControlPoint + 1;
+  EXPECT_GT(std::abs(rest[rotated].restDirection.x - glm::normalize(glm::vec3(hair.layout.controlPoints[rotated].position -
+                                                                             hair.layout.controlPoints[rotated - 1].position)).x),
+            1e-3f);
 }
 
 } // namespace

@@ -1,0 +1,205 @@
+#include "BenchReport.h"
+
+#include <cstdio>
+#include <map>
+#include <sstream>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+#include "AtomicFile.h"
+#include "SvgPlot.h"
+
+namespace hs::app {
+
+namespace {
+
+template <typename... Args>
+std::string format(const char* pattern, Args... args) {
+  char buffer[512];
+  std::snprintf(buffer, sizeof(buffer), pattern, args...);
+  return buffer;
+}
+
+std::string withThousands(std::uint64_t n) {
+  const std::string digits = std::to_string(n);
+  std::string out;
+  for (std::size_t i = 0; i < digits.size(); ++i) {
+    if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
+    out += digits[i];
+  }
+  return out;
+}
+
+double mib(std::uint64_t bytes) { return static_cast<double>(bytes) / (1024.0 * 1024.0); }
+
+void write(const std::filesystem::path& path, const std::string& text) {
+  compute::writeFileAtomically(path, std::as_bytes(std::span<const char>(text.data(), text.size())));
+}
+
+nlohmann::json statJson(const BenchStat& s) {
+  return {{"medianMs", s.median}, {"minMs", s.min}, {"maxMs", s.max}, {"spreadPercent", s.spreadPercent()}};
+}
+
+template <typename T>
+nlohmann::json optional(const std::optional<T>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+} // namespace
+
+void printBenchTable(std::ostream& out, const BenchRun& run) {
+  out << "device: " << run.device << " (" << run.driver << "), Vulkan " << run.vulkanApi << ", subgroup "
+      << run.subgroupSize << ", maxStorageBufferRange " << format("%.0f", mib(run.maxStorageBufferRange))
+      << " MiB, heap " << format("%.0f", mib(run.heapBytes)) << " MiB\n";
+  out << "frames: " << run.warmup << " warm-up + " << run.frames << " measured per row (GPU), " << run.cpuFrames
+      << " (CPU reference, " << run.cpuThreads << " threads); batches split at "
+      << format("%.0f", mib(run.maxBindingBytes)) << " MiB per binding\n";
+  out << "variant: workgroup size " << run.workgroupSize << ", " << run.subSteps << " sub-steps, " << run.iterations
+      << " length iterations, " << run.samplesPerSegment << " render points per segment\n";
+  out << format("bandwidth floor (copy kernel, %.0f MiB moved): %.3f ms median (%.3f-%.3f), %.1f GB/s\n\n",
+                mib(run.floorBytes), run.floorMs.median, run.floorMs.min, run.floorMs.max, run.floorGBps);
+  for (const BenchRow& r : run.rows) {
+    out << format("%-16s %s wisps, %s strands x %u pts, %s render pts, %s masses, %u sub-steps x %u iterations%s\n",
+                  r.name.c_str(), withThousands(r.wisps).c_str(), withThousands(r.strands).c_str(), r.pointsPerStrand,
+                  withThousands(r.renderPoints).c_str(), withThousands(r.masses).c_str(), r.subSteps, r.iterations,
+                  r.fullStrands ? ", full strands" : "");
+    if (!r.skipped.empty()) {
+      out << "  skipped: " << r.skipped << "\n\n";
+      continue;
+    }
+    const double fps = r.frame.median > 0 ? 1000.0 / r.frame.median : 0.0;
+    out << format("  frame %.3f ms (%.3f-%.3f, spread %.0f%%) = %.1f fps; %u batch%s, %.1f MiB GPU memory",
+                  r.frame.median, r.frame.min, r.frame.max, r.frame.spreadPercent(), fps, r.batches,
+                  r.batches == 1 ? "" : "es", mib(r.gpuBytes));
+    if (r.cpuFrameMs) out << format("; CPU %.2f ms (%.1fx the GPU)", *r.cpuFrameMs, *r.cpuFrameMs / r.frame.median);
+    out << "\n";
+    if (r.nsPerPointStep || r.stretchPercent) {
+      out << " ";
+      if (r.nsPerPointStep) out << format(" dynamics %.2f ns per point per step;", *r.nsPerPointStep);
+      if (r.stretchPercent) out << format(" largest stretch %.3f %%", *r.stretchPercent);
+      out << "\n";
+    }
+    if (!r.target.empty())
+      out << "  target: " << r.target << ": " << (r.met ? (*r.met ? "met" : "NOT met") : "n/a") << "\n";
+    out << format("    %-17s %9s %7s %9s %8s %9s %8s  %s\n", "pass", "GPU ms", "spread", "MB moved", "x floor",
+                  "CPU ms", "CPU/GPU", "limit");
+    for (const BenchPass& p : r.passes) {
+      out << format("    %-17s %9.3f %6.0f%% %9.2f %8.1f ", p.name.c_str(), p.gpu.median, p.gpu.spreadPercent(),
+                    static_cast<double>(p.bytes) / 1e6, p.floorRatio);
+      if (p.cpuMs)
+        out << format("%9.3f %8.1f", *p.cpuMs, *p.cpuMs / p.gpu.median);
+      else
+        out << format("%9s %8s", "-", "-");
+      out << "  " << p.limit << "\n";
+    }
+    out << "\n";
+  }
+}
+
+void writeBenchJson(const std::filesystem::path& path, const BenchRun& run) {
+  nlohmann::json j;
+  j["format"] = "hairsketch-bench";
+  j["version"] = 1;
+  j["device"] = run.device;
+  j["driver"] = run.driver;
+  j["vulkanApi"] = run.vulkanApi;
+  j["subgroupSize"] = run.subgroupSize;
+  j["maxStorageBufferRange"] = run.maxStorageBufferRange;
+  j["maxBindingBytes"] = run.maxBindingBytes;
+  j["heapBytes"] = run.heapBytes;
+  j["cpuThreads"] = run.cpuThreads;
+  j["quick"] = run.quick;
+  j["variant"] = {{"workgroupSize", run.workgroupSize},
+                  {"subSteps", run.subSteps},
+                  {"lengthIterations", run.iterations},
+                  {"samplesPerSegment", run.samplesPerSegment}};
+  j["frames"] = run.frames;
+  j["warmupFrames"] = run.warmup;
+  j["cpuFrames"] = run.cpuFrames;
+  j["bandwidthFloor"] = {{"kernel", "bandwidth_copy"}, {"bytes", run.floorBytes}, {"time", statJson(run.floorMs)},
+                         {"gbPerSecond", run.floorGBps}};
+  j["rows"] = nlohmann::json::array();
+  for (const BenchRow& r : run.rows) {
+    nlohmann::json row = {{"name", r.name},
+                          {"group", r.group},
+                          {"device", run.device},
+                          {"driver", run.driver},
+                          {"wisps", r.wisps},
+                          {"strands", r.strands},
+                          {"pointsPerStrand", r.pointsPerStrand},
+                          {"strandPoints", r.strandPoints},
+                          {"renderPoints", r.renderPoints},
+                          {"masses", r.masses},
+                          {"subSteps", r.subSteps},
+                          {"iterations", r.iterations},
+                          {"fullStrands", r.fullStrands},
+                          {"batches", r.batches},
+                          {"gpuMemoryBytes", r.gpuBytes},
+                          {"skipped", r.skipped.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.skipped)},
+                          {"frame", statJson(r.frame)},
+                          {"fps", r.frame.median > 0 ? 1000.0 / r.frame.median : 0.0},
+                          {"cpuFrameMs", optional(r.cpuFrameMs)},
+                          {"nsPerPointStep", optional(r.nsPerPointStep)},
+                          {"stretchPercent", optional(r.stretchPercent)},
+                          {"target", r.target},
+                          {"met", optional(r.met)}};
+    row["passes"] = nlohmann::json::array();
+    for (const BenchPass& p : r.passes)
+      row["passes"].push_back({{"name", p.name},
+                               {"gpu", statJson(p.gpu)},
+                               {"bytes", p.bytes},
+                               {"floorRatio", p.floorRatio},
+                               {"cpuMs", optional(p.cpuMs)},
+                               {"limit", p.limit}});
+    j["rows"].push_back(row);
+  }
+  write(path, j.dump(2) + "\n");
+}
+
+void writeBenchCsv(const std::filesystem::path& path, const BenchRun& run) {
+  std::ostringstream csv;
+  csv << "device,driver,row,group,wisps,strands,points_per_strand,render_points,masses,sub_steps,iterations,"
+         "full_strands,batches,gpu_memory_bytes,pass,median_ms,min_ms,max_ms,bytes,floor_ratio,cpu_ms,limit\n";
+  auto quoted = [](const std::string& s) {
+    std::string out = "\"";
+    for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return out + "\"";
+  };
+  for (const BenchRow& r : run.rows) {
+    if (!r.skipped.empty()) continue;
+    auto line = [&](const std::string& pass, const BenchStat& s, std::uint64_t bytes, double ratio,
+                    const std::optional<double>& cpu, const std::string& limit) {
+      csv << quoted(run.device) << "," << quoted(run.driver) << "," << r.name << "," << r.group << "," << r.wisps << ","
+          << r.strands << "," << r.pointsPerStrand << "," << r.renderPoints << "," << r.masses << "," << r.subSteps
+          << "," << r.iterations << "," << (r.fullStrands ? 1 : 0) << "," << r.batches << "," << r.gpuBytes << ","
+          << quoted(pass) << "," << format("%.6f,%.6f,%.6f", s.median, s.min, s.max) << "," << bytes << ","
+          << format("%.3f", ratio) << "," << (cpu ? format("%.6f", *cpu) : std::string()) << "," << limit << "\n";
+    };
+    for (const BenchPass& p : r.passes) line(p.name, p.gpu, p.bytes, p.floorRatio, p.cpuMs, p.limit);
+    line("frame", r.frame, 0, 0.0, r.cpuFrameMs, "");
+  }
+  write(path, csv.str());
+}
+
+void writeBenchPlot(const std::filesystem::path& path, const BenchRun& run) {
+  std::vector<PlotSeries> series;
+  std::map<std::string, std::size_t> index;
+  auto add = [&](const std::string& name, double x, double y) {
+    auto [it, inserted] = index.try_emplace(name, series.size());
+    if (inserted) series.push_back({name, {}});
+    series[it->second].points.emplace_back(x, y);
+  };
+  for (const BenchRow& r : run.rows) {
+    if (r.group != "strands" || !r.skipped.empty()) continue;
+    const double x = static_cast<double>(r.strands);
+    add("whole frame", x, r.frame.median);
+    for (const BenchPass& p : r.passes) add(p.name, x, p.gpu.median);
+    if (r.cpuFrameMs) add("CPU reference frame", x, *r.cpuFrameMs);
+  }
+  const PlotText text{"GPU time per pass against strand count (32 control points, physics on)",
+                      run.device + " (" + run.driver + ")", "strands", "milliseconds per frame (median)"};
+  write(path, svgLogLogPlot(text, series));
+}
+
+} // namespace hs::app

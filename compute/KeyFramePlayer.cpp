@@ -1,0 +1,125 @@
+#include "KeyFramePlayer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "Barriers.h"
+#include "DynamicsBuffers.h"
+#include "DynamicsPass.h"
+#include "ForceFieldPass.h"
+#include "KeyFrameTargetsPass.h"
+#include "PreparedScene.h"
+#include "ReconstructPass.h"
+#include "WispFormation.h"
+
+namespace hs::compute {
+
+namespace {
+constexpr float kMinHybridPull = 0.001f; // the pull per sub-step the weight interpolates from, at the least
+} // namespace
+
+PhysicsModel buildHybridModel(const HairLayout& layout, const PhysicsDesc& physics, float physicsWeight) {
+  if (!(physicsWeight >= 0.0f && physicsWeight <= 1.0f))
+    throw std::invalid_argument("keyFrames.physicsWeight: expected a number in [0,1], got " +
+                                std::to_string(physicsWeight));
+  if (physics.lengthIterations < 1 || physics.lengthIterations > 64)
+    throw std::invalid_argument("physics.lengthIterations: expected an integer in [1, 64], got " +
+                                std::to_string(physics.lengthIterations));
+  PhysicsModel model;
+  model.params = dynamicsParams(physics, layout.wispCount());
+  // Geometric in the weight: each halving of the pull doubles what gravity and the wind can do to
+  // the path, so the weight reads evenly from 0 (the path itself, pull 1) to 1 (the scene's pull).
+  model.params.shapeStiffness =
+      physicsWeight >= 1.0f ? physics.shapeStiffness
+                            : std::pow(std::max(physics.shapeStiffness, kMinHybridPull), physicsWeight);
+  model.sweeps = physics.lengthIterations;
+  model.masses.reserve(layout.controlPoints.size());
+  for (const gpu::ControlPointGpu& c : layout.controlPoints) {
+    const glm::vec4 p(glm::vec3(c.position), 0.0f);
+    model.masses.push_back({p, p});
+  }
+  model.rest.resize(layout.controlPoints.size()); // written by keyframe_targets.comp every frame
+  const gpu::FrameGpu axes{glm::vec4(1, 0, 0, 0), glm::vec4(0, 1, 0, 0), glm::vec4(0, 0, 1, 0)};
+  model.rootFrames.assign(layout.wisps.size(), axes);
+  model.axisPieces = layout.wisps.size();
+  return model;
+}
+
+struct KeyFramePlayer::Hybrid {
+  Hybrid(const engine::Context& context, const PreparedScene& prepared, const Scene& scene,
+         const WispFormation& formation, const HeadDistanceBuffers& head)
+      : model(buildHybridModel(prepared.layout, scene.physics, scene.keyFrames.physicsWeight)),
+        buffers(context, withField(model, !prepared.forceSegments.empty())),
+        field(context, prepared.forceGrid, prepared.forceSegments, scene.physics.fieldFalloffCells),
+        targets(context, formation.buffers(), buffers),
+        dynamics(context, formation.buffers(), buffers, head, field.buffers(), model.sweeps),
+        reconstruct(context, formation.buffers(), buffers) {}
+
+  static PhysicsModel& withField(PhysicsModel& m, bool on) {
+    m.params.useForceField = on ? 1u : 0u;
+    return m;
+  }
+
+  PhysicsModel model;
+  DynamicsBuffers buffers;
+  ForceFieldPass field;
+  KeyFrameTargetsPass targets;
+  DynamicsPass dynamics;
+  ReconstructPass reconstruct;
+};
+
+namespace {
+
+const KeyFrameTimeline& timelineOf(const PreparedScene& prepared) {
+  if (!prepared.keyFrames) throw std::invalid_argument("key-frame playback: the scene has no key frames");
+  return *prepared.keyFrames;
+}
+
+} // namespace
+
+KeyFramePlayer::KeyFramePlayer(const engine::Context& context, const PreparedScene& prepared, const Scene& scene,
+                               const WispFormation& formation, const HeadDistanceBuffers& head)
+    : mFormation(formation),
+      mTimeline(timelineOf(prepared)),
+      mFrameSeconds(1.0f / scene.physics.frameRate),
+      mTransitions(engine::createStorageBuffer(context, mTimeline.transitions, "key transitions")),
+      mKeyNodes(engine::createStorageBuffer(context, mTimeline.keyNodes, "key nodes")),
+      mInterpolate(context,
+                   KeyFrameBuffers{&formation.buffers().patch, &mTransitions, &mKeyNodes,
+                                   &formation.buffers().controlPoints, &formation.buffers().wisps},
+                   mTimeline.trackCount(), mTimeline.transitionCount(), mTimeline.nodesPerKey) {
+  if (scene.keyFrames.physicsWeight > 0.0f)
+    mHybrid = std::make_unique<Hybrid>(context, prepared, scene, formation, head);
+}
+
+KeyFramePlayer::~KeyFramePlayer() = default;
+
+const ForceFieldPass* KeyFramePlayer::field() const { return mHybrid ? &mHybrid->field : nullptr; }
+
+void KeyFramePlayer::recordFrame(VkCommandBuffer cmd, engine::GpuTimer* timer, std::uint64_t frame) const {
+  auto mark = [&](const char* name) {
+    if (timer) timer->mark(cmd, name);
+  };
+  const KeyFrameTimeline::Position at = mTimeline.at(frame);
+  const float seconds = static_cast<float>(static_cast<double>(frame) * mFrameSeconds);
+  mInterpolate.record(cmd, at.transition, at.t, seconds); // skeletons and roots on the key-frame path
+  mark("key frames");
+  engine::computeToCompute(cmd);
+  if (mHybrid) {
+    mHybrid->targets.record(cmd); // the path becomes what the masses are pulled toward
+    mark("key targets");
+    mHybrid->field.record(cmd, seconds);
+    mark("force field");
+    engine::computeToCompute(cmd);
+    mHybrid->dynamics.record(cmd);
+    mark("dynamics");
+    engine::computeToCompute(cmd);
+    mHybrid->reconstruct.record(cmd);
+    mark("reconstruct");
+    engine::computeToCompute(cmd);
+  }
+  mFormation.record(cmd, timer); // roots move in (u,v) between keys: every formation pass
+}
+
+} // namespace hs::compute

@@ -1,0 +1,41 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// The physics–key-frame hybrid: this frame's key-frame path (the skeleton control points written by
+// keyframe_interpolate.comp) becomes the rest state the dynamics pull toward. The root mass is put
+// on the path's root and held there; every later mass gets the path's node as its shape target and
+// the path's segment as its rest length and rest direction (in the wisp's root frame), so growing
+// hair lengthens and a key's new shape is what bending returns to. Detail vectors are zero: the
+// masses are the path's nodes. One track per invocation.
+//
+// CPU twin: compute/reference/KeyFrameReference.cpp, keyFrameTargets().
+#include "keyframe_shared.h"
+
+layout(local_size_x = kWorkgroupSize) in;
+layout(push_constant) uniform Push { KeyTargetsPush push; };
+
+layout(std430, set = 0, binding = kBindingTargetWisps) readonly buffer Wisps { WispGpu wisps[]; };
+layout(std430, set = 0, binding = kBindingTargetControlPoints) readonly buffer ControlPoints { ControlPointGpu controlPoints[]; };
+layout(std430, set = 0, binding = kBindingTargetMasses) buffer Masses { MassGpu masses[]; };
+layout(std430, set = 0, binding = kBindingTargetRest) writeonly buffer Rest { MassRestGpu rest[]; };
+layout(std430, set = 0, binding = kBindingTargetRootFrames) readonly buffer RootFrames { FrameGpu rootFrames[]; };
+
+void main() {
+  uint wisp = gl_GlobalInvocationID.x;
+  if (wisp >= push.trackCount) return;
+  uint first = wisps[wisp].firstControlPoint;
+  uint count = wisps[wisp].controlPointCount;
+  vec3 tangent = rootFrames[wisp].tangent.xyz;
+  vec3 normal = rootFrames[wisp].normal.xyz;
+  vec3 binormal = rootFrames[wisp].binormal.xyz;
+  vec3 root = controlPoints[first].position.xyz;
+  masses[first].position = vec4(root, 0.0);
+  masses[first].previous = vec4(root, 0.0);
+  rest[first] = MassRestGpu(vec4(root, 0.0), vec4(0.0), vec4(0.0));
+  for (uint j = 1u; j < count; ++j) {
+    vec3 p = controlPoints[first + j].position.xyz;
+    vec3 d = p - controlPoints[first + j - 1u].position.xyz;
+    float len = length(d);
+    vec3 u = len > 1e-12 ? d / len : vec3(0.0);
+    rest[first + j] = MassRestGpu(vec4(p, len), vec4(dot(u, tangent), dot(u, normal), dot(u, binormal), 0.0), vec4(0.0));
+  }
+}

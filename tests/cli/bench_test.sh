@@ -1,0 +1,94 @@
+#!/usr/bin/env bash
+# `hairsketch bench --quick` end to end: a well-formed table, JSON and CSV with every pass of every
+# row present and no zero or negative time, an SVG plot, hair split into batches when a binding is
+# made small, and bad options refused with a message naming them. Not a timed test: no figure is
+# compared with a target.
+# Usage: bench_test.sh PATH/TO/hairsketch
+set -u
+hairsketch="$1"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+passes=0
+
+pass() { passes=$((passes + 1)); }
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+
+expect_error() {
+  local name="$1" text="$2"; shift 2
+  if "$@" > "$work/err.txt" 2>&1; then fail "$name: exited 0"; return; fi
+  if grep -qF -- "$text" "$work/err.txt"; then pass; else fail "$name: output lacks \"$text\""; cat "$work/err.txt"; fi
+}
+
+if "$hairsketch" bench --quick --json "$work/bench.json" --csv "$work/bench.csv" --plot "$work/bench.svg" \
+    > "$work/table.txt" 2> "$work/progress.txt"; then pass; else fail "bench --quick (exit $?)"; cat "$work/progress.txt"; fi
+for text in "device: " "bandwidth floor" "table1-50x1250" "render-50x1250" "strands-1k" "full-1k" "GPU ms"; do
+  grep -qF -- "$text" "$work/table.txt" && pass || fail "table shows \"$text\""
+done
+
+# check_json FILE [MIN_BATCHES]: every row ran, has every pass with a positive time, and names the device.
+check_json() {
+  python3 - "$1" "${2:-1}" <<'PY'
+import json, sys
+path, min_batches = sys.argv[1], int(sys.argv[2])
+run = json.load(open(path))
+errors = []
+compute = ["force field", "dynamics", "reconstruct", "skeleton frames", "imitator offsets", "fuzziness",
+           "spline expand", "head collision"]
+if run.get("format") != "hairsketch-bench": errors.append("format")
+if not run.get("device") or not run.get("driver"): errors.append("device or driver missing")
+if not run["bandwidthFloor"]["gbPerSecond"] > 0: errors.append("bandwidth floor not positive")
+if not run["rows"]: errors.append("no rows")
+for row in run["rows"]:
+    name = row["name"]
+    if row["skipped"]: errors.append(f"{name}: skipped: {row['skipped']}"); continue
+    for key in ("strands", "pointsPerStrand", "renderPoints", "gpuMemoryBytes"):
+        if not row[key] > 0: errors.append(f"{name}: {key} = {row[key]}")
+    if row["batches"] < min_batches: errors.append(f"{name}: {row['batches']} batches, expected >= {min_batches}")
+    if not row["frame"]["medianMs"] > 0: errors.append(f"{name}: frame time {row['frame']['medianMs']}")
+    expected = compute + (["render"] if row["group"] == "render" else [])
+    names = [p["name"] for p in row["passes"]]
+    for p in expected:
+        if p not in names: errors.append(f"{name}: pass '{p}' missing (has {names})")
+    for p in row["passes"]:
+        for key in ("medianMs", "minMs", "maxMs"):
+            if not p["gpu"][key] > 0: errors.append(f"{name}/{p['name']}: {key} = {p['gpu'][key]}")
+        if p["name"] in compute and not p["bytes"] > 0: errors.append(f"{name}/{p['name']}: no bytes")
+        if row["group"] != "render" and not (p["cpuMs"] or 0) > 0: errors.append(f"{name}/{p['name']}: no CPU time")
+for e in errors: print(e)
+sys.exit(1 if errors else 0)
+PY
+}
+check_json "$work/bench.json" && pass || fail "bench.json is well formed with every pass timed"
+
+# CSV: the header, then one line per row and pass (plus the frame) with a positive median.
+python3 - "$work/bench.csv" <<'PY' && pass || fail "bench.csv is well formed"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+assert rows, "no lines"
+for r in rows:
+    assert float(r["median_ms"]) > 0, r
+    assert r["device"] and r["row"] and r["pass"], r
+assert any(r["pass"] == "frame" for r in rows)
+PY
+head -c 200 "$work/bench.svg" | grep -q "<svg" && grep -q "<polyline" "$work/bench.svg" && pass || fail "bench.svg is an SVG with lines"
+
+# A binding limit of 1 MiB splits 1,000 strands (2 MB of render points) into batches, which all run.
+if "$hairsketch" bench --quick --only strands-1k --max-binding-mib 1 --json "$work/split.json" > "$work/split.txt" 2>&1; then
+  pass
+  check_json "$work/split.json" 2 && pass || fail "split run has several batches and every pass"
+else
+  fail "bench with --max-binding-mib 1 (exit $?)"; cat "$work/split.txt"
+fi
+
+expect_error "strands 0" "--strands" "$hairsketch" bench --quick --strands 0
+expect_error "absurd strand count" "--strands" "$hairsketch" bench --quick --strands 99999999999 --json "$work/none.json"
+expect_error "sub-steps 0" "--sub-steps" "$hairsketch" bench --quick --sub-steps 0
+expect_error "iterations 1000" "--iterations" "$hairsketch" bench --quick --iterations 1000
+expect_error "samples 99" "--samples" "$hairsketch" bench --quick --samples 99
+expect_error "unknown row" "no row" "$hairsketch" bench --quick --only no-such-row
+expect_error "unknown variant" "--variant" "$hairsketch" bench --quick --variant fast
+[ ! -e "$work/none.json" ] && pass || fail "a refused run writes no JSON"
+
+echo "bench_test: $passes passed, $failures failed"
+[ "$failures" -eq 0 ]

@@ -1,0 +1,200 @@
+// Lockstep tests of explicit (imported) strands: spiral roots, imitator offsets and fuzziness run
+// alone on the GPU over a layout that mixes formed and explicit wisps, compared element by element
+// with the CPU reference; at rest the explicit strands come back as given, and when the skeleton
+// moves they follow it.
+#include <gtest/gtest.h>
+
+#include "Buffer.h"
+#include "FormationFixtures.h"
+#include "FuzzinessPass.h"
+#include "GpuTest.h"
+#include "HairBuffers.h"
+#include "ImitatorOffsetsPass.h"
+#include "SkeletonFramesPass.h"
+#include "SpiralRootsPass.h"
+#include "reference/FormationReference.h"
+
+namespace hs::test {
+namespace {
+
+using compute::HairBuffers;
+namespace reference = compute::reference;
+
+template <typename T>
+void upload(engine::Context& context, engine::Buffer& buffer, const std::vector<T>& data) {
+  engine::uploadBuffer(context, buffer, data.data(), data.size() * sizeof(T));
+}
+
+template <typename Pass>
+void runAlone(engine::Context& context, const HairBuffers& buffers) {
+  Pass pass(context, buffers);
+  context.submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd); });
+}
+
+// A formed wisp first (with fuzziness, so the explicit ones must be left alone), then explicit
+// wisps of 1, 61 and 4 strands whose imitators have 2 to 64 points: 71 strands in all, more than
+// one workgroup and not a multiple of it.
+struct MixedHair {
+  std::vector<compute::CapturedWisp> wisps;
+  std::vector<std::vector<std::vector<glm::vec3>>> imitators;
+  compute::HairLayout layout;
+};
+
+MixedHair makeMixedHair(const compute::ScalpPatch& patch) {
+  MixedHair hair;
+  TestHair formed = makeTestHair(patch, {5}, {7}, 11);
+  hair.wisps.push_back(formed.wisps[0]);
+  const std::vector<std::uint32_t> explicitStrands = {1, 61, 4};
+  const std::vector<std::uint32_t> skeletonPoints = {9, 12, 2};
+  SeededRandom random{5};
+  for (std::size_t w = 0; w < explicitStrands.size(); ++w) {
+    compute::CapturedWisp wisp;
+    wisp.rootUV = {0.2f + 0.25f * static_cast<float>(w), 0.4f + 0.1f * static_cast<float>(w)};
+    const glm::vec3 root = patch.position(wisp.rootUV);
+    const glm::vec3 normal = patch.normal(wisp.rootUV);
+    glm::vec3 p = root;
+    for (std::uint32_t j = 0; j < skeletonPoints[w]; ++j) {
+      if (j > 0) p += 0.015f * glm::normalize(0.5f * normal + glm::vec3(0.3f * std::sin(static_cast<float>(j)), -1.0f, 0.1f));
+      wisp.points.push_back({p, 0.0f, 0.0f});
+    }
+    std::vector<std::vector<glm::vec3>> imitators;
+    for (std::uint32_t k = 1; k < explicitStrands[w]; ++k) {
+      const std::uint32_t n = 2 + (k * 7 + static_cast<std::uint32_t>(w)) % 63; // 2 .. 64 points
+      const glm::vec3 shift(0.01f * (random.next() - 0.5f), 0.004f * random.next(), 0.01f * (random.next() - 0.5f));
+      std::vector<glm::vec3> strand;
+      glm::vec3 q = root + shift;
+      for (std::uint32_t j = 0; j < n; ++j) {
+        if (j > 0) q += (0.2f / static_cast<float>(n)) * glm::normalize(glm::vec3(random.next() - 0.5f, -1.0f, 0.3f));
+        strand.push_back(q);
+      }
+      imitators.push_back(std::move(strand));
+    }
+    hair.wisps.push_back(std::move(wisp));
+    hair.imitators.push_back(std::move(imitators));
+  }
+  std::vector<compute::WispInput> inputs;
+  inputs.push_back({&hair.wisps[0], formed.inputs[0].style});
+  for (std::size_t w = 0; w < explicitStrands.size(); ++w) {
+    compute::WispInput input{&hair.wisps[w + 1], compute::WispStyle{}};
+    input.style.strandCount = explicitStrands[w];
+    input.style.seed = 40 + static_cast<std::uint32_t>(w);
+    input.explicitStrands = true;
+    input.imitators = hair.imitators[w];
+    input.rootNormal = patch.normal(hair.wisps[w + 1].rootUV);
+    inputs.push_back(input);
+  }
+  hair.layout = compute::buildHairLayout(inputs, compute::FormationSettings{});
+  return hair;
+}
+
+// The points a strand was given: the skeleton's control points or its imitator's points.
+std::vector<glm::vec3> givenPoints(const MixedHair& hair, const gpu::StrandGpu& s) {
+  const compute::CapturedWisp& wisp = hair.wisps[s.wisp];
+  if (s.imitatorIndex == 0) {
+    std::vector<glm::vec3> points;
+    for (const compute::CapturedPoint& p : wisp.points) points.push_back(p.position);
+    return points;
+  }
+  return hair.imitators[s.wisp - 1][s.imitatorIndex - 1];
+}
+
+class ExplicitStrandsLockstep : public GpuTest {};
+
+TEST_F(ExplicitStrandsLockstep, PassesMatchTheReferenceAndKeepTheGivenShapeAtRest) {
+  const compute::ScalpPatch patch = capPatch();
+  MixedHair hair = makeMixedHair(patch);
+  const compute::HairLayout& layout = hair.layout;
+  ASSERT_EQ(layout.strandCount(), 71u);
+  ASSERT_EQ(layout.explicitOffsets.size(), layout.strandPointCount);
+  HairBuffers buffers(context(), layout, patch);
+
+  const auto roots = reference::spiralRoots(layout, patch);
+  runAlone<compute::SpiralRootsPass>(context(), buffers);
+  EXPECT_TRUE(closeElements(engine::readBufferAs<gpu::StrandRootGpu>(context(), buffers.roots), roots, "strand root",
+                            2e-6f));
+
+  upload(context(), buffers.roots, roots);
+  const auto frames = reference::skeletonFrames(layout, roots);
+  runAlone<compute::SkeletonFramesPass>(context(), buffers);
+  upload(context(), buffers.frames, frames);
+  const auto points = reference::imitatorOffsets(layout, roots, frames);
+  runAlone<compute::ImitatorOffsetsPass>(context(), buffers);
+  const auto gpuPoints = engine::readBufferAs<glm::vec4>(context(), buffers.strandPoints);
+  EXPECT_TRUE(closeElements(gpuPoints, points, "strand point", 2e-6f));
+
+  // At rest every explicit strand is where it was given.
+  float worst = 0.0f;
+  for (const gpu::StrandGpu& s : layout.strands) {
+    if (!(s.flags & gpu::kStrandExplicit)) continue;
+    const std::vector<glm::vec3> given = givenPoints(hair, s);
+    ASSERT_EQ(given.size(), s.pointCount);
+    for (std::uint32_t j = 0; j < s.pointCount; ++j)
+      worst = std::max(worst, glm::length(glm::vec3(gpuPoints[s.firstPoint + j]) - given[j]));
+  }
+  EXPECT_LT(worst, 1e-6f) << "explicit strands moved at rest";
+
+  // Fuzziness perturbs the formed wisp's imitators and leaves every explicit strand bit for bit.
+  upload(context(), buffers.strandPoints, points);
+  auto fuzzy = points;
+  reference::fuzziness(layout, fuzzy);
+  runAlone<compute::FuzzinessPass>(context(), buffers);
+  const auto gpuFuzzy = engine::readBufferAs<glm::vec4>(context(), buffers.strandPoints);
+  EXPECT_TRUE(closeElements(gpuFuzzy, fuzzy, "fuzzy strand point", 2e-6f));
+  bool formedMoved = false;
+  for (const gpu::StrandGpu& s : layout.strands)
+    for (std::uint32_t j = 0; j < s.pointCount; ++j) {
+      const std::size_t i = s.firstPoint + j;
+      if (s.flags & gpu::kStrandExplicit) EXPECT_EQ(gpuFuzzy[i], points[i]) << "explicit strand point " << i;
+      else formedMoved = formedMoved || gpuFuzzy[i] != points[i];
+    }
+  EXPECT_TRUE(formedMoved) << "the case must exercise fuzziness";
+}
+
+TEST_F(ExplicitStrandsLockstep, ExplicitStrandsFollowAMovedSkeleton) {
+  const compute::ScalpPatch patch = capPatch();
+  MixedHair hair = makeMixedHair(patch);
+  compute::HairLayout moved = hair.layout;
+  // The skeletons swing and bend about their roots, as the dynamics would move them.
+  for (const gpu::WispGpu& w : moved.wisps) {
+    const glm::vec3 root(moved.controlPoints[w.firstControlPoint].position);
+    for (std::uint32_t j = 1; j < w.controlPointCount; ++j) {
+      glm::vec4& p = moved.controlPoints[w.firstControlPoint + j].position;
+      const glm::vec3 d = glm::vec3(p) - root;
+      const float angle = 0.3f + 0.05f * static_cast<float>(j);
+      p = glm::vec4(root + glm::vec3(d.x * std::cos(angle) - d.y * std::sin(angle),
+                                     d.x * std::sin(angle) + d.y * std::cos(angle), d.z),
+                    1.0f);
+    }
+  }
+  HairBuffers buffers(context(), moved, patch);
+  const auto roots = reference::spiralRoots(moved, patch);
+  const auto frames = reference::skeletonFrames(moved, roots);
+  upload(context(), buffers.roots, roots);
+  upload(context(), buffers.frames, frames);
+  const auto points = reference::imitatorOffsets(moved, roots, frames);
+  runAlone<compute::ImitatorOffsetsPass>(context(), buffers);
+  const auto gpuPoints = engine::readBufferAs<glm::vec4>(context(), buffers.strandPoints);
+  EXPECT_TRUE(closeElements(gpuPoints, points, "moved strand point", 2e-6f));
+
+  // Each point keeps its distance to the skeleton point it follows, and the imitators moved.
+  float largestMove = 0.0f;
+  for (const gpu::StrandGpu& s : moved.strands) {
+    if (!(s.flags & gpu::kStrandExplicit) || s.imitatorIndex == 0) continue;
+    const gpu::WispGpu& w = moved.wisps[s.wisp];
+    const std::vector<glm::vec3> given = givenPoints(hair, s);
+    for (std::uint32_t j = 1; j < s.pointCount; ++j) {
+      const glm::vec4 o = moved.explicitOffsets[s.firstPoint + j];
+      const auto followed = static_cast<std::uint32_t>(o.w);
+      const glm::vec3 restSkeleton(hair.layout.controlPoints[w.firstControlPoint + followed].position);
+      const glm::vec3 movedSkeleton(moved.controlPoints[w.firstControlPoint + followed].position);
+      const glm::vec3 p(gpuPoints[s.firstPoint + j]);
+      EXPECT_NEAR(glm::length(p - movedSkeleton), glm::length(given[j] - restSkeleton), 2e-6f)
+          << "strand " << &s - moved.strands.data() << ", point " << j;
+      largestMove = std::max(largestMove, glm::length(p - given[j]));
+    }
+  }
+  EXPECT_GT(largestMove, 0.01f) << "the imitators must follow the moved skeleton";
+}
+
+} // namespace
+} // namespace hs::test

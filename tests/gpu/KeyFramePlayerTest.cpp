@@ -1,0 +1,268 @@
+// Key-frame playback end to end on the GPU (KeyFramePlayer): a scene of three keys on the built-in
+// head — key 1 re-sketches a wisp longer (hair that grows), removes one and adds one; key 2 is a
+// whole new hairstyle — prepared like any scene file, then played frame by frame. Every key plays
+// back as sketched, in-betweens move smoothly, and the hybrid follows the keys while the wind and
+// the head still act.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <glm/glm.hpp>
+
+#include "Barriers.h"
+#include "Buffer.h"
+#include "GpuTest.h"
+#include "HeadDistanceBuffers.h"
+#include "KeyFramePlayer.h"
+#include "PhysicsFixtures.h"
+#include "PreparedScene.h"
+#include "WispFormation.h"
+
+namespace hs::test {
+namespace {
+
+const compute::Head& builtinHead() {
+  static const std::unique_ptr<compute::Head> head = compute::makeProceduralHead();
+  return *head;
+}
+
+// A wisp like `w` with every point past the root moved by `shift`, pushed out of the head.
+compute::WispDesc moved(const compute::WispDesc& w, glm::vec3 shift) {
+  compute::WispDesc out = w;
+  for (std::size_t j = 1; j < out.controlPoints.size(); ++j)
+    out.controlPoints[j].position =
+        builtinHead().pushOutside(out.controlPoints[j].position + shift * static_cast<float>(j) / 10.0f, 0.006f);
+  return out;
+}
+
+compute::Scene makeKeyFrameScene() {
+  compute::Scene scene = makePhysicsScene(builtinHead());
+  scene.physics.enabled = false;
+  const std::vector<compute::WispDesc> key0 = scene.wisps;
+
+  compute::KeyFrameDesc key1;
+  key1.inbetweens = 9;
+  compute::WispDesc longer = key0[0]; // grows: 24 points to 36, the same path continued
+  const glm::vec3 last = longer.controlPoints.back().position;
+  const glm::vec3 step = last - longer.controlPoints[longer.controlPoints.size() - 2].position;
+  for (int j = 1; j <= 12; ++j) {
+    compute::CapturedPoint p = longer.controlPoints.back();
+    p.position = builtinHead().pushOutside(last + static_cast<float>(j) * step + glm::vec3(0.0f, -0.002f * j, 0.0f), 0.006f);
+    longer.controlPoints.push_back(p);
+  }
+  key1.replace.push_back({0, longer});
+  key1.replace.push_back({3, moved(key0[3], {0.03f, 0.0f, 0.04f})});
+  key1.remove.push_back(9);
+  compute::WispDesc added = key0[6];
+  added.rootUV = glm::vec2(0.5f, 0.75f);
+  added.controlPoints.clear();
+  {
+    const compute::ScalpPatch patch = compute::ScalpPatch::fit(builtinHead());
+    glm::vec3 p = patch.position(*added.rootUV);
+    const glm::vec3 n = patch.normal(*added.rootUV);
+    for (int j = 0; j < 16; ++j) {
+      added.controlPoints.push_back({p, 0.0008f, 0.0f});
+      p = builtinHead().pushOutside(p + 0.01f * glm::normalize(glm::vec3(0, -1, 0) + 0.5f * n), 0.006f);
+    }
+  }
+  key1.add.push_back(added);
+
+  compute::KeyFrameDesc key2;
+  key2.inbetweens = 7;
+  std::vector<compute::WispDesc> style;
+  for (std::size_t i : {1u, 2u, 4u, 5u, 7u, 8u}) style.push_back(moved(key0[i], {-0.03f, 0.02f, -0.02f}));
+  key2.wisps = style;
+
+  scene.keyFrames.keys = {key1, key2};
+  scene.keyFrames.dragNoise = 0.004f;
+  scene.keyFrames.seed = 9;
+  return scene;
+}
+
+class KeyFrameRig {
+public:
+  KeyFrameRig(const engine::Context& context, const compute::PreparedScene& prepared, const compute::Scene& scene)
+      : mContext(context), mHead(context, *prepared.distance),
+        mFormation(context, prepared.layout, prepared.patch, &mHead, scene.physics.collisionMargin),
+        mPlayer(context, prepared, scene, mFormation, mHead) {}
+
+  void play(std::uint64_t frame) {
+    mContext.submitAndWait([&](VkCommandBuffer cmd) { mPlayer.recordFrame(cmd, nullptr, frame); });
+  }
+  std::vector<gpu::ControlPointGpu> controlPoints() const {
+    return engine::readBufferAs<gpu::ControlPointGpu>(mContext, mFormation.buffers().controlPoints);
+  }
+  std::vector<gpu::WispGpu> wisps() const { return engine::readBufferAs<gpu::WispGpu>(mContext, mFormation.buffers().wisps); }
+  std::vector<glm::vec4> renderPoints() const {
+    return engine::readBufferAs<glm::vec4>(mContext, mFormation.buffers().renderPoints);
+  }
+  const compute::KeyFramePlayer& player() const { return mPlayer; }
+
+private:
+  const engine::Context& mContext;
+  compute::HeadDistanceBuffers mHead;
+  compute::WispFormation mFormation;
+  compute::KeyFramePlayer mPlayer;
+};
+
+class KeyFramePlayback : public GpuTest {};
+
+TEST_F(KeyFramePlayback, EveryKeyPlaysBackAsSketched) {
+  const compute::Scene scene = makeKeyFrameScene();
+  const compute::PreparedScene prepared = compute::prepareScene(scene, "key-frame test");
+  ASSERT_TRUE(prepared.keyFrames);
+  const compute::KeyFrameTimeline& timeline = *prepared.keyFrames;
+  ASSERT_EQ(timeline.keyCount(), 3u);
+  // 10 wisps; key 1 adds one and removes one; key 2 keeps 6 of them: at least 11 tracks.
+  EXPECT_GE(timeline.trackCount(), 11u);
+
+  // The captured wisps of each key, as prepareScene made them.
+  const auto keyDescs = compute::resolveKeyFrames(scene, "key-frame test");
+  KeyFrameRig rig(context(), prepared, scene);
+  for (std::uint32_t key = 0; key < timeline.keyCount(); ++key) {
+    rig.play(timeline.keyStarts[key]);
+    const auto played = rig.controlPoints();
+    const auto wisps = rig.wisps();
+    std::size_t alive = 0;
+    for (std::uint32_t t = 0; t < timeline.trackCount(); ++t) {
+      const compute::KeyFrameTrack& track = timeline.tracks[t];
+      const auto expected = timeline.nodes(key, t);
+      const std::uint32_t first = prepared.layout.wisps[t].firstControlPoint;
+      for (std::size_t j = 0; j < expected.size(); ++j)
+        ASSERT_LE(glm::length(glm::vec3(played[first + j].position - expected[j].position)), 1e-6f)
+            << "key " << key << " track " << t << " node " << j;
+      if (key < track.firstKey || key > track.lastKey) {
+        for (std::size_t j = 1; j < expected.size(); ++j) // collapsed onto its root
+          EXPECT_EQ(glm::vec3(expected[j].position), glm::vec3(expected[0].position));
+        continue;
+      }
+      ++alive;
+      // The key's own wisp: its root (u,v), and every sketched point in order among the played nodes.
+      const std::uint32_t w = track.wisps[key - track.firstKey];
+      const compute::WispDesc& desc = keyDescs[key][w];
+      ASSERT_TRUE(desc.rootUV);
+      EXPECT_LE(glm::distance(wisps[t].rootUV, *desc.rootUV), 1e-6f) << "key " << key << " track " << t;
+      std::size_t next = 0;
+      for (std::size_t i = 1; i < desc.controlPoints.size(); ++i) {
+        const glm::vec3 want = desc.controlPoints[i].position;
+        while (next < expected.size() && glm::distance(glm::vec3(played[first + next].position), want) > 1e-6f) ++next;
+        ASSERT_LT(next, expected.size()) << "key " << key << " wisp " << w << " point " << i << " is not played";
+      }
+    }
+    EXPECT_EQ(alive, keyDescs[key].size()) << "every wisp of key " << key << " is on a track";
+    for (const glm::vec4& p : rig.renderPoints()) ASSERT_TRUE(std::isfinite(p.x + p.y + p.z + p.w));
+  }
+}
+
+TEST_F(KeyFramePlayback, InBetweensMoveSmoothlyFromKeyToKey) {
+  compute::Scene scene = makeKeyFrameScene();
+  const compute::PreparedScene prepared = compute::prepareScene(scene, "key-frame test");
+  const compute::KeyFrameTimeline& timeline = *prepared.keyFrames;
+  KeyFrameRig rig(context(), prepared, scene);
+  std::vector<gpu::ControlPointGpu> previous;
+  for (std::uint64_t frame = 0; frame < timeline.frameCount(); ++frame) {
+    rig.play(frame);
+    const auto now = rig.controlPoints();
+    if (!previous.empty()) {
+      const compute::KeyFrameTimeline::Position at = timeline.at(frame - 1); // the step's transition
+      const float steps = static_cast<float>(timeline.keyStarts[at.transition + 1] - timeline.keyStarts[at.transition]);
+      for (std::uint32_t t = 0; t < timeline.trackCount(); ++t) {
+        const auto a = timeline.nodes(at.transition, t);
+        const auto b = timeline.nodes(at.transition + 1, t);
+        const std::uint32_t first = prepared.layout.wisps[t].firstControlPoint;
+        for (std::size_t j = 0; j < a.size(); ++j) {
+          // At most twice the linear step (the eased peak) plus the drag noise's change over a frame
+          // and its fade; roots moving on the scalp follow the patch, within a few percent.
+          const float distance = glm::distance(glm::vec3(a[j].position), glm::vec3(b[j].position));
+          const float bound = 2.2f * distance / steps + 2.0f * scene.keyFrames.dragNoise * (3.1416f / steps + 0.21f) + 1e-6f;
+          ASSERT_LE(glm::distance(glm::vec3(now[first + j].position), glm::vec3(previous[first + j].position)), bound)
+              << "frame " << frame << " track " << t << " node " << j;
+        }
+      }
+    }
+    previous = now;
+  }
+  // Halfway through the first transition the hair is neither key.
+  rig.play(timeline.keyStarts[1] / 2);
+  const auto middle = rig.controlPoints();
+  const std::uint32_t first = prepared.layout.wisps[3].firstControlPoint; // wisp 3 moves in key 1
+  const std::size_t tip = prepared.layout.wisps[3].controlPointCount - 1;
+  EXPECT_GT(glm::distance(glm::vec3(middle[first + tip].position), glm::vec3(timeline.nodes(0, 3)[tip].position)), 0.005f);
+  EXPECT_GT(glm::distance(glm::vec3(middle[first + tip].position), glm::vec3(timeline.nodes(1, 3)[tip].position)), 0.005f);
+}
+
+struct OffPath {
+  float largest = 0.0f;
+  float mean = 0.0f;
+};
+
+// How far the hybrid's skeletons are from the pure key frames' over the timeline.
+OffPath hybridOffPath(const engine::Context& context, float physicsWeight, bool wind) {
+  compute::Scene pureScene = makeKeyFrameScene();
+  pureScene.keyFrames.dragNoise = 0.0f;
+  compute::Scene hybridScene = pureScene;
+  hybridScene.keyFrames.physicsWeight = physicsWeight;
+  hybridScene.physics.fieldFalloffCells = 2;
+  if (wind) hybridScene.forceStrokes.push_back(acrossTheHead(hybridScene, builtinHead(), 300.0f, 0.0f));
+  const compute::PreparedScene pure = compute::prepareScene(pureScene, "pure key frames");
+  const compute::PreparedScene hybrid = compute::prepareScene(hybridScene, "hybrid");
+  KeyFrameRig pureRig(context, pure, pureScene);
+  KeyFrameRig hybridRig(context, hybrid, hybridScene);
+  EXPECT_TRUE(hybridRig.player().hybrid());
+
+  float largest = 0.0f;
+  double sum = 0.0;
+  std::size_t count = 0;
+  for (std::uint64_t frame = 0; frame < pure.keyFrames->frameCount(); ++frame) {
+    pureRig.play(frame);
+    hybridRig.play(frame);
+    if (wind && frame == 0) { // the wind is on
+      float strongest = 0.0f;
+      for (const glm::vec4& f : engine::readBufferAs<glm::vec4>(context, hybridRig.player().field()->buffers().forces))
+        strongest = std::max(strongest, glm::length(glm::vec3(f)));
+      EXPECT_GE(strongest, 300.0f);
+    }
+    const auto path = pureRig.controlPoints();
+    const auto played = hybridRig.controlPoints();
+    for (std::uint32_t t = 0; t < hybrid.layout.wispCount(); ++t) {
+      const std::uint32_t first = hybrid.layout.wisps[t].firstControlPoint;
+      for (std::uint32_t j = 0; j < hybrid.layout.wisps[t].controlPointCount; ++j) {
+        const glm::vec3 p(played[first + j].position);
+        EXPECT_TRUE(std::isfinite(p.x + p.y + p.z)) << "frame " << frame;
+        const float offPath = glm::distance(p, glm::vec3(path[first + j].position));
+        if (j == 0) {
+          EXPECT_LE(offPath, 1e-6f) << "the root stays on the key-frame path, frame " << frame << " track " << t;
+          continue;
+        }
+        // Masses end outside the head (margin, less the distance grid's interpolation error).
+        EXPECT_GE(builtinHead().signedDistance(p), hybridScene.physics.collisionMargin - 1.5e-3f) << "frame " << frame;
+        largest = std::max(largest, offPath);
+        sum += offPath;
+        ++count;
+      }
+    }
+  }
+  return {largest, static_cast<float>(sum / static_cast<double>(count))};
+}
+
+TEST_F(KeyFramePlayback, HybridFollowsTheKeysWhileGravityWindAndHeadAct) {
+  const OffPath gentle = hybridOffPath(context(), 0.25f, false);
+  const OffPath half = hybridOffPath(context(), 0.5f, false);
+  const OffPath windy = hybridOffPath(context(), 0.5f, true);
+  const OffPath full = hybridOffPath(context(), 1.0f, true);
+  std::printf("hybrid off the key-frame path, mean (largest): weight 0.25 %.2f (%.1f) mm, 0.5 %.2f (%.1f) mm, "
+              "0.5 + wind %.2f (%.1f) mm, 1 + wind %.2f (%.1f) mm\n",
+              1e3f * gentle.mean, 1e3f * gentle.largest, 1e3f * half.mean, 1e3f * half.largest, 1e3f * windy.mean,
+              1e3f * windy.largest, 1e3f * full.mean, 1e3f * full.largest);
+  EXPECT_GT(gentle.mean, 1e-5f);        // physics acts
+  EXPECT_GT(half.mean, gentle.mean);    // more with a larger weight
+  EXPECT_GT(windy.mean, half.mean);     // and the wind adds to gravity
+  EXPECT_GT(full.mean, windy.mean);
+  EXPECT_LT(full.largest, 0.15f);       // still drawn to the keys: within 15 cm of them
+}
+
+} // namespace
+} // namespace hs::test
