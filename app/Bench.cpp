@@ -12,8 +12,8 @@
 #include "BandwidthPass.h"
 #include "BenchCpuFrame.h"
 #include "BenchReport.h"
-#include "ComputePass.h"
 #include "Commands.h"
+#include "ComputePass.h"
 #include "Context.h"
 #include "DemoScene.h"
 #include "GpuTimer.h"
@@ -22,9 +22,9 @@
 #include "OfflineFrame.h"
 #include "PreparedScene.h"
 #include "Simulation.h"
-#include "SvgPlot.h"
 #include "SyntheticScene.h"
 #include "WispFormation.h"
+#include "hair_shared.h"
 
 namespace hs::app {
 
@@ -35,13 +35,22 @@ struct BenchConfig {
   std::string group;
   compute::SyntheticSpec spec;
   bool fullStrands = false;
-  bool render = false;          // the whole frame drawn at 1280x720 (OfflineFrame)
+  bool render = false;            // the whole frame drawn at 1280x720 (OfflineFrame)
   std::optional<double> paperFps; // Table 1 of the paper
   std::string target;
 };
 
 constexpr std::uint32_t kRenderWidth = 1280, kRenderHeight = 720;
 constexpr std::uint32_t kSweepPoints = 32;
+// Strands per wisp in the sweeps, as in the demo (15,449 strands over 150 wisps): past that the
+// Archimedes spiral carries imitators far from their skeleton and into the head, and the rows would
+// measure a hairstyle nobody sketches.
+constexpr std::uint64_t kSweepStrandsPerWisp = 100;
+
+std::uint32_t sweepWisps(std::uint64_t strands) {
+  return static_cast<std::uint32_t>(
+      std::max<std::uint64_t>(std::min<std::uint64_t>(150, strands), strands / kSweepStrandsPerWisp));
+}
 
 std::string countName(std::uint64_t n) {
   if (n >= 1000000 && n % 1000000 == 0) return std::to_string(n / 1000000) + "M";
@@ -49,9 +58,9 @@ std::string countName(std::uint64_t n) {
   return std::to_string(n);
 }
 
-// Key frames (§4.2) get their rows here once a scene carries a key-frame timeline that Simulation
-// plays (KeyFrameInterpolatePass exists; no scene drives it yet). Until then no row is measured
-// for them, rather than a row that does not run the real frame.
+// Key frames (§4.2) get their rows here once a scene carries a key-frame timeline that the frame
+// plays (KeyFrameInterpolatePass exists; the bench's scenes do not drive it yet). Until then no row
+// is measured for them, rather than a row that does not run the real frame.
 std::vector<BenchConfig> keyFrameConfigs() { return {}; }
 
 std::vector<BenchConfig> configurations(const BenchOptions& options) {
@@ -63,11 +72,10 @@ std::vector<BenchConfig> configurations(const BenchOptions& options) {
   };
   const Table1 table1[] = {{50, 1250, 36.0}, {50, 5000, 24.0}, {100, 2000, 25.0}};
   for (const Table1& t : table1) {
-    const std::string id = std::to_string(t.wisps) + "x" + countName(t.strands);
+    const std::string id = std::to_string(t.wisps) + "x" + std::to_string(t.strands);
     BenchConfig c{"table1-" + id, "table1", {t.wisps, t.strands, 0}, false, false, t.fps, ""};
     c.target = "compute >= 10x paper fps (" + std::to_string(static_cast<int>(10 * t.fps)) + ")";
     out.push_back(c);
-    if (options.quick && t.strands != 1250) continue;
     BenchConfig r{"render-" + id, "render", {t.wisps, t.strands, 0}, false, true, t.fps, ""};
     r.target = "rendered 1280x720 frame >= paper fps (" + std::to_string(static_cast<int>(t.fps)) + ")";
     out.push_back(r);
@@ -76,9 +84,10 @@ std::vector<BenchConfig> configurations(const BenchOptions& options) {
   for (const BenchConfig& k : keyFrameConfigs()) out.push_back(k);
 
   std::vector<std::uint64_t> sweep = options.strands;
-  if (sweep.empty()) sweep = options.quick ? std::vector<std::uint64_t>{1000} : std::vector<std::uint64_t>{1000, 10000, 100000, 1000000};
+  if (sweep.empty())
+    sweep = options.quick ? std::vector<std::uint64_t>{1000} : std::vector<std::uint64_t>{1000, 10000, 100000, 1000000};
   for (std::uint64_t n : sweep) {
-    BenchConfig c{"strands-" + countName(n), "strands", {std::min<std::uint32_t>(150, static_cast<std::uint32_t>(n)), n, kSweepPoints}, false, false, {}, ""};
+    BenchConfig c{"strands-" + countName(n), "strands", {sweepWisps(n), n, kSweepPoints}, false, false, {}, ""};
     if (n == 100000) c.target = "compute >= 60 fps";
     out.push_back(c);
   }
@@ -86,9 +95,10 @@ std::vector<BenchConfig> configurations(const BenchOptions& options) {
     for (std::uint32_t points : {8u, 16u, 64u})
       out.push_back({"points-" + std::to_string(points), "points", {150, 10000, points}, false, false, {}, ""});
 
-  const std::vector<std::uint64_t> full = options.quick ? std::vector<std::uint64_t>{1000} : std::vector<std::uint64_t>{10000, 50000, 100000};
+  const std::vector<std::uint64_t> full =
+      options.quick ? std::vector<std::uint64_t>{1000} : std::vector<std::uint64_t>{10000, 50000, 100000};
   for (std::uint64_t n : full) {
-    BenchConfig c{"full-" + countName(n), "full", {150, n, kSweepPoints}, true, false, {}, ""};
+    BenchConfig c{"full-" + countName(n), "full", {sweepWisps(n), n, kSweepPoints}, true, false, {}, ""};
     if (n == 50000) c.target = "60 Hz with stretch <= 1 %";
     if (n == 100000) c.target = "dynamics <= 8 ns per point per step";
     out.push_back(c);
@@ -133,15 +143,19 @@ std::map<std::string, std::uint64_t> passBytes(const std::vector<const compute::
     const compute::HairLayout& l = *layout;
     const std::uint64_t W = l.wispCount(), S = l.strandCount(), CP = l.controlPoints.size();
     const std::uint64_t SP = l.strandPointCount, RP = l.renderPointCount;
-    bytes["dynamics"] += CP * (2 * sizeof(gpu::MassGpu) + sizeof(gpu::MassRestGpu)) + W * (sizeof(gpu::FrameGpu) + sizeof(gpu::WispGpu));
-    bytes["reconstruct"] += CP * (sizeof(gpu::MassGpu) + sizeof(gpu::MassRestGpu) + 16) + W * (sizeof(gpu::FrameGpu) + sizeof(gpu::WispGpu));
-    bytes["skeleton frames"] += CP * (sizeof(gpu::ControlPointGpu) + sizeof(gpu::FrameGpu)) + W * (sizeof(gpu::WispGpu) + sizeof(gpu::StrandRootGpu));
+    bytes["dynamics"] += CP * (2 * sizeof(gpu::MassGpu) + sizeof(gpu::MassRestGpu)) +
+                         W * (sizeof(gpu::FrameGpu) + sizeof(gpu::WispGpu));
+    bytes["reconstruct"] += CP * (sizeof(gpu::MassGpu) + sizeof(gpu::MassRestGpu) + 16) +
+                            W * (sizeof(gpu::FrameGpu) + sizeof(gpu::WispGpu));
+    bytes["skeleton frames"] += CP * (sizeof(gpu::ControlPointGpu) + sizeof(gpu::FrameGpu)) +
+                                W * (sizeof(gpu::WispGpu) + sizeof(gpu::StrandRootGpu));
     bytes["imitator offsets"] += S * (sizeof(gpu::StrandGpu) + sizeof(gpu::StrandRootGpu)) +
                                  CP * (sizeof(gpu::ControlPointGpu) + sizeof(gpu::FrameGpu)) + SP * 16;
     std::uint64_t fuzzy = 0;
     for (const gpu::WispGpu& w : l.wisps) {
       bool any = false;
-      for (std::uint32_t j = 1; j < w.controlPointCount; ++j) any = any || l.controlPoints[w.firstControlPoint + j].fuzziness > 0.0f;
+      for (std::uint32_t j = 1; j < w.controlPointCount; ++j)
+        any = any || l.controlPoints[w.firstControlPoint + j].fuzziness > 0.0f;
       if (!any) continue;
       for (std::uint32_t s = w.firstStrand + 1; s < w.firstStrand + w.strandCount; ++s) fuzzy += l.strands[s].pointCount;
     }
@@ -188,7 +202,8 @@ std::uint64_t heapBytes(const engine::Context& context) {
   vkGetPhysicalDeviceMemoryProperties(context.physicalDevice(), &memory);
   std::uint64_t largest = 0;
   for (std::uint32_t i = 0; i < memory.memoryHeapCount; ++i)
-    if (memory.memoryHeaps[i].flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT) largest = std::max(largest, memory.memoryHeaps[i].size);
+    if (memory.memoryHeaps[i].flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT)
+      largest = std::max<std::uint64_t>(largest, memory.memoryHeaps[i].size);
   return largest;
 }
 
@@ -197,9 +212,11 @@ std::uint64_t heapBytes(const engine::Context& context) {
 std::uint64_t estimateBytes(const compute::HairLayout& l, bool fullStrands) {
   const std::uint64_t S = l.strandCount(), SP = l.strandPointCount, RP = l.renderPointCount, CP = l.controlPoints.size();
   std::uint64_t bytes = RP * 16 + SP * 16 + S * (sizeof(gpu::StrandGpu) + sizeof(gpu::StrandRootGpu)) +
-                        CP * (sizeof(gpu::ControlPointGpu) + sizeof(gpu::FrameGpu) + sizeof(gpu::MassGpu) + sizeof(gpu::MassRestGpu));
+                        CP * (sizeof(gpu::ControlPointGpu) + sizeof(gpu::FrameGpu) + sizeof(gpu::MassGpu) +
+                              sizeof(gpu::MassRestGpu));
   if (fullStrands)
-    bytes += SP * (sizeof(gpu::ControlPointGpu) + sizeof(gpu::FrameGpu) + sizeof(gpu::MassGpu) + sizeof(gpu::MassRestGpu)) +
+    bytes += SP * (sizeof(gpu::ControlPointGpu) + sizeof(gpu::FrameGpu) + sizeof(gpu::MassGpu) +
+                   sizeof(gpu::MassRestGpu)) +
              S * (sizeof(gpu::WispGpu) + 2 * sizeof(gpu::FrameGpu));
   return bytes;
 }
@@ -271,16 +288,19 @@ public:
                     std::to_string(mRun.heapBytes >> 20) + " MiB";
       return row;
     }
-    const std::uint32_t warmup = mRun.warmup, frames = mRun.frames;
+    std::uint32_t warmup = mRun.warmup, frames = mRun.frames;
     std::vector<std::string> order;
     std::map<std::string, std::vector<double>> samples;
     std::vector<double> totals;
     auto record = [&](const std::vector<engine::PassTime>& times, std::uint32_t frame) {
       progress.show(index, config.name, frame + 1, warmup + frames + 1);
-      if (frame <= warmup) return; // frame 0 places the roots; then the warm-up
-      accumulate(times, order, samples);
       double total = 0.0;
       for (const engine::PassTime& t : times) total += t.milliseconds;
+      // Rows of seconds a frame (past the paper's scale) keep the sweep within minutes: 1 warm-up
+      // frame and 3 measured.
+      if (frame == 1 && total > 1000.0) warmup = std::min(warmup, 1u), frames = std::min(frames, 3u);
+      if (frame <= warmup) return; // frame 0 places the roots; then the warm-up
+      accumulate(times, order, samples);
       totals.push_back(total);
     };
 
@@ -292,6 +312,7 @@ public:
       row.masses = offline.simulation()->model().masses.size();
       const RenderStyle style = styleOf(scene);
       for (std::uint32_t f = 0; f <= warmup + frames; ++f) record(offline.runAnimationFrame(f, scene.render.camera, style), f);
+      fillPasses(row, order, samples, passBytes({&prepared.layout}, prepared));
     } else {
       compute::HeadDistanceBuffers head(mContext, *prepared.distance);
       const float margin = renderMargin(prepared);
@@ -313,7 +334,6 @@ public:
       fillPasses(row, order, samples, passBytes(layouts, prepared));
       if (!mOptions.noCpu) cpuBaseline(row, batches, prepared, scene, margin);
     }
-    if (row.passes.empty()) fillPasses(row, order, samples, passBytes({&prepared.layout}, prepared));
     row.frame = statOf(totals);
     for (const BenchPass& p : row.passes)
       if (p.name == "dynamics" && row.masses > 0)
@@ -357,6 +377,7 @@ private:
         total += t.milliseconds;
       }
       totals.push_back(total);
+      if (total > 2000.0) break; // one frame of seconds is figure enough beside the GPU's
     }
     for (BenchPass& p : row.passes)
       if (auto it = samples.find(p.name); it != samples.end()) p.cpuMs = medianOf(it->second);
@@ -381,7 +402,8 @@ private:
 void measureFloor(const engine::Context& context, BenchRun& run) {
   // Two buffers well past the caches (96 MiB each; quick: 16 MiB, in the last-level cache on
   // many machines, so its figure is an upper bound).
-  const std::uint64_t bytes = std::min<std::uint64_t>(run.quick ? (16u << 20) : (96u << 20), run.maxStorageBufferRange);
+  const std::uint64_t bytes =
+      std::min<std::uint64_t>(run.quick ? (16u << 20) : (96u << 20), run.maxStorageBufferRange);
   compute::BandwidthPass copy(context, bytes);
   engine::GpuTimer timer(context, 1);
   std::vector<double> ms;
@@ -426,6 +448,8 @@ void validateBenchOptions(const BenchOptions& o) {
 
 int runBench(const BenchOptions& options, const DeviceOptions& device) {
   validateBenchOptions(options);
+  const std::vector<BenchConfig> configs = configurations(options);
+  if (configs.empty()) throw std::invalid_argument("--only: no row is named like \"" + options.only + "\"");
   engine::Context context = makeContext(device);
   // Every pass is built after this, so all of them take the variant's workgroup size.
   compute::ComputePass::setWorkgroupSize(options.workgroupSize.value_or(0));
@@ -437,17 +461,14 @@ int runBench(const BenchOptions& options, const DeviceOptions& device) {
   run.vulkanApi = apiVersion(context.properties().apiVersion);
   run.subgroupSize = context.subgroupSize();
   run.maxStorageBufferRange = context.limits().maxStorageBufferRange;
-  run.maxBindingBytes = options.maxBindingMiB ? std::min<std::uint64_t>(std::uint64_t{*options.maxBindingMiB} << 20,
-                                                                        run.maxStorageBufferRange)
-                                              : run.maxStorageBufferRange;
+  run.maxBindingBytes = options.maxBindingMiB
+                            ? std::min<std::uint64_t>(std::uint64_t{*options.maxBindingMiB} << 20, run.maxStorageBufferRange)
+                            : run.maxStorageBufferRange;
   run.heapBytes = heapBytes(context);
   run.cpuThreads = options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
   run.frames = options.frames ? options.frames : (options.quick ? 3 : 10);
   run.warmup = options.warmup ? options.warmup : (options.quick ? 1 : 3);
   run.cpuFrames = options.cpuFrames ? options.cpuFrames : (options.quick ? 1 : 3);
-  const std::vector<BenchConfig> configs = configurations(options);
-  if (configs.empty()) throw std::invalid_argument("--only: no row is named like \"" + options.only + "\"");
-
   {
     const compute::PhysicsDesc physics;
     const compute::RenderDesc render;
@@ -455,6 +476,7 @@ int runBench(const BenchOptions& options, const DeviceOptions& device) {
     run.iterations = options.iterations.value_or(physics.lengthIterations);
     run.samplesPerSegment = options.samplesPerSegment.value_or(render.samplesPerSegment);
   }
+
   measureFloor(context, run);
   BenchRunner runner(context, options, run);
   const Progress progress(configs.size());

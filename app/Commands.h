@@ -58,6 +58,8 @@ struct DemoOptions {
   std::optional<std::filesystem::path> sceneOut;
   std::optional<glm::uvec2> size;
   std::uint32_t frames = 48; // animation frames written to OUT/animation (0: stills only)
+  // Frames of the key-frame animation written to OUT/keyframes; none: the whole timeline, 0: skip.
+  std::optional<std::uint32_t> keyFrameFrames;
 };
 
 struct InfoOptions {

@@ -50,6 +50,24 @@ int runDemo(const DemoOptions& options, const DeviceOptions& device) {
                                                  static_cast<unsigned>(scene.render.camera.height / 2)));
     playScene(context, prepared, scene, play);
   }
+  if (options.keyFrameFrames.value_or(1) > 0) {
+    // The key-frame animation: the fringe re-sketched, the hair growing, a new hairstyle.
+    const compute::Scene keyScene = compute::makeDemoKeyFrameScene();
+    if (options.sceneOut) {
+      std::filesystem::path keyOut = *options.sceneOut;
+      keyOut.replace_filename(keyOut.stem().string() + "-keyframes" + keyOut.extension().string());
+      compute::saveScene(keyScene, keyOut);
+      std::cout << "scene: " << keyOut.string() << "\n";
+    }
+    const compute::PreparedScene keyPrepared = compute::prepareScene(keyScene, "built-in key-frame demo");
+    printSummary(context, keyPrepared);
+    PlayOptions play;
+    play.outDir = options.outDir / "keyframes";
+    play.frames = options.keyFrameFrames;
+    play.size = options.size.value_or(glm::uvec2(static_cast<unsigned>(keyScene.render.camera.width / 2),
+                                                 static_cast<unsigned>(keyScene.render.camera.height / 2)));
+    playScene(context, keyPrepared, keyScene, play);
+  }
   return 0;
 }
 

@@ -1,6 +1,7 @@
 #include "ImportCommand.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <iostream>
 #include <stdexcept>
@@ -25,6 +26,7 @@ compute::HeadDesc headDesc(const ImportOptions& options) {
   head.path = options.head;
   head.scale = options.groomOptions.scale;
   head.up = options.groomOptions.up;
+  head.front = options.groomOptions.front;
   return head;
 }
 

@@ -54,6 +54,9 @@ int main(int argc, char** argv) {
   demoCmd->add_option("--scene-out", sceneOut, "Also write the demo's scene (JSON) to this file");
   demoCmd->add_option("--size", size, "Picture size WIDTHxHEIGHT (default 1280x720)");
   demoCmd->add_option("--frames", demo.frames, "Animation frames written to OUT/animation (0: stills only)")->default_val(48);
+  std::int64_t demoKeyFrames = -1;
+  demoCmd->add_option("--key-frames", demoKeyFrames,
+                      "Key-frame animation frames written to OUT/keyframes (default: the whole timeline; 0: none)");
 
   ImportOptions importOptions;
   std::string importUp = "y";
@@ -63,6 +66,8 @@ int main(int argc, char** argv) {
   importCmd->add_option("--out,-o", importOptions.out, "Scene file (JSON) to write")->required();
   importCmd->add_option("--scale", importOptions.groomOptions.scale, "File units to metres (0.001 for millimetres)")->default_val(1.0f);
   importCmd->add_option("--up", importUp, "The files' up axis: x, y, z, -x, -y or -z")->default_val("y");
+  std::string importFront;
+  importCmd->add_option("--front", importFront, "The files' front axis, where the face looks (default: z for y or x up, -y for z up)");
   importCmd->add_option("--cluster-radius", importOptions.groomOptions.clusterRadius, "Roots this close (metres) form one wisp")->default_val(0.01f);
   importCmd->add_option("--root-tolerance", importOptions.groomOptions.rootTolerance, "Roots this close to the head (metres) stay exactly where they are")->default_val(0.002f);
   importCmd->add_option("--max-root-distance", importOptions.groomOptions.maxRootDistance, "Strands rooted farther from the head (metres) are skipped")->default_val(0.02f);
@@ -136,9 +141,20 @@ int main(int argc, char** argv) {
       const auto up = hs::compute::parseAxis(importUp);
       if (!up) throw std::invalid_argument("--up: expected x, y, z, -x, -y or -z, got \"" + importUp + "\"");
       importOptions.groomOptions.up = *up;
+      if (!importFront.empty()) {
+        const auto front = hs::compute::parseAxis(importFront);
+        if (!front || glm::dot(*front, *up) != 0.0f)
+          throw std::invalid_argument("--front: expected x, y, z, -x, -y or -z, perpendicular to --up, got \"" + importFront + "\"");
+        importOptions.groomOptions.front = *front;
+      }
       return runImport(importOptions);
     }
     if (!sceneOut.empty()) demo.sceneOut = sceneOut;
+    if (demoKeyFrames != -1) {
+      if (demoKeyFrames < 0 || demoKeyFrames > 100000)
+        throw std::invalid_argument("--key-frames: expected an integer in [0, 100000], got " + std::to_string(demoKeyFrames));
+      demo.keyFrameFrames = static_cast<std::uint32_t>(demoKeyFrames);
+    }
     if (!size.empty()) demo.size = parseSize(size);
     // No subcommand: the demo, headless (a later version opens a window when there is a display).
     return runDemo(demo, device);

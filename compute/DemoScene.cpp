@@ -80,6 +80,14 @@ Region regionOf(glm::vec2 uv) {
   return Region::Top;
 }
 
+// Variations of the demo hairstyle for the key-frame demo: the same roots and strokes drawn the same
+// way, combed differently.
+struct Hairdo {
+  bool fringeToTheLeft = false; // the fringe swept to the left temple instead of the right
+  float extraLength = 0.0f;     // hair ends this much lower (scene units); the fringe stays
+  bool sweptBack = false;       // everything combed straight back off the face
+};
+
 // How a strand is combed: where it goes at its root, how strongly gravity pulls it, how far it
 // goes at most and the height at which it ends (shoulders, or above the eyebrows for the fringe).
 struct Comb {
@@ -91,10 +99,17 @@ struct Comb {
   float steer = 0.0f;   // how strongly the comb turns the hair toward `flow` on the head
 };
 
-Comb combFor(Region region, glm::vec2 uv, glm::vec3 root, Pcg32& rng) {
+Comb combFor(Region region, glm::vec2 uv, glm::vec3 root, Pcg32& rng, const Hairdo& hairdo) {
   const float side = uv.x < kPartU ? -1.0f : 1.0f;
   Comb comb;
-  comb.tipY = rng.range(-0.165f, -0.12f); // shoulder length
+  comb.tipY = rng.range(-0.165f, -0.12f) - hairdo.extraLength; // shoulder length, or longer
+  comb.maxLength += 1.5f * hairdo.extraLength;
+  if (hairdo.sweptBack) {
+    // Off the face and over the crown, down the back of the head.
+    comb.flow = {0.4f * root.x, 0.2f, -1.0f};
+    comb.steer = 0.08f;
+    return comb;
+  }
   switch (region) {
   case Region::Fringe:
     if (root.y < 0.06f) {
@@ -103,7 +118,7 @@ Comb combFor(Region region, glm::vec2 uv, glm::vec3 root, Pcg32& rng) {
       comb.steer = 0.1f;
       break;
     }
-    comb.flow = {1.0f, -0.3f, -0.1f}; // swept across the forehead to the right temple
+    comb.flow = {hairdo.fringeToTheLeft ? -1.0f : 1.0f, -0.3f, -0.1f}; // across the forehead to a temple
     comb.gravity = 0.35f;
     comb.maxLength = rng.range(0.08f, 0.11f);
     comb.tipY = 0.052f; // above the eyebrows
@@ -444,18 +459,13 @@ bool capturedAsMeant(const std::vector<glm::vec3>& points, const Head& head,
   return glm::length(tip - path.back()) < maxDeviation + (curled ? 0.04f : 0.02f);
 }
 
-} // namespace
-
-Scene makeDemoScene() {
-  Scene scene;
-  scene.head.kind = HeadDesc::Kind::Builtin;
-  // A 3/4 front view from slightly above, framing the head and the hair to the shoulders.
-  scene.render.camera =
-      orbitCamera({0.0f, -0.025f, 0.0f}, 0.75f, 30.0f, 10.0f, kWidth, kHeight, kFovY);
-  // Pressing harder fans a wisp out more than the default curve does: neighbouring wisps overlap,
-  // so no scalp shows between them.
-  scene.style.pressureToCloseness = StyleCurve{0.0f, 1.0f, 0.0005f, 0.0021f, 1.0f};
-
+// The wisps of a hairdo, sketched on the demo's head with its style and capture settings: one entry
+// per root of the grid, empty where no view drew the wisp as meant. The random stream at the start
+// of each grid cell is recorded into an empty `cellStarts` and replayed from a filled one, so
+// another hairdo gets the same roots, strand counts and seeds cell by cell.
+std::vector<std::optional<WispDesc>> sketchGrid(const Scene& scene, const Hairdo& hairdo,
+                                                std::vector<Pcg32>& cellStarts) {
+  std::vector<std::optional<WispDesc>> wisps;
   const std::unique_ptr<Head> head = makeProceduralHead();
   const ScalpPatch patch = ScalpPatch::fit(*head, scene.head.scalp);
   const StrokeCapture capture(*head, patch, scene.style, scene.capture);
@@ -464,9 +474,14 @@ Scene makeDemoScene() {
   constexpr int kRootsTried = 3;
   const float margin = scene.capture.surfaceMargin;
 
+  const bool replay = !cellStarts.empty();
   Pcg32 rng(0x5eed2008u);
   for (int iv = 0; iv < kGridV; ++iv) {
     for (int iu = 0; iu < kGridU; ++iu) {
+      if (replay)
+        rng = cellStarts[static_cast<std::size_t>(iv * kGridU + iu)];
+      else
+        cellStarts.push_back(rng);
       const auto strands = static_cast<std::uint32_t>(85u + rng.next() % 36u);
       const std::uint32_t seed = rng.next();
       std::optional<WispDesc> made;
@@ -486,7 +501,7 @@ Scene makeDemoScene() {
         const WispPlan regionPlan = planWisp(region, local);
         const glm::vec3 root = patch.position(uv);
         const glm::vec3 normal = patch.normal(uv);
-        Comb comb = combFor(region, uv, root, local);
+        Comb comb = combFor(region, uv, root, local, hairdo);
         // The last try is a shorter layer: a path that wraps less of the head is easier to draw
         // in one view.
         if (attempt == kRootsTried - 1) comb.maxLength = std::min(comb.maxLength, 0.17f);
@@ -527,9 +542,61 @@ Scene makeDemoScene() {
           break;
         }
       }
-      if (made) scene.wisps.push_back(std::move(*made));
+      wisps.push_back(std::move(made));
     }
   }
+  return wisps;
+}
+
+std::vector<WispDesc> present(std::vector<std::optional<WispDesc>> grid) {
+  std::vector<WispDesc> wisps;
+  for (std::optional<WispDesc>& w : grid)
+    if (w) wisps.push_back(std::move(*w));
+  return wisps;
+}
+
+bool sameStroke(const WispDesc& a, const WispDesc& b) {
+  if (a.stroke->samples.size() != b.stroke->samples.size()) return false;
+  for (std::size_t i = 0; i < a.stroke->samples.size(); ++i)
+    if (a.stroke->samples[i].screen != b.stroke->samples[i].screen) return false;
+  return a.stroke->camera.eye == b.stroke->camera.eye;
+}
+
+// The key that turns the hairdo sketched as `from` into `to` by editing only what changed: wisps
+// re-sketched where the stroke differs, removed where `to` has none, added where only `to` has one.
+KeyFrameDesc editsBetween(const std::vector<std::optional<WispDesc>>& from, const std::vector<std::optional<WispDesc>>& to,
+                          std::uint32_t inbetweens) {
+  KeyFrameDesc key;
+  key.inbetweens = inbetweens;
+  std::uint32_t index = 0; // of the wisp in the previous key
+  for (std::size_t cell = 0; cell < from.size(); ++cell) {
+    if (from[cell] && to[cell] && !sameStroke(*from[cell], *to[cell])) key.replace.push_back({index, *to[cell]});
+    if (from[cell] && !to[cell]) key.remove.push_back(index);
+    if (!from[cell] && to[cell]) key.add.push_back(*to[cell]);
+    if (from[cell]) ++index;
+  }
+  return key;
+}
+
+Scene demoSceneSettings() {
+  Scene scene;
+  scene.head.kind = HeadDesc::Kind::Builtin;
+  // A 3/4 front view from slightly above, framing the head and the hair to the shoulders.
+  scene.render.camera =
+      orbitCamera({0.0f, -0.025f, 0.0f}, 0.75f, 30.0f, 10.0f, kWidth, kHeight, kFovY);
+  // Pressing harder fans a wisp out more than the default curve does: neighbouring wisps overlap,
+  // so no scalp shows between them.
+  scene.style.pressureToCloseness = StyleCurve{0.0f, 1.0f, 0.0005f, 0.0021f, 1.0f};
+
+  return scene;
+}
+
+} // namespace
+
+Scene makeDemoScene() {
+  Scene scene = demoSceneSettings();
+  std::vector<Pcg32> cellStarts;
+  scene.wisps = present(sketchGrid(scene, Hairdo{}, cellStarts));
   // The animation: the hair rests, a gust drawn across the face from the left blows through it
   // from 0.25 s to 0.75 s, and it settles again.
   scene.physics.enabled = true;
@@ -550,6 +617,25 @@ Scene makeDemoScene() {
   gust.startTime = 0.25f;
   gust.duration = 0.5f;
   scene.forceStrokes.push_back(gust);
+  return scene;
+}
+
+Scene makeDemoKeyFrameScene() {
+  Scene scene = demoSceneSettings();
+  std::vector<Pcg32> cellStarts;
+  const auto shoulder = sketchGrid(scene, Hairdo{}, cellStarts);
+  const auto fringeLeft = sketchGrid(scene, Hairdo{true, 0.0f, false}, cellStarts);
+  const auto longer = sketchGrid(scene, Hairdo{true, 0.06f, false}, cellStarts);
+  scene.wisps = present(shoulder);
+  scene.keyFrames.keys.push_back(editsBetween(shoulder, fringeLeft, 11)); // the fringe re-sketched
+  scene.keyFrames.keys.push_back(editsBetween(fringeLeft, longer, 15));   // the hair grows
+  KeyFrameDesc sweptBack;                                                  // a new hairstyle
+  sweptBack.inbetweens = 15;
+  sweptBack.wisps = present(sketchGrid(scene, Hairdo{false, 0.0f, true}, cellStarts));
+  scene.keyFrames.keys.push_back(std::move(sweptBack));
+  scene.keyFrames.dragNoise = 0.004f;
+  scene.keyFrames.seed = 2008;
+  scene.physics.frameRate = 24.0f; // 45 frames, 1.8 s: half a second to a second per change
   return scene;
 }
 

@@ -15,4 +15,9 @@ namespace hs::compute {
 // Deterministic: the same scene, bit for bit, on every call and with every standard library.
 Scene makeDemoScene();
 
+// The demo's key-frame animation (§4.2): key 0 is the demo hairstyle; key 1 re-sketches only the
+// fringe, swept to the left; key 2 lets the hair grow longer; key 3 is a new hairstyle, everything
+// combed back off the face. Pure key frames, with the drag noise; deterministic like the demo.
+Scene makeDemoKeyFrameScene();
+
 } // namespace hs::compute

@@ -42,7 +42,14 @@ PreparedScene expandToFullStrands(const engine::Context& context, PreparedScene&
   }
   std::vector<WispInput> inputs;
   inputs.reserve(out.wisps.size());
-  for (std::size_t i = 0; i < out.wisps.size(); ++i) inputs.push_back({&out.wisps[i], styles[i]});
+  for (std::size_t i = 0; i < out.wisps.size(); ++i) {
+    inputs.push_back({&out.wisps[i], styles[i]});
+    // An imported strand keeps its own root (off the patch) as the skeleton of its own wisp.
+    if (layout.strands[i].flags & gpu::kStrandExplicit) {
+      inputs.back().explicitStrands = true;
+      inputs.back().rootNormal = glm::vec3(roots[i].normal);
+    }
+  }
   out.layout = buildHairLayout(inputs, formationSettings(scene));
   return out;
 }

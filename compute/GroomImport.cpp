@@ -1,6 +1,7 @@
 #include "GroomImport.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <string>
 #include <unordered_map>
@@ -61,6 +62,9 @@ std::vector<WispDesc> importGroom(const StrandSet& strands, const Head& head, co
   const auto positive = [](float v) { return std::isfinite(v) && v > 0.0f; };
   if (!positive(options.scale)) throw ImportError("--scale: expected a positive finite number");
   if (!isAxis(options.up)) throw ImportError("--up: expected an axis (x, y, z, -x, -y or -z)");
+  const glm::vec3 front = options.front ? *options.front : defaultFront(options.up);
+  if (!isAxis(front) || glm::dot(front, options.up) != 0.0f)
+    throw ImportError("--front: expected an axis perpendicular to --up");
   if (!positive(options.clusterRadius)) throw ImportError("--cluster-radius: expected a positive length");
   if (!(options.rootTolerance >= 0.0f) || !positive(options.maxRootDistance) ||
       options.rootTolerance > options.maxRootDistance)
@@ -77,7 +81,7 @@ std::vector<WispDesc> importGroom(const StrandSet& strands, const Head& head, co
     const std::size_t n = strands.pointCounts[s];
     std::vector<glm::vec3> points;
     points.reserve(n);
-    for (std::size_t j = 0; j < n; ++j) points.push_back(toYUp(strands.points[next + j] * options.scale, options.up));
+    for (std::size_t j = 0; j < n; ++j) points.push_back(toSceneAxes(strands.points[next + j] * options.scale, options.up, front));
     next += n;
     if (n < 2) {
       ++report.tooShort;

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -27,6 +28,7 @@ public:
 struct GroomImportOptions {
   float scale = 1.0f;            // file units -> scene units (0.001 for millimetres)
   glm::vec3 up{0.0f, 1.0f, 0.0f}; // the file's up axis, turned to +y
+  std::optional<glm::vec3> front; // the file's front axis, turned to +z; none: defaultFront(up)
   float clusterRadius = 0.01f;   // scene units: roots within this of a wisp's first root join it
   float rootTolerance = 0.002f;  // roots within this of the head surface are kept exactly
   float maxRootDistance = 0.02f; // roots farther from the surface than this are reported and skipped

@@ -40,6 +40,10 @@ HairLayout sliceLayout(const HairLayout& layout, WispRange range) {
     out.renderPointCount = s.firstRenderPoint + s.renderPointCount;
     out.maxRenderPointsPerStrand = std::max(out.maxRenderPointsPerStrand, s.renderPointCount);
   }
+  // Explicit offsets are indexed like strand points.
+  if (!layout.explicitOffsets.empty())
+    out.explicitOffsets.assign(layout.explicitOffsets.begin() + pointBase,
+                               layout.explicitOffsets.begin() + pointBase + out.strandPointCount);
   return out;
 }
 

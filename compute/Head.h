@@ -64,22 +64,25 @@ std::unique_ptr<Head> makeProceduralHead();
 // A head from a Wavefront OBJ file (v, vn, f with any of the v/vt/vn forms, polygons fanned into
 // triangles). `scale` multiplies positions. The signed distance is sampled once into a grid.
 // Throws HeadError naming the file and line for malformed input and for a mesh with no faces.
-// `up` is the file's up axis (UpAxis.h), turned to +y.
+// `up` and `front` are the file's axes (UpAxis.h), turned to +y and +z.
 std::unique_ptr<Head> loadObjHead(const std::filesystem::path& path, float scale = 1.0f,
-                                  glm::vec3 up = glm::vec3(0.0f, 1.0f, 0.0f));
+                                  glm::vec3 up = glm::vec3(0.0f, 1.0f, 0.0f),
+                                  glm::vec3 front = glm::vec3(0.0f, 0.0f, 1.0f));
 
 // A head from a PLY file: ASCII or binary little-endian, a "vertex" element with float or double
 // x, y, z and a "face" element with a vertex_indices (or vertex_index) list; polygons are fanned
 // into triangles and other elements and properties are skipped. Throws HeadError naming the file
 // and the header line or byte offset and what was expected.
 std::unique_ptr<Head> loadPlyHead(const std::filesystem::path& path, float scale = 1.0f,
-                                  glm::vec3 up = glm::vec3(0.0f, 1.0f, 0.0f));
+                                  glm::vec3 up = glm::vec3(0.0f, 1.0f, 0.0f),
+                                  glm::vec3 front = glm::vec3(0.0f, 0.0f, 1.0f));
 
 // A head from triangles already read (three indices into `positions` per triangle), as the mesh
 // loaders build it: positions scaled, winding made outward, distance grid, skull estimated from the
 // top of the mesh. `fileName` names the head in descriptions and errors.
 std::unique_ptr<Head> makeMeshHead(const std::string& fileName, std::vector<glm::vec3> positions,
                                    std::vector<std::uint32_t> triangles, float scale,
-                                   glm::vec3 up = glm::vec3(0.0f, 1.0f, 0.0f));
+                                   glm::vec3 up = glm::vec3(0.0f, 1.0f, 0.0f),
+                                   glm::vec3 front = glm::vec3(0.0f, 0.0f, 1.0f));
 
 } // namespace hs::compute

@@ -193,12 +193,12 @@ private:
 
 class ObjHead final : public Head {
 public:
-  ObjHead(const std::string& fileName, ObjData data, float scale, glm::vec3 up) {
+  ObjHead(const std::string& fileName, ObjData data, float scale, glm::vec3 up, glm::vec3 front) {
     for (glm::vec3& p : data.positions) {
-      p = toYUp(p * scale, up);
+      p = toSceneAxes(p * scale, up, front);
     }
     for (glm::vec3& n : data.normals) {
-      n = toYUp(n, up);
+      n = toSceneAxes(n, up, front);
     }
     // Only referenced vertices count (stray ones would skew the bounds and the skull estimate).
     std::vector<std::int64_t> compact(data.positions.size(), -1);
@@ -311,22 +311,24 @@ private:
 } // namespace
 
 std::unique_ptr<Head> makeMeshHead(const std::string& fileName, std::vector<glm::vec3> positions,
-                                   std::vector<std::uint32_t> triangles, float scale, glm::vec3 up) {
+                                   std::vector<std::uint32_t> triangles, float scale, glm::vec3 up,
+                                   glm::vec3 front) {
   if (!(scale > 0.0f) || !std::isfinite(scale)) {
     throw HeadError(fileName + ": expected a positive finite scale, got " + std::to_string(scale));
   }
   if (triangles.empty()) {
     throw HeadError(fileName + ": no faces");
   }
-  if (!isAxis(up)) throw HeadError(fileName + ": expected an up axis (+-x, +-y or +-z)");
+  if (!isAxis(up) || !isAxis(front) || glm::dot(up, front) != 0.0f)
+    throw HeadError(fileName + ": expected up and front axes (+-x, +-y or +-z), perpendicular");
   ObjData data;
   data.positions = std::move(positions);
   data.cornerPositions = std::move(triangles);
   data.cornerNormals.assign(data.cornerPositions.size(), -1);
-  return std::make_unique<ObjHead>(fileName, std::move(data), scale, up);
+  return std::make_unique<ObjHead>(fileName, std::move(data), scale, up, front);
 }
 
-std::unique_ptr<Head> loadObjHead(const std::filesystem::path& path, float scale, glm::vec3 up) {
+std::unique_ptr<Head> loadObjHead(const std::filesystem::path& path, float scale, glm::vec3 up, glm::vec3 front) {
   const std::string fileName = path.filename().string();
   if (!(scale > 0.0f) || !std::isfinite(scale)) {
     throw HeadError(fileName + ": expected a positive finite scale, got " + std::to_string(scale));
@@ -335,9 +337,10 @@ std::unique_ptr<Head> loadObjHead(const std::filesystem::path& path, float scale
   if (!in) {
     throw HeadError(path.string() + ": cannot open the head file (does it exist and is it readable?)");
   }
-  if (!isAxis(up)) throw HeadError(fileName + ": expected an up axis (+-x, +-y or +-z)");
+  if (!isAxis(up) || !isAxis(front) || glm::dot(up, front) != 0.0f)
+    throw HeadError(fileName + ": expected up and front axes (+-x, +-y or +-z), perpendicular");
   ObjData data = ObjParser(path.string(), in).parse();
-  return std::make_unique<ObjHead>(fileName, std::move(data), scale, up);
+  return std::make_unique<ObjHead>(fileName, std::move(data), scale, up, front);
 }
 
 } // namespace hs::compute

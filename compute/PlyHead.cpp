@@ -11,7 +11,6 @@
 #include <iterator>
 #include <limits>
 #include <optional>
-#include <sstream>
 #include <string_view>
 
 #include "Head.h"
@@ -355,7 +354,7 @@ private:
 
 } // namespace
 
-std::unique_ptr<Head> loadPlyHead(const std::filesystem::path& path, float scale, glm::vec3 up) {
+std::unique_ptr<Head> loadPlyHead(const std::filesystem::path& path, float scale, glm::vec3 up, glm::vec3 front) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw HeadError(path.string() + ": cannot open the head file (does it exist and is it readable?)");
   std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -363,7 +362,7 @@ std::unique_ptr<Head> loadPlyHead(const std::filesystem::path& path, float scale
   std::vector<std::uint32_t> triangles;
   PlyReader(path.string(), std::move(bytes)).read(positions, triangles);
   if (triangles.empty()) throw HeadError(path.string() + ": no faces");
-  return makeMeshHead(path.filename().string(), std::move(positions), std::move(triangles), scale, up);
+  return makeMeshHead(path.filename().string(), std::move(positions), std::move(triangles), scale, up, front);
 }
 
 } // namespace hs::compute

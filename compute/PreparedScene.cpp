@@ -4,12 +4,14 @@
 #include <string>
 
 #include "ForceField.h"
+#include "UpAxis.h"
 
 namespace hs::compute {
 
 std::unique_ptr<Head> loadHead(const HeadDesc& desc) {
-  if (desc.kind == HeadDesc::Kind::Obj) return loadObjHead(desc.path, desc.scale, desc.up);
-  if (desc.kind == HeadDesc::Kind::Ply) return loadPlyHead(desc.path, desc.scale, desc.up);
+  const glm::vec3 front = desc.front ? *desc.front : defaultFront(desc.up);
+  if (desc.kind == HeadDesc::Kind::Obj) return loadObjHead(desc.path, desc.scale, desc.up, front);
+  if (desc.kind == HeadDesc::Kind::Ply) return loadPlyHead(desc.path, desc.scale, desc.up, front);
   return makeProceduralHead();
 }
 
@@ -74,6 +76,10 @@ PreparedScene prepareScene(const Scene& scene, const std::string& sourceName) {
     if (scene.keyFrames.enabled()) {
       if (scene.physics.fullStrands)
         throw SceneError(sourceName + ": physics.fullStrands: key-frame scenes simulate their skeletons only");
+      for (std::size_t i = 0; i < scene.wisps.size(); ++i)
+        if (scene.wisps[i].imitators)
+          throw SceneError(sourceName + ": wisps[" + std::to_string(i) +
+                           "].imitators: key-frame scenes take sketched wisps, not imported ones");
       const std::vector<std::vector<WispDesc>> keyDescs = resolveKeyFrames(scene, sourceName);
       std::vector<std::vector<KeyedWisp>> keys(keyDescs.size());
       for (std::size_t k = 0; k < keyDescs.size(); ++k) {

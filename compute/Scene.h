@@ -37,6 +37,7 @@ struct HeadDesc {
   std::filesystem::path path; // OBJ or PLY file, relative paths resolved against the scene's folder
   float scale = 1.0f;
   glm::vec3 up{0.0f, 1.0f, 0.0f}; // the file's up axis (+-x, +-y or +-z), turned to +y on loading
+  std::optional<glm::vec3> front; // the file's front axis, turned to +z; none: defaultFront(up)
   ScalpFitOptions scalp;
 };
 

@@ -481,7 +481,7 @@ public:
   }
 
   HeadDesc head(const Json& v, const std::string& path) const {
-    const Fields f = object(v, path, {"kind", "path", "scale", "up", "scalp"});
+    const Fields f = object(v, path, {"kind", "path", "scale", "up", "front", "scalp"});
     HeadDesc h;
     if (const Json* kind = f.find("kind")) {
       const std::string expected = "\"builtin\", \"obj\" or \"ply\"";
@@ -497,12 +497,19 @@ public:
       h.path = fs::path(p->get_ref<const std::string&>());
     }
     if (h.kind != HeadDesc::Kind::Builtin && h.path.empty())
-      fail(f.pathOf("path"), "a path to a mesh file (required when kind is \"obj\" or \"ply\")",
+      fail(f.pathOf("path"),
+           h.kind == HeadDesc::Kind::Obj ? "a path to an OBJ file (required when kind is \"obj\")"
+                                         : "a path to a PLY file (required when kind is \"ply\")",
            f.find("path") ? describe(*f.find("path")) : "nothing");
     read(f, "scale", h.scale, greaterThan(0));
     read(f, "up", h.up, anyFinite());
     if (!isAxis(h.up))
       fail(f.pathOf("up"), "an axis: [0,1,0], [0,0,1], [1,0,0] or one of them negated", describe(*f.find("up")));
+    if (const Json* front = f.find("front")) {
+      h.front = vector<3>(*front, f.pathOf("front"), anyFinite());
+      if (!isAxis(*h.front) || glm::dot(*h.front, h.up) != 0.0f)
+        fail(f.pathOf("front"), "an axis perpendicular to \"up\"", describe(*front));
+    }
     if (const Json* s = f.find("scalp")) {
       const Fields sf = object(*s, f.pathOf("scalp"),
                                {"lateralDegrees", "sagittalDegrees", "backTiltDegrees", "lift"});

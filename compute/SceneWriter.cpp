@@ -12,6 +12,7 @@
 
 #include "AtomicFile.h"
 #include "SceneJson.h"
+#include "UpAxis.h"
 
 namespace hs::compute {
 namespace {
@@ -155,6 +156,7 @@ Json toJson(const Scene& s, const fs::path& headPath) {
   if (!headPath.empty()) head["path"] = headPath.generic_string();
   head["scale"] = jsonNumber(s.head.scale);
   head["up"] = jsonVector(s.head.up);
+  head["front"] = jsonVector(s.head.front ? *s.head.front : defaultFront(s.head.up));
   head["scalp"] = Json{{"lateralDegrees", jsonNumber(scalp.lateralDegrees)},
                        {"sagittalDegrees", jsonNumber(scalp.sagittalDegrees)},
                        {"backTiltDegrees", jsonNumber(scalp.backTiltDegrees)},

@@ -1,5 +1,6 @@
-// Files made with another up axis (z-up tools, scans): the rotation that takes a file's up axis to
-// hairsketch's +y. Applied to head meshes and imported grooms alike, so the two stay together.
+// Files made with other axes (z-up tools, scans): the rotation that takes a file's up axis to
+// hairsketch's +y and its front (the way the face looks) to +z. Applied to head meshes and imported
+// grooms alike, so the two stay together.
 #pragma once
 
 #include <optional>
@@ -19,16 +20,23 @@ inline bool isAxis(glm::vec3 up) {
   return ones == 1 && zeros == 2;
 }
 
-// p in a frame whose up is `up` (an axis), turned by a proper rotation so that `up` becomes +y:
-// z-up (0,0,1) maps (x, y, z) to (x, z, -y), so a z-up file's front (-y) becomes +z.
-inline glm::vec3 toYUp(glm::vec3 p, glm::vec3 up) {
-  if (up.y == 1.0f) return p;
-  if (up.y == -1.0f) return {p.x, -p.y, -p.z};
-  if (up.z == 1.0f) return {p.x, p.z, -p.y};
-  if (up.z == -1.0f) return {p.x, -p.z, p.y};
-  if (up.x == 1.0f) return {-p.y, p.x, p.z};
-  return {p.y, -p.x, p.z}; // -x
+// The front assumed when a file gives only its up axis: +z for y-up, -y for z-up (the usual
+// conventions of such tools), +z for x-up; negated with a negated up.
+inline glm::vec3 defaultFront(glm::vec3 up) {
+  if (up.y != 0.0f) return {0.0f, 0.0f, up.y};
+  if (up.z != 0.0f) return {0.0f, -up.z, 0.0f};
+  return {0.0f, 0.0f, 1.0f};
 }
+
+// p in a frame whose up and front are the given axes (perpendicular), turned by the proper rotation
+// that takes up to +y and front to +z (and up x front to +x): z-up, -y front maps (x, y, z) to
+// (x, z, -y).
+inline glm::vec3 toSceneAxes(glm::vec3 p, glm::vec3 up, glm::vec3 front) {
+  const glm::vec3 right = glm::cross(up, front);
+  return {glm::dot(right, p), glm::dot(up, p), glm::dot(front, p)};
+}
+
+inline glm::vec3 toYUp(glm::vec3 p, glm::vec3 up) { return toSceneAxes(p, up, defaultFront(up)); }
 
 // "y", "+y", "-z", ... -> the axis; nothing for anything else.
 inline std::optional<glm::vec3> parseAxis(const std::string& text) {

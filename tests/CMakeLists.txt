@@ -25,3 +25,9 @@ set_tests_properties(cli.commands PROPERTIES LABELS cli TIMEOUT 300)
 # `hairsketch bench --quick`: well-formed table, JSON, CSV and plot with every pass timed (not timed itself).
 add_test(NAME cli.bench COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_test.sh $<TARGET_FILE:hairsketch>)
 set_tests_properties(cli.bench PROPERTIES LABELS cli TIMEOUT 300)
+
+# Real files in and out: groom import, round trip, USD read back with usd-core (skips what it lacks).
+add_test(NAME cli.import
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/import_test.sh $<TARGET_FILE:hairsketch>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/cli ${HS_SHARED_DATA_DIR})
+set_tests_properties(cli.import PROPERTIES LABELS cli TIMEOUT 300)

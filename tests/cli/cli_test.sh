@@ -32,7 +32,7 @@ expect_ok "help" "$hairsketch" --help
 grep -q "render" "$work/out.txt" && pass || fail "help lists render"
 expect_ok "render --help" "$hairsketch" render --help
 
-expect_ok "demo" "$hairsketch" demo --out "$work/demo" --scene-out "$work/demo/demo.json" --size 320x180 --frames 2
+expect_ok "demo" "$hairsketch" demo --out "$work/demo" --scene-out "$work/demo/demo.json" --size 320x180 --frames 2 --key-frames 2
 for view in front left back right; do
   [ -s "$work/demo/demo-$view.png" ] && pass || fail "demo wrote demo-$view.png"
 done
@@ -40,6 +40,30 @@ grep -q "GPU time per pass" "$work/out.txt" && pass || fail "demo prints pass ti
 grep -q "spline expand" "$work/out.txt" && pass || fail "demo prints the spline pass"
 [ -s "$work/demo/animation/frame-00001.png" ] && pass || fail "demo wrote its animation"
 grep -q "dynamics" "$work/out.txt" && pass || fail "demo prints the dynamics pass"
+[ -s "$work/demo/keyframes/frame-00001.png" ] && pass || fail "demo wrote its key-frame animation"
+grep -q "key frames: 4 keys" "$work/out.txt" && pass || fail "demo plays four key frames"
+[ -s "$work/demo/demo-keyframes.json" ] && pass || fail "demo wrote its key-frame scene"
+
+# Key frames: a timeline of three keys (an edit that grows a wisp and adds one, then a new style).
+keys="$fixtures/keyframe_scene.json"
+expect_ok "info key frames" "$hairsketch" info "$keys"
+grep -q "^key frames: 3 keys over 12 frames" "$work/out.txt" && pass || fail "info prints the timeline"
+grep -q "key 2 at frame 11: 2 wisps" "$work/out.txt" && pass || fail "info prints each key"
+expect_ok "info key frames --json" "$hairsketch" info "$keys" --json
+grep -q '"keyFrameTimeline"' "$work/out.txt" && pass || fail "info --json has the timeline"
+expect_ok "play key frames" "$hairsketch" play "$keys" --out "$work/keys" --size 160x90
+[ -s "$work/keys/frame-00011.png" ] && [ ! -e "$work/keys/frame-00012.png" ] && pass || fail "play plays the whole timeline"
+grep -q "key frames" "$work/out.txt" && pass || fail "play prints the key-frame pass"
+expect_ok "export key 0" "$hairsketch" export "$keys" --frame 0 --out "$work/key0.hair"
+expect_ok "export in-between" "$hairsketch" export "$keys" --frame 3 --out "$work/key3.hair"
+cmp -s "$work/key0.hair" "$work/key3.hair" && fail "an in-between differs from the key" || pass
+sed 's/"inbetweens": 5/"inbetweens": 0/' "$keys" > "$work/keys0.json"
+expect_error "zero in-betweens" "keyFrames.keys[0].inbetweens" "$hairsketch" play "$work/keys0.json" --out "$work/keys"
+sed 's/"inbetweens": 5/"inbetweens": 10000000/' "$keys" > "$work/keysbig.json"
+expect_error "10^7 in-betweens" "keyFrames.keys[0].inbetweens" "$hairsketch" info "$work/keysbig.json"
+sed 's/"wisp": 1,/"wisp": 7,/' "$keys" > "$work/keysmissing.json"
+expect_error "edit of a missing wisp" "keyFrames.keys[0] (key 1).replace[0].wisp: expected the index of a wisp of key 0 (0 to 1), got 7" "$hairsketch" export "$work/keysmissing.json" --out "$work/x.hair"
+[ ! -e "$work/x.hair" ] && pass || fail "a refused scene writes nothing"
 
 expect_ok "info" "$hairsketch" info "$work/demo/demo.json"
 grep -q "^strands: " "$work/out.txt" && pass || fail "info prints strands"

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Compares two cyHair files strand by strand, whatever their strand order: every strand of the
 first must have a strand of the same point count in the second whose points all lie within the
-tolerance (after multiplying the first file's points by --scale and turning --up to +y). Prints the largest difference;
+tolerance (after multiplying the first file's points by --scale and turning --up to +y, --front to +z). Prints the largest difference;
 exits 1 when a strand has no match. With --skip-roots, the first point of each strand is left out
 of the comparison (roots moved onto the head on import) and its largest move is printed apart."""
 import argparse
@@ -28,11 +28,25 @@ def read_hair(path):
     return strands
 
 
-def to_y_up(p, up):
-    """The rotation hairsketch import applies for --up (compute/UpAxis.h)."""
-    x, y, z = p
-    return {"y": (x, y, z), "-y": (x, -y, -z), "z": (x, z, -y), "-z": (x, -z, y),
-            "x": (-y, x, z), "-x": (y, -x, z)}[up]
+def axis(text):
+    sign = -1.0 if text.startswith("-") else 1.0
+    return tuple(sign if c == text.lstrip("+-") else 0.0 for c in "xyz")
+
+
+def default_front(up):
+    """compute/UpAxis.h: +z for y or x up (negated with -y), -y for z up (+y for -z)."""
+    if up[1]:
+        return (0.0, 0.0, up[1])
+    if up[2]:
+        return (0.0, -up[2], 0.0)
+    return (0.0, 0.0, 1.0)
+
+
+def to_scene_axes(p, up, front):
+    """The rotation hairsketch import applies: up to +y, front to +z, up x front to +x."""
+    right = (up[1] * front[2] - up[2] * front[1], up[2] * front[0] - up[0] * front[2],
+             up[0] * front[1] - up[1] * front[0])
+    return tuple(sum(a * b for a, b in zip(v, p)) for v in (right, up, front))
 
 
 def main():
@@ -41,10 +55,14 @@ def main():
     parser.add_argument("exported")
     parser.add_argument("--scale", type=float, default=1.0)
     parser.add_argument("--up", default="y")
+    parser.add_argument("--front", help="default: as hairsketch import assumes for --up")
     parser.add_argument("--tolerance", type=float, required=True)
     parser.add_argument("--skip-roots", action="store_true")
     args = parser.parse_args()
-    original = [[to_y_up(tuple(c * args.scale for c in p), args.up) for p in s] for s in read_hair(args.original)]
+    up = axis(args.up)
+    front = axis(args.front) if args.front else default_front(up)
+    original = [[to_scene_axes(tuple(c * args.scale for c in p), up, front) for p in s]
+                for s in read_hair(args.original)]
     exported = read_hair(args.exported)
     if len(original) != len(exported):
         sys.exit(f"strand counts differ: {len(original)} in {args.original}, {len(exported)} in {args.exported}")

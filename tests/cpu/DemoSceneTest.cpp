@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <memory>
+#include <span>
 
 #include "DemoScene.h"
+#include "PreparedScene.h"
 #include "Head.h"
 #include "Scene.h"
 #include "StrokeCapture.h"
@@ -107,6 +109,60 @@ TEST(DemoScene, RoundTripsThroughJson) {
 
 TEST(DemoScene, IsDeterministic) {
   EXPECT_EQ(sceneToJson(makeDemoScene()), sceneToJson(demo()));
+}
+
+} // namespace
+} // namespace hs::compute
+
+namespace hs::compute {
+namespace {
+
+const Scene& keyFrameDemo() {
+  static const Scene scene = makeDemoKeyFrameScene();
+  return scene;
+}
+
+float polylineLength(std::span<const gpu::ControlPointGpu> nodes) {
+  float length = 0.0f;
+  for (std::size_t j = 1; j < nodes.size(); ++j)
+    length += glm::distance(glm::vec3(nodes[j].position), glm::vec3(nodes[j - 1].position));
+  return length;
+}
+
+TEST(DemoKeyFrameScene, ChangesTheFringeThenGrowsThenChangesStyle) {
+  const Scene& scene = keyFrameDemo();
+  ASSERT_EQ(scene.keyFrames.keys.size(), 3u);
+  const KeyFrameDesc& fringe = scene.keyFrames.keys[0];
+  EXPECT_FALSE(fringe.wisps);
+  // Only the fringe is re-sketched: a few wisps, not the hairstyle.
+  EXPECT_GE(fringe.replace.size(), 3u);
+  EXPECT_LE(fringe.replace.size() + fringe.remove.size() + fringe.add.size(), scene.wisps.size() / 5);
+  EXPECT_FALSE(scene.keyFrames.keys[1].wisps);
+  EXPECT_GE(scene.keyFrames.keys[1].replace.size(), scene.wisps.size() / 2);
+  ASSERT_TRUE(scene.keyFrames.keys[2].wisps);
+  EXPECT_GE(scene.keyFrames.keys[2].wisps->size(), 100u);
+
+  const PreparedScene prepared = prepareScene(scene, "key-frame demo");
+  ASSERT_TRUE(prepared.keyFrames);
+  const KeyFrameTimeline& timeline = *prepared.keyFrames;
+  EXPECT_EQ(timeline.keyCount(), 4u);
+  // The hair grows from key 1 to key 2: longer on average by centimetres.
+  double grown = 0.0;
+  std::size_t both = 0;
+  for (std::uint32_t t = 0; t < timeline.trackCount(); ++t) {
+    const KeyFrameTrack& track = timeline.tracks[t];
+    if (track.firstKey > 1 || track.lastKey < 2) continue;
+    grown += polylineLength(timeline.nodes(2, t)) - polylineLength(timeline.nodes(1, t));
+    ++both;
+  }
+  ASSERT_GT(both, 100u);
+  EXPECT_GT(grown / static_cast<double>(both), 0.02);
+}
+
+TEST(DemoKeyFrameScene, RoundTripsThroughJsonAndIsDeterministic) {
+  const std::string text = sceneToJson(keyFrameDemo());
+  EXPECT_EQ(sceneToJson(parseScene(text, "demo-keyframes.json")), text);
+  EXPECT_EQ(sceneToJson(makeDemoKeyFrameScene()), text);
 }
 
 } // namespace

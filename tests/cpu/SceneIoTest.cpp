@@ -471,7 +471,7 @@ TEST(SceneIo, HeadIsChecked) {
                   "head.path: expected a path to an OBJ file (required when kind is \"obj\"), got "
                   "nothing");
   EXPECT_CONTAINS(parseEdited([](Json& j) { j["head"]["kind"] = "mesh"; }),
-                  "head.kind: expected \"builtin\" or \"obj\", got a string (\"mesh\")");
+                  "head.kind: expected \"builtin\", \"obj\" or \"ply\", got a string (\"mesh\")");
   EXPECT_CONTAINS(parseEdited([](Json& j) { j["head"]["scalp"]["lateralDegrees"] = 0; }),
                   "head.scalp.lateralDegrees: expected a number in (0,360], got 0");
   EXPECT_CONTAINS(parseEdited([](Json& j) { j["style"]["tiltToFuzziness"]["inputMax"] = 0; }),

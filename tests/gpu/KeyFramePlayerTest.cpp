@@ -50,7 +50,7 @@ compute::Scene makeKeyFrameScene() {
   const glm::vec3 step = last - longer.controlPoints[longer.controlPoints.size() - 2].position;
   for (int j = 1; j <= 12; ++j) {
     compute::CapturedPoint p = longer.controlPoints.back();
-    p.position = builtinHead().pushOutside(last + static_cast<float>(j) * step + glm::vec3(0.0f, -0.002f * j, 0.0f), 0.006f);
+    p.position = builtinHead().pushOutside(last + static_cast<float>(j) * step + glm::vec3(0.0f, -0.002f * static_cast<float>(j), 0.0f), 0.006f);
     longer.controlPoints.push_back(p);
   }
   key1.replace.push_back({0, longer});
