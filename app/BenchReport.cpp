@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <map>
+#include <span>
 #include <sstream>
 #include <string_view>
 

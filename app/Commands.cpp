@@ -30,8 +30,6 @@ engine::Context makeContext(const DeviceOptions& device) {
   return engine::Context(options);
 }
 
-namespace {
-
 RenderStyle styleOf(const compute::Scene& scene) {
   RenderStyle style;
   style.rootColor = scene.render.rootColor;
@@ -40,6 +38,8 @@ RenderStyle styleOf(const compute::Scene& scene) {
   style.background = scene.render.background;
   return style;
 }
+
+namespace {
 
 std::string withThousands(std::uint64_t n) {
   std::string digits = std::to_string(n);

@@ -89,6 +89,8 @@ int playScene(const engine::Context& context, const compute::PreparedScene& prep
               const PlayOptions& options);
 
 engine::Context makeContext(const DeviceOptions& device);
+// The renderer's colours from the scene's render settings.
+struct RenderStyle styleOf(const compute::Scene& scene);
 // prepareScene, then, in full-strand mode (physics.fullStrands), one simulated wisp per strand.
 compute::PreparedScene prepareForAnimation(const engine::Context& context, const compute::Scene& scene,
                                            const std::string& sourceName);

@@ -45,6 +45,8 @@ public:
   void record(VkCommandBuffer cmd, const compute::Camera& camera, const RenderStyle& style,
               const std::function<void(VkCommandBuffer)>& overlay = {});
   std::vector<std::uint8_t> readPixels() const { return mTarget.readPixels(); }
+  // The finished picture, in COLOR_ATTACHMENT_OPTIMAL after record() (a window blits it).
+  VkImage pictureImage() const { return mTarget.pictureImage(); }
   std::uint32_t width() const { return mTarget.width(); }
   std::uint32_t height() const { return mTarget.height(); }
   VkSampleCountFlagBits samples() const { return mTarget.samples(); }

@@ -7,6 +7,7 @@
 
 #include "Bench.h"
 #include "Commands.h"
+#include "DesktopApp.h"
 #include "ImportCommand.h"
 #include "UpAxis.h"
 
@@ -72,6 +73,20 @@ int main(int argc, char** argv) {
   importCmd->add_option("--root-tolerance", importOptions.groomOptions.rootTolerance, "Roots this close to the head (metres) stay exactly where they are")->default_val(0.002f);
   importCmd->add_option("--max-root-distance", importOptions.groomOptions.maxRootDistance, "Strands rooted farther from the head (metres) are skipped")->default_val(0.02f);
 
+  DesktopOptions desktop;
+  std::string script, recovery;
+  auto* sketchCmd = app.add_subcommand("sketch", "Open the sketching window (needs a display)");
+  sketchCmd->add_option("scene", desktop.scene, "Scene file to open (default: the demo hairstyle)");
+  sketchCmd->add_flag("--blank", desktop.blank, "Start with a bare head");
+  sketchCmd->add_option("--script", script, "Replay an input script (JSON, docs/desktop.md), then quit");
+  sketchCmd->add_option("--recovery", recovery, "Recovery file for unsaved work (default: beside the scene)");
+  sketchCmd->add_flag("--recover", desktop.recover, "Open the recovery file's unsaved work");
+  sketchCmd->add_option("--size", size, "Window size WIDTHxHEIGHT (default 1280x720)");
+  bool noVsync = false;
+  sketchCmd->add_flag("--no-vsync", noVsync, "Present as fast as frames are made");
+  bool demoHeadless = false;
+  demoCmd->add_flag("--headless", demoHeadless, "Write the pictures even when a display is present");
+
   InfoOptions info;
   auto* infoCmd = app.add_subcommand("info", "Describe a scene: wisps, strands, points, head");
   infoCmd->add_option("scene", info.scene, "Scene file (JSON)")->required();
@@ -126,6 +141,9 @@ int main(int argc, char** argv) {
       return runPlay(play, device);
     }
     if (*benchCmd) {
+      for (const char* name : {"--frames", "--warmup", "--cpu-frames", "--threads"})
+        if (benchCmd->count(name) && benchCmd->get_option(name)->as<std::uint32_t>() == 0)
+          throw std::invalid_argument(std::string(name) + ": expected at least 1, got 0");
       if (!benchJson.empty()) bench.json = benchJson;
       if (!benchCsv.empty()) bench.csv = benchCsv;
       if (!benchPlot.empty()) bench.plot = benchPlot;
@@ -156,7 +174,16 @@ int main(int argc, char** argv) {
       demo.keyFrameFrames = static_cast<std::uint32_t>(demoKeyFrames);
     }
     if (!size.empty()) demo.size = parseSize(size);
-    // No subcommand: the demo, headless (a later version opens a window when there is a display).
+    if (*sketchCmd || (!demoHeadless && displayAvailable())) {
+      // The window: `sketch`, or the demo (and no subcommand) when there is a display.
+      if (!*sketchCmd) desktop.scene.reset();
+      if (!size.empty()) desktop.size = parseSize(size);
+      if (!script.empty()) desktop.script = script;
+      if (!recovery.empty()) desktop.recovery = recovery;
+      desktop.vsync = !noVsync;
+      return runDesktop(desktop, device);
+    }
+    // No subcommand, or demo: headless when there is no display.
     return runDemo(demo, device);
   } catch (const std::exception& e) {
     std::cerr << "hairsketch: error: " << e.what() << "\n";

@@ -1,5 +1,6 @@
 #include "HairBatches.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -64,10 +65,10 @@ std::unique_ptr<Head> makeProceduralHead();
 // A head from a Wavefront OBJ file (v, vn, f with any of the v/vt/vn forms, polygons fanned into
 // triangles). `scale` multiplies positions. The signed distance is sampled once into a grid.
 // Throws HeadError naming the file and line for malformed input and for a mesh with no faces.
-// `up` and `front` are the file's axes (UpAxis.h), turned to +y and +z.
+// `up` and `front` are the file's axes (UpAxis.h), turned to +y and +z; no front: defaultFront(up).
 std::unique_ptr<Head> loadObjHead(const std::filesystem::path& path, float scale = 1.0f,
                                   glm::vec3 up = glm::vec3(0.0f, 1.0f, 0.0f),
-                                  glm::vec3 front = glm::vec3(0.0f, 0.0f, 1.0f));
+                                  std::optional<glm::vec3> front = std::nullopt);
 
 // A head from a PLY file: ASCII or binary little-endian, a "vertex" element with float or double
 // x, y, z and a "face" element with a vertex_indices (or vertex_index) list; polygons are fanned
@@ -75,7 +76,7 @@ std::unique_ptr<Head> loadObjHead(const std::filesystem::path& path, float scale
 // and the header line or byte offset and what was expected.
 std::unique_ptr<Head> loadPlyHead(const std::filesystem::path& path, float scale = 1.0f,
                                   glm::vec3 up = glm::vec3(0.0f, 1.0f, 0.0f),
-                                  glm::vec3 front = glm::vec3(0.0f, 0.0f, 1.0f));
+                                  std::optional<glm::vec3> front = std::nullopt);
 
 // A head from triangles already read (three indices into `positions` per triangle), as the mesh
 // loaders build it: positions scaled, winding made outward, distance grid, skull estimated from the
@@ -83,6 +84,6 @@ std::unique_ptr<Head> loadPlyHead(const std::filesystem::path& path, float scale
 std::unique_ptr<Head> makeMeshHead(const std::string& fileName, std::vector<glm::vec3> positions,
                                    std::vector<std::uint32_t> triangles, float scale,
                                    glm::vec3 up = glm::vec3(0.0f, 1.0f, 0.0f),
-                                   glm::vec3 front = glm::vec3(0.0f, 0.0f, 1.0f));
+                                   std::optional<glm::vec3> front = std::nullopt);
 
 } // namespace hs::compute

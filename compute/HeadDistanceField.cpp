@@ -99,20 +99,7 @@ glm::vec3 HeadDistanceField::pushOutside(glm::vec3 p, float margin) const {
   for (int iteration = 0; iteration < kPushIterations; ++iteration) {
     const float d = distance(p);
     if (d >= margin) break;
-    // gradient(), with the slope it measured: a Newton step closes the gap in one or two steps where
-    // the field under-estimates distance (slope < 1), instead of many partial ones.
-    const float h = 0.5f * mGrid.cellSize.x;
-    const glm::vec3 g(distance(p + glm::vec3(h, 0.0f, 0.0f)) - distance(p - glm::vec3(h, 0.0f, 0.0f)),
-                      distance(p + glm::vec3(0.0f, h, 0.0f)) - distance(p - glm::vec3(0.0f, h, 0.0f)),
-                      distance(p + glm::vec3(0.0f, 0.0f, h)) - distance(p - glm::vec3(0.0f, 0.0f, h)));
-    const float len = glm::length(g);
-    glm::vec3 direction(0.0f, 1.0f, 0.0f);
-    float slope = 1.0f;
-    if (len > 0.0f) {
-      direction = g / len;
-      slope = std::clamp(len / (2.0f * h), kMinPushSlope, 1.0f);
-    }
-    p += ((margin - d) / slope) * direction;
+    p += (margin - d) * gradient(p);
   }
   return p;
 }

@@ -312,7 +312,8 @@ private:
 
 std::unique_ptr<Head> makeMeshHead(const std::string& fileName, std::vector<glm::vec3> positions,
                                    std::vector<std::uint32_t> triangles, float scale, glm::vec3 up,
-                                   glm::vec3 front) {
+                                   std::optional<glm::vec3> frontAxis) {
+  const glm::vec3 front = frontAxis ? *frontAxis : defaultFront(up);
   if (!(scale > 0.0f) || !std::isfinite(scale)) {
     throw HeadError(fileName + ": expected a positive finite scale, got " + std::to_string(scale));
   }
@@ -328,7 +329,9 @@ std::unique_ptr<Head> makeMeshHead(const std::string& fileName, std::vector<glm:
   return std::make_unique<ObjHead>(fileName, std::move(data), scale, up, front);
 }
 
-std::unique_ptr<Head> loadObjHead(const std::filesystem::path& path, float scale, glm::vec3 up, glm::vec3 front) {
+std::unique_ptr<Head> loadObjHead(const std::filesystem::path& path, float scale, glm::vec3 up,
+                                  std::optional<glm::vec3> frontAxis) {
+  const glm::vec3 front = frontAxis ? *frontAxis : defaultFront(up);
   const std::string fileName = path.filename().string();
   if (!(scale > 0.0f) || !std::isfinite(scale)) {
     throw HeadError(fileName + ": expected a positive finite scale, got " + std::to_string(scale));

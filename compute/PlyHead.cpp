@@ -2,6 +2,7 @@
 // as the ones grooms are published with. The header is parsed strictly, sizes are checked against
 // the file before anything is allocated, and every error names the file and the header line or
 // the byte offset (binary) or line (ASCII body) and what was expected.
+#include <algorithm>
 #include <array>
 #include <bit>
 #include <charconv>
@@ -194,16 +195,17 @@ private:
     if (mEncoding == Encoding::BinaryLittleEndian) {
       // The smallest possible body (every list empty) must fit in the file, so absurd counts fail
       // before anything is allocated.
-      std::uint64_t minimum = 0;
+      // (In double: counts near 2^64 must not wrap around.)
+      double minimum = 0.0;
       for (const Element& e : mElements) {
         std::uint64_t record = 0;
         for (const Property& p : e.properties) record += byteSize(p.isList ? p.countType : p.type);
-        minimum += record * e.count;
+        minimum += static_cast<double>(record) * static_cast<double>(e.count);
       }
-      if (minimum > mBytes.size() - mOffset)
+      if (minimum > static_cast<double>(mBytes.size() - mOffset))
         throw HeadError(mName + ": byte " + std::to_string(mOffset) + ": the header's element counts need at least " +
-                        std::to_string(minimum) + " bytes of data, the file has " +
-                        std::to_string(mBytes.size() - mOffset));
+                        std::to_string(static_cast<std::uint64_t>(std::min(minimum, 1.8e19))) +
+                        " bytes of data, the file has " + std::to_string(mBytes.size() - mOffset));
     }
   }
 
@@ -354,7 +356,8 @@ private:
 
 } // namespace
 
-std::unique_ptr<Head> loadPlyHead(const std::filesystem::path& path, float scale, glm::vec3 up, glm::vec3 front) {
+std::unique_ptr<Head> loadPlyHead(const std::filesystem::path& path, float scale, glm::vec3 up,
+                                  std::optional<glm::vec3> front) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw HeadError(path.string() + ": cannot open the head file (does it exist and is it readable?)");
   std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

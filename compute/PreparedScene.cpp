@@ -4,14 +4,12 @@
 #include <string>
 
 #include "ForceField.h"
-#include "UpAxis.h"
 
 namespace hs::compute {
 
 std::unique_ptr<Head> loadHead(const HeadDesc& desc) {
-  const glm::vec3 front = desc.front ? *desc.front : defaultFront(desc.up);
-  if (desc.kind == HeadDesc::Kind::Obj) return loadObjHead(desc.path, desc.scale, desc.up, front);
-  if (desc.kind == HeadDesc::Kind::Ply) return loadPlyHead(desc.path, desc.scale, desc.up, front);
+  if (desc.kind == HeadDesc::Kind::Obj) return loadObjHead(desc.path, desc.scale, desc.up, desc.front);
+  if (desc.kind == HeadDesc::Kind::Ply) return loadPlyHead(desc.path, desc.scale, desc.up, desc.front);
   return makeProceduralHead();
 }
 

@@ -1,6 +1,7 @@
 #include "SyntheticScene.h"
 
 #include <algorithm>
+#include <stdexcept>
 #include <string>
 
 #include "hair_shared.h"

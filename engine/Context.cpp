@@ -39,7 +39,18 @@ std::string lowercase(std::string s) {
 }
 
 // Why a device cannot run hairsketch, or empty if it can.
-std::string rejection(VkPhysicalDevice device, std::uint32_t& queueFamily) {
+bool hasDeviceExtension(VkPhysicalDevice device, const char* name) {
+  std::uint32_t count = 0;
+  vkEnumerateDeviceExtensionProperties(device, nullptr, &count, nullptr);
+  std::vector<VkExtensionProperties> extensions(count);
+  vkEnumerateDeviceExtensionProperties(device, nullptr, &count, extensions.data());
+  for (const auto& e : extensions)
+    if (std::strcmp(e.extensionName, name) == 0) return true;
+  return false;
+}
+
+std::string rejection(VkPhysicalDevice device, std::uint32_t& queueFamily, bool swapchain) {
+  if (swapchain && !hasDeviceExtension(device, VK_KHR_SWAPCHAIN_EXTENSION_NAME)) return "no VK_KHR_swapchain";
   VkPhysicalDeviceProperties props{};
   vkGetPhysicalDeviceProperties(device, &props);
   if (props.apiVersion < VK_API_VERSION_1_3) {
@@ -71,7 +82,8 @@ std::string rejection(VkPhysicalDevice device, std::uint32_t& queueFamily) {
 
 } // namespace
 
-Context::Context(const ContextOptions& options) : mValidation(options.validation) {
+Context::Context(const ContextOptions& options)
+    : mValidation(options.validation), mInstanceExtensions(options.instanceExtensions), mSwapchain(options.swapchain) {
   try {
     createInstance();
     std::string filter = options.deviceFilter;
@@ -123,6 +135,7 @@ void Context::createInstance() {
     extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
     extensions.push_back(VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME);
   }
+  for (const std::string& e : mInstanceExtensions) extensions.push_back(e.c_str());
 
   VkDebugUtilsMessengerCreateInfoEXT messenger{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
   messenger.messageSeverity =
@@ -175,7 +188,7 @@ void Context::choosePhysicalDevice(const std::string& filter) {
     VkPhysicalDeviceProperties props{};
     vkGetPhysicalDeviceProperties(devices[i], &props);
     DeviceCandidate candidate{props.deviceName, false, {}};
-    std::string why = rejection(devices[i], families[i]);
+    std::string why = rejection(devices[i], families[i], mSwapchain);
     if (why.empty() && !filter.empty() &&
         lowercase(candidate.name).find(lowercase(filter)) == std::string::npos)
       why = "does not match HAIRSKETCH_DEVICE=\"" + filter + "\"";
@@ -231,6 +244,11 @@ void Context::createDevice() {
   info.pNext = &features;
   info.queueCreateInfoCount = 1;
   info.pQueueCreateInfos = &queue;
+  const char* swapchain = VK_KHR_SWAPCHAIN_EXTENSION_NAME;
+  if (mSwapchain) {
+    info.enabledExtensionCount = 1;
+    info.ppEnabledExtensionNames = &swapchain;
+  }
   HS_VK(vkCreateDevice(mPhysicalDevice, &info, nullptr, &mDevice));
   vkGetDeviceQueue(mDevice, mQueueFamily, 0, &mQueue);
 

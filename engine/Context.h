@@ -16,6 +16,10 @@ namespace hs::engine {
 struct ContextOptions {
   bool validation = false;  // VK_LAYER_KHRONOS_validation + synchronization validation
   std::string deviceFilter; // substring of the device name; empty: $HAIRSKETCH_DEVICE, else best
+  // A window's needs: the instance extensions its surface asks for, and VK_KHR_swapchain on the
+  // device (a device without it is rejected).
+  std::vector<std::string> instanceExtensions;
+  bool swapchain = false;
 };
 
 struct DeviceCandidate {
@@ -70,6 +74,8 @@ private:
   void destroy();
 
   bool mValidation = false;
+  std::vector<std::string> mInstanceExtensions;
+  bool mSwapchain = false;
   VkInstance mInstance = VK_NULL_HANDLE;
   VkDebugUtilsMessengerEXT mMessenger = VK_NULL_HANDLE;
   VkPhysicalDevice mPhysicalDevice = VK_NULL_HANDLE;

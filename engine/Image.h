@@ -52,6 +52,9 @@ public:
   // Transitions the images and begins dynamic rendering with a clear; endRendering() resolves.
   void beginRendering(VkCommandBuffer cmd, const float clearColor[4]) const;
   void endRendering(VkCommandBuffer cmd) const;
+  // The single-sample image holding the finished picture, in COLOR_ATTACHMENT_OPTIMAL after
+  // endRendering() (usable as a transfer source: a window blits it to its swapchain image).
+  VkImage pictureImage() const { return mSamples == VK_SAMPLE_COUNT_1_BIT ? mColor.handle() : mResolve.handle(); }
   // Copies the resolved image to host memory, RGBA8, rows top to bottom (waits for the device).
   std::vector<std::uint8_t> readPixels() const;
 

@@ -31,3 +31,8 @@ add_test(NAME cli.import
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/import_test.sh $<TARGET_FILE:hairsketch>
                  ${CMAKE_CURRENT_SOURCE_DIR}/cli ${HS_SHARED_DATA_DIR})
 set_tests_properties(cli.import PROPERTIES LABELS cli TIMEOUT 300)
+
+# The sketching window under Xvfb, driven by input scripts: strokes, undo, save, SIGKILL recovery.
+add_test(NAME cli.desktop
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/desktop_test.sh $<TARGET_FILE:hairsketch> ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+set_tests_properties(cli.desktop PROPERTIES LABELS cli TIMEOUT 300)

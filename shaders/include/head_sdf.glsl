@@ -63,27 +63,12 @@ vec3 headGradient(vec3 p) {
   return g / len;
 }
 
-const float kHeadMinPushSlope = 0.5; // HeadDistanceField::kMinPushSlope
-
-// While headDistance(p) < margin, at most kHeadPushIterations times, a Newton step along the
-// gradient: p += (margin - d) / slope * direction, the slope measured by the central differences of
-// headGradient() and clamped to [kHeadMinPushSlope, 1].
+// While headDistance(p) < margin, at most kHeadPushIterations times: p += (margin - d) * gradient.
 vec3 pushOutOfHead(vec3 p, float margin) {
   for (int iteration = 0; iteration < kHeadPushIterations; ++iteration) {
     float d = headDistance(p);
     if (d >= margin) break;
-    float h = 0.5 * sdfGrid.cellSize.x;
-    vec3 g = vec3(headDistance(p + vec3(h, 0.0, 0.0)) - headDistance(p - vec3(h, 0.0, 0.0)),
-                  headDistance(p + vec3(0.0, h, 0.0)) - headDistance(p - vec3(0.0, h, 0.0)),
-                  headDistance(p + vec3(0.0, 0.0, h)) - headDistance(p - vec3(0.0, 0.0, h)));
-    float len = length(g);
-    vec3 direction = vec3(0.0, 1.0, 0.0);
-    float slope = 1.0;
-    if (len > 0.0) {
-      direction = g / len;
-      slope = clamp(len / (2.0 * h), kHeadMinPushSlope, 1.0);
-    }
-    p += ((margin - d) / slope) * direction;
+    p += (margin - d) * headGradient(p);
   }
   return p;
 }

@@ -86,6 +86,8 @@ expect_error "absurd strand count" "--strands" "$hairsketch" bench --quick --str
 expect_error "sub-steps 0" "--sub-steps" "$hairsketch" bench --quick --sub-steps 0
 expect_error "iterations 1000" "--iterations" "$hairsketch" bench --quick --iterations 1000
 expect_error "samples 99" "--samples" "$hairsketch" bench --quick --samples 99
+expect_error "frames 0" "--frames" "$hairsketch" bench --quick --frames 0
+expect_error "workgroup size 5000" "--workgroup-size" "$hairsketch" bench --quick --workgroup-size 5000
 expect_error "unknown row" "no row" "$hairsketch" bench --quick --only no-such-row
 expect_error "unknown variant" "--variant" "$hairsketch" bench --quick --variant fast
 [ ! -e "$work/none.json" ] && pass || fail "a refused run writes no JSON"

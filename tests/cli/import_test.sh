@@ -88,14 +88,14 @@ grep -q "roots snapped onto the head: 0 " "$work/out.txt" && pass || fail "no ro
 expect_ok "export control points" "$hairsketch" export "$work/exact.json" --format hair --points control \
   --out "$work/exact.hair"
 if [ -n "$python" ]; then
-  expect_ok "round trip" "$python" "$here/compare_hair.py" "$groom" "$work/exact.hair" --scale 0.001 --up x --front -y \
+  expect_ok "round trip" "$python" "$here/compare_hair.py" "$groom" "$work/exact.hair" --scale 0.001 --up x --front=-y \
     --tolerance 1e-5
   cat "$work/out.txt"
   # With snapping, every point but the roots is still exact.
   expect_ok "export snapped" "$hairsketch" export "$work/bangs.json" --format hair --points control \
     --out "$work/snapped.hair"
   expect_ok "round trip, snapped roots" "$python" "$here/compare_hair.py" "$groom" "$work/snapped.hair" \
-    --scale 0.001 --up x --front -y --tolerance 1e-5 --skip-roots
+    --scale 0.001 --up x --front=-y --tolerance 1e-5 --skip-roots
   cat "$work/out.txt"
 else
   echo "SKIP: python3 is absent; round-trip comparison not run"

@@ -290,6 +290,8 @@ TEST(ExplicitStrands, SceneFieldsAreCheckedByName) {
             "scene.json: wisps[0].imitators: expected imitators only on a wisp given by \"controlPoints\", got a stroke");
   EXPECT_EQ(sceneError("{" + points + "}", R"({"up": [0, 2, 0]})"),
             "scene.json: head.up: expected an axis: [0,1,0], [0,0,1], [1,0,0] or one of them negated, got [0, 2, 0]");
+  EXPECT_EQ(sceneError("{" + points + "}", R"({"up": [0, 0, 1], "front": [0, 0, -1]})"),
+            "scene.json: head.front: expected an axis perpendicular to \"up\", got [0, 0, -1]");
   EXPECT_EQ(sceneError("{" + points + "}", R"({"kind": "ply"})"),
             "scene.json: head.path: expected a path to a PLY file (required when kind is \"ply\"), got nothing");
 
@@ -303,6 +305,7 @@ TEST(ExplicitStrands, SceneFieldsAreCheckedByName) {
   const Scene back = parseScene(sceneToJson(s), "scene.json");
   EXPECT_EQ(back.head.kind, HeadDesc::Kind::Ply);
   EXPECT_EQ(back.head.up, s.head.up);
+  EXPECT_EQ(back.head.front, glm::vec3(0, 1, 0)); // written resolved: a -z up looks along +y
   EXPECT_TRUE(back.wisps[0].imitators.has_value());
 }
 

@@ -1,0 +1,570 @@
+#include "DesktopApp.h"
+
+#define GLFW_INCLUDE_VULKAN
+#include <GLFW/glfw3.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "Barriers.h"
+#include "Context.h"
+#include "DemoScene.h"
+#include "HairRenderer.h"
+#include "OfflineFrame.h"
+#include "PngFile.h"
+#include "PreparedScene.h"
+#include "SceneDocument.h"
+#include "StrokeCapture.h"
+#include "Swapchain.h"
+#include "VulkanCheck.h"
+
+namespace hs::app {
+namespace {
+
+constexpr auto kAutosaveInterval = std::chrono::milliseconds(1000); // at most this long between an edit and its autosave
+constexpr float kForceStrength = 150.0f;  // a force stroke drawn in physics mode, scene units / s^2
+constexpr float kForceDuration = 0.5f;    // seconds a drawn gust lasts
+
+enum class Mode { Sketch, Physics, KeyFrames };
+
+const char* modeName(Mode m) {
+  switch (m) {
+  case Mode::Sketch: return "sketch";
+  case Mode::Physics: return "physics";
+  case Mode::KeyFrames: return "key frames";
+  }
+  return "";
+}
+
+// One input event, from GLFW's callbacks or from a script: the window handles both the same way.
+struct InputEvent {
+  enum class Kind { Down, Move, Up, OrbitDown, OrbitUp, Zoom, Key, Screenshot, Save, Quit };
+  Kind kind = Kind::Move;
+  glm::vec2 position{0.0f}; // window pixels
+  float pressure = 0.5f;
+  float amount = 0.0f;      // zoom steps
+  std::string text;         // key ("ctrl+z", "1", "k", ...) or file path
+};
+
+struct RecordedScript {
+  std::vector<std::pair<std::uint64_t, InputEvent>> events; // (frame, event), in order
+};
+
+// {"events": [{"frame": 3, "type": "down", "x": 640, "y": 200, "pressure": 0.6}, ...]}; types
+// down, move, up (the pen), orbit-down, orbit-up, zoom (amount), key (key), screenshot and save
+// (path), quit. Errors name the file and the event.
+RecordedScript loadScript(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path.string() + ": cannot open the input script");
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path.string() + ": not JSON: " + e.what());
+  }
+  RecordedScript script;
+  const auto& events = j.at("events");
+  std::uint64_t lastFrame = 0;
+  for (std::size_t i = 0; i < events.size(); ++i) {
+    const auto& e = events[i];
+    const std::string where = path.string() + ": events[" + std::to_string(i) + "]";
+    InputEvent ev;
+    const std::string type = e.value("type", "");
+    const std::uint64_t frame = e.value("frame", lastFrame);
+    if (frame < lastFrame) throw std::runtime_error(where + ".frame: frames must not go back");
+    lastFrame = frame;
+    ev.position = {e.value("x", 0.0f), e.value("y", 0.0f)};
+    ev.pressure = e.value("pressure", 0.5f);
+    if (!(ev.pressure >= 0.0f && ev.pressure <= 1.0f))
+      throw std::runtime_error(where + ".pressure: expected a number in [0,1]");
+    ev.amount = e.value("amount", 0.0f);
+    ev.text = e.value("key", e.value("path", std::string()));
+    if (type == "down") ev.kind = InputEvent::Kind::Down;
+    else if (type == "move") ev.kind = InputEvent::Kind::Move;
+    else if (type == "up") ev.kind = InputEvent::Kind::Up;
+    else if (type == "orbit-down") ev.kind = InputEvent::Kind::OrbitDown;
+    else if (type == "orbit-up") ev.kind = InputEvent::Kind::OrbitUp;
+    else if (type == "zoom") ev.kind = InputEvent::Kind::Zoom;
+    else if (type == "key") ev.kind = InputEvent::Kind::Key;
+    else if (type == "screenshot") ev.kind = InputEvent::Kind::Screenshot;
+    else if (type == "save") ev.kind = InputEvent::Kind::Save;
+    else if (type == "quit") ev.kind = InputEvent::Kind::Quit;
+    else throw std::runtime_error(where + ".type: expected down, move, up, orbit-down, orbit-up, zoom, key, "
+                                  "screenshot, save or quit, got \"" + type + "\"");
+    if ((ev.kind == InputEvent::Kind::Screenshot || ev.kind == InputEvent::Kind::Save) && ev.text.empty())
+      throw std::runtime_error(where + ".path: expected a file path");
+    script.events.push_back({frame, ev});
+  }
+  return script;
+}
+
+// The picture of one frame: blitted from the renderer's offscreen picture into the swapchain.
+class Presenter {
+public:
+  Presenter(const engine::Context& context, GLFWwindow* window, bool vsync) : mContext(context) {
+    HS_VK(glfwCreateWindowSurface(context.instance(), window, nullptr, &mSurface));
+    int w = 0, h = 0;
+    glfwGetFramebufferSize(window, &w, &h);
+    mSwapchain = std::make_unique<engine::Swapchain>(context, mSurface, VkExtent2D{static_cast<std::uint32_t>(w),
+                                                                                   static_cast<std::uint32_t>(h)},
+                                                     vsync);
+    VkSemaphoreCreateInfo semaphore{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+    HS_VK(vkCreateSemaphore(context.device(), &semaphore, nullptr, &mReady));
+    HS_VK(vkCreateSemaphore(context.device(), &semaphore, nullptr, &mDone));
+    mCmd = context.allocateCommandBuffer();
+  }
+  ~Presenter() {
+    vkDeviceWaitIdle(mContext.device());
+    mContext.freeCommandBuffer(mCmd);
+    vkDestroySemaphore(mContext.device(), mReady, nullptr);
+    vkDestroySemaphore(mContext.device(), mDone, nullptr);
+    mSwapchain.reset();
+    vkDestroySurfaceKHR(mContext.instance(), mSurface, nullptr);
+  }
+  Presenter(const Presenter&) = delete;
+  Presenter& operator=(const Presenter&) = delete;
+
+  VkExtent2D extent() const { return mSwapchain->extent(); }
+  void resize(VkExtent2D size) { mSwapchain->recreate(size); }
+
+  // Copies `picture` (w x h, COLOR_ATTACHMENT_OPTIMAL) to the next swapchain image and presents it.
+  // Returns false when the swapchain must be recreated.
+  bool present(VkImage picture, std::uint32_t w, std::uint32_t h) {
+    std::uint32_t index = 0;
+    if (!mSwapchain->acquire(mReady, index)) return false;
+    HS_VK(vkResetCommandBuffer(mCmd, 0));
+    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    HS_VK(vkBeginCommandBuffer(mCmd, &begin));
+    const VkImage target = mSwapchain->image(index);
+    engine::transitionImage(mCmd, picture, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                            VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                            VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_BLIT_BIT,
+                            VK_ACCESS_2_TRANSFER_READ_BIT);
+    engine::transitionImage(mCmd, target, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                            VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_BLIT_BIT, 0,
+                            VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+    const VkExtent2D e = mSwapchain->extent();
+    VkImageBlit blit{};
+    blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    blit.srcOffsets[1] = {static_cast<std::int32_t>(w), static_cast<std::int32_t>(h), 1};
+    blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    blit.dstOffsets[1] = {static_cast<std::int32_t>(e.width), static_cast<std::int32_t>(e.height), 1};
+    vkCmdBlitImage(mCmd, picture, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                   1, &blit, VK_FILTER_LINEAR);
+    engine::transitionImage(mCmd, target, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                            VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_PIPELINE_STAGE_2_BLIT_BIT,
+                            VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_NONE, 0);
+    // Back to where the renderer and readPixels() expect it.
+    engine::transitionImage(mCmd, picture, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                            VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_BLIT_BIT,
+                            VK_ACCESS_2_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                            VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+    HS_VK(vkEndCommandBuffer(mCmd));
+
+    VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
+    wait.semaphore = mReady;
+    wait.stageMask = VK_PIPELINE_STAGE_2_BLIT_BIT;
+    VkSemaphoreSubmitInfo signal{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
+    signal.semaphore = mDone;
+    signal.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+    VkCommandBufferSubmitInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+    cmdInfo.commandBuffer = mCmd;
+    VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+    submit.waitSemaphoreInfoCount = 1;
+    submit.pWaitSemaphoreInfos = &wait;
+    submit.commandBufferInfoCount = 1;
+    submit.pCommandBufferInfos = &cmdInfo;
+    submit.signalSemaphoreInfoCount = 1;
+    submit.pSignalSemaphoreInfos = &signal;
+    HS_VK(vkQueueSubmit2(mContext.queue(), 1, &submit, VK_NULL_HANDLE));
+    const bool ok = mSwapchain->present(index, mDone);
+    // One frame in flight: the renderer writes its uniforms from the host when it records.
+    HS_VK(vkQueueWaitIdle(mContext.queue()));
+    return ok;
+  }
+
+private:
+  const engine::Context& mContext;
+  VkSurfaceKHR mSurface = VK_NULL_HANDLE;
+  std::unique_ptr<engine::Swapchain> mSwapchain;
+  VkSemaphore mReady = VK_NULL_HANDLE;
+  VkSemaphore mDone = VK_NULL_HANDLE;
+  VkCommandBuffer mCmd = VK_NULL_HANDLE;
+};
+
+class DesktopApp {
+public:
+  DesktopApp(const DesktopOptions& options, const DeviceOptions& device, GLFWwindow* window)
+      : mOptions(options), mWindow(window), mContext(makeWindowContext(device)),
+        mPresenter(mContext, window, options.vsync), mDocument(initialScene(options), options.scene, recoveryOf(options)),
+        mHead(compute::loadHead(mDocument.scene().head)), mPatch(compute::ScalpPatch::fit(*mHead, mDocument.scene().head.scalp)) {
+    if (options.recover) {
+      mDocument.replace(compute::loadScene(mDocument.recoveryPath()), "open recovery");
+      std::cout << "recovered: " << mDocument.recoveryPath().string() << "\n";
+    } else if (std::filesystem::exists(mDocument.recoveryPath())) {
+      std::cout << "unsaved work from an earlier session is in " << mDocument.recoveryPath().string()
+                << ": press R (or start with --recover) to open it\n";
+    }
+    const compute::Camera& c = mDocument.scene().render.camera;
+    mTarget = c.target;
+    mDistance = glm::length(c.eye - c.target);
+    const glm::vec3 d = (c.eye - c.target) / mDistance;
+    mElevation = glm::degrees(std::asin(std::clamp(d.y, -1.0f, 1.0f)));
+    mAzimuth = glm::degrees(std::atan2(d.x, d.z));
+    if (options.script) mScript = loadScript(*options.script);
+  }
+
+  int run() {
+    while (!glfwWindowShouldClose(mWindow) && !mQuit) {
+      glfwPollEvents();
+      pollMouse();
+      playScript();
+      rebuildIfChanged();
+      drawFrame();
+      mDocument.autosave(std::chrono::steady_clock::now(), kAutosaveInterval);
+      ++mFrame;
+    }
+    mDocument.close();
+    return mScriptFailed ? 1 : 0;
+  }
+
+  void onKey(int key, int mods) {
+    const bool ctrl = (mods & GLFW_MOD_CONTROL) != 0;
+    const bool shift = (mods & GLFW_MOD_SHIFT) != 0;
+    std::string name;
+    if (key >= GLFW_KEY_A && key <= GLFW_KEY_Z) name = std::string(1, static_cast<char>('a' + (key - GLFW_KEY_A)));
+    else if (key >= GLFW_KEY_0 && key <= GLFW_KEY_9) name = std::string(1, static_cast<char>('0' + (key - GLFW_KEY_0)));
+    else if (key == GLFW_KEY_DELETE) name = "delete";
+    else if (key == GLFW_KEY_SPACE) name = "space";
+    else if (key == GLFW_KEY_ESCAPE) name = "escape";
+    else if (key == GLFW_KEY_EQUAL || key == GLFW_KEY_KP_ADD) name = "+";
+    else if (key == GLFW_KEY_MINUS || key == GLFW_KEY_KP_SUBTRACT) name = "-";
+    else return;
+    safely({InputEvent::Kind::Key, {}, 0.5f, 0.0f, std::string(ctrl ? "ctrl+" : "") + (shift ? "shift+" : "") + name});
+  }
+  void onScroll(double dy) { safely({InputEvent::Kind::Zoom, {}, 0.5f, static_cast<float>(dy), {}}); }
+
+  // From GLFW's callbacks: nothing may be thrown through its C code.
+  void safely(const InputEvent& e) {
+    try {
+      handle(e);
+    } catch (const std::exception& err) {
+      std::cerr << "hairsketch: " << err.what() << "\n";
+    }
+  }
+
+private:
+  static engine::Context makeWindowContext(const DeviceOptions& device) {
+    engine::ContextOptions options;
+    options.deviceFilter = device.device;
+    options.validation = device.validation;
+    options.swapchain = true;
+    std::uint32_t count = 0;
+    const char** names = glfwGetRequiredInstanceExtensions(&count);
+    if (!names) throw std::runtime_error("GLFW found no Vulkan surface support for this display");
+    for (std::uint32_t i = 0; i < count; ++i) options.instanceExtensions.emplace_back(names[i]);
+    return engine::Context(options);
+  }
+  static compute::Scene initialScene(const DesktopOptions& o) {
+    if (o.scene) return compute::loadScene(*o.scene);
+    if (o.blank) {
+      compute::Scene scene = compute::makeDemoScene();
+      scene.wisps.clear();
+      scene.forceStrokes.clear();
+      return scene;
+    }
+    return compute::makeDemoScene();
+  }
+  static std::filesystem::path recoveryOf(const DesktopOptions& o) {
+    return o.recovery ? *o.recovery : defaultRecoveryPath(o.scene);
+  }
+
+  compute::Camera camera() const {
+    const VkExtent2D e = mPresenter.extent();
+    return compute::orbitCamera(mTarget, mDistance, mAzimuth, mElevation, static_cast<int>(e.width),
+                                static_cast<int>(e.height), mDocument.scene().render.camera.fovYDegrees);
+  }
+
+  void pollMouse() {
+    double x = 0.0, y = 0.0;
+    glfwGetCursorPos(mWindow, &x, &y);
+    const glm::vec2 p(static_cast<float>(x), static_cast<float>(y));
+    const bool left = glfwGetMouseButton(mWindow, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+    const bool right = glfwGetMouseButton(mWindow, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
+    // Pressure from the modifiers (no tablet): Shift presses hard, Alt lightly.
+    float pressure = 0.5f;
+    if (glfwGetKey(mWindow, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS) pressure = 0.9f;
+    if (glfwGetKey(mWindow, GLFW_KEY_LEFT_ALT) == GLFW_PRESS) pressure = 0.2f;
+    if (left && !mMouseLeft) handle({InputEvent::Kind::Down, p, pressure, 0.0f, {}});
+    else if (left) handle({InputEvent::Kind::Move, p, pressure, 0.0f, {}});
+    else if (mMouseLeft) handle({InputEvent::Kind::Up, p, pressure, 0.0f, {}});
+    if (right && !mMouseRight) handle({InputEvent::Kind::OrbitDown, p, 0.5f, 0.0f, {}});
+    else if (right) handle({InputEvent::Kind::Move, p, 0.5f, 0.0f, {}});
+    else if (mMouseRight) handle({InputEvent::Kind::OrbitUp, p, 0.5f, 0.0f, {}});
+    mMouseLeft = left;
+    mMouseRight = right;
+  }
+
+  void playScript() {
+    if (!mScript) return;
+    while (mScriptNext < mScript->events.size() && mScript->events[mScriptNext].first <= mFrame) {
+      try {
+        handle(mScript->events[mScriptNext].second);
+      } catch (const std::exception& e) {
+        std::cerr << "hairsketch: script event " << mScriptNext << ": " << e.what() << "\n";
+        mScriptFailed = true;
+        mQuit = true;
+      }
+      ++mScriptNext;
+    }
+    if (mScriptNext == mScript->events.size()) mQuit = true;
+  }
+
+  void handle(const InputEvent& e) {
+    using K = InputEvent::Kind;
+    switch (e.kind) {
+    case K::Down:
+      mStroke = compute::Stroke{camera(), {}};
+      mStrokeStart = std::chrono::steady_clock::now();
+      addSample(e);
+      break;
+    case K::Move:
+      if (mOrbiting) {
+        mAzimuth -= 0.3f * (e.position.x - mOrbitFrom.x);
+        mElevation = std::clamp(mElevation + 0.3f * (e.position.y - mOrbitFrom.y), -80.0f, 80.0f);
+        mOrbitFrom = e.position;
+      } else if (mStroke) {
+        addSample(e);
+      }
+      break;
+    case K::Up:
+      if (mStroke) {
+        addSample(e);
+        finishStroke();
+      }
+      break;
+    case K::OrbitDown:
+      mOrbiting = true;
+      mOrbitFrom = e.position;
+      break;
+    case K::OrbitUp: mOrbiting = false; break;
+    case K::Zoom: mDistance = std::clamp(mDistance * std::pow(0.9f, e.amount), 0.2f, 5.0f); break;
+    case K::Key: key(e.text); break;
+    case K::Screenshot: screenshot(e.text); break;
+    case K::Save: save(e.text); break;
+    case K::Quit: mQuit = true; break;
+    }
+  }
+
+  void addSample(const InputEvent& e) {
+    compute::StrokeSample s;
+    s.screen = e.position;
+    s.pressure = e.pressure;
+    s.time = mScript ? static_cast<double>(mStroke->samples.size()) * 0.01
+                     : std::chrono::duration<double>(std::chrono::steady_clock::now() - mStrokeStart).count();
+    if (!mStroke->samples.empty() && glm::distance(mStroke->samples.back().screen, s.screen) < 1.0f) return;
+    mStroke->samples.push_back(s);
+  }
+
+  void finishStroke() {
+    compute::Stroke stroke = std::move(*mStroke);
+    mStroke.reset();
+    if (stroke.samples.size() < 2) return;
+    if (mMode == Mode::Physics) {
+      compute::ForceStrokeDesc force;
+      force.stroke = std::move(stroke);
+      force.strength = kForceStrength;
+      force.startTime = static_cast<float>(mPhysicsFrame) / mDocument.scene().physics.frameRate;
+      force.duration = kForceDuration;
+      mDocument.addForceStroke(std::move(force));
+      return;
+    }
+    compute::WispDesc wisp;
+    wisp.stroke = std::move(stroke);
+    wisp.seed = static_cast<std::uint32_t>(mDocument.revision() * 2654435761u + 17u);
+    // A stroke that does not start on the scalp is not a wisp: say so and keep the hairstyle.
+    try {
+      const compute::Scene& scene = mDocument.scene();
+      compute::StrokeCapture(*mHead, mPatch, scene.style, scene.capture).capture(*wisp.stroke);
+    } catch (const compute::CaptureError& err) {
+      std::cout << "stroke ignored: " << err.what() << "\n";
+      return;
+    }
+    mDocument.addWisp(std::move(wisp));
+    std::cout << "wisp drawn: " << mDocument.scene().wisps.size() << " wisps\n";
+  }
+
+  void key(const std::string& k) {
+    if (k == "ctrl+z") {
+      if (mDocument.undo()) std::cout << "undo\n";
+    } else if (k == "ctrl+y" || k == "ctrl+shift+z") {
+      if (mDocument.redo()) std::cout << "redo\n";
+    } else if (k == "ctrl+s") {
+      save(mDocument.path() ? mDocument.path()->string() : "hairsketch-scene.json");
+    } else if (k == "1") {
+      setMode(Mode::Sketch);
+    } else if (k == "2") {
+      setMode(Mode::Physics);
+    } else if (k == "3") {
+      setMode(Mode::KeyFrames);
+    } else if (k == "k") {
+      std::cout << "key frame " << mDocument.addKeyFrame(24) << " added\n";
+    } else if (k == "space") {
+      mPaused = !mPaused;
+    } else if (k == "delete") {
+      if (!mDocument.scene().wisps.empty()) mDocument.removeWisp(mDocument.scene().wisps.size() - 1);
+    } else if (k == "r") {
+      if (std::filesystem::exists(mDocument.recoveryPath()))
+        mDocument.replace(compute::loadScene(mDocument.recoveryPath()), "open recovery");
+    } else if (k == "escape" || k == "q") {
+      mQuit = true;
+    }
+  }
+
+  void setMode(Mode m) {
+    if (m == mMode) return;
+    mMode = m;
+    mBuiltRevision = UINT64_MAX; // rebuild: the animation starts again from rest
+    std::cout << "mode: " << modeName(m) << "\n";
+  }
+
+  void save(const std::string& path) {
+    try {
+      mDocument.save(path);
+      std::cout << "saved: " << path << "\n";
+    } catch (const std::exception& e) {
+      std::cerr << "hairsketch: save failed, the previous file is untouched: " << e.what() << "\n";
+      if (mScript) mScriptFailed = true;
+    }
+  }
+
+  void rebuildIfChanged() {
+    const VkExtent2D e = mPresenter.extent();
+    if (mBuiltRevision == mDocument.revision() && mFrameSize == glm::uvec2(e.width, e.height)) return;
+    mFrame3d.reset();
+    mPrepared.reset();
+    mBuiltRevision = mDocument.revision();
+    mFrameSize = {e.width, e.height};
+    mPhysicsFrame = 0;
+    const compute::Scene& scene = mDocument.scene();
+    if (scene.wisps.empty()) return;
+    mPrepared = std::make_unique<compute::PreparedScene>(compute::prepareScene(scene, "scene"));
+    const bool animate = mMode == Mode::Physics || (mMode == Mode::KeyFrames && mPrepared->keyFrames);
+    mFrame3d = std::make_unique<OfflineFrame>(mContext, *mPrepared, scene, mFrameSize, animate);
+  }
+
+  void drawFrame() {
+    if (!mFrame3d) {
+      glfwWaitEventsTimeout(0.01); // nothing to draw yet: the head appears with the first wisp
+      return;
+    }
+    const compute::Scene& scene = mDocument.scene();
+    std::vector<engine::PassTime> times;
+    if (mFrame3d->simulation() || mFrame3d->player()) {
+      times = mFrame3d->runAnimationFrame(mPhysicsFrame, camera(), styleOf(scene));
+      if (!mPaused) ++mPhysicsFrame;
+      if (mFrame3d->player() && mPhysicsFrame >= mFrame3d->player()->timeline().frameCount()) mPhysicsFrame = 0;
+    } else {
+      times = mFrame3d->run(camera(), styleOf(scene));
+    }
+    double total = 0.0;
+    for (const auto& t : times) total += t.milliseconds;
+    const HairRenderer& renderer = *mFrame3d->renderer();
+    if (!mPresenter.present(renderer.pictureImage(), renderer.width(), renderer.height())) {
+      int w = 0, h = 0;
+      glfwGetFramebufferSize(mWindow, &w, &h);
+      mPresenter.resize({static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h)});
+    }
+    std::ostringstream title;
+    title << "hairsketch - " << modeName(mMode) << " - " << scene.wisps.size() << " wisps - GPU " << std::fixed
+          << std::setprecision(1) << total << " ms" << (mDocument.dirty() ? " - unsaved" : "");
+    glfwSetWindowTitle(mWindow, title.str().c_str());
+  }
+
+  void screenshot(const std::string& path) {
+    if (!mFrame3d) throw std::runtime_error("screenshot: nothing drawn yet (no wisps)");
+    const HairRenderer& r = *mFrame3d->renderer();
+    writePng(path, r.readPixels(), r.width(), r.height());
+    std::cout << "screenshot: " << path << "\n";
+  }
+
+  const DesktopOptions& mOptions;
+  GLFWwindow* mWindow;
+  engine::Context mContext;
+  Presenter mPresenter;
+  SceneDocument mDocument;
+  std::unique_ptr<compute::Head> mHead; // what strokes are captured on before they become wisps
+  compute::ScalpPatch mPatch;
+  std::unique_ptr<compute::PreparedScene> mPrepared;
+  std::unique_ptr<OfflineFrame> mFrame3d;
+  std::uint64_t mBuiltRevision = UINT64_MAX;
+  glm::uvec2 mFrameSize{0};
+  Mode mMode = Mode::Sketch;
+  bool mPaused = false;
+  std::uint32_t mPhysicsFrame = 0;
+  std::uint64_t mFrame = 0;
+  bool mQuit = false;
+  std::optional<RecordedScript> mScript;
+  std::size_t mScriptNext = 0;
+  bool mScriptFailed = false;
+  std::optional<compute::Stroke> mStroke;
+  std::chrono::steady_clock::time_point mStrokeStart{};
+  bool mMouseLeft = false;
+  bool mMouseRight = false;
+  bool mOrbiting = false;
+  glm::vec2 mOrbitFrom{0.0f};
+  glm::vec3 mTarget{0.0f};
+  float mDistance = 0.75f;
+  float mAzimuth = 30.0f;
+  float mElevation = 10.0f;
+};
+
+DesktopApp* appOf(GLFWwindow* window) { return static_cast<DesktopApp*>(glfwGetWindowUserPointer(window)); }
+
+} // namespace
+
+bool displayAvailable() {
+  const char* x = std::getenv("DISPLAY");
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  if ((!x || !*x) && (!wayland || !*wayland)) return false;
+  if (!glfwInit()) return false;
+  const bool vulkan = glfwVulkanSupported() == GLFW_TRUE;
+  glfwTerminate();
+  return vulkan;
+}
+
+int runDesktop(const DesktopOptions& options, const DeviceOptions& device) {
+  if (!glfwInit()) throw std::runtime_error("cannot open a window: GLFW could not connect to the display");
+  struct Terminate {
+    ~Terminate() { glfwTerminate(); }
+  } terminate;
+  if (!glfwVulkanSupported()) throw std::runtime_error("cannot open a window: no Vulkan loader for GLFW");
+  glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
+  GLFWwindow* window = glfwCreateWindow(static_cast<int>(options.size.x), static_cast<int>(options.size.y),
+                                        "hairsketch", nullptr, nullptr);
+  if (!window) throw std::runtime_error("cannot open a window of " + std::to_string(options.size.x) + "x" +
+                                        std::to_string(options.size.y));
+  struct Destroy {
+    GLFWwindow* w;
+    ~Destroy() { glfwDestroyWindow(w); }
+  } destroy{window};
+  DesktopApp app(options, device, window);
+  glfwSetWindowUserPointer(window, &app);
+  glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int mods) {
+    if (action == GLFW_PRESS) appOf(w)->onKey(key, mods);
+  });
+  glfwSetScrollCallback(window, [](GLFWwindow* w, double, double dy) { appOf(w)->onScroll(dy); });
+  return app.run();
+}
+
+} // namespace hs::app
