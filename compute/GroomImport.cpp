@@ -117,7 +117,8 @@ std::vector<WispDesc> importGroom(const StrandSet& strands, const Head& head, co
   std::vector<glm::vec3> seeds;
   std::unordered_map<CellKey, std::vector<std::size_t>, CellHash> grid;
   const auto cellOf = [&](glm::vec3 p) {
-    const glm::vec3 c = glm::floor(p / options.clusterRadius);
+    // Clamped so that a point absurdly far away still has a cell (it clusters with nothing).
+    const glm::vec3 c = glm::clamp(glm::floor(p / options.clusterRadius), glm::vec3(-1e15f), glm::vec3(1e15f));
     return CellKey{static_cast<std::int64_t>(c.x), static_cast<std::int64_t>(c.y), static_cast<std::int64_t>(c.z)};
   };
   for (std::size_t i = 0; i < kept.size(); ++i) {

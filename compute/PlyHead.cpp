@@ -51,6 +51,18 @@ std::size_t byteSize(ScalarType t) {
 
 bool isInteger(ScalarType t) { return t != ScalarType::Float32 && t != ScalarType::Float64; }
 
+// The values an integer type holds (ASCII bodies write them as text, which could say anything).
+std::pair<double, double> integerRange(ScalarType t) {
+  switch (t) {
+  case ScalarType::Int8: return {-128.0, 127.0};
+  case ScalarType::Uint8: return {0.0, 255.0};
+  case ScalarType::Int16: return {-32768.0, 32767.0};
+  case ScalarType::Uint16: return {0.0, 65535.0};
+  case ScalarType::Int32: return {-2147483648.0, 2147483647.0};
+  default: return {0.0, 4294967295.0};
+  }
+}
+
 struct Property {
   std::string name;
   ScalarType type = ScalarType::Float32;
@@ -257,8 +269,8 @@ private:
     const auto [ptr, ec] = std::from_chars(begin, token.data() + token.size(), value);
     if (ec != std::errc() || ptr != token.data() + token.size())
       failBody("expected a number for " + what + ", got '" + std::string(token) + "'");
-    if (isInteger(t) && value != std::floor(value))
-      failBody("expected an integer for " + what + ", got '" + std::string(token) + "'");
+    if (isInteger(t) && (value != std::floor(value) || value < integerRange(t).first || value > integerRange(t).second))
+      failBody("expected an integer in the property's type range for " + what + ", got '" + std::string(token) + "'");
     return value;
   }
 
