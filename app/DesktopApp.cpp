@@ -7,12 +7,16 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
 
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_vulkan.h>
 #include <nlohmann/json.hpp>
 
 #include "Barriers.h"
@@ -121,9 +125,13 @@ public:
     HS_VK(vkCreateSemaphore(context.device(), &semaphore, nullptr, &mReady));
     HS_VK(vkCreateSemaphore(context.device(), &semaphore, nullptr, &mDone));
     mCmd = context.allocateCommandBuffer();
+    createRenderPass();
+    createFramebuffers();
   }
   ~Presenter() {
     vkDeviceWaitIdle(mContext.device());
+    destroyFramebuffers();
+    vkDestroyRenderPass(mContext.device(), mRenderPass, nullptr);
     mContext.freeCommandBuffer(mCmd);
     vkDestroySemaphore(mContext.device(), mReady, nullptr);
     vkDestroySemaphore(mContext.device(), mDone, nullptr);
@@ -134,11 +142,19 @@ public:
   Presenter& operator=(const Presenter&) = delete;
 
   VkExtent2D extent() const { return mSwapchain->extent(); }
-  void resize(VkExtent2D size) { mSwapchain->recreate(size); }
+  std::uint32_t imageCount() const { return mSwapchain->imageCount(); }
+  // The pass the panels are drawn in, over the blitted picture.
+  VkRenderPass renderPass() const { return mRenderPass; }
+  void resize(VkExtent2D size) {
+    destroyFramebuffers();
+    mSwapchain->recreate(size);
+    createFramebuffers();
+  }
 
-  // Copies `picture` (w x h, COLOR_ATTACHMENT_OPTIMAL) to the next swapchain image and presents it.
-  // Returns false when the swapchain must be recreated.
-  bool present(VkImage picture, std::uint32_t w, std::uint32_t h) {
+  // Copies `picture` (w x h, COLOR_ATTACHMENT_OPTIMAL) to the next swapchain image, records
+  // `overlay` (the panels) over it and presents it. Returns false when the swapchain must be
+  // recreated.
+  bool present(VkImage picture, std::uint32_t w, std::uint32_t h, const std::function<void(VkCommandBuffer)>& overlay) {
     std::uint32_t index = 0;
     if (!mSwapchain->acquire(mReady, index)) return false;
     HS_VK(vkResetCommandBuffer(mCmd, 0));
@@ -161,9 +177,14 @@ public:
     blit.dstOffsets[1] = {static_cast<std::int32_t>(e.width), static_cast<std::int32_t>(e.height), 1};
     vkCmdBlitImage(mCmd, picture, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, target, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                    1, &blit, VK_FILTER_LINEAR);
-    engine::transitionImage(mCmd, target, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                            VK_IMAGE_LAYOUT_PRESENT_SRC_KHR, VK_PIPELINE_STAGE_2_BLIT_BIT,
-                            VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_NONE, 0);
+    // The panels over the picture; the render pass leaves the image ready to present.
+    VkRenderPassBeginInfo pass{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+    pass.renderPass = mRenderPass;
+    pass.framebuffer = mFramebuffers[index];
+    pass.renderArea = {{0, 0}, e};
+    vkCmdBeginRenderPass(mCmd, &pass, VK_SUBPASS_CONTENTS_INLINE);
+    if (overlay) overlay(mCmd);
+    vkCmdEndRenderPass(mCmd);
     // Back to where the renderer and readPixels() expect it.
     engine::transitionImage(mCmd, picture, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                             VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_BLIT_BIT,
@@ -194,7 +215,61 @@ public:
   }
 
 private:
+  void createRenderPass() {
+    VkAttachmentDescription color{};
+    color.format = mSwapchain->format();
+    color.samples = VK_SAMPLE_COUNT_1_BIT;
+    color.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD; // the blitted picture
+    color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    color.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+    color.stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    color.initialLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+    color.finalLayout = VK_IMAGE_LAYOUT_PRESENT_SRC_KHR;
+    VkAttachmentReference ref{0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
+    VkSubpassDescription subpass{};
+    subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+    subpass.colorAttachmentCount = 1;
+    subpass.pColorAttachments = &ref;
+    VkSubpassDependency after{};
+    after.srcSubpass = VK_SUBPASS_EXTERNAL;
+    after.dstSubpass = 0;
+    after.srcStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT;
+    after.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+    after.dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
+    after.dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
+    VkRenderPassCreateInfo info{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
+    info.attachmentCount = 1;
+    info.pAttachments = &color;
+    info.subpassCount = 1;
+    info.pSubpasses = &subpass;
+    info.dependencyCount = 1;
+    info.pDependencies = &after;
+    HS_VK(vkCreateRenderPass(mContext.device(), &info, nullptr, &mRenderPass));
+  }
+  void createFramebuffers() {
+    const VkExtent2D e = mSwapchain->extent();
+    for (std::uint32_t i = 0; i < mSwapchain->imageCount(); ++i) {
+      const VkImageView view = mSwapchain->view(i);
+      VkFramebufferCreateInfo info{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+      info.renderPass = mRenderPass;
+      info.attachmentCount = 1;
+      info.pAttachments = &view;
+      info.width = e.width;
+      info.height = e.height;
+      info.layers = 1;
+      VkFramebuffer fb = VK_NULL_HANDLE;
+      HS_VK(vkCreateFramebuffer(mContext.device(), &info, nullptr, &fb));
+      mFramebuffers.push_back(fb);
+    }
+  }
+  void destroyFramebuffers() {
+    for (VkFramebuffer fb : mFramebuffers) vkDestroyFramebuffer(mContext.device(), fb, nullptr);
+    mFramebuffers.clear();
+  }
+
   const engine::Context& mContext;
+  VkRenderPass mRenderPass = VK_NULL_HANDLE;
+  std::vector<VkFramebuffer> mFramebuffers;
   VkSurfaceKHR mSurface = VK_NULL_HANDLE;
   std::unique_ptr<engine::Swapchain> mSwapchain;
   VkSemaphore mReady = VK_NULL_HANDLE;
@@ -202,12 +277,66 @@ private:
   VkCommandBuffer mCmd = VK_NULL_HANDLE;
 };
 
+// Dear ImGui on the window: its GLFW input and its Vulkan drawing inside the presenter's pass.
+class Panels {
+public:
+  Panels(const engine::Context& context, GLFWwindow* window, const Presenter& presenter) : mContext(context) {
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr; // no imgui.ini beside the user's files
+    ImGui::StyleColorsDark();
+    ImGui_ImplGlfw_InitForVulkan(window, true);
+    const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 8};
+    VkDescriptorPoolCreateInfo pool{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    pool.flags = VK_DESCRIPTOR_POOL_CREATE_FREE_DESCRIPTOR_SET_BIT;
+    pool.maxSets = 8;
+    pool.poolSizeCount = 1;
+    pool.pPoolSizes = &size;
+    HS_VK(vkCreateDescriptorPool(context.device(), &pool, nullptr, &mPool));
+    ImGui_ImplVulkan_InitInfo info{};
+    info.Instance = context.instance();
+    info.PhysicalDevice = context.physicalDevice();
+    info.Device = context.device();
+    info.QueueFamily = context.queueFamily();
+    info.Queue = context.queue();
+    info.DescriptorPool = mPool;
+    info.MinImageCount = std::max(2u, presenter.imageCount());
+    info.ImageCount = std::max(2u, presenter.imageCount());
+    info.MSAASamples = VK_SAMPLE_COUNT_1_BIT;
+    info.CheckVkResultFn = [](VkResult r) { engine::check(r, "Dear ImGui's Vulkan backend"); };
+    ImGui_ImplVulkan_Init(&info, presenter.renderPass());
+    context.submitAndWait([](VkCommandBuffer cmd) { ImGui_ImplVulkan_CreateFontsTexture(cmd); });
+    ImGui_ImplVulkan_DestroyFontUploadObjects();
+  }
+  ~Panels() {
+    vkDeviceWaitIdle(mContext.device());
+    ImGui_ImplVulkan_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    vkDestroyDescriptorPool(mContext.device(), mPool, nullptr);
+  }
+  Panels(const Panels&) = delete;
+  Panels& operator=(const Panels&) = delete;
+
+  void newFrame() {
+    ImGui_ImplVulkan_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+  }
+  static void record(VkCommandBuffer cmd) { ImGui_ImplVulkan_RenderDrawData(ImGui::GetDrawData(), cmd); }
+
+private:
+  const engine::Context& mContext;
+  VkDescriptorPool mPool = VK_NULL_HANDLE;
+};
+
 class DesktopApp {
 public:
   DesktopApp(const DesktopOptions& options, const DeviceOptions& device, GLFWwindow* window)
       : mOptions(options), mWindow(window), mContext(makeWindowContext(device)),
         mPresenter(mContext, window, options.vsync), mDocument(initialScene(options), options.scene, recoveryOf(options)),
-        mHead(compute::loadHead(mDocument.scene().head)), mPatch(compute::ScalpPatch::fit(*mHead, mDocument.scene().head.scalp)) {
+        mHead(compute::loadHead(mDocument.scene().head)), mPatch(compute::ScalpPatch::fit(*mHead, mDocument.scene().head.scalp)),
+        mPanels(mContext, window, mPresenter) {
     if (options.recover) {
       mDocument.replace(compute::loadScene(mDocument.recoveryPath()), "open recovery");
       std::cout << "recovered: " << mDocument.recoveryPath().string() << "\n";
@@ -302,9 +431,15 @@ private:
     const bool left = glfwGetMouseButton(mWindow, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
     const bool right = glfwGetMouseButton(mWindow, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
     // Pressure from the modifiers (no tablet): Shift presses hard, Alt lightly.
-    float pressure = 0.5f;
+    float pressure = mMousePressure;
     if (glfwGetKey(mWindow, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS) pressure = 0.9f;
     if (glfwGetKey(mWindow, GLFW_KEY_LEFT_ALT) == GLFW_PRESS) pressure = 0.2f;
+    // A press on a panel belongs to the panel.
+    if (ImGui::GetIO().WantCaptureMouse && !mStroke && !mOrbiting) {
+      mMouseLeft = left;
+      mMouseRight = right;
+      return;
+    }
     if (left && !mMouseLeft) handle({InputEvent::Kind::Down, p, pressure, 0.0f, {}});
     else if (left) handle({InputEvent::Kind::Move, p, pressure, 0.0f, {}});
     else if (mMouseLeft) handle({InputEvent::Kind::Up, p, pressure, 0.0f, {}});
@@ -391,6 +526,7 @@ private:
     }
     compute::WispDesc wisp;
     wisp.stroke = std::move(stroke);
+    wisp.strandCount = static_cast<std::uint32_t>(std::clamp(mNewStrands, 1, 20000));
     wisp.seed = static_cast<std::uint32_t>(mDocument.revision() * 2654435761u + 17u);
     // A stroke that does not start on the scalp is not a wisp: say so and keep the hairstyle.
     try {
@@ -479,8 +615,15 @@ private:
     }
     double total = 0.0;
     for (const auto& t : times) total += t.milliseconds;
+    mTimes = times;
+    const auto now = std::chrono::steady_clock::now();
+    mFrameSeconds = std::chrono::duration<double>(now - mLastFrame).count();
+    mLastFrame = now;
+    mPanels.newFrame();
+    panels();
+    ImGui::Render();
     const HairRenderer& renderer = *mFrame3d->renderer();
-    if (!mPresenter.present(renderer.pictureImage(), renderer.width(), renderer.height())) {
+    if (!mPresenter.present(renderer.pictureImage(), renderer.width(), renderer.height(), &Panels::record)) {
       int w = 0, h = 0;
       glfwGetFramebufferSize(mWindow, &w, &h);
       mPresenter.resize({static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h)});
@@ -489,6 +632,76 @@ private:
     title << "hairsketch - " << modeName(mMode) << " - " << scene.wisps.size() << " wisps - GPU " << std::fixed
           << std::setprecision(1) << total << " ms" << (mDocument.dirty() ? " - unsaved" : "");
     glfwSetWindowTitle(mWindow, title.str().c_str());
+  }
+
+  // The window's panels: mode, timings, the new and the selected wisp's style, physics and the
+  // key-frame timeline, undo/redo and save. Every change goes through the document (undoable).
+  void panels() {
+    const compute::Scene& scene = mDocument.scene();
+    ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(300, 0), ImGuiCond_FirstUseEver);
+    ImGui::Begin("hairsketch");
+    int mode = static_cast<int>(mMode);
+    ImGui::RadioButton("sketch", &mode, 0);
+    ImGui::SameLine();
+    ImGui::RadioButton("physics", &mode, 1);
+    ImGui::SameLine();
+    ImGui::RadioButton("key frames", &mode, 2);
+    if (mode != static_cast<int>(mMode)) setMode(static_cast<Mode>(mode));
+    ImGui::Text("%.1f fps, %zu wisps, %u strands", mFrameSeconds > 0 ? 1.0 / mFrameSeconds : 0.0, scene.wisps.size(),
+                mPrepared ? mPrepared->layout.strandCount() : 0u);
+    if (ImGui::CollapsingHeader("GPU time per pass")) {
+      for (const auto& t : mTimes) ImGui::Text("%-18s %8.3f ms", t.name.c_str(), t.milliseconds);
+    }
+    if (ImGui::CollapsingHeader("Sketch", ImGuiTreeNodeFlags_DefaultOpen)) {
+      ImGui::SliderFloat("mouse pressure", &mMousePressure, 0.0f, 1.0f);
+      ImGui::InputInt("strands (new wisps)", &mNewStrands);
+      mNewStrands = std::clamp(mNewStrands, 1, 20000);
+      if (!scene.wisps.empty()) {
+        mSelected = std::clamp(mSelected, 0, static_cast<int>(scene.wisps.size()) - 1);
+        if (ImGui::SliderInt("wisp", &mSelected, 0, static_cast<int>(scene.wisps.size()) - 1))
+          mSelectedStrands = static_cast<int>(scene.wisps[static_cast<std::size_t>(mSelected)].strandCount);
+        ImGui::InputInt("its strands", &mSelectedStrands);
+        if (ImGui::IsItemDeactivatedAfterEdit())
+          mDocument.setWispStrands(static_cast<std::size_t>(mSelected),
+                                   static_cast<std::uint32_t>(std::clamp(mSelectedStrands, 1, 20000)));
+        if (ImGui::Button("delete wisp")) mDocument.removeWisp(static_cast<std::size_t>(mSelected));
+      }
+    }
+    if (ImGui::CollapsingHeader("Physics")) {
+      if (ImGui::Button(mPaused ? "play" : "pause")) mPaused = !mPaused;
+      ImGui::SameLine();
+      if (ImGui::Button("reset")) mPhysicsFrame = 0;
+      ImGui::Text("%zu force strokes (draw in physics mode)", scene.forceStrokes.size());
+    }
+    if (ImGui::CollapsingHeader("Key frames")) {
+      const std::size_t keys = scene.keyFrames.keys.size();
+      ImGui::Text("%zu keys after key 0", keys);
+      if (ImGui::Button("add key (copy)")) mDocument.addKeyFrame(24);
+      ImGui::SameLine();
+      if (ImGui::Button("delete last key")) mDocument.removeLastKeyFrame();
+      if (keys > 0) {
+        int n = static_cast<int>(scene.keyFrames.keys.back().inbetweens);
+        ImGui::InputInt("in-betweens (last key)", &n);
+        if (ImGui::IsItemDeactivatedAfterEdit())
+          mDocument.setInbetweens(keys, static_cast<std::uint32_t>(std::clamp(n, 1, 10000)));
+      }
+      if (mFrame3d && mFrame3d->player()) {
+        int frame = static_cast<int>(mPhysicsFrame);
+        if (ImGui::SliderInt("frame", &frame, 0, static_cast<int>(mFrame3d->player()->timeline().frameCount()) - 1))
+          mPhysicsFrame = static_cast<std::uint32_t>(frame);
+      }
+    }
+    ImGui::BeginDisabled(!mDocument.canUndo());
+    if (ImGui::Button("undo")) mDocument.undo();
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    ImGui::BeginDisabled(!mDocument.canRedo());
+    if (ImGui::Button("redo")) mDocument.redo();
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    if (ImGui::Button("save")) save(mDocument.path() ? mDocument.path()->string() : "hairsketch-scene.json");
+    ImGui::End();
   }
 
   void screenshot(const std::string& path) {
@@ -505,8 +718,16 @@ private:
   SceneDocument mDocument;
   std::unique_ptr<compute::Head> mHead; // what strokes are captured on before they become wisps
   compute::ScalpPatch mPatch;
+  Panels mPanels;
   std::unique_ptr<compute::PreparedScene> mPrepared;
   std::unique_ptr<OfflineFrame> mFrame3d;
+  std::vector<engine::PassTime> mTimes;
+  double mFrameSeconds = 0.0;
+  std::chrono::steady_clock::time_point mLastFrame = std::chrono::steady_clock::now();
+  float mMousePressure = 0.5f;
+  int mNewStrands = 100;
+  int mSelected = 0;
+  int mSelectedStrands = 100;
   std::uint64_t mBuiltRevision = UINT64_MAX;
   glm::uvec2 mFrameSize{0};
   Mode mMode = Mode::Sketch;
@@ -558,13 +779,20 @@ int runDesktop(const DesktopOptions& options, const DeviceOptions& device) {
     GLFWwindow* w;
     ~Destroy() { glfwDestroyWindow(w); }
   } destroy{window};
+  // Set before the panels install theirs, which pass events on to these.
+  glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int mods) {
+    DesktopApp* app = appOf(w);
+    if (app && action == GLFW_PRESS && !ImGui::GetIO().WantCaptureKeyboard) app->onKey(key, mods);
+  });
+  glfwSetScrollCallback(window, [](GLFWwindow* w, double, double dy) {
+    DesktopApp* app = appOf(w);
+    if (app && !ImGui::GetIO().WantCaptureMouse) app->onScroll(dy);
+  });
   DesktopApp app(options, device, window);
   glfwSetWindowUserPointer(window, &app);
-  glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int mods) {
-    if (action == GLFW_PRESS) appOf(w)->onKey(key, mods);
-  });
-  glfwSetScrollCallback(window, [](GLFWwindow* w, double, double dy) { appOf(w)->onScroll(dy); });
-  return app.run();
+  const int code = app.run();
+  glfwSetWindowUserPointer(window, nullptr);
+  return code;
 }
 
 } // namespace hs::app

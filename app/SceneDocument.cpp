@@ -84,6 +84,26 @@ std::size_t SceneDocument::addKeyFrame(std::uint32_t inbetweens) {
   return mScene.keyFrames.keys.size();
 }
 
+bool SceneDocument::removeLastKeyFrame() {
+  if (mScene.keyFrames.keys.empty()) return false;
+  change("delete key frame");
+  mScene.keyFrames.keys.pop_back();
+  markChanged();
+  return true;
+}
+
+void SceneDocument::setInbetweens(std::size_t key, std::uint32_t inbetweens) {
+  if (key < 1 || key > mScene.keyFrames.keys.size())
+    throw std::out_of_range("key frame " + std::to_string(key) + ": the timeline has keys 1 to " +
+                            std::to_string(mScene.keyFrames.keys.size()));
+  if (inbetweens < 1 || inbetweens > compute::kMaxInbetweens)
+    throw std::out_of_range("in-between frames: expected 1 to " + std::to_string(compute::kMaxInbetweens) +
+                            ", got " + std::to_string(inbetweens));
+  change("change in-between frames");
+  mScene.keyFrames.keys[key - 1].inbetweens = inbetweens;
+  markChanged();
+}
+
 void SceneDocument::replace(compute::Scene scene, const std::string& what) {
   change(what);
   mScene = std::move(scene);

@@ -37,6 +37,10 @@ public:
   // A new key frame at the end of the timeline: a copy of the current hairstyle (the last key's
   // wisps), which later edits change. Returns the new key's index (1, 2, ...).
   std::size_t addKeyFrame(std::uint32_t inbetweens);
+  // Removes the last key frame (key 1 or later). Returns false when there is none.
+  bool removeLastKeyFrame();
+  // n_ib of key `key` (1, 2, ...): the frames between the key before and it.
+  void setInbetweens(std::size_t key, std::uint32_t inbetweens);
   // Replaces the whole scene (opening the recovery, say) as one undoable step.
   void replace(compute::Scene scene, const std::string& what);
 

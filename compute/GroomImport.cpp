@@ -41,7 +41,8 @@ struct CellKey {
 };
 struct CellHash {
   std::size_t operator()(const CellKey& k) const {
-    return static_cast<std::size_t>(k.x * 73856093 ^ k.y * 19349663 ^ k.z * 83492791);
+    const auto u = [](std::int64_t v) { return static_cast<std::uint64_t>(v); }; // wraps, no overflow
+    return static_cast<std::size_t>(u(k.x) * 73856093u ^ u(k.y) * 19349663u ^ u(k.z) * 83492791u);
   }
 };
 

@@ -18,7 +18,13 @@ Swapchain::Swapchain(const Context& context, VkSurfaceKHR surface, VkExtent2D si
 }
 
 Swapchain::~Swapchain() {
+  destroyViews();
   if (mSwapchain) vkDestroySwapchainKHR(mContext.device(), mSwapchain, nullptr);
+}
+
+void Swapchain::destroyViews() {
+  for (VkImageView v : mViews) vkDestroyImageView(mContext.device(), v, nullptr);
+  mViews.clear();
 }
 
 void Swapchain::create(VkExtent2D size, VkSwapchainKHR old) {
@@ -58,8 +64,9 @@ void Swapchain::create(VkExtent2D size, VkSwapchainKHR old) {
   }
   std::uint32_t images = caps.minImageCount + 1;
   if (caps.maxImageCount > 0) images = std::min(images, caps.maxImageCount);
-  if (!(caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_DST_BIT))
-    throw std::runtime_error("the window's surface images cannot be copied into (no TRANSFER_DST usage)");
+  const VkImageUsageFlags usage = VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
+  if ((caps.supportedUsageFlags & usage) != usage)
+    throw std::runtime_error("the window's surface images cannot be copied into and drawn on");
 
   VkSwapchainCreateInfoKHR info{VK_STRUCTURE_TYPE_SWAPCHAIN_CREATE_INFO_KHR};
   info.surface = mSurface;
@@ -68,17 +75,23 @@ void Swapchain::create(VkExtent2D size, VkSwapchainKHR old) {
   info.imageColorSpace = chosen.colorSpace;
   info.imageExtent = extent;
   info.imageArrayLayers = 1;
-  info.imageUsage = VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+  info.imageUsage = usage;
   info.imageSharingMode = VK_SHARING_MODE_EXCLUSIVE;
   info.preTransform = caps.currentTransform;
-  info.compositeAlpha = (caps.supportedCompositeAlpha & VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR)
-                            ? VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR
-                            : static_cast<VkCompositeAlphaFlagBitsKHR>(caps.supportedCompositeAlpha & -caps.supportedCompositeAlpha);
+  info.compositeAlpha = VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR;
+  for (VkCompositeAlphaFlagBitsKHR mode : {VK_COMPOSITE_ALPHA_OPAQUE_BIT_KHR, VK_COMPOSITE_ALPHA_INHERIT_BIT_KHR,
+                                           VK_COMPOSITE_ALPHA_PRE_MULTIPLIED_BIT_KHR,
+                                           VK_COMPOSITE_ALPHA_POST_MULTIPLIED_BIT_KHR})
+    if (caps.supportedCompositeAlpha & mode) {
+      info.compositeAlpha = mode;
+      break;
+    }
   info.presentMode = mPresentMode;
   info.clipped = VK_TRUE;
   info.oldSwapchain = old;
   VkSwapchainKHR created = VK_NULL_HANDLE;
   HS_VK(vkCreateSwapchainKHR(mContext.device(), &info, nullptr, &created));
+  destroyViews();
   if (old) vkDestroySwapchainKHR(mContext.device(), old, nullptr);
   mSwapchain = created;
   mFormat = chosen.format;
@@ -86,6 +99,16 @@ void Swapchain::create(VkExtent2D size, VkSwapchainKHR old) {
   HS_VK(vkGetSwapchainImagesKHR(mContext.device(), mSwapchain, &count, nullptr));
   mImages.resize(count);
   HS_VK(vkGetSwapchainImagesKHR(mContext.device(), mSwapchain, &count, mImages.data()));
+  for (VkImage image : mImages) {
+    VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+    view.image = image;
+    view.viewType = VK_IMAGE_VIEW_TYPE_2D;
+    view.format = mFormat;
+    view.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    VkImageView v = VK_NULL_HANDLE;
+    HS_VK(vkCreateImageView(mContext.device(), &view, nullptr, &v));
+    mViews.push_back(v);
+  }
 }
 
 void Swapchain::recreate(VkExtent2D size) {

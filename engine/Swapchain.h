@@ -28,6 +28,7 @@ public:
   void recreate(VkExtent2D size);
 
   VkImage image(std::uint32_t index) const { return mImages[index]; }
+  VkImageView view(std::uint32_t index) const { return mViews[index]; }
   std::uint32_t imageCount() const { return static_cast<std::uint32_t>(mImages.size()); }
   VkExtent2D extent() const { return mExtent; }
   VkFormat format() const { return mFormat; }
@@ -35,12 +36,14 @@ public:
 
 private:
   void create(VkExtent2D size, VkSwapchainKHR old);
+  void destroyViews();
 
   const Context& mContext;
   VkSurfaceKHR mSurface;
   bool mVsync;
   VkSwapchainKHR mSwapchain = VK_NULL_HANDLE;
   std::vector<VkImage> mImages;
+  std::vector<VkImageView> mViews;
   VkExtent2D mExtent{};
   VkFormat mFormat = VK_FORMAT_UNDEFINED;
   VkPresentModeKHR mPresentMode = VK_PRESENT_MODE_FIFO_KHR;

@@ -17,9 +17,11 @@ except ImportError:
 def read_hair(path):
     data = open(path, "rb").read()
     count, points, arrays = struct.unpack_from("<III", data, 4)
+    if not arrays & 1:
+        sys.exit(f"{path}: expected a segments array (hairsketch writes one)")
     offset = 128
     segments = struct.unpack_from(f"<{count}H", data, offset)
-    offset += 2 * count if arrays & 1 else 0
+    offset += 2 * count
     xyz = struct.unpack_from(f"<{3 * points}f", data, offset)
     return [s + 1 for s in segments], [xyz[3 * i:3 * i + 3] for i in range(points)]
 
