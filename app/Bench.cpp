@@ -38,6 +38,8 @@ struct BenchConfig {
   bool render = false;            // the whole frame drawn at 1280x720 (OfflineFrame)
   std::optional<double> paperFps; // Table 1 of the paper
   std::string target;
+  bool keyFrames = false;         // the hairstyle swings right, then left, over three key frames
+  float physicsWeight = 0.0f;     // > 0: the physics-key-frame hybrid
 };
 
 constexpr std::uint32_t kRenderWidth = 1280, kRenderHeight = 720;
@@ -58,10 +60,46 @@ std::string countName(std::uint64_t n) {
   return std::to_string(n);
 }
 
-// Key frames (§4.2) get their rows here once a scene carries a key-frame timeline that the frame
-// plays (KeyFrameInterpolatePass exists; the bench's scenes do not drive it yet). Until then no row
-// is measured for them, rather than a row that does not run the real frame.
-std::vector<BenchConfig> keyFrameConfigs() { return {}; }
+// Key frames (§4.2): each Table 1 configuration played over three keys (KeyFramePlayer), pure and
+// as the hybrid with physics.
+std::vector<BenchConfig> keyFrameConfigs(const BenchOptions& options) {
+  struct Table1 {
+    std::uint32_t wisps;
+    std::uint64_t strands;
+    double fps;
+  };
+  const Table1 table1[] = {{50, 1250, 36.0}, {50, 5000, 24.0}, {100, 2000, 25.0}};
+  std::vector<BenchConfig> out;
+  for (const Table1& t : table1) {
+    const std::string id = std::to_string(t.wisps) + "x" + std::to_string(t.strands);
+    for (const float weight : {0.0f, 0.5f}) {
+      BenchConfig c{"table1-" + id + (weight > 0.0f ? "-hybrid" : "-keyframes"), "table1", {t.wisps, t.strands, 0},
+                    false, false, t.fps, ""};
+      c.target = "compute >= 10x paper fps (" + std::to_string(static_cast<int>(10 * t.fps)) + ")";
+      c.keyFrames = true;
+      c.physicsWeight = weight;
+      out.push_back(c);
+    }
+    if (options.quick) break;
+  }
+  return out;
+}
+
+// Keys 1 and 2 of a key-frame row: every wisp swung 3 cm to the right at its tip, then to the left,
+// so the direction reverses at key 1 and slow-in/slow-out works there.
+void addSwingKeys(compute::Scene& scene) {
+  for (const float side : {1.0f, -1.0f}) {
+    compute::KeyFrameDesc key;
+    key.inbetweens = 23;
+    std::vector<compute::WispDesc> wisps = scene.wisps;
+    for (compute::WispDesc& w : wisps)
+      for (std::size_t j = 1; j < w.controlPoints.size(); ++j)
+        w.controlPoints[j].position.x +=
+            side * 0.03f * static_cast<float>(j) / static_cast<float>(w.controlPoints.size() - 1);
+    key.wisps = std::move(wisps);
+    scene.keyFrames.keys.push_back(std::move(key));
+  }
+}
 
 std::vector<BenchConfig> configurations(const BenchOptions& options) {
   std::vector<BenchConfig> out;
@@ -81,7 +119,7 @@ std::vector<BenchConfig> configurations(const BenchOptions& options) {
     out.push_back(r);
     if (options.quick) break;
   }
-  for (const BenchConfig& k : keyFrameConfigs()) out.push_back(k);
+  for (const BenchConfig& k : keyFrameConfigs(options)) out.push_back(k);
 
   std::vector<std::uint64_t> sweep = options.strands;
   if (sweep.empty())
@@ -188,15 +226,6 @@ double stretchPercent(const engine::Context& context, const compute::HairBatches
 
 float renderMargin(const compute::PreparedScene& prepared) { return 0.005f * prepared.head->skull().radius; }
 
-RenderStyle styleOf(const compute::Scene& scene) {
-  RenderStyle style;
-  style.rootColor = scene.render.rootColor;
-  style.tipColor = scene.render.tipColor;
-  style.skinColor = scene.render.skinColor;
-  style.background = scene.render.background;
-  return style;
-}
-
 std::uint64_t heapBytes(const engine::Context& context) {
   VkPhysicalDeviceMemoryProperties memory{};
   vkGetPhysicalDeviceMemoryProperties(context.physicalDevice(), &memory);
@@ -271,6 +300,10 @@ public:
     if (mOptions.subSteps) scene.physics.subSteps = *mOptions.subSteps;
     if (mOptions.iterations) scene.physics.lengthIterations = *mOptions.iterations;
     if (mOptions.samplesPerSegment) scene.render.samplesPerSegment = *mOptions.samplesPerSegment;
+    if (config.keyFrames) {
+      addSwingKeys(scene);
+      scene.keyFrames.physicsWeight = config.physicsWeight;
+    }
     row.subSteps = scene.physics.subSteps;
     row.iterations = scene.physics.lengthIterations;
     row.fullStrands = config.fullStrands;
@@ -304,7 +337,19 @@ public:
       totals.push_back(total);
     };
 
-    if (config.render) {
+    if (config.keyFrames) {
+      // One frame: the key-frame pass (and the hybrid's), every formation pass; no picture.
+      OfflineFrame offline(mContext, prepared, scene, std::nullopt, true);
+      row.batches = 1;
+      row.gpuBytes = offline.formation().buffers().deviceBytes();
+      const RenderStyle style = styleOf(scene);
+      for (std::uint32_t f = 0; f <= warmup + frames; ++f) record(offline.runAnimationFrame(f, scene.render.camera, style), f);
+      fillPasses(row, order, samples, passBytes({&prepared.layout}, prepared));
+      if (!mOptions.noCpu) {
+        BenchCpuFrame cpu(prepared, scene, renderMargin(prepared), mRun.cpuThreads);
+        cpuFrames(row, cpu);
+      }
+    } else if (config.render) {
       OfflineFrame offline(mContext, prepared, scene, glm::uvec2(kRenderWidth, kRenderHeight), true);
       row.batches = 1;
       const auto& d = offline.simulation()->buffers();
@@ -368,6 +413,10 @@ private:
   void cpuBaseline(BenchRow& row, const compute::HairBatches& batches, const compute::PreparedScene& prepared,
                    const compute::Scene& scene, float margin) {
     BenchCpuFrame cpu(batches, prepared, scene, margin, mRun.cpuThreads);
+    cpuFrames(row, cpu);
+  }
+
+  void cpuFrames(BenchRow& row, BenchCpuFrame& cpu) {
     std::map<std::string, std::vector<double>> samples;
     std::vector<double> totals;
     for (std::uint32_t f = 1; f <= mRun.cpuFrames; ++f) {

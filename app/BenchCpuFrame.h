@@ -14,6 +14,7 @@
 #include "HairLayout.h"
 #include "PhysicsModel.h"
 #include "hair_shared.h"
+#include "keyframe_shared.h"
 
 namespace hs::compute {
 class HairBatches;
@@ -31,8 +32,13 @@ public:
   BenchCpuFrame(const compute::HairBatches& batches, const compute::PreparedScene& prepared,
                 const compute::Scene& scene, float renderMargin, unsigned threads);
 
-  // Physics frame `frame` (in order from 1; the roots were placed at construction); the wall-clock
-  // time of each pass, named as the GPU passes are.
+  // The key-frame frame of a prepared key-frame scene (KeyFramePlayer): the interpolation, in the
+  // hybrid (physicsWeight > 0) the targets and the dynamics, then every formation pass.
+  BenchCpuFrame(const compute::PreparedScene& prepared, const compute::Scene& scene, float renderMargin,
+                unsigned threads);
+
+  // Frame `frame` (physics: in order from 1, the roots were placed at construction); the
+  // wall-clock time of each pass, named as the GPU passes are.
   std::vector<engine::PassTime> run(std::uint32_t frame);
   unsigned threads() const { return mThreads; }
 
@@ -44,7 +50,12 @@ private:
     std::vector<gpu::FrameGpu> frames;
     std::vector<glm::vec4> strandPoints;
     std::vector<glm::vec4> renderPoints;
+    std::vector<gpu::KeyTransitionGpu> transitions; // key frames: this part's tracks, rebased
+    std::vector<gpu::ControlPointGpu> keyNodes;
   };
+
+  const compute::PreparedScene* mKeyScene = nullptr; // set for a key-frame frame
+  bool mPhysics = true;
 
   const compute::HeadDistanceField& mField;
   gpu::GridGpu mGrid;

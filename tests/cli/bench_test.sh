@@ -46,7 +46,13 @@ for row in run["rows"]:
         if not row[key] > 0: errors.append(f"{name}: {key} = {row[key]}")
     if row["batches"] < min_batches: errors.append(f"{name}: {row['batches']} batches, expected >= {min_batches}")
     if not row["frame"]["medianMs"] > 0: errors.append(f"{name}: frame time {row['frame']['medianMs']}")
-    expected = compute + (["render"] if row["group"] == "render" else [])
+    formation = ["spiral roots", "skeleton frames", "imitator offsets", "fuzziness", "spline expand", "head collision"]
+    if name.endswith("-keyframes"):
+        expected = ["key frames"] + formation
+    elif name.endswith("-hybrid"):
+        expected = ["key frames", "key targets", "force field", "dynamics", "reconstruct"] + formation
+    else:
+        expected = compute + (["render"] if row["group"] == "render" else [])
     names = [p["name"] for p in row["passes"]]
     for p in expected:
         if p not in names: errors.append(f"{name}: pass '{p}' missing (has {names})")
