@@ -27,6 +27,8 @@
 #include "PngFile.h"
 #include "PreparedScene.h"
 #include "SceneDocument.h"
+#include "TabletInput.h"
+#include "TabletMapping.h"
 #include "StrokeCapture.h"
 #include "Swapchain.h"
 #include "VulkanCheck.h"
@@ -57,6 +59,8 @@ struct InputEvent {
   float pressure = 0.5f;
   float amount = 0.0f;      // zoom steps
   std::string text;         // key ("ctrl+z", "1", "k", ...) or file path
+  float tiltX = 0.0f;       // degrees (a tablet; the mouse has none)
+  float tiltY = 0.0f;
 };
 
 struct RecordedScript {
@@ -351,11 +355,24 @@ public:
     mElevation = glm::degrees(std::asin(std::clamp(d.y, -1.0f, 1.0f)));
     mAzimuth = glm::degrees(std::atan2(d.x, d.z));
     if (options.script) mScript = loadScript(*options.script);
+    openTablet();
+  }
+
+  ~DesktopApp() {
+    if (mTablet && mTablet->recording() && mOptions.recordTablet) {
+      try {
+        input::writeRecording(*mOptions.recordTablet, mTablet->stopRecording());
+        std::cout << "tablet recording: " << mOptions.recordTablet->string() << "\n";
+      } catch (const std::exception& e) {
+        std::cerr << "hairsketch: " << e.what() << "\n";
+      }
+    }
   }
 
   int run() {
     while (!glfwWindowShouldClose(mWindow) && !mQuit) {
       glfwPollEvents();
+      pollTablet();
       pollMouse();
       playScript();
       rebuildIfChanged();
@@ -424,11 +441,75 @@ private:
                                 static_cast<int>(e.height), mDocument.scene().render.camera.fovYDegrees);
   }
 
+  void openTablet() {
+    const std::string& t = mOptions.tablet;
+    if (t == "none") return;
+    const auto log = [](const std::string& message) { std::cout << "tablet: " << message << "\n"; };
+    input::TabletOptions options;
+    options.log = log;
+    std::unique_ptr<input::TabletDevice> device;
+    try {
+      if (t.rfind("replay:", 0) == 0) {
+        device = std::make_unique<input::ReplayTablet>(input::readRecording(t.substr(7)), t.substr(7));
+      } else if (t == "usb") {
+        device = input::openUsbTablet(options);
+      } else if (t.rfind("hidraw:", 0) == 0) {
+        device = input::openHidrawTablet(t.substr(7), options);
+      } else if (t == "hidraw" || t == "auto") {
+        device = input::openFirstHidrawTablet(options);
+      } else {
+        throw std::invalid_argument("--tablet: expected auto, hidraw, hidraw:PATH, usb, replay:FILE or none, got \"" +
+                                    t + "\"");
+      }
+      if (!device) {
+        if (t != "auto") throw std::runtime_error("--tablet " + t + ": no tablet found");
+        return; // the mouse it is
+      }
+      mTablet = std::make_unique<input::TabletInput>(std::move(device), log);
+    } catch (const std::invalid_argument&) {
+      throw;
+    } catch (const std::exception& e) {
+      if (t != "auto") throw;
+      std::cout << "tablet: none usable (" << e.what() << "); the mouse draws\n";
+      return;
+    }
+    std::cout << "tablet: " << mTablet->device().name() << "\n";
+    if (mOptions.recordTablet) mTablet->startRecording();
+  }
+
+  // The pen's reports of this frame become the same events as the mouse's: its pressure sets
+  // closeness and its tilt fuzziness, exactly as in a scene file's strokes.
+  void pollTablet() {
+    if (!mTablet || !mTablet->connected()) return;
+    const VkExtent2D e = mPresenter.extent();
+    const input::TabletMapping mapping(mTablet->decoder().aspect(), e.width, e.height);
+    for (int report = 0; report < 256 && mTablet->connected(); ++report) {
+      const auto events = mTablet->poll(0);
+      for (const input::StrokeEvent& s : events) {
+        const input::WindowPoint p = mapping.toWindow(s.sample.x, s.sample.y);
+        InputEvent ev;
+        ev.kind = s.kind == input::StrokeEventKind::Begin      ? InputEvent::Kind::Down
+                  : s.kind == input::StrokeEventKind::Continue ? InputEvent::Kind::Move
+                                                               : InputEvent::Kind::Up;
+        ev.position = {static_cast<float>(p.x), static_cast<float>(p.y)};
+        ev.pressure = s.sample.pressure;
+        ev.tiltX = s.sample.tiltX;
+        ev.tiltY = s.sample.tiltY;
+        safely(ev);
+      }
+      if (events.empty() && !mTablet->lastSample()) break;
+    }
+    if (!mTablet->connected()) std::cout << "tablet: disconnected; the mouse draws\n";
+  }
+
   void pollMouse() {
     double x = 0.0, y = 0.0;
     glfwGetCursorPos(mWindow, &x, &y);
     const glm::vec2 p(static_cast<float>(x), static_cast<float>(y));
-    const bool left = glfwGetMouseButton(mWindow, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS;
+    // With a tablet the pen draws (its kernel driver also moves the pointer: that press is not a
+    // second stroke).
+    const bool left = glfwGetMouseButton(mWindow, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS &&
+                      !(mTablet && mTablet->connected());
     const bool right = glfwGetMouseButton(mWindow, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
     // Pressure from the modifiers (no tablet): Shift presses hard, Alt lightly.
     float pressure = mMousePressure;
@@ -505,6 +586,8 @@ private:
     compute::StrokeSample s;
     s.screen = e.position;
     s.pressure = e.pressure;
+    s.tiltX = std::clamp(e.tiltX, -90.0f, 90.0f);
+    s.tiltY = std::clamp(e.tiltY, -90.0f, 90.0f);
     s.time = mScript ? static_cast<double>(mStroke->samples.size()) * 0.01
                      : std::chrono::duration<double>(std::chrono::steady_clock::now() - mStrokeStart).count();
     if (!mStroke->samples.empty() && glm::distance(mStroke->samples.back().screen, s.screen) < 1.0f) return;
@@ -738,6 +821,7 @@ private:
   std::optional<RecordedScript> mScript;
   std::size_t mScriptNext = 0;
   bool mScriptFailed = false;
+  std::unique_ptr<input::TabletInput> mTablet;
   std::optional<compute::Stroke> mStroke;
   std::chrono::steady_clock::time_point mStrokeStart{};
   bool mMouseLeft = false;

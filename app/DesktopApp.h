@@ -21,6 +21,10 @@ struct DesktopOptions {
   std::optional<std::filesystem::path> recovery; // recovery file (default: defaultRecoveryPath)
   bool recover = false;                          // open the recovery file instead of the scene
   glm::uvec2 size{1280, 720};
+  // The pen: "auto" (the first hidraw tablet, else none), "hidraw", "hidraw:/dev/hidrawN", "usb"
+  // (libusb, detaching the kernel driver), "replay:FILE.hsrec" (a recorded report stream), "none".
+  std::string tablet = "auto";
+  std::optional<std::filesystem::path> recordTablet; // write the tablet's raw reports here on exit
   bool vsync = true;
 };
 

@@ -81,6 +81,11 @@ int main(int argc, char** argv) {
   sketchCmd->add_option("--script", script, "Replay an input script (JSON, docs/desktop.md), then quit");
   sketchCmd->add_option("--recovery", recovery, "Recovery file for unsaved work (default: beside the scene)");
   sketchCmd->add_flag("--recover", desktop.recover, "Open the recovery file's unsaved work");
+  sketchCmd->add_option("--tablet", desktop.tablet,
+                        "Pen input: auto, hidraw, hidraw:/dev/hidrawN, usb, replay:FILE.hsrec or none (docs/tablet.md)")
+      ->default_val("auto");
+  std::string recordTablet;
+  sketchCmd->add_option("--record-tablet", recordTablet, "Record the tablet's raw reports to this file (.hsrec)");
   sketchCmd->add_option("--size", size, "Window size WIDTHxHEIGHT (default 1280x720)");
   bool noVsync = false;
   sketchCmd->add_flag("--no-vsync", noVsync, "Present as fast as frames are made");
@@ -180,6 +185,7 @@ int main(int argc, char** argv) {
       if (!size.empty()) desktop.size = parseSize(size);
       if (!script.empty()) desktop.script = script;
       if (!recovery.empty()) desktop.recovery = recovery;
+      if (!recordTablet.empty()) desktop.recordTablet = recordTablet;
       desktop.vsync = !noVsync;
       return runDesktop(desktop, device);
     }

@@ -98,5 +98,74 @@ python3 -c 'import json,sys; sys.exit(len(json.load(open("recovered.json"))["wis
   pass || fail "both strokes finished before the kill are back"
 [ ! -e killed.recovery.json ] && pass || fail "saving the recovered work removes the recovery file"
 
+# The pen: a recorded tablet report stream (the project's own generic digitizer descriptor, as in
+# tests/cpu/HidTestDescriptors.h) replayed through the HID parser into the window. Pressure rises
+# along the stroke and the pen leans 30 degrees; the second recording is unplugged mid-stroke.
+python3 - "$fixtures/small_scene.json" <<'EOF2'
+import json, struct, sys
+descriptor = bytes([
+    0x05, 0x0D, 0x09, 0x02, 0xA1, 0x01, 0x85, 0x02, 0x09, 0x20, 0xA1, 0x00, 0x09, 0x42, 0x09, 0x44, 0x09, 0x45,
+    0x09, 0x3C, 0x09, 0x32, 0x15, 0x00, 0x25, 0x01, 0x75, 0x01, 0x95, 0x05, 0x81, 0x02, 0x95, 0x03, 0x81, 0x03,
+    0xA4, 0x05, 0x01, 0x09, 0x30, 0x26, 0xFF, 0xFF, 0x35, 0x00, 0x46, 0x10, 0x27, 0x65, 0x13, 0x55, 0x0D, 0x75,
+    0x10, 0x95, 0x01, 0x81, 0x02, 0x09, 0x31, 0x46, 0x6A, 0x18, 0x81, 0x02, 0x0B, 0x30, 0x00, 0x0D, 0x00, 0x26,
+    0xFF, 0x0F, 0x75, 0x0C, 0x81, 0x02, 0xB4, 0x09, 0x3D, 0x09, 0x3E, 0x15, 0xC1, 0x25, 0x3F, 0x35, 0xA6, 0x45,
+    0x5A, 0x65, 0x14, 0x55, 0x00, 0x75, 0x07, 0x95, 0x02, 0x81, 0x02, 0x75, 0x06, 0x95, 0x01, 0x81, 0x03, 0xC0, 0xC0])
+
+def report(x, y, pressure, tilt_x, tip, in_range=True):
+    # Bits: tip 0, in range 4; X 8..23, Y 24..39, pressure 40..51, tilt X 52..58, tilt Y 59..65.
+    bits = (1 if tip else 0) | ((1 if in_range else 0) << 4)
+    bits |= int(round(x * 65535)) << 8 | int(round(y * 65535)) << 24 | int(round(pressure * 4095)) << 40
+    bits |= (int(round(tilt_x / 90 * 63)) & 0x7F) << 52
+    return bytes([2]) + bits.to_bytes(9, "little")
+
+samples = json.load(open(sys.argv[1]))["wisps"][0]["stroke"]["samples"]
+def tablet(px, py):  # window pixels of the 640x360 window -> tablet 0..1 (10 x 6.25 in, centred band)
+    band = 1.6 / (640 / 360)
+    return px / 640, 0.5 - band / 2 + band * py / 360
+
+def recording(path, unplug):
+    out = bytearray(b"HSHIDREC" + struct.pack("<IHHI", 1, 0x1234, 1, len(descriptor)) + descriptor)
+    t = 0.0
+    def add(r):
+        nonlocal t
+        t += 0.008
+        out.extend(struct.pack("<BdH", 1, t, len(r)) + r)
+    x, y = tablet(samples[0]["x"] / 2, samples[0]["y"] / 2)
+    add(report(x, y, 0.0, 30, False))  # hovering
+    n = len(samples) if not unplug else len(samples) // 2
+    for i, s in enumerate(samples[:n]):
+        x, y = tablet(s["x"] / 2, s["y"] / 2)
+        add(report(x, y, 0.2 + 0.7 * i / (len(samples) - 1), 30, True))
+    if unplug:
+        out.extend(struct.pack("<Bd", 2, t + 0.01))
+    else:
+        add(report(x, y, 0.0, 30, False))
+        add(report(x, y, 0.0, 30, False, in_range=False))
+    open(path, "wb").write(out)
+
+recording("pen.hsrec", False)
+recording("unplugged.hsrec", True)
+json.dump({"events": [{"frame": 20, "type": "save", "path": "pen.json"}, {"frame": 21, "type": "quit"}]},
+          open("pen-script.json", "w"))
+json.dump({"events": [{"frame": 20, "type": "save", "path": "unplugged.json"}, {"frame": 21, "type": "quit"}]},
+          open("unplugged-script.json", "w"))
+EOF2
+if "$hairsketch" --validation sketch "$fixtures/sketch_scene.json" --size 640x360 --tablet replay:pen.hsrec \
+    --script pen-script.json --recovery "$work/pen.recovery.json" > pen.log 2>&1; then pass; else fail "tablet session (exit $?)"; cat pen.log; fi
+grep -q "\[vulkan" pen.log && fail "validation messages with the tablet" || pass
+python3 - pen.json <<'EOF2' && pass || fail "the pen's pressure and tilt reached the wisp"
+import json, sys
+samples = json.load(open(sys.argv[1]))["wisps"][0]["stroke"]["samples"]
+pressure = [s["pressure"] for s in samples]
+assert len(samples) >= 6, len(samples)
+assert min(pressure) < 0.3 and max(pressure) > 0.85, (min(pressure), max(pressure))
+assert all(abs(s.get("tiltX", 0) - 30) < 1.5 for s in samples), [s.get("tiltX") for s in samples]
+EOF2
+if "$hairsketch" sketch "$fixtures/sketch_scene.json" --size 640x360 --tablet replay:unplugged.hsrec \
+    --script unplugged-script.json --recovery "$work/unplugged.recovery.json" > unplugged.log 2>&1; then pass; else fail "unplugged session (exit $?)"; cat unplugged.log; fi
+grep -q "tablet: disconnected" unplugged.log && pass || fail "the session saw the tablet go"
+python3 -c 'import json,sys; sys.exit(len(json.load(open("unplugged.json"))["wisps"]) != 1)' 2> /dev/null &&
+  pass || fail "a stroke cut short by the unplug ends cleanly as a wisp"
+
 echo "desktop: $passes passed, $failures failed"
 [ "$failures" -eq 0 ]
