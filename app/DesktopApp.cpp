@@ -676,17 +676,12 @@ private:
     mFrameSize = {e.width, e.height};
     mPhysicsFrame = 0;
     const compute::Scene& scene = mDocument.scene();
-    if (scene.wisps.empty()) return;
     mPrepared = std::make_unique<compute::PreparedScene>(compute::prepareScene(scene, "scene"));
     const bool animate = mMode == Mode::Physics || (mMode == Mode::KeyFrames && mPrepared->keyFrames);
     mFrame3d = std::make_unique<OfflineFrame>(mContext, *mPrepared, scene, mFrameSize, animate);
   }
 
   void drawFrame() {
-    if (!mFrame3d) {
-      glfwWaitEventsTimeout(0.01); // nothing to draw yet: the head appears with the first wisp
-      return;
-    }
     const compute::Scene& scene = mDocument.scene();
     std::vector<engine::PassTime> times;
     if (mFrame3d->simulation() || mFrame3d->player()) {
@@ -721,6 +716,16 @@ private:
   // key-frame timeline, undo/redo and save. Every change goes through the document (undoable).
   void panels() {
     const compute::Scene& scene = mDocument.scene();
+    // The stroke being drawn, under the pen: thicker where it is pressed harder.
+    if (mStroke && mStroke->samples.size() >= 2) {
+      ImDrawList* draw = ImGui::GetBackgroundDrawList();
+      const ImU32 colour = mMode == Mode::Physics ? IM_COL32(60, 120, 255, 220) : IM_COL32(90, 50, 20, 220);
+      for (std::size_t i = 1; i < mStroke->samples.size(); ++i) {
+        const compute::StrokeSample& a = mStroke->samples[i - 1];
+        const compute::StrokeSample& b = mStroke->samples[i];
+        draw->AddLine(ImVec2(a.screen.x, a.screen.y), ImVec2(b.screen.x, b.screen.y), colour, 1.0f + 4.0f * b.pressure);
+      }
+    }
     ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
     ImGui::SetNextWindowSize(ImVec2(300, 0), ImGuiCond_FirstUseEver);
     ImGui::Begin("hairsketch");
@@ -740,15 +745,42 @@ private:
       ImGui::SliderFloat("mouse pressure", &mMousePressure, 0.0f, 1.0f);
       ImGui::InputInt("strands (new wisps)", &mNewStrands);
       mNewStrands = std::clamp(mNewStrands, 1, 20000);
-      if (!scene.wisps.empty()) {
-        mSelected = std::clamp(mSelected, 0, static_cast<int>(scene.wisps.size()) - 1);
-        if (ImGui::SliderInt("wisp", &mSelected, 0, static_cast<int>(scene.wisps.size()) - 1))
-          mSelectedStrands = static_cast<int>(scene.wisps[static_cast<std::size_t>(mSelected)].strandCount);
-        ImGui::InputInt("its strands", &mSelectedStrands);
-        if (ImGui::IsItemDeactivatedAfterEdit())
-          mDocument.setWispStrands(static_cast<std::size_t>(mSelected),
-                                   static_cast<std::uint32_t>(std::clamp(mSelectedStrands, 1, 20000)));
-        if (ImGui::Button("delete wisp")) mDocument.removeWisp(static_cast<std::size_t>(mSelected));
+      const std::vector<compute::WispDesc>& wisps = mDocument.editedWisps();
+      if (!wisps.empty()) {
+        mSelected = std::clamp(mSelected, 0, static_cast<int>(wisps.size()) - 1);
+        const auto index = static_cast<std::size_t>(mSelected);
+        if (ImGui::SliderInt("wisp", &mSelected, 0, static_cast<int>(wisps.size()) - 1) || mSelectedFor != index) {
+          mSelectedFor = static_cast<std::size_t>(mSelected);
+          mEdited = wisps[mSelectedFor];
+          if (!mEdited.style) mEdited.style = scene.style;
+        }
+        // Each field is one undoable step when its edit ends.
+        bool commit = false;
+        int strands = static_cast<int>(mEdited.strandCount);
+        ImGui::InputInt("its strands", &strands);
+        mEdited.strandCount = static_cast<std::uint32_t>(std::clamp(strands, 1, 20000));
+        commit |= ImGui::IsItemDeactivatedAfterEdit();
+        float mm[2] = {1000.0f * mEdited.thicknessRoot, 1000.0f * mEdited.thicknessTip};
+        ImGui::SliderFloat2("width root/tip (mm)", mm, 0.05f, 5.0f);
+        mEdited.thicknessRoot = mm[0] / 1000.0f;
+        mEdited.thicknessTip = mm[1] / 1000.0f;
+        commit |= ImGui::IsItemDeactivatedAfterEdit();
+        compute::StyleCurve& closeness = mEdited.style->pressureToCloseness;
+        float spread[2] = {1000.0f * closeness.outputMin, 1000.0f * closeness.outputMax};
+        ImGui::SliderFloat2("pressure -> closeness (x1000)", spread, 0.0f, 5.0f);
+        closeness.outputMin = spread[0] / 1000.0f;
+        closeness.outputMax = std::max(spread[1], spread[0]) / 1000.0f;
+        commit |= ImGui::IsItemDeactivatedAfterEdit();
+        ImGui::SliderFloat("closeness gamma", &closeness.gamma, 0.2f, 5.0f);
+        commit |= ImGui::IsItemDeactivatedAfterEdit();
+        compute::StyleCurve& fuzz = mEdited.style->tiltToFuzziness;
+        ImGui::SliderFloat("tilt -> fuzziness (max)", &fuzz.outputMax, 0.0f, 1.0f);
+        commit |= ImGui::IsItemDeactivatedAfterEdit();
+        if (commit) mDocument.replaceWisp(index, mEdited, "change wisp style");
+        if (ImGui::Button("delete wisp")) {
+          mDocument.removeWisp(index);
+          mSelectedFor = SIZE_MAX;
+        }
       }
     }
     if (ImGui::CollapsingHeader("Physics")) {
@@ -788,7 +820,6 @@ private:
   }
 
   void screenshot(const std::string& path) {
-    if (!mFrame3d) throw std::runtime_error("screenshot: nothing drawn yet (no wisps)");
     const HairRenderer& r = *mFrame3d->renderer();
     writePng(path, r.readPixels(), r.width(), r.height());
     std::cout << "screenshot: " << path << "\n";
@@ -810,7 +841,8 @@ private:
   float mMousePressure = 0.5f;
   int mNewStrands = 100;
   int mSelected = 0;
-  int mSelectedStrands = 100;
+  std::size_t mSelectedFor = SIZE_MAX; // the wisp mEdited was taken from
+  compute::WispDesc mEdited;
   std::uint64_t mBuiltRevision = UINT64_MAX;
   glm::uvec2 mFrameSize{0};
   Mode mMode = Mode::Sketch;

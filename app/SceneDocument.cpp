@@ -30,7 +30,7 @@ void SceneDocument::change(const std::string& what) {
 void SceneDocument::markChanged() { ++mRevision; }
 
 // The wisps the user draws on: the last key frame's, or the scene's when there are no key frames.
-static std::vector<compute::WispDesc>* editedWisps(compute::Scene& scene) {
+static std::vector<compute::WispDesc>* drawnOnWisps(compute::Scene& scene) {
   if (scene.keyFrames.keys.empty()) return &scene.wisps;
   compute::KeyFrameDesc& last = scene.keyFrames.keys.back();
   if (!last.wisps) {
@@ -45,25 +45,41 @@ static std::vector<compute::WispDesc>* editedWisps(compute::Scene& scene) {
 
 void SceneDocument::addWisp(compute::WispDesc wisp) {
   change("draw wisp");
-  editedWisps(mScene)->push_back(std::move(wisp));
+  drawnOnWisps(mScene)->push_back(std::move(wisp));
   markChanged();
 }
 
 void SceneDocument::removeWisp(std::size_t index) {
-  checkIndex(index, editedWisps(mScene)->size());
+  checkIndex(index, drawnOnWisps(mScene)->size());
   change("delete wisp");
-  editedWisps(mScene)->erase(editedWisps(mScene)->begin() + static_cast<std::ptrdiff_t>(index));
+  drawnOnWisps(mScene)->erase(drawnOnWisps(mScene)->begin() + static_cast<std::ptrdiff_t>(index));
   markChanged();
 }
 
 void SceneDocument::setWispStrands(std::size_t index, std::uint32_t strands) {
-  checkIndex(index, editedWisps(mScene)->size());
+  checkIndex(index, drawnOnWisps(mScene)->size());
   if (strands < 1 || strands > compute::kMaxStrandsPerWisp)
     throw std::out_of_range("strands: expected 1 to " + std::to_string(compute::kMaxStrandsPerWisp) + ", got " +
                             std::to_string(strands));
   change("change wisp style");
-  (*editedWisps(mScene))[index].strandCount = strands;
+  (*drawnOnWisps(mScene))[index].strandCount = strands;
   markChanged();
+}
+
+void SceneDocument::replaceWisp(std::size_t index, compute::WispDesc wisp, const std::string& what) {
+  checkIndex(index, drawnOnWisps(mScene)->size());
+  change(what);
+  (*drawnOnWisps(mScene))[index] = std::move(wisp);
+  markChanged();
+}
+
+const std::vector<compute::WispDesc>& SceneDocument::editedWisps() const {
+  if (mScene.keyFrames.keys.empty()) return mScene.wisps;
+  if (!mScene.keyFrames.keys.back().wisps) {
+    mResolved = compute::resolveKeyFrames(mScene, "scene").back();
+    return mResolved;
+  }
+  return *mScene.keyFrames.keys.back().wisps;
 }
 
 void SceneDocument::addForceStroke(compute::ForceStrokeDesc stroke) {

@@ -33,6 +33,10 @@ public:
   void addWisp(compute::WispDesc wisp);
   void removeWisp(std::size_t index);
   void setWispStrands(std::size_t index, std::uint32_t strands);
+  // Wisp `index` replaced by `wisp` (a style change: thickness, curves); one step named `what`.
+  void replaceWisp(std::size_t index, compute::WispDesc wisp, const std::string& what);
+  // The wisps strokes are drawn on: the last key frame's, or the scene's without key frames.
+  const std::vector<compute::WispDesc>& editedWisps() const;
   void addForceStroke(compute::ForceStrokeDesc stroke);
   // A new key frame at the end of the timeline: a copy of the current hairstyle (the last key's
   // wisps), which later edits change. Returns the new key's index (1, 2, ...).
@@ -78,6 +82,7 @@ private:
   std::uint64_t mSavedRevision = 0;
   std::uint64_t mRecoveredRevision = 0;
   std::chrono::steady_clock::time_point mLastAutosave{};
+  mutable std::vector<compute::WispDesc> mResolved; // editedWisps() of an edit-based last key
 };
 
 // Where unsaved work of `scenePath` is kept: "NAME.recovery.json" beside the scene, or for an

@@ -1,5 +1,7 @@
 #include "HairBuffers.h"
 
+#include <algorithm>
+
 #include "Context.h"
 #include "ScalpPatch.h"
 
@@ -12,7 +14,8 @@ constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
 engine::Buffer working(const engine::Context& context, std::uint64_t bytes, const char* name) {
   // Check before allocating, so an oversized hairstyle fails with the limit's name, not out of memory.
   engine::checkStorageRange(context, bytes, name);
-  return engine::Buffer(context, bytes, kStorage, engine::MemoryIntent::Device, name);
+  // A hairstyle with no wisps (a bare head) still binds every buffer; no pass reads them.
+  return engine::Buffer(context, std::max<std::uint64_t>(bytes, 16), kStorage, engine::MemoryIntent::Device, name);
 }
 } // namespace
 

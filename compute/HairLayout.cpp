@@ -120,7 +120,6 @@ HairLayout buildHairLayout(std::span<const WispInput> wisps, const FormationSett
         throw LayoutError("more than 2^32 render points: reduce strands, control points or samplesPerSegment");
     }
   }
-  if (layout.strands.empty()) throw LayoutError("the scene has no wisps");
   layout.strandPointCount = static_cast<std::uint32_t>(strandPoints);
   layout.renderPointCount = static_cast<std::uint32_t>(renderPoints);
   return layout;

@@ -59,7 +59,8 @@ struct HairLayout {
   std::uint32_t strandCount() const { return static_cast<std::uint32_t>(strands.size()); }
 };
 
-// Throws LayoutError naming the wisp for a strand count outside [1, 20000], fewer than 2 or more
+// No wisps give an empty layout (a bare head). Throws LayoutError naming the wisp for a strand
+// count outside [1, 20000], fewer than 2 or more
 // than kMaxControlPoints control points, samplesPerSegment outside [1, kMaxSamplesPerSegment], or
 // totals that overflow 32-bit indices; for an explicit wisp also for a strand count that is not
 // 1 + its imitators or an imitator with fewer than 2 or more than kMaxControlPoints points.

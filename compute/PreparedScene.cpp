@@ -24,7 +24,8 @@ FormationSettings formationSettings(const Scene& scene) {
 namespace {
 
 std::vector<CapturedWisp> captureWisps(const std::vector<WispDesc>& descs, const StrokeCapture& capture,
-                                       const ScalpPatch& patch, const Head& head, const std::string& prefix) {
+                                       const ScalpPatch& patch, const Head& head, const CaptureOptions& options,
+                                       const std::string& prefix) {
   std::vector<CapturedWisp> wisps;
   wisps.reserve(descs.size());
   for (std::size_t i = 0; i < descs.size(); ++i) {
@@ -32,7 +33,9 @@ std::vector<CapturedWisp> captureWisps(const std::vector<WispDesc>& descs, const
     const std::string where = prefix + "wisps[" + std::to_string(i) + "]";
     if (desc.stroke) {
       try {
-        wisps.push_back(capture.capture(*desc.stroke));
+        // A wisp with its own curves is captured with them (the same head, patch and options).
+        wisps.push_back(desc.style ? StrokeCapture(head, patch, *desc.style, options).capture(*desc.stroke)
+                                   : capture.capture(*desc.stroke));
       } catch (const CaptureError& e) {
         throw SceneError(where + ".stroke: " + e.what());
       }
@@ -67,7 +70,7 @@ PreparedScene prepareScene(const Scene& scene, const std::string& sourceName) {
   ScalpPatch patch = ScalpPatch::fit(*head, scene.head.scalp);
   const StrokeCapture capture(*head, patch, scene.style, scene.capture);
 
-  std::vector<CapturedWisp> wisps = captureWisps(scene.wisps, capture, patch, *head, sourceName + ": ");
+  std::vector<CapturedWisp> wisps = captureWisps(scene.wisps, capture, patch, *head, scene.capture, sourceName + ": ");
   HairLayout layout;
   std::optional<KeyFrameTimeline> keyFrames;
   try {
@@ -83,7 +86,8 @@ PreparedScene prepareScene(const Scene& scene, const std::string& sourceName) {
       for (std::size_t k = 0; k < keyDescs.size(); ++k) {
         std::vector<CapturedWisp> captured =
             k == 0 ? wisps
-                   : captureWisps(keyDescs[k], capture, patch, *head, sourceName + ": key " + std::to_string(k) + ": ");
+                   : captureWisps(keyDescs[k], capture, patch, *head, scene.capture,
+                                  sourceName + ": key " + std::to_string(k) + ": ");
         for (std::size_t i = 0; i < captured.size(); ++i)
           keys[k].push_back({std::move(captured[i]), styleOf(keyDescs[k][i])});
       }

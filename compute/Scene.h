@@ -57,6 +57,8 @@ struct WispDesc {
   float thicknessTip = 0.0004f;     // ... at the tip
   float thicknessJitter = 0.25f;    // per-strand relative variation of width
   std::uint32_t seed = 1;
+  // This wisp's pressure -> closeness and tilt -> fuzziness curves, in place of the scene's style.
+  std::optional<StyleMapping> style;
 };
 
 struct RenderDesc {

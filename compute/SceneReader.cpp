@@ -449,10 +449,22 @@ public:
     return strands;
   }
 
+  // Curves not given keep those of `base`.
+  StyleMapping style(const Json& v, const std::string& path, StyleMapping base) const {
+    const Fields sf = object(v, path, {"pressureToCloseness", "tiltToFuzziness"});
+    if (const Json* c = sf.find("pressureToCloseness"))
+      base.pressureToCloseness = curve(*c, sf.pathOf("pressureToCloseness"), atLeast(0), base.pressureToCloseness);
+    if (const Json* c = sf.find("tiltToFuzziness"))
+      base.tiltToFuzziness = curve(*c, sf.pathOf("tiltToFuzziness"), closed(0, 1), base.tiltToFuzziness);
+    return base;
+  }
+
   WispDesc wisp(const Json& v, const std::string& path) const {
     const Fields f = object(v, path, {"strands", "thicknessRoot", "thicknessTip", "thicknessJitter",
-                                      "seed", "rootUV", "stroke", "controlPoints", "imitators"});
+                                      "seed", "rootUV", "stroke", "controlPoints", "imitators", "style"});
     WispDesc w;
+    // The wisp's own curves; those it does not give are the scene's.
+    if (const Json* st = f.find("style")) w.style = style(*st, f.pathOf("style"), mSceneStyle);
     read(f, "strands", w.strandCount, 1, kMaxStrandsPerWisp);
     read(f, "thicknessRoot", w.thicknessRoot, greaterThan(0));
     read(f, "thicknessTip", w.thicknessTip, greaterThan(0));
@@ -669,15 +681,8 @@ public:
     Scene s;
     s.version = static_cast<int>(version->get<std::int64_t>());
     if (const Json* h = f.find("head")) s.head = head(*h, "head");
-    if (const Json* st = f.find("style")) {
-      const Fields sf = object(*st, "style", {"pressureToCloseness", "tiltToFuzziness"});
-      if (const Json* c = sf.find("pressureToCloseness"))
-        s.style.pressureToCloseness = curve(*c, sf.pathOf("pressureToCloseness"), atLeast(0),
-                                            s.style.pressureToCloseness);
-      if (const Json* c = sf.find("tiltToFuzziness"))
-        s.style.tiltToFuzziness =
-            curve(*c, sf.pathOf("tiltToFuzziness"), closed(0, 1), s.style.tiltToFuzziness);
-    }
+    if (const Json* st = f.find("style")) s.style = style(*st, "style", s.style);
+    mSceneStyle = s.style;
     if (const Json* c = f.find("capture")) s.capture = capture(*c, "capture");
     read(f, "fuzzinessRadius", s.fuzzinessRadius, atLeast(0));
     read(f, "spiralStepDegrees", s.spiralStepDegrees, openRange(0, 360));
@@ -711,6 +716,7 @@ public:
 
 private:
   std::string mSource;
+  mutable StyleMapping mSceneStyle; // read before the wisps, for their own style's defaults
 };
 
 } // namespace

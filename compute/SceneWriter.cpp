@@ -96,6 +96,9 @@ Json toJson(const WispDesc& w) {
          {"thicknessJitter", jsonNumber(w.thicknessJitter)},
          {"seed", w.seed}};
   if (w.rootUV) j["rootUV"] = jsonVector(*w.rootUV);
+  if (w.style)
+    j["style"] = Json{{"pressureToCloseness", toJson(w.style->pressureToCloseness)},
+                      {"tiltToFuzziness", toJson(w.style->tiltToFuzziness)}};
   if (w.stroke) j["stroke"] = toJson(*w.stroke);
   // Written when present even alongside a stroke, so validation can refuse the pair by name.
   if (!w.controlPoints.empty()) {

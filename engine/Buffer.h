@@ -60,6 +60,7 @@ Buffer createDeviceBuffer(const Context& context, std::span<const T> data, VkBuf
 }
 
 // A storage buffer holding `data`, refused (naming it and the limit) if it cannot be bound whole.
+// An empty `data` gets one zeroed element, so a pass over nothing still has a buffer to bind.
 template <typename T>
 Buffer createStorageBuffer(const Context& context, const std::vector<T>& data, std::string name);
 
@@ -81,6 +82,10 @@ void checkStorageRange(const Context& context, VkDeviceSize bytes, const std::st
 template <typename T>
 Buffer createStorageBuffer(const Context& context, const std::vector<T>& data, std::string name) {
   checkStorageRange(context, data.size() * sizeof(T), name);
+  if (data.empty()) {
+    const T none{};
+    return createDeviceBuffer(context, std::span<const T>(&none, 1), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, std::move(name));
+  }
   return createDeviceBuffer(context, std::span<const T>(data), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, std::move(name));
 }
 

@@ -35,7 +35,7 @@ def stroke(events, frame, dx, pressure):
         events.append({"frame": frame, "type": kind, "x": s["x"] / 2 + dx, "y": s["y"] / 2, "pressure": pressure})
         frame += 1
     return frame + 2
-ev = []
+ev = [{"frame": 1, "type": "screenshot", "path": "bare.png"}]
 f = stroke(ev, 2, 0, 0.5)
 ev.append({"frame": f, "type": "screenshot", "path": "one.png"})
 f = stroke(ev, f + 1, -45, 0.8)
@@ -59,7 +59,11 @@ EOF
 if "$hairsketch" --validation sketch "$fixtures/sketch_scene.json" --size 640x360 --script draw.json \
     --recovery "$work/draw.recovery.json" > draw.log 2>&1; then pass; else fail "sketch session (exit $?)"; cat draw.log; fi
 grep -q "\[vulkan" draw.log && fail "validation messages: $(grep -m3 '\[vulkan' draw.log)" || pass
-for f in one.png two.png undone.png saved.json; do [ -s "$f" ] && pass || fail "the session wrote $f"; done
+for f in bare.png one.png two.png undone.png saved.json; do [ -s "$f" ] && pass || fail "the session wrote $f"; done
+# The bare head is drawn before any hair; the first stroke drew hair where it went, and only there.
+read -r _ inside _ outside <<< "$(python3 "$fixtures/png_check.py" bare.png one.png 317 109 435 249)"
+echo "first stroke: $inside pixels changed around it, $outside elsewhere"
+[ "${inside:-0}" -gt 300 ] && [ "${outside:-1}" -lt 200 ] && pass || fail "the first stroke's hair on the bare head"
 # The second stroke drew hair to the left of the first, and only there.
 read -r _ inside _ outside <<< "$(python3 "$fixtures/png_check.py" one.png two.png 272 109 390 249)"
 echo "second stroke: $inside pixels changed around it, $outside elsewhere"

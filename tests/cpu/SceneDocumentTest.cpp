@@ -35,6 +35,13 @@ TEST(SceneDocument, UndoesAndRedoesEveryEdit) {
   doc.addWisp(wispAt(0.0f));
   doc.addWisp(wispAt(0.01f));
   doc.setWispStrands(1, 7);
+  compute::WispDesc thick = doc.scene().wisps[0];
+  thick.thicknessRoot = 0.003f;
+  doc.replaceWisp(0, thick, "change wisp style");
+  EXPECT_FLOAT_EQ(doc.editedWisps()[0].thicknessRoot, 0.003f);
+  ASSERT_TRUE(doc.undo());
+  EXPECT_FLOAT_EQ(doc.scene().wisps[0].thicknessRoot, compute::WispDesc{}.thicknessRoot);
+  ASSERT_TRUE(doc.redo());
   doc.removeWisp(0);
   compute::ForceStrokeDesc force;
   force.stroke.samples.resize(2);
@@ -48,7 +55,9 @@ TEST(SceneDocument, UndoesAndRedoesEveryEdit) {
   EXPECT_GT(doc.revision(), before);
   ASSERT_TRUE(doc.undo()); // the deletion
   ASSERT_EQ(doc.scene().wisps.size(), 2u);
-  ASSERT_TRUE(doc.undo()); // the style change
+  ASSERT_TRUE(doc.undo()); // the thickness
+  EXPECT_FLOAT_EQ(doc.scene().wisps[0].thicknessRoot, compute::WispDesc{}.thicknessRoot);
+  ASSERT_TRUE(doc.undo()); // the strand count
   EXPECT_EQ(doc.scene().wisps[1].strandCount, 100u);
   EXPECT_EQ(doc.redoName(), "change wisp style");
   ASSERT_TRUE(doc.redo());
