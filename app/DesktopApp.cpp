@@ -749,8 +749,11 @@ private:
       if (!wisps.empty()) {
         mSelected = std::clamp(mSelected, 0, static_cast<int>(wisps.size()) - 1);
         const auto index = static_cast<std::size_t>(mSelected);
-        if (ImGui::SliderInt("wisp", &mSelected, 0, static_cast<int>(wisps.size()) - 1) || mSelectedFor != index) {
+        // Taken again when another wisp is chosen or the document changed (an undo, say).
+        if (ImGui::SliderInt("wisp", &mSelected, 0, static_cast<int>(wisps.size()) - 1) || mSelectedFor != index ||
+            mEditedRevision != mDocument.revision()) {
           mSelectedFor = static_cast<std::size_t>(mSelected);
+          mEditedRevision = mDocument.revision();
           mEdited = wisps[mSelectedFor];
           if (!mEdited.style) mEdited.style = scene.style;
         }
@@ -842,6 +845,7 @@ private:
   int mNewStrands = 100;
   int mSelected = 0;
   std::size_t mSelectedFor = SIZE_MAX; // the wisp mEdited was taken from
+  std::uint64_t mEditedRevision = UINT64_MAX; // ... at this document revision
   compute::WispDesc mEdited;
   std::uint64_t mBuiltRevision = UINT64_MAX;
   glm::uvec2 mFrameSize{0};
