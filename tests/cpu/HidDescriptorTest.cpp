@@ -169,7 +169,8 @@ TEST(HidDescriptor, OneByteMinimumIsSignedMaximumFollowsIt) {
   // X: Logical Minimum 0x81 (-127), Maximum 0x7F; Y: 0..0xFF with the maximum written in one byte.
   std::vector<uint8_t> d = {0x05, 0x01, 0x09, 0x30, 0x15, 0x81, 0x25, 0x7F, 0x75, 0x08, 0x95, 0x01, 0x81, 0x02,
                             0x09, 0x31, 0x15, 0x00, 0x25, 0xFF, 0x81, 0x02};
-  const HidReport& r = parseHidDescriptor(d).inputs.at(0);
+  const HidDescriptor parsed = parseHidDescriptor(d);
+  const HidReport& r = parsed.inputs.at(0);
   EXPECT_EQ(r.fields[0].logicalMin, -127);
   EXPECT_EQ(r.fields[0].logicalMax, 127);
   EXPECT_EQ(r.fields[1].logicalMin, 0);
