@@ -25,6 +25,7 @@
 #include "SyntheticScene.h"
 #include "WispFormation.h"
 #include "hair_shared.h"
+#include "keyframe_shared.h"
 
 namespace hs::app {
 
@@ -201,6 +202,10 @@ std::map<std::string, std::uint64_t> passBytes(const std::vector<const compute::
     bytes["spline expand"] += S * sizeof(gpu::StrandGpu) + SP * 16 + RP * 16;
     bytes["head collision"] += S * sizeof(gpu::StrandGpu) + RP * 32;
     bytes["spiral roots"] += S * (sizeof(gpu::StrandGpu) + sizeof(gpu::StrandRootGpu));
+    // Key frames: both keys' nodes read, the skeletons written, each track's transition and wisp.
+    bytes["key frames"] += CP * 3 * sizeof(gpu::ControlPointGpu) + W * (sizeof(gpu::KeyTransitionGpu) + sizeof(gpu::WispGpu));
+    bytes["key targets"] += CP * (sizeof(gpu::ControlPointGpu) + sizeof(gpu::MassRestGpu)) +
+                            W * (sizeof(gpu::WispGpu) + sizeof(gpu::FrameGpu) + sizeof(gpu::MassGpu));
   }
   return bytes;
 }
@@ -342,6 +347,7 @@ public:
       OfflineFrame offline(mContext, prepared, scene, std::nullopt, true);
       row.batches = 1;
       row.gpuBytes = offline.formation().buffers().deviceBytes();
+      if (config.physicsWeight > 0.0f) row.masses = prepared.layout.controlPoints.size();
       const RenderStyle style = styleOf(scene);
       for (std::uint32_t f = 0; f <= warmup + frames; ++f) record(offline.runAnimationFrame(f, scene.render.camera, style), f);
       fillPasses(row, order, samples, passBytes({&prepared.layout}, prepared));
