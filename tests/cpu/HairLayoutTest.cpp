@@ -44,7 +44,14 @@ TEST(HairLayout, RefusesAbsurdCountsNamingTheWisp) {
   const CapturedWisp tooLong = straightWisp(gpu::kMaxControlPoints + 1);
   const WispInput longInputs[] = {{&tooLong, {10}}};
   EXPECT_THROW(buildHairLayout(longInputs, {}), LayoutError);
-  EXPECT_THROW(buildHairLayout({}, {}), LayoutError);
+}
+
+TEST(HairLayout, NoWispsIsABareHead) {
+  const HairLayout empty = buildHairLayout({}, {});
+  EXPECT_EQ(empty.wispCount(), 0u);
+  EXPECT_EQ(empty.strandCount(), 0u);
+  EXPECT_EQ(empty.renderPointCount, 0u);
+  EXPECT_TRUE(empty.controlPoints.empty());
 }
 
 } // namespace
