@@ -61,17 +61,19 @@ std::string countName(std::uint64_t n) {
   return std::to_string(n);
 }
 
+// The paper's Table 1: wisps, strands and the frame rate it measured.
+struct Table1 {
+  std::uint32_t wisps;
+  std::uint64_t strands;
+  double fps;
+};
+constexpr Table1 kTable1[] = {{50, 1250, 36.0}, {50, 5000, 24.0}, {100, 2000, 25.0}};
+
 // Key frames (§4.2): each Table 1 configuration played over three keys (KeyFramePlayer), pure and
 // as the hybrid with physics.
 std::vector<BenchConfig> keyFrameConfigs(const BenchOptions& options) {
-  struct Table1 {
-    std::uint32_t wisps;
-    std::uint64_t strands;
-    double fps;
-  };
-  const Table1 table1[] = {{50, 1250, 36.0}, {50, 5000, 24.0}, {100, 2000, 25.0}};
   std::vector<BenchConfig> out;
-  for (const Table1& t : table1) {
+  for (const Table1& t : kTable1) {
     const std::string id = std::to_string(t.wisps) + "x" + std::to_string(t.strands);
     for (const float weight : {0.0f, 0.5f}) {
       BenchConfig c{"table1-" + id + (weight > 0.0f ? "-hybrid" : "-keyframes"), "table1", {t.wisps, t.strands, 0},
@@ -104,13 +106,7 @@ void addSwingKeys(compute::Scene& scene) {
 
 std::vector<BenchConfig> configurations(const BenchOptions& options) {
   std::vector<BenchConfig> out;
-  struct Table1 {
-    std::uint32_t wisps;
-    std::uint64_t strands;
-    double fps;
-  };
-  const Table1 table1[] = {{50, 1250, 36.0}, {50, 5000, 24.0}, {100, 2000, 25.0}};
-  for (const Table1& t : table1) {
+  for (const Table1& t : kTable1) {
     const std::string id = std::to_string(t.wisps) + "x" + std::to_string(t.strands);
     BenchConfig c{"table1-" + id, "table1", {t.wisps, t.strands, 0}, false, false, t.fps, ""};
     c.target = "compute >= 10x paper fps (" + std::to_string(static_cast<int>(10 * t.fps)) + ")";
