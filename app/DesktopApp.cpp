@@ -23,6 +23,8 @@
 #include "Context.h"
 #include "DemoScene.h"
 #include "HairRenderer.h"
+#include "HeadDistanceField.h"
+#include "LiveWisp.h"
 #include "OfflineFrame.h"
 #include "PngFile.h"
 #include "PreparedScene.h"
@@ -32,6 +34,7 @@
 #include "TabletMapping.h"
 #include "StrokeCapture.h"
 #include "WindowPresenter.h"
+#include "WispPicking.h"
 #include "VulkanCheck.h"
 
 namespace hs::app {
@@ -95,6 +98,7 @@ public:
       pollMouse();
       playScript();
       rebuildIfChanged();
+      updateLiveWisp();
       drawFrame();
       mDocument.autosave(std::chrono::steady_clock::now(), kAutosaveInterval);
       ++mFrame;
@@ -240,9 +244,20 @@ private:
       mMouseRight = right;
       return;
     }
-    if (left && !mMouseLeft) handle({InputEvent::Kind::Down, p, pressure, 0.0f, {}});
-    else if (left) handle({InputEvent::Kind::Move, p, pressure, 0.0f, {}});
-    else if (mMouseLeft) handle({InputEvent::Kind::Up, p, pressure, 0.0f, {}});
+    // Ctrl+click selects the wisp under the pointer instead of drawing.
+    const bool ctrl = glfwGetKey(mWindow, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS ||
+                      glfwGetKey(mWindow, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS;
+    if (left && !mMouseLeft && ctrl) mPicking = true;
+    if (mPicking) {
+      if (!left) mPicking = false;
+      if (left && !mMouseLeft) handle({InputEvent::Kind::Pick, p, pressure, 0.0f, {}});
+    } else if (left && !mMouseLeft) {
+      handle({InputEvent::Kind::Down, p, pressure, 0.0f, {}});
+    } else if (left) {
+      handle({InputEvent::Kind::Move, p, pressure, 0.0f, {}});
+    } else if (mMouseLeft) {
+      handle({InputEvent::Kind::Up, p, pressure, 0.0f, {}});
+    }
     if (right && !mMouseRight) handle({InputEvent::Kind::OrbitDown, p, 0.5f, 0.0f, {}});
     else if (right) handle({InputEvent::Kind::Move, p, 0.5f, 0.0f, {}});
     else if (mMouseRight) handle({InputEvent::Kind::OrbitUp, p, 0.5f, 0.0f, {}});
@@ -288,6 +303,7 @@ private:
         finishStroke();
       }
       break;
+    case K::Pick: pick(e.position); break;
     case K::OrbitDown:
       mOrbiting = true;
       mOrbitFrom = e.position;
@@ -295,6 +311,7 @@ private:
     case K::OrbitUp: mOrbiting = false; break;
     case K::Zoom: mDistance = std::clamp(mDistance * std::pow(0.9f, e.amount), 0.2f, 5.0f); break;
     case K::Key: key(e.text); break;
+    case K::Resize: glfwSetWindowSize(mWindow, e.size.x, e.size.y); break;
     case K::Screenshot: screenshot(e.text); break;
     case K::Save: save(e.text); break;
     case K::Quit: mQuit = true; break;
@@ -316,6 +333,7 @@ private:
   void finishStroke() {
     compute::Stroke stroke = std::move(*mStroke);
     mStroke.reset();
+    hideLiveWisp();
     if (stroke.samples.size() < 2) return;
     if (mMode == Mode::Physics) {
       compute::ForceStrokeDesc force;
@@ -326,10 +344,8 @@ private:
       mDocument.addForceStroke(std::move(force));
       return;
     }
-    compute::WispDesc wisp;
+    compute::WispDesc wisp = newWisp();
     wisp.stroke = std::move(stroke);
-    wisp.strandCount = static_cast<std::uint32_t>(std::clamp(mNewStrands, 1, 20000));
-    wisp.seed = static_cast<std::uint32_t>(mDocument.revision() * 2654435761u + 17u);
     // A stroke that does not start on the scalp is not a wisp: say so and keep the hairstyle.
     try {
       const compute::Scene& scene = mDocument.scene();
@@ -340,6 +356,87 @@ private:
     }
     mDocument.addWisp(std::move(wisp));
     std::cout << "wisp drawn: " << mDocument.scene().wisps.size() << " wisps\n";
+  }
+
+  // The wisp the next finished stroke becomes (its stroke aside); the live wisp under the pen is
+  // formed from the same, so it looks exactly as the wisp will.
+  compute::WispDesc newWisp() const {
+    compute::WispDesc wisp;
+    wisp.strandCount = static_cast<std::uint32_t>(std::clamp(mNewStrands, 1, 20000));
+    wisp.seed = static_cast<std::uint32_t>(mDocument.revision() * 2654435761u + 17u);
+    return wisp;
+  }
+
+  // While a stroke is drawn (not a force stroke), the hair it will become grows under the pen: the
+  // stroke so far is captured on the host and its one wisp formed on the GPU (LiveWisp) each frame
+  // new samples arrived. A stroke that does not (yet) start on the scalp shows as a line only.
+  void updateLiveWisp() {
+    if (!mStroke || mMode == Mode::Physics || mStroke->samples.size() < 2) return;
+    if (mLiveShown && mStroke->samples.size() == mLiveSamples) return;
+    mLiveSamples = mStroke->samples.size();
+    const compute::Scene& scene = mDocument.scene();
+    compute::CapturedWisp captured;
+    try {
+      captured = compute::StrokeCapture(*mHead, mPatch, scene.style, scene.capture).capture(*mStroke);
+    } catch (const compute::CaptureError&) {
+      hideLiveWisp();
+      return;
+    }
+    const compute::WispDesc desc = newWisp();
+    const compute::WispStyle style{desc.strandCount, desc.thicknessRoot, desc.thicknessTip, desc.thicknessJitter,
+                                   desc.seed};
+    HairRenderer& renderer = *mFrame3d->renderer();
+    if (!mLive || mLive->strandCount() != style.strandCount) {
+      renderer.setLiveHair(nullptr, nullptr); // before the buffers it draws go
+      mLive.reset();
+      mLive = std::make_unique<LiveWisp>(mContext, mPatch, *mPrepared->distance,
+                                         OfflineFrame::renderCollisionMargin(*mPrepared),
+                                         compute::formationSettings(scene), captured, style);
+    } else {
+      mLive->update(captured, style);
+    }
+    renderer.setLiveHair(&mLive->buffers(), &mLive->layout());
+    mLiveShown = true;
+  }
+
+  void hideLiveWisp() {
+    if (mLiveShown && mFrame3d) mFrame3d->renderer()->setLiveHair(nullptr, nullptr);
+    mLiveShown = false;
+    mLiveSamples = 0;
+  }
+
+  // Each drawn wisp's skeleton at rest, as captured from its stroke (or given), for picking and for
+  // showing the selection; taken again when the document changes.
+  const std::vector<std::vector<glm::vec3>>& skeletons() {
+    if (mSkeletonsRevision == mDocument.revision()) return mSkeletons;
+    mSkeletonsRevision = mDocument.revision();
+    mSkeletons.clear();
+    const compute::Scene& scene = mDocument.scene();
+    for (const compute::WispDesc& w : mDocument.editedWisps()) {
+      std::vector<glm::vec3>& points = mSkeletons.emplace_back();
+      try {
+        if (w.stroke) {
+          const compute::CapturedWisp c =
+              compute::StrokeCapture(*mHead, mPatch, w.style ? *w.style : scene.style, scene.capture).capture(*w.stroke);
+          for (const compute::CapturedPoint& p : c.points) points.push_back(p.position);
+        } else {
+          for (const compute::CapturedPoint& p : w.controlPoints) points.push_back(p.position);
+        }
+      } catch (const compute::CaptureError&) {
+        points.clear(); // cannot be picked
+      }
+    }
+    return mSkeletons;
+  }
+
+  void pick(glm::vec2 pixel) {
+    const auto picked = pickWisp(skeletons(), camera(), mHead->mesh(), pixel);
+    if (!picked) {
+      std::cout << "no wisp at (" << pixel.x << ", " << pixel.y << ")\n";
+      return;
+    }
+    mSelected = static_cast<int>(*picked);
+    std::cout << "wisp " << *picked << " selected\n";
   }
 
   void key(const std::string& k) {
@@ -372,6 +469,8 @@ private:
   void setMode(Mode m) {
     if (m == mMode) return;
     mMode = m;
+    mStroke.reset(); // a stroke half drawn in one mode is not finished in another
+    hideLiveWisp();
     mBuiltRevision = UINT64_MAX; // rebuild: the animation starts again from rest
     std::cout << "mode: " << modeName(m) << "\n";
   }
@@ -389,8 +488,10 @@ private:
   void rebuildIfChanged() {
     const VkExtent2D e = mPresenter.extent();
     if (mBuiltRevision == mDocument.revision() && mFrameSize == glm::uvec2(e.width, e.height)) return;
+    hideLiveWisp(); // the renderer it was drawn by goes
     mFrame3d.reset();
     mPrepared.reset();
+    mFormed = false;
     mBuiltRevision = mDocument.revision();
     mFrameSize = {e.width, e.height};
     mPhysicsFrame = 0;
@@ -403,12 +504,19 @@ private:
   void drawFrame() {
     const compute::Scene& scene = mDocument.scene();
     std::vector<engine::PassTime> times;
+    const OfflineFrame::ExtraPasses live = [this](VkCommandBuffer cmd, engine::GpuTimer* timer) {
+      if (mLiveShown) mLive->record(cmd, timer);
+    };
     if (mFrame3d->simulation() || mFrame3d->player()) {
-      times = mFrame3d->runAnimationFrame(mPhysicsFrame, camera(), styleOf(scene));
+      times = mFrame3d->runAnimationFrame(mPhysicsFrame, camera(), styleOf(scene), live);
       if (!mPaused) ++mPhysicsFrame;
       if (mFrame3d->player() && mPhysicsFrame >= mFrame3d->player()->timeline().frameCount()) mPhysicsFrame = 0;
+    } else if (mFormed) {
+      times = mFrame3d->redraw(camera(), styleOf(scene), live); // the hairstyle at rest is formed already
     } else {
-      times = mFrame3d->run(camera(), styleOf(scene));
+      times = mFrame3d->run(camera(), styleOf(scene), live);
+      mFormed = true;
+      mFormationTimes = times;
     }
     double total = 0.0;
     for (const auto& t : times) total += t.milliseconds;
@@ -435,9 +543,10 @@ private:
   // key-frame timeline, undo/redo and save. Every change goes through the document (undoable).
   void panels() {
     const compute::Scene& scene = mDocument.scene();
-    // The stroke being drawn, under the pen: thicker where it is pressed harder.
-    if (mStroke && mStroke->samples.size() >= 2) {
-      ImDrawList* draw = ImGui::GetBackgroundDrawList();
+    ImDrawList* draw = ImGui::GetBackgroundDrawList();
+    // The stroke being drawn, as a line while it has no hair (a force stroke, or one that does not
+    // start on the scalp): thicker where it is pressed harder.
+    if (mStroke && mStroke->samples.size() >= 2 && !mLiveShown) {
       const ImU32 colour = mMode == Mode::Physics ? IM_COL32(60, 120, 255, 220) : IM_COL32(90, 50, 20, 220);
       for (std::size_t i = 1; i < mStroke->samples.size(); ++i) {
         const compute::StrokeSample& a = mStroke->samples[i - 1];
@@ -459,6 +568,11 @@ private:
                 mPrepared ? mPrepared->layout.strandCount() : 0u);
     if (ImGui::CollapsingHeader("GPU time per pass")) {
       for (const auto& t : mTimes) ImGui::Text("%-18s %8.3f ms", t.name.c_str(), t.milliseconds);
+      if (mFormed && !mFrame3d->simulation() && !mFrame3d->player()) {
+        ImGui::TextDisabled("the hairstyle, when last formed:");
+        for (const auto& t : mFormationTimes)
+          if (t.name != "render") ImGui::TextDisabled("%-18s %8.3f ms", t.name.c_str(), t.milliseconds);
+      }
     }
     if (ImGui::CollapsingHeader("Sketch", ImGuiTreeNodeFlags_DefaultOpen)) {
       ImGui::SliderFloat("mouse pressure", &mMousePressure, 0.0f, 1.0f);
@@ -468,6 +582,16 @@ private:
       if (!wisps.empty()) {
         mSelected = std::clamp(mSelected, 0, static_cast<int>(wisps.size()) - 1);
         const auto index = static_cast<std::size_t>(mSelected);
+        ImGui::TextDisabled("Ctrl+click a wisp to select it");
+        // The selected wisp's skeleton, over the picture (in sketch mode, where it is at rest).
+        if (mMode == Mode::Sketch && index < skeletons().size()) {
+          const compute::Camera view = camera();
+          const std::vector<glm::vec3>& points = skeletons()[index];
+          for (std::size_t i = 1; i < points.size(); ++i) {
+            const glm::vec2 a = view.project(points[i - 1]), b = view.project(points[i]);
+            draw->AddLine(ImVec2(a.x, a.y), ImVec2(b.x, b.y), IM_COL32(255, 200, 40, 200), 1.5f);
+          }
+        }
         // Taken again when another wisp is chosen or the document changed (an undo, say).
         if (ImGui::SliderInt("wisp", &mSelected, 0, static_cast<int>(wisps.size()) - 1) || mSelectedFor != index ||
             mEditedRevision != mDocument.revision()) {
@@ -558,6 +682,14 @@ private:
   std::unique_ptr<compute::PreparedScene> mPrepared;
   std::unique_ptr<OfflineFrame> mFrame3d;
   std::vector<engine::PassTime> mTimes;
+  std::vector<engine::PassTime> mFormationTimes; // of the last frame that formed the hairstyle at rest
+  bool mFormed = false;                          // the render points hold the current hairstyle at rest
+  std::unique_ptr<LiveWisp> mLive;               // the wisp growing under the pen
+  bool mLiveShown = false;
+  std::size_t mLiveSamples = 0;                  // stroke samples the live wisp was formed from
+  std::vector<std::vector<glm::vec3>> mSkeletons; // skeletons(), at document revision:
+  std::uint64_t mSkeletonsRevision = UINT64_MAX;
+  bool mPicking = false;                         // a Ctrl+click is held
   double mFrameSeconds = 0.0;
   std::chrono::steady_clock::time_point mLastFrame = std::chrono::steady_clock::now();
   float mMousePressure = 0.5f;

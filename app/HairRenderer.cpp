@@ -88,10 +88,29 @@ HairRenderer::HairRenderer(const engine::Context& context, const compute::Mesh& 
                                                           {kHairBindings[2], &hair.renderPoints},
                                                           {kHairBindings[3], &hair.strands}}) {
   if (head.normals.size() != head.positions.size()) throw std::invalid_argument("head mesh has no normals");
+  mDraws = drawsOf(layout);
+}
+
+std::vector<HairRenderer::WispDraw> HairRenderer::drawsOf(const compute::HairLayout& layout) {
+  std::vector<WispDraw> draws;
+  draws.reserve(layout.wisps.size());
   for (const gpu::WispGpu& w : layout.wisps) {
     const std::uint32_t renderPoints = layout.strands[w.firstStrand].renderPointCount;
-    mDraws.push_back({2 * renderPoints, w.strandCount, w.firstStrand});
+    draws.push_back({2 * renderPoints, w.strandCount, w.firstStrand});
   }
+  return draws;
+}
+
+void HairRenderer::setLiveHair(const compute::HairBuffers* hair, const compute::HairLayout* layout) {
+  mLiveSet.reset();
+  mLiveDraws.clear();
+  if (!hair || !layout) return;
+  mLiveSet.emplace(mContext, mHairPipeline.setLayout(),
+                   std::initializer_list<engine::BoundBuffer>{{kHairBindings[0], &mCamera},
+                                                              {kHairBindings[1], &mShading},
+                                                              {kHairBindings[2], &hair->renderPoints},
+                                                              {kHairBindings[3], &hair->strands}});
+  mLiveDraws = drawsOf(*layout);
 }
 
 void HairRenderer::record(VkCommandBuffer cmd, const compute::Camera& camera, const RenderStyle& style,
@@ -131,6 +150,11 @@ void HairRenderer::record(VkCommandBuffer cmd, const compute::Camera& camera, co
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mHairPipeline.pipeline());
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mHairPipeline.layout(), 0, 1, &set, 0, nullptr);
   for (const WispDraw& draw : mDraws) vkCmdDraw(cmd, draw.vertexCount, draw.strandCount, 0, draw.firstStrand);
+  if (mLiveSet) {
+    set = mLiveSet->handle();
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mHairPipeline.layout(), 0, 1, &set, 0, nullptr);
+    for (const WispDraw& draw : mLiveDraws) vkCmdDraw(cmd, draw.vertexCount, draw.strandCount, 0, draw.firstStrand);
+  }
 
   if (overlay) overlay(cmd);
   mTarget.endRendering(cmd);

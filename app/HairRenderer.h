@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -44,6 +45,10 @@ public:
   // FieldArrowRenderer), with the target's viewport and depth and cameraBuffer() already current.
   void record(VkCommandBuffer cmd, const compute::Camera& camera, const RenderStyle& style,
               const std::function<void(VkCommandBuffer)>& overlay = {});
+  // Draws a second hairstyle after this one in the same pass (the wisp growing under the pen,
+  // LiveWisp), with the instanced draws of `layout`; nullptr draws no more. `hair` must stay alive
+  // until the next call. Not while a frame drawing the previous one is in flight.
+  void setLiveHair(const compute::HairBuffers* hair, const compute::HairLayout* layout);
   std::vector<std::uint8_t> readPixels() const { return mTarget.readPixels(); }
   // The finished picture, in COLOR_ATTACHMENT_OPTIMAL after record() (a window blits it).
   VkImage pictureImage() const { return mTarget.pictureImage(); }
@@ -62,7 +67,9 @@ private:
     std::uint32_t strandCount;
     std::uint32_t firstStrand;
   };
+  static std::vector<WispDraw> drawsOf(const compute::HairLayout& layout);
   std::vector<WispDraw> mDraws;
+  std::vector<WispDraw> mLiveDraws;
   std::uint32_t mHeadIndexCount;
   engine::Buffer mCamera;
   engine::Buffer mShading;
@@ -73,6 +80,7 @@ private:
   engine::GraphicsPipeline mHairPipeline;
   engine::DescriptorSet mHeadSet;
   engine::DescriptorSet mHairSet;
+  std::optional<engine::DescriptorSet> mLiveSet;
 };
 
 } // namespace hs::app

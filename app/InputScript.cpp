@@ -36,15 +36,22 @@ RecordedScript loadScript(const std::filesystem::path& path) {
     if (type == "down") ev.kind = InputEvent::Kind::Down;
     else if (type == "move") ev.kind = InputEvent::Kind::Move;
     else if (type == "up") ev.kind = InputEvent::Kind::Up;
+    else if (type == "pick") ev.kind = InputEvent::Kind::Pick;
     else if (type == "orbit-down") ev.kind = InputEvent::Kind::OrbitDown;
     else if (type == "orbit-up") ev.kind = InputEvent::Kind::OrbitUp;
     else if (type == "zoom") ev.kind = InputEvent::Kind::Zoom;
     else if (type == "key") ev.kind = InputEvent::Kind::Key;
+    else if (type == "resize") ev.kind = InputEvent::Kind::Resize;
     else if (type == "screenshot") ev.kind = InputEvent::Kind::Screenshot;
     else if (type == "save") ev.kind = InputEvent::Kind::Save;
     else if (type == "quit") ev.kind = InputEvent::Kind::Quit;
-    else throw std::runtime_error(where + ".type: expected down, move, up, orbit-down, orbit-up, zoom, key, "
-                                  "screenshot, save or quit, got \"" + type + "\"");
+    else throw std::runtime_error(where + ".type: expected down, move, up, pick, orbit-down, orbit-up, zoom, "
+                                  "key, resize, screenshot, save or quit, got \"" + type + "\"");
+    if (ev.kind == InputEvent::Kind::Resize) {
+      ev.size = {e.value("width", 0), e.value("height", 0)};
+      if (ev.size.x < 16 || ev.size.y < 16 || ev.size.x > 8192 || ev.size.y > 8192)
+        throw std::runtime_error(where + ": expected width and height from 16 to 8192 pixels");
+    }
     if ((ev.kind == InputEvent::Kind::Screenshot || ev.kind == InputEvent::Kind::Save) && ev.text.empty())
       throw std::runtime_error(where + ".path: expected a file path");
     script.events.push_back({frame, ev});

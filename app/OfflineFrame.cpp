@@ -9,19 +9,20 @@
 
 namespace hs::app {
 
-namespace {
 // Rendered strands rest on the skin, not in it: half a percent of the skull radius (0.44 mm on the
 // built-in head), thinner than the physical masses' margin, which keeps whole segments clear.
-float renderCollisionMargin(const compute::PreparedScene& prepared) { return 0.005f * prepared.head->skull().radius; }
-} // namespace
+float OfflineFrame::renderCollisionMargin(const compute::PreparedScene& prepared) {
+  return 0.005f * prepared.head->skull().radius;
+}
 
 OfflineFrame::OfflineFrame(const engine::Context& context, const compute::PreparedScene& prepared,
                            const compute::Scene& scene, std::optional<glm::uvec2> pictureSize, bool animate,
                            bool showField)
     : mContext(context), mScene(prepared), mHeadDistance(context, *prepared.distance),
       mFormation(context, prepared.layout, prepared.patch, &mHeadDistance, renderCollisionMargin(prepared)),
+      // The hair's passes, the extra passes' one mark, the render.
       mTimer(context, compute::WispFormation::kPassCount +
-                          std::max(compute::Simulation::kPassCount, compute::KeyFramePlayer::kPassCount) + 1) {
+                          std::max(compute::Simulation::kPassCount, compute::KeyFramePlayer::kPassCount) + 2) {
   if (showField && (!pictureSize || !animate || prepared.keyFrames))
     throw std::invalid_argument("showing the force field needs an animated, rendered physics scene");
   if (animate && prepared.keyFrames)
@@ -36,10 +37,12 @@ OfflineFrame::OfflineFrame(const engine::Context& context, const compute::Prepar
 }
 
 std::vector<engine::PassTime> OfflineFrame::submit(const std::function<void(VkCommandBuffer)>& passes,
-                                                   const compute::Camera& camera, const RenderStyle& style) {
+                                                   const ExtraPasses& extra, const compute::Camera& camera,
+                                                   const RenderStyle& style) {
   mContext.submitAndWait([&](VkCommandBuffer cmd) {
     mTimer.begin(cmd);
-    passes(cmd);
+    if (passes) passes(cmd);
+    if (extra) extra(cmd, &mTimer);
     if (mRenderer) {
       engine::computeToVertex(cmd);
       if (mFieldArrows)
@@ -52,15 +55,22 @@ std::vector<engine::PassTime> OfflineFrame::submit(const std::function<void(VkCo
   return mTimer.passTimes();
 }
 
-std::vector<engine::PassTime> OfflineFrame::run(const compute::Camera& camera, const RenderStyle& style) {
-  return submit([&](VkCommandBuffer cmd) { mFormation.record(cmd, &mTimer); }, camera, style);
+std::vector<engine::PassTime> OfflineFrame::run(const compute::Camera& camera, const RenderStyle& style,
+                                                const ExtraPasses& extra) {
+  return submit([&](VkCommandBuffer cmd) { mFormation.record(cmd, &mTimer); }, extra, camera, style);
+}
+
+std::vector<engine::PassTime> OfflineFrame::redraw(const compute::Camera& camera, const RenderStyle& style,
+                                                   const ExtraPasses& extra) {
+  return submit({}, extra, camera, style);
 }
 
 std::vector<engine::PassTime> OfflineFrame::runAnimationFrame(std::uint32_t frame, const compute::Camera& camera,
-                                                              const RenderStyle& style) {
-  if (mPlayer) return submit([&](VkCommandBuffer cmd) { mPlayer->recordFrame(cmd, &mTimer, frame); }, camera, style);
+                                                              const RenderStyle& style, const ExtraPasses& extra) {
+  if (mPlayer)
+    return submit([&](VkCommandBuffer cmd) { mPlayer->recordFrame(cmd, &mTimer, frame); }, extra, camera, style);
   if (!mSimulation) throw std::logic_error("OfflineFrame was made without animation");
-  return submit([&](VkCommandBuffer cmd) { mSimulation->recordFrame(cmd, &mTimer, frame); }, camera, style);
+  return submit([&](VkCommandBuffer cmd) { mSimulation->recordFrame(cmd, &mTimer, frame); }, extra, camera, style);
 }
 
 float OfflineFrame::frameSeconds() const {

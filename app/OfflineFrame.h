@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -30,12 +31,24 @@ public:
   OfflineFrame(const engine::Context& context, const compute::PreparedScene& prepared, const compute::Scene& scene,
                std::optional<glm::uvec2> pictureSize, bool animate, bool showField = false);
 
+  // More compute passes of the same frame, recorded after the hair's and before the render (the
+  // wisp growing under the pen); they may mark one timestamp of their own.
+  using ExtraPasses = std::function<void(VkCommandBuffer, engine::GpuTimer*)>;
+
   // The hairstyle at rest: forms the hair and, if there is a renderer, draws it.
-  std::vector<engine::PassTime> run(const compute::Camera& camera, const RenderStyle& style);
+  std::vector<engine::PassTime> run(const compute::Camera& camera, const RenderStyle& style,
+                                    const ExtraPasses& extra = {});
+  // Draws the hair the last frame formed, without forming it again (for frames in which only the
+  // camera or the extra passes changed).
+  std::vector<engine::PassTime> redraw(const compute::Camera& camera, const RenderStyle& style,
+                                       const ExtraPasses& extra = {});
   // Animation frame `frame` (0, 1, 2, ... in order): plays or simulates one frame, forms and draws
   // the hair.
   std::vector<engine::PassTime> runAnimationFrame(std::uint32_t frame, const compute::Camera& camera,
-                                                  const RenderStyle& style);
+                                                  const RenderStyle& style, const ExtraPasses& extra = {});
+
+  // How far render points are pushed out of the head (the same for any hair drawn with the scene).
+  static float renderCollisionMargin(const compute::PreparedScene& prepared);
 
   std::vector<std::uint8_t> readPixels() const;
   compute::StrandSet readStrands() const;
@@ -48,9 +61,10 @@ public:
   // Seconds between animation frames (needs `animate`).
   float frameSeconds() const;
   const HairRenderer* renderer() const { return mRenderer ? &*mRenderer : nullptr; }
+  HairRenderer* renderer() { return mRenderer ? &*mRenderer : nullptr; }
 
 private:
-  std::vector<engine::PassTime> submit(const std::function<void(VkCommandBuffer)>& passes,
+  std::vector<engine::PassTime> submit(const std::function<void(VkCommandBuffer)>& passes, const ExtraPasses& extra,
                                        const compute::Camera& camera, const RenderStyle& style);
 
   const engine::Context& mContext;

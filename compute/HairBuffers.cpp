@@ -17,22 +17,39 @@ engine::Buffer working(const engine::Context& context, std::uint64_t bytes, cons
   // A hairstyle with no wisps (a bare head) still binds every buffer; no pass reads them.
   return engine::Buffer(context, std::max<std::uint64_t>(bytes, 16), kStorage, engine::MemoryIntent::Device, name);
 }
+// A device buffer holding `data` and room for `capacity` elements in all.
+template <typename T>
+engine::Buffer inputWithRoom(const engine::Context& context, const std::vector<T>& data, std::uint32_t capacity,
+                             const char* name) {
+  if (capacity <= data.size()) return engine::createStorageBuffer(context, data, name);
+  std::vector<T> padded(capacity, T{});
+  std::copy(data.begin(), data.end(), padded.begin());
+  return engine::createStorageBuffer(context, padded, name);
+}
+
+std::uint32_t atLeast(std::uint32_t size, std::uint32_t capacity) { return std::max(size, capacity); }
 } // namespace
 
-HairBuffers::HairBuffers(const engine::Context& context, const HairLayout& layout, const ScalpPatch& scalp)
-    : wispCount(layout.wispCount()), strandCount(layout.strandCount()), renderPointCount(layout.renderPointCount),
+HairBuffers::HairBuffers(const engine::Context& context, const HairLayout& layout, const ScalpPatch& scalp,
+                         const HairCapacity& capacity)
+    : wispCount(layout.wispCount()), strandCount(layout.strandCount()),
+      renderPointCount(atLeast(layout.renderPointCount, capacity.renderPoints)),
       patch([&] {
         const gpu::ScalpPatchGpu data = scalp.toGpu();
         return engine::createDeviceBuffer(context, &data, sizeof(data), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                           "scalp patch");
       }()),
       wisps(engine::createStorageBuffer(context, layout.wisps, "wisps")),
-      controlPoints(engine::createStorageBuffer(context, layout.controlPoints, "control points")),
+      controlPoints(inputWithRoom(context, layout.controlPoints, capacity.controlPoints, "control points")),
       strands(engine::createStorageBuffer(context, layout.strands, "strands")),
       roots(working(context, std::uint64_t{strandCount} * sizeof(gpu::StrandRootGpu), "strand roots")),
-      frames(working(context, layout.controlPoints.size() * sizeof(gpu::FrameGpu), "skeleton frames")),
-      strandPoints(working(context, std::uint64_t{layout.strandPointCount} * sizeof(glm::vec4), "strand points")),
-      renderPoints(working(context, std::uint64_t{layout.renderPointCount} * sizeof(glm::vec4), "render points")),
+      frames(working(context,
+                     std::uint64_t{atLeast(static_cast<std::uint32_t>(layout.controlPoints.size()), capacity.controlPoints)} *
+                         sizeof(gpu::FrameGpu),
+                     "skeleton frames")),
+      strandPoints(working(context, std::uint64_t{atLeast(layout.strandPointCount, capacity.strandPoints)} * sizeof(glm::vec4),
+                           "strand points")),
+      renderPoints(working(context, std::uint64_t{renderPointCount} * sizeof(glm::vec4), "render points")),
       explicitOffsets(engine::createStorageBuffer(
           context, layout.explicitOffsets.empty() ? std::vector<glm::vec4>(1, glm::vec4(0.0f)) : layout.explicitOffsets,
           "explicit strand offsets")) {}

@@ -16,12 +16,22 @@ namespace hs::compute {
 
 class ScalpPatch;
 
+// Room for a hairstyle whose skeletons change length while its wisp and strand counts stay (the
+// wisp growing under the pen): the point buffers hold at least these many elements. Zero keeps the
+// layout's own size.
+struct HairCapacity {
+  std::uint32_t controlPoints = 0;
+  std::uint32_t strandPoints = 0;
+  std::uint32_t renderPoints = 0;
+};
+
 struct HairBuffers {
-  HairBuffers(const engine::Context& context, const HairLayout& layout, const ScalpPatch& patch);
+  HairBuffers(const engine::Context& context, const HairLayout& layout, const ScalpPatch& patch,
+              const HairCapacity& capacity = {});
 
   std::uint32_t wispCount = 0;
   std::uint32_t strandCount = 0;
-  std::uint32_t renderPointCount = 0;
+  std::uint32_t renderPointCount = 0; // the room in renderPoints
 
   engine::Buffer patch;         // uniform ScalpPatchGpu
   engine::Buffer wisps;         // WispGpu[]

@@ -6,8 +6,8 @@
 namespace hs::compute {
 
 WispFormation::WispFormation(const engine::Context& context, const HairLayout& layout, const ScalpPatch& patch,
-                             const HeadDistanceBuffers* head, float collisionMargin)
-    : mContext(context), mBuffers(context, layout, patch), mSpiralRoots(context, mBuffers),
+                             const HeadDistanceBuffers* head, float collisionMargin, const HairCapacity& capacity)
+    : mContext(context), mBuffers(context, layout, patch, capacity), mSpiralRoots(context, mBuffers),
       mSkeletonFrames(context, mBuffers), mImitatorOffsets(context, mBuffers), mFuzziness(context, mBuffers),
       mSplineExpand(context, mBuffers), mTimer(context, kPassCount) {
   if (head) mCollision.emplace(context, mBuffers, *head, collisionMargin);

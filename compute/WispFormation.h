@@ -25,8 +25,11 @@ public:
 
   // With `head`, render points are finally pushed out of the head by `collisionMargin`
   // (HeadCollisionPass), so no rendered point ends inside it; `head` must outlive this object.
+  // `capacity` leaves room in the point buffers for skeletons that grow later (the layout's wisp and
+  // strand counts stay: every pass dispatches over them).
   WispFormation(const engine::Context& context, const HairLayout& layout, const ScalpPatch& patch,
-                const HeadDistanceBuffers* head = nullptr, float collisionMargin = 0.0f);
+                const HeadDistanceBuffers* head = nullptr, float collisionMargin = 0.0f,
+                const HairCapacity& capacity = {});
 
   // Records all passes; with a timer, a timestamp after each ("spiral roots", "skeleton frames",
   // "imitator offsets", "fuzziness", "spline expand", "head collision"). Ends with the render points
