@@ -94,6 +94,10 @@ public:
   int run() {
     while (!glfwWindowShouldClose(mWindow) && !mQuit) {
       glfwPollEvents();
+      if (!followWindowSize()) {
+        glfwWaitEvents(); // minimised: nothing to draw until the window comes back
+        continue;
+      }
       pollTablet();
       pollMouse();
       playScript();
@@ -223,6 +227,21 @@ private:
       if (events.empty() && !mTablet->lastSample()) break;
     }
     if (!mTablet->connected()) std::cout << "tablet: disconnected; the mouse draws\n";
+  }
+
+  // Recreates the swapchain when the window's framebuffer changed size (the picture follows in
+  // rebuildIfChanged). False while it has no area.
+  bool followWindowSize() {
+    int w = 0, h = 0;
+    glfwGetFramebufferSize(mWindow, &w, &h);
+    if (w <= 0 || h <= 0) return false;
+    // Once per change: the surface may give the swapchain another extent than asked.
+    if (glm::ivec2(w, h) != mWindowPixels && mWindowPixels != glm::ivec2(0)) {
+      mPresenter.resize({static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h)});
+      std::cout << "window: " << w << "x" << h << "\n";
+    }
+    mWindowPixels = {w, h};
+    return true;
   }
 
   void pollMouse() {
@@ -355,6 +374,7 @@ private:
       return;
     }
     mDocument.addWisp(std::move(wisp));
+    mSelected = static_cast<int>(mDocument.editedWisps().size()) - 1; // the new wisp is the selected one
     std::cout << "wisp drawn: " << mDocument.scene().wisps.size() << " wisps\n";
   }
 
@@ -457,7 +477,12 @@ private:
     } else if (k == "space") {
       mPaused = !mPaused;
     } else if (k == "delete") {
-      if (!mDocument.scene().wisps.empty()) mDocument.removeWisp(mDocument.scene().wisps.size() - 1);
+      const std::size_t count = mDocument.editedWisps().size();
+      if (count > 0) {
+        const auto index = static_cast<std::size_t>(std::clamp(mSelected, 0, static_cast<int>(count) - 1));
+        mDocument.removeWisp(index);
+        std::cout << "wisp " << index << " deleted\n";
+      }
     } else if (k == "r") {
       if (std::filesystem::exists(mDocument.recoveryPath()))
         mDocument.replace(compute::loadScene(mDocument.recoveryPath()), "open recovery");
@@ -690,6 +715,7 @@ private:
   std::vector<std::vector<glm::vec3>> mSkeletons; // skeletons(), at document revision:
   std::uint64_t mSkeletonsRevision = UINT64_MAX;
   bool mPicking = false;                         // a Ctrl+click is held
+  glm::ivec2 mWindowPixels{0};                   // the framebuffer size last seen
   double mFrameSeconds = 0.0;
   std::chrono::steady_clock::time_point mLastFrame = std::chrono::steady_clock::now();
   float mMousePressure = 0.5f;

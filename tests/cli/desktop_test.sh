@@ -82,6 +82,72 @@ for d, s in zip(drawn, saved):
     assert abs(s["x"] - d["x"] / 2) < 1e-3 and abs(s["y"] - d["y"] / 2) < 1e-3, (s, d)
 EOF
 
+# The hair grows under the pen: a screenshot while the stroke is a third drawn shows hair along that
+# third and not yet below it; the last picture before the pen lifts is the wisp it becomes. Then a
+# second stroke, Ctrl+click on the first wisp selects it and Delete removes it (not the last one
+# drawn); a click on nothing selects nothing; the window is resized and the picture follows.
+python3 - "$fixtures/small_scene.json" <<'EOF'
+import json, sys
+s = [(p["x"] / 2, p["y"] / 2) for p in json.load(open(sys.argv[1]))["wisps"][0]["stroke"]["samples"]]
+ev = [{"frame": 1, "type": "screenshot", "path": "grow-bare.png"},
+      {"frame": 2, "type": "down", "x": s[0][0], "y": s[0][1], "pressure": 0.5},
+      {"frame": 3, "type": "move", "x": s[1][0], "y": s[1][1], "pressure": 0.5},
+      {"frame": 4, "type": "move", "x": s[2][0], "y": s[2][1], "pressure": 0.5},
+      {"frame": 5, "type": "screenshot", "path": "grow-third.png"}]
+f = 6
+for x, y in s[3:]:
+    ev.append({"frame": f, "type": "move", "x": x, "y": y, "pressure": 0.5})
+    f += 1
+ev.append({"frame": f, "type": "screenshot", "path": "grow-live.png"})  # the last frame before the pen lifts
+ev.append({"frame": f + 1, "type": "up", "x": s[-1][0], "y": s[-1][1], "pressure": 0.5})  # no new sample
+ev.append({"frame": f + 3, "type": "screenshot", "path": "grow-kept.png"})
+f += 4
+for i, (x, y) in enumerate(s):
+    kind = "down" if i == 0 else "up" if i == len(s) - 1 else "move"
+    ev.append({"frame": f, "type": kind, "x": x - 45, "y": y, "pressure": 0.8})
+    f += 1
+ev.append({"frame": f + 1, "type": "pick", "x": 20, "y": 340})
+ev.append({"frame": f + 2, "type": "pick", "x": s[2][0] + 2, "y": s[2][1]})
+ev.append({"frame": f + 3, "type": "key", "key": "delete"})
+ev.append({"frame": f + 5, "type": "save", "path": "picked.json"})
+ev.append({"frame": f + 6, "type": "resize", "width": 800, "height": 450})
+ev.append({"frame": f + 10, "type": "screenshot", "path": "resized.png"})
+ev.append({"frame": f + 11, "type": "quit"})
+json.dump({"events": ev}, open("grow.json", "w"))
+EOF
+if "$hairsketch" --validation sketch "$fixtures/sketch_scene.json" --size 640x360 --script grow.json \
+    --recovery "$work/grow.recovery.json" > grow.log 2>&1; then pass; else fail "growing session (exit $?)"; cat grow.log; fi
+grep -q "\[vulkan" grow.log && fail "validation messages: $(grep -m3 '\[vulkan' grow.log)" || pass
+read -r _ upper _ _ <<< "$(python3 "$fixtures/png_check.py" grow-bare.png grow-third.png 317 109 435 192)"
+read -r _ lower _ _ <<< "$(python3 "$fixtures/png_check.py" grow-bare.png grow-third.png 317 205 435 249)"
+read -r _ lowerKept _ _ <<< "$(python3 "$fixtures/png_check.py" grow-bare.png grow-kept.png 317 205 435 249)"
+echo "a third drawn: $upper pixels of hair along it, $lower below it (the finished wisp: $lowerKept)"
+[ "${upper:-0}" -gt 300 ] && pass || fail "hair under the pen while the stroke is drawn ($upper pixels)"
+[ "${lowerKept:-0}" -gt 100 ] && [ "${lower:-1}" -lt $((${lowerKept:-0} / 4)) ] && pass ||
+  fail "no hair yet where the pen has not been ($lower pixels; $lowerKept when finished)"
+read -r _ a _ b <<< "$(python3 "$fixtures/png_check.py" grow-live.png grow-kept.png 0 0 0 0)"
+echo "the live wisp against the wisp it became: $((a + b)) pixels differ"
+[ $((a + b)) -lt 20 ] && pass || fail "the live wisp is the wisp the stroke becomes ($((a + b)) pixels differ)"
+grep -q "no wisp at (20, 340)" grow.log && pass || fail "a click on nothing selects nothing"
+grep -q "wisp 0 selected" grow.log && grep -q "wisp 0 deleted" grow.log && pass ||
+  fail "Ctrl+click selected the first wisp and Delete removed it"
+python3 - picked.json <<'EOF' && pass || fail "Delete removed the picked wisp, not the last one"
+import json, sys
+wisps = json.load(open(sys.argv[1]))["wisps"]
+assert len(wisps) == 1, len(wisps)
+assert abs(wisps[0]["stroke"]["samples"][0]["x"] - (342.5 - 45)) < 1e-3, wisps[0]["stroke"]["samples"][0]
+EOF
+python3 - resized.png "$fixtures" <<'EOF' && pass || fail "the picture follows the resized window"
+import sys
+sys.path.insert(0, sys.argv[2])
+from png_check import read_png
+width, height, rows = read_png(sys.argv[1])
+assert (width, height) == (800, 450), (width, height)
+dark = sum(1 for r in rows for x in range(width) if sum(r[4 * x:4 * x + 3]) < 3 * 100)
+assert dark > 300, dark  # the remaining wisp is drawn
+EOF
+grep -q "window: 800x450" grow.log && pass || fail "the window reported its new size"
+
 # Killed mid-session: the recovery file holds both finished strokes.
 "$hairsketch" sketch "$fixtures/sketch_scene.json" --size 640x360 --script killed.json \
   --recovery "$work/killed.recovery.json" > killed.log 2>&1 &
