@@ -666,6 +666,12 @@ private:
       if (ImGui::Button("add key (copy)")) mDocument.addKeyFrame(24);
       ImGui::SameLine();
       if (ImGui::Button("delete last key")) mDocument.removeLastKeyFrame();
+      // Any key again at the end (a timeline that comes back to an earlier pose).
+      mCopyKey = std::clamp(mCopyKey, 0, static_cast<int>(keys));
+      ImGui::SetNextItemWidth(90.0f);
+      ImGui::InputInt("##copykey", &mCopyKey);
+      ImGui::SameLine();
+      if (ImGui::Button("copy this key to the end")) mDocument.copyKeyFrame(static_cast<std::size_t>(mCopyKey), 24);
       if (keys > 0) {
         int n = static_cast<int>(scene.keyFrames.keys.back().inbetweens);
         ImGui::InputInt("in-betweens (last key)", &n);
@@ -716,6 +722,7 @@ private:
   std::uint64_t mSkeletonsRevision = UINT64_MAX;
   bool mPicking = false;                         // a Ctrl+click is held
   glm::ivec2 mWindowPixels{0};                   // the framebuffer size last seen
+  int mCopyKey = 0;                              // the key "copy this key" copies
   double mFrameSeconds = 0.0;
   std::chrono::steady_clock::time_point mLastFrame = std::chrono::steady_clock::now();
   float mMousePressure = 0.5f;

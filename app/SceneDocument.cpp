@@ -100,6 +100,22 @@ std::size_t SceneDocument::addKeyFrame(std::uint32_t inbetweens) {
   return mScene.keyFrames.keys.size();
 }
 
+std::size_t SceneDocument::copyKeyFrame(std::size_t key, std::uint32_t inbetweens) {
+  if (key > mScene.keyFrames.keys.size())
+    throw std::out_of_range("key frame " + std::to_string(key) + ": the timeline has keys 0 to " +
+                            std::to_string(mScene.keyFrames.keys.size()));
+  if (inbetweens < 1 || inbetweens > compute::kMaxInbetweens)
+    throw std::out_of_range("in-between frames: expected 1 to " + std::to_string(compute::kMaxInbetweens) +
+                            ", got " + std::to_string(inbetweens));
+  compute::KeyFrameDesc copy;
+  copy.inbetweens = inbetweens;
+  copy.wisps = key == 0 ? mScene.wisps : compute::resolveKeyFrames(mScene, "scene").at(key);
+  change("copy key frame " + std::to_string(key));
+  mScene.keyFrames.keys.push_back(std::move(copy));
+  markChanged();
+  return mScene.keyFrames.keys.size();
+}
+
 bool SceneDocument::removeLastKeyFrame() {
   if (mScene.keyFrames.keys.empty()) return false;
   change("delete key frame");

@@ -41,6 +41,9 @@ public:
   // A new key frame at the end of the timeline: a copy of the current hairstyle (the last key's
   // wisps), which later edits change. Returns the new key's index (1, 2, ...).
   std::size_t addKeyFrame(std::uint32_t inbetweens);
+  // A new key frame at the end that is key `key`'s hairstyle (0 = the scene's wisps), so the
+  // timeline can come back to an earlier pose. Returns the new key's index.
+  std::size_t copyKeyFrame(std::size_t key, std::uint32_t inbetweens);
   // Removes the last key frame (key 1 or later). Returns false when there is none.
   bool removeLastKeyFrame();
   // n_ib of key `key` (1, 2, ...): the frames between the key before and it.

@@ -85,6 +85,38 @@ TEST(SceneDocument, KeyFramesAreCopiesThatLaterStrokesChange) {
   EXPECT_THROW(doc.addKeyFrame(0), std::out_of_range);
 }
 
+TEST(SceneDocument, AKeyFrameCanBeCopiedToTheEnd) {
+  TempDir dir;
+  SceneDocument doc(compute::Scene{}, std::nullopt, dir.path / "r.json");
+  doc.addWisp(wispAt(0.0f));
+  doc.addKeyFrame(10);
+  doc.addWisp(wispAt(0.01f)); // key 1 has two wisps
+  doc.addKeyFrame(10);
+  doc.removeWisp(0);          // key 2 has the second only
+  EXPECT_EQ(doc.copyKeyFrame(0, 7), 3u);
+  EXPECT_EQ(doc.copyKeyFrame(1, 5), 4u);
+  const auto keys = compute::resolveKeyFrames(doc.scene(), "doc");
+  ASSERT_EQ(keys.size(), 5u);
+  ASSERT_EQ(keys[2].size(), 1u);
+  ASSERT_EQ(keys[3].size(), 1u); // back to key 0
+  EXPECT_FLOAT_EQ(keys[3][0].controlPoints[0].position.x, 0.0f);
+  ASSERT_EQ(keys[4].size(), 2u); // key 1 again
+  EXPECT_EQ(doc.scene().keyFrames.keys[2].inbetweens, 7u);
+  // Later strokes change the copy, not the key it came from.
+  doc.addWisp(wispAt(0.02f));
+  const auto after = compute::resolveKeyFrames(doc.scene(), "doc");
+  EXPECT_EQ(after[1].size(), 2u);
+  EXPECT_EQ(after[4].size(), 3u);
+  EXPECT_EQ(doc.undoName(), "draw wisp");
+  ASSERT_TRUE(doc.undo());
+  EXPECT_EQ(doc.undoName(), "copy key frame 1");
+  ASSERT_TRUE(doc.undo());
+  EXPECT_EQ(doc.scene().keyFrames.keys.size(), 3u);
+  EXPECT_THROW(doc.copyKeyFrame(9, 5), std::out_of_range);
+  EXPECT_THROW(doc.copyKeyFrame(0, 0), std::out_of_range);
+  EXPECT_EQ(doc.scene().keyFrames.keys.size(), 3u); // refused copies change nothing
+}
+
 TEST(SceneDocument, AFailedSaveKeepsThePreviousFileAndTheWork) {
   TempDir dir;
   const fs::path file = dir.path / "scene.json";
