@@ -77,6 +77,10 @@ public:
     mElevation = glm::degrees(std::asin(std::clamp(d.y, -1.0f, 1.0f)));
     mAzimuth = glm::degrees(std::atan2(d.x, d.z));
     if (options.script) mScript = loadScript(*options.script);
+    const bool cpu = mContext.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
+    mSamples = static_cast<VkSampleCountFlagBits>(options.samples ? options.samples : cpu ? 1u : 8u);
+    std::cout << "device: " << mContext.properties().deviceName << ", " << mSamples << " sample"
+              << (mSamples > 1 ? "s" : "") << " per pixel\n";
     openTablet();
   }
 
@@ -523,41 +527,52 @@ private:
     const compute::Scene& scene = mDocument.scene();
     mPrepared = std::make_unique<compute::PreparedScene>(compute::prepareScene(scene, "scene"));
     const bool animate = mMode == Mode::Physics || (mMode == Mode::KeyFrames && mPrepared->keyFrames);
-    mFrame3d = std::make_unique<OfflineFrame>(mContext, *mPrepared, scene, mFrameSize, animate);
+    mFrame3d = std::make_unique<OfflineFrame>(mContext, *mPrepared, scene, mFrameSize, animate, false, mSamples);
   }
 
+  // One submission: the frame's compute passes (the simulation or the key frames and the formation
+  // when animating; the formation once after each edit; the live wisp), the render, the copy into
+  // the swapchain image and the panels.
   void drawFrame() {
     const compute::Scene& scene = mDocument.scene();
-    std::vector<engine::PassTime> times;
+    const bool animating = mFrame3d->simulation() || mFrame3d->player();
+    const bool forming = !animating && !mFormed;
     const OfflineFrame::ExtraPasses live = [this](VkCommandBuffer cmd, engine::GpuTimer* timer) {
       if (mLiveShown) mLive->record(cmd, timer);
     };
-    if (mFrame3d->simulation() || mFrame3d->player()) {
-      times = mFrame3d->runAnimationFrame(mPhysicsFrame, camera(), styleOf(scene), live);
-      if (!mPaused) ++mPhysicsFrame;
-      if (mFrame3d->player() && mPhysicsFrame >= mFrame3d->player()->timeline().frameCount()) mPhysicsFrame = 0;
-    } else if (mFormed) {
-      times = mFrame3d->redraw(camera(), styleOf(scene), live); // the hairstyle at rest is formed already
-    } else {
-      times = mFrame3d->run(camera(), styleOf(scene), live);
-      mFormed = true;
-      mFormationTimes = times;
-    }
-    double total = 0.0;
-    for (const auto& t : times) total += t.milliseconds;
-    mTimes = times;
+    const compute::Camera view = camera();
+    const RenderStyle style = styleOf(scene);
+    const auto frame = [&](VkCommandBuffer cmd) {
+      if (animating) mFrame3d->recordAnimationFrame(cmd, mPhysicsFrame, view, style, live);
+      else if (forming) mFrame3d->recordRun(cmd, view, style, live);
+      else mFrame3d->recordRedraw(cmd, view, style, live); // the hairstyle at rest is formed already
+    };
     const auto now = std::chrono::steady_clock::now();
     mFrameSeconds = std::chrono::duration<double>(now - mLastFrame).count();
     mLastFrame = now;
     mPanels.newFrame();
-    panels();
+    panels(); // shows the previous frame's times
     ImGui::Render();
     const HairRenderer& renderer = *mFrame3d->renderer();
-    if (!mPresenter.present(renderer.pictureImage(), renderer.width(), renderer.height(), &Panels::record)) {
+    const Presenter::Presented presented =
+        mPresenter.present(frame, renderer.pictureImage(), renderer.width(), renderer.height(), &Panels::record);
+    if (presented.resize) {
       int w = 0, h = 0;
       glfwGetFramebufferSize(mWindow, &w, &h);
-      mPresenter.resize({static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h)});
+      if (w > 0 && h > 0) mPresenter.resize({static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h)});
     }
+    if (!presented.submitted) return; // the same frame again next time
+    mTimes = mFrame3d->passTimes();
+    if (forming) {
+      mFormed = true;
+      mFormationTimes = mTimes;
+    }
+    if (animating) {
+      if (!mPaused) ++mPhysicsFrame;
+      if (mFrame3d->player() && mPhysicsFrame >= mFrame3d->player()->timeline().frameCount()) mPhysicsFrame = 0;
+    }
+    double total = 0.0;
+    for (const auto& t : mTimes) total += t.milliseconds;
     std::ostringstream title;
     title << "hairsketch - " << modeName(mMode) << " - " << scene.wisps.size() << " wisps - GPU " << std::fixed
           << std::setprecision(1) << total << " ms" << (mDocument.dirty() ? " - unsaved" : "");
@@ -723,6 +738,7 @@ private:
   bool mPicking = false;                         // a Ctrl+click is held
   glm::ivec2 mWindowPixels{0};                   // the framebuffer size last seen
   int mCopyKey = 0;                              // the key "copy this key" copies
+  VkSampleCountFlagBits mSamples = VK_SAMPLE_COUNT_8_BIT; // per pixel of the picture
   double mFrameSeconds = 0.0;
   std::chrono::steady_clock::time_point mLastFrame = std::chrono::steady_clock::now();
   float mMousePressure = 0.5f;

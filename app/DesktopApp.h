@@ -26,6 +26,9 @@ struct DesktopOptions {
   std::string tablet = "auto";
   std::optional<std::filesystem::path> recordTablet; // write the tablet's raw reports here on exit
   bool vsync = true;
+  // Samples per pixel of the picture (1, 2, 4 or 8); 0: 8 on a GPU, 1 on a CPU device (lavapipe),
+  // where multisampling triples the cost of drawing the hair.
+  std::uint32_t samples = 0;
 };
 
 // True when a window can be opened: a display is set and GLFW initialises with Vulkan support.

@@ -64,8 +64,9 @@ engine::GraphicsPipelineDesc hairDesc(VkSampleCountFlagBits samples) {
 } // namespace
 
 HairRenderer::HairRenderer(const engine::Context& context, const compute::Mesh& head, const compute::HairLayout& layout,
-                           const compute::HairBuffers& hair, std::uint32_t width, std::uint32_t height)
-    : mContext(context), mTarget(context, width, height, VK_SAMPLE_COUNT_8_BIT), mHeadIndexCount(static_cast<std::uint32_t>(head.indices.size())),
+                           const compute::HairBuffers& hair, std::uint32_t width, std::uint32_t height,
+                           VkSampleCountFlagBits samples)
+    : mContext(context), mTarget(context, width, height, samples), mHeadIndexCount(static_cast<std::uint32_t>(head.indices.size())),
       mCamera(context, sizeof(gpu::CameraGpu), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, engine::MemoryIntent::Upload,
               "camera"),
       mShading(context, sizeof(gpu::HairShadingGpu), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,

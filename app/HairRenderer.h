@@ -36,8 +36,10 @@ struct RenderStyle {
 
 class HairRenderer {
 public:
+  // `samples` per pixel (the device's largest supported count up to it).
   HairRenderer(const engine::Context& context, const compute::Mesh& head, const compute::HairLayout& layout,
-               const compute::HairBuffers& hair, std::uint32_t width, std::uint32_t height);
+               const compute::HairBuffers& hair, std::uint32_t width, std::uint32_t height,
+               VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_8_BIT);
 
   // Updates the camera and shading uniforms (host writes: call before recording, not while a
   // previous frame using them is in flight) and records the draw. `overlay`, when given, records

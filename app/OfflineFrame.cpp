@@ -17,7 +17,7 @@ float OfflineFrame::renderCollisionMargin(const compute::PreparedScene& prepared
 
 OfflineFrame::OfflineFrame(const engine::Context& context, const compute::PreparedScene& prepared,
                            const compute::Scene& scene, std::optional<glm::uvec2> pictureSize, bool animate,
-                           bool showField)
+                           bool showField, VkSampleCountFlagBits samples)
     : mContext(context), mScene(prepared), mHeadDistance(context, *prepared.distance),
       mFormation(context, prepared.layout, prepared.patch, &mHeadDistance, renderCollisionMargin(prepared)),
       // The hair's passes, the extra passes' one mark, the render.
@@ -29,48 +29,67 @@ OfflineFrame::OfflineFrame(const engine::Context& context, const compute::Prepar
     mPlayer.emplace(context, prepared, scene, mFormation, mHeadDistance);
   else if (animate)
     mSimulation.emplace(context, prepared, scene, mFormation, *prepared.distance, mHeadDistance);
-  if (pictureSize) mRenderer.emplace(context, prepared.head->mesh(), prepared.layout, mFormation.buffers(), pictureSize->x,
-                      pictureSize->y);
+  if (pictureSize)
+    mRenderer.emplace(context, prepared.head->mesh(), prepared.layout, mFormation.buffers(), pictureSize->x,
+                      pictureSize->y, samples);
   if (showField)
     mFieldArrows.emplace(context, *mRenderer, mSimulation->field().buffers(),
                          FieldArrowRenderer::maxStrength(prepared.forceSegments));
 }
 
-std::vector<engine::PassTime> OfflineFrame::submit(const std::function<void(VkCommandBuffer)>& passes,
-                                                   const ExtraPasses& extra, const compute::Camera& camera,
-                                                   const RenderStyle& style) {
-  mContext.submitAndWait([&](VkCommandBuffer cmd) {
-    mTimer.begin(cmd);
-    if (passes) passes(cmd);
-    if (extra) extra(cmd, &mTimer);
-    if (mRenderer) {
-      engine::computeToVertex(cmd);
-      if (mFieldArrows)
-        mRenderer->record(cmd, camera, style, [this](VkCommandBuffer c) { mFieldArrows->record(c); });
-      else
-        mRenderer->record(cmd, camera, style);
-      mTimer.mark(cmd, "render");
-    }
-  });
-  return mTimer.passTimes();
+void OfflineFrame::record(VkCommandBuffer cmd, const std::function<void(VkCommandBuffer)>& passes,
+                          const ExtraPasses& extra, const compute::Camera& camera, const RenderStyle& style) {
+  mTimer.begin(cmd);
+  if (passes) passes(cmd);
+  if (extra) extra(cmd, &mTimer);
+  if (mRenderer) {
+    engine::computeToVertex(cmd);
+    if (mFieldArrows)
+      mRenderer->record(cmd, camera, style, [this](VkCommandBuffer c) { mFieldArrows->record(c); });
+    else
+      mRenderer->record(cmd, camera, style);
+    mTimer.mark(cmd, "render");
+  }
+}
+
+std::function<void(VkCommandBuffer)> OfflineFrame::animationPasses(std::uint32_t frame) {
+  if (mPlayer) return [this, frame](VkCommandBuffer cmd) { mPlayer->recordFrame(cmd, &mTimer, frame); };
+  if (!mSimulation) throw std::logic_error("OfflineFrame was made without animation");
+  return [this, frame](VkCommandBuffer cmd) { mSimulation->recordFrame(cmd, &mTimer, frame); };
+}
+
+void OfflineFrame::recordRun(VkCommandBuffer cmd, const compute::Camera& camera, const RenderStyle& style,
+                             const ExtraPasses& extra) {
+  record(cmd, [this](VkCommandBuffer c) { mFormation.record(c, &mTimer); }, extra, camera, style);
+}
+
+void OfflineFrame::recordRedraw(VkCommandBuffer cmd, const compute::Camera& camera, const RenderStyle& style,
+                                const ExtraPasses& extra) {
+  record(cmd, {}, extra, camera, style);
+}
+
+void OfflineFrame::recordAnimationFrame(VkCommandBuffer cmd, std::uint32_t frame, const compute::Camera& camera,
+                                        const RenderStyle& style, const ExtraPasses& extra) {
+  record(cmd, animationPasses(frame), extra, camera, style);
 }
 
 std::vector<engine::PassTime> OfflineFrame::run(const compute::Camera& camera, const RenderStyle& style,
                                                 const ExtraPasses& extra) {
-  return submit([&](VkCommandBuffer cmd) { mFormation.record(cmd, &mTimer); }, extra, camera, style);
+  mContext.submitAndWait([&](VkCommandBuffer cmd) { recordRun(cmd, camera, style, extra); });
+  return mTimer.passTimes();
 }
 
 std::vector<engine::PassTime> OfflineFrame::redraw(const compute::Camera& camera, const RenderStyle& style,
                                                    const ExtraPasses& extra) {
-  return submit({}, extra, camera, style);
+  mContext.submitAndWait([&](VkCommandBuffer cmd) { recordRedraw(cmd, camera, style, extra); });
+  return mTimer.passTimes();
 }
 
 std::vector<engine::PassTime> OfflineFrame::runAnimationFrame(std::uint32_t frame, const compute::Camera& camera,
                                                               const RenderStyle& style, const ExtraPasses& extra) {
-  if (mPlayer)
-    return submit([&](VkCommandBuffer cmd) { mPlayer->recordFrame(cmd, &mTimer, frame); }, extra, camera, style);
-  if (!mSimulation) throw std::logic_error("OfflineFrame was made without animation");
-  return submit([&](VkCommandBuffer cmd) { mSimulation->recordFrame(cmd, &mTimer, frame); }, extra, camera, style);
+  const auto passes = animationPasses(frame); // throws before anything is submitted
+  mContext.submitAndWait([&](VkCommandBuffer cmd) { record(cmd, passes, extra, camera, style); });
+  return mTimer.passTimes();
 }
 
 float OfflineFrame::frameSeconds() const {

@@ -27,9 +27,10 @@ public:
   // scene with key frames gets a KeyFramePlayer (key frames, or the hybrid with physics), any
   // other a Simulation built from the scene's physics settings and force strokes. With `showField`
   // (needs both a size and `animate`, else std::invalid_argument), the simulation's GSFS field is
-  // drawn as arrows over every frame (FieldArrowRenderer).
+  // drawn as arrows over every frame (FieldArrowRenderer). `samples`: the renderer's per pixel.
   OfflineFrame(const engine::Context& context, const compute::PreparedScene& prepared, const compute::Scene& scene,
-               std::optional<glm::uvec2> pictureSize, bool animate, bool showField = false);
+               std::optional<glm::uvec2> pictureSize, bool animate, bool showField = false,
+               VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_8_BIT);
 
   // More compute passes of the same frame, recorded after the hair's and before the render (the
   // wisp growing under the pen); they may mark one timestamp of their own.
@@ -46,6 +47,17 @@ public:
   // the hair.
   std::vector<engine::PassTime> runAnimationFrame(std::uint32_t frame, const compute::Camera& camera,
                                                   const RenderStyle& style, const ExtraPasses& extra = {});
+
+  // The same three frames recorded into the caller's command buffer, which submits them with more
+  // of its own (a window records its present after them); passTimes() gives their GPU times once
+  // that submission has finished. Host writes (the renderer's uniforms): one frame in flight.
+  void recordRun(VkCommandBuffer cmd, const compute::Camera& camera, const RenderStyle& style,
+                 const ExtraPasses& extra = {});
+  void recordRedraw(VkCommandBuffer cmd, const compute::Camera& camera, const RenderStyle& style,
+                    const ExtraPasses& extra = {});
+  void recordAnimationFrame(VkCommandBuffer cmd, std::uint32_t frame, const compute::Camera& camera,
+                            const RenderStyle& style, const ExtraPasses& extra = {});
+  std::vector<engine::PassTime> passTimes() const { return mTimer.passTimes(); }
 
   // How far render points are pushed out of the head (the same for any hair drawn with the scene).
   static float renderCollisionMargin(const compute::PreparedScene& prepared);
@@ -64,8 +76,9 @@ public:
   HairRenderer* renderer() { return mRenderer ? &*mRenderer : nullptr; }
 
 private:
-  std::vector<engine::PassTime> submit(const std::function<void(VkCommandBuffer)>& passes, const ExtraPasses& extra,
-                                       const compute::Camera& camera, const RenderStyle& style);
+  void record(VkCommandBuffer cmd, const std::function<void(VkCommandBuffer)>& passes, const ExtraPasses& extra,
+              const compute::Camera& camera, const RenderStyle& style);
+  std::function<void(VkCommandBuffer)> animationPasses(std::uint32_t frame);
 
   const engine::Context& mContext;
   const compute::PreparedScene& mScene;

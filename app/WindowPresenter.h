@@ -61,16 +61,25 @@ public:
     createFramebuffers();
   }
 
-  // Copies `picture` (w x h, COLOR_ATTACHMENT_OPTIMAL) to the next swapchain image, records
-  // `overlay` (the panels) over it and presents it. Returns false when the swapchain must be
-  // recreated.
-  bool present(VkImage picture, std::uint32_t w, std::uint32_t h, const std::function<void(VkCommandBuffer)>& overlay) {
+  struct Presented {
+    bool submitted = false; // `frame` ran (and has finished when present() returns)
+    bool resize = false;    // the swapchain must be recreated
+  };
+
+  // One submission per frame: records `frame` (the frame's compute passes and the render into
+  // `picture`), then copies `picture` (w x h, COLOR_ATTACHMENT_OPTIMAL after `frame`) to the next
+  // swapchain image, records `overlay` (the panels) over it and presents it; only the copy waits for
+  // the image. Returns when the GPU has finished (one frame in flight). Nothing is submitted when no
+  // image could be acquired.
+  Presented present(const std::function<void(VkCommandBuffer)>& frame, VkImage picture, std::uint32_t w,
+                    std::uint32_t h, const std::function<void(VkCommandBuffer)>& overlay) {
     std::uint32_t index = 0;
-    if (!mSwapchain->acquire(mReady, index)) return false;
+    if (!mSwapchain->acquire(mReady, index)) return {false, true};
     HS_VK(vkResetCommandBuffer(mCmd, 0));
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     HS_VK(vkBeginCommandBuffer(mCmd, &begin));
+    if (frame) frame(mCmd);
     const VkImage target = mSwapchain->image(index);
     engine::transitionImage(mCmd, picture, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                             VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
@@ -121,7 +130,7 @@ public:
     const bool ok = mSwapchain->present(index, mDone);
     // One frame in flight: the renderer writes its uniforms from the host when it records.
     HS_VK(vkQueueWaitIdle(mContext.queue()));
-    return ok;
+    return {true, !ok};
   }
 
 private:

@@ -89,6 +89,8 @@ int main(int argc, char** argv) {
   sketchCmd->add_option("--size", size, "Window size WIDTHxHEIGHT (default 1280x720)");
   bool noVsync = false;
   sketchCmd->add_flag("--no-vsync", noVsync, "Present as fast as frames are made");
+  sketchCmd->add_option("--samples", desktop.samples, "Samples per pixel: 1, 2, 4 or 8 (default: 8 on a GPU, 1 on a CPU device)")
+      ->check(CLI::IsMember({1u, 2u, 4u, 8u}));
   bool demoHeadless = false;
   demoCmd->add_flag("--headless", demoHeadless, "Write the pictures even when a display is present");
 
