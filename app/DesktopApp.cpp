@@ -31,6 +31,7 @@
 #include "InputScript.h"
 #include "SceneDocument.h"
 #include "TabletInput.h"
+#include "TabletThread.h"
 #include "TabletMapping.h"
 #include "StrokeCapture.h"
 #include "WindowPresenter.h"
@@ -85,9 +86,11 @@ public:
   }
 
   ~DesktopApp() {
-    if (mTablet && mTablet->recording() && mOptions.recordTablet) {
+    if (!mTablet) return;
+    const std::unique_ptr<input::TabletInput> tablet = mTablet->stop();
+    if (tablet->recording() && mOptions.recordTablet) {
       try {
-        input::writeRecording(*mOptions.recordTablet, mTablet->stopRecording());
+        input::writeRecording(*mOptions.recordTablet, tablet->stopRecording());
         std::cout << "tablet recording: " << mOptions.recordTablet->string() << "\n";
       } catch (const std::exception& e) {
         std::cerr << "hairsketch: " << e.what() << "\n";
@@ -196,7 +199,9 @@ private:
         if (t != "auto") throw std::runtime_error("--tablet " + t + ": no tablet found");
         return; // the mouse it is
       }
-      mTablet = std::make_unique<input::TabletInput>(std::move(device), log);
+      auto tablet = std::make_unique<input::TabletInput>(std::move(device), log);
+      if (mOptions.recordTablet) tablet->startRecording();
+      mTablet = std::make_unique<input::TabletThread>(std::move(tablet));
     } catch (const std::invalid_argument&) {
       throw;
     } catch (const std::exception& e) {
@@ -204,33 +209,33 @@ private:
       std::cout << "tablet: none usable (" << e.what() << "); the mouse draws\n";
       return;
     }
-    std::cout << "tablet: " << mTablet->device().name() << "\n";
-    if (mOptions.recordTablet) mTablet->startRecording();
+    std::cout << "tablet: " << mTablet->name() << "\n";
   }
 
-  // The pen's reports of this frame become the same events as the mouse's: its pressure sets
-  // closeness and its tilt fuzziness, exactly as in a scene file's strokes.
+  // The pen's reports since the last frame (read on the tablet's thread) become the same events as
+  // the mouse's: its pressure sets closeness and its tilt fuzziness, exactly as in a scene file's
+  // strokes.
   void pollTablet() {
-    if (!mTablet || !mTablet->connected()) return;
+    if (!mTablet || !mTabletConnected) return;
     const VkExtent2D e = mPresenter.extent();
-    const input::TabletMapping mapping(mTablet->decoder().aspect(), e.width, e.height);
-    for (int report = 0; report < 256 && mTablet->connected(); ++report) {
-      const auto events = mTablet->poll(0);
-      for (const input::StrokeEvent& s : events) {
-        const input::WindowPoint p = mapping.toWindow(s.sample.x, s.sample.y);
-        InputEvent ev;
-        ev.kind = s.kind == input::StrokeEventKind::Begin      ? InputEvent::Kind::Down
-                  : s.kind == input::StrokeEventKind::Continue ? InputEvent::Kind::Move
-                                                               : InputEvent::Kind::Up;
-        ev.position = {static_cast<float>(p.x), static_cast<float>(p.y)};
-        ev.pressure = s.sample.pressure;
-        ev.tiltX = s.sample.tiltX;
-        ev.tiltY = s.sample.tiltY;
-        safely(ev);
-      }
-      if (events.empty() && !mTablet->lastSample()) break;
+    const input::TabletMapping mapping(mTablet->aspect(), e.width, e.height);
+    const input::TabletThread::Arrived arrived = mTablet->take();
+    for (const input::StrokeEvent& s : arrived.events) {
+      const input::WindowPoint p = mapping.toWindow(s.sample.x, s.sample.y);
+      InputEvent ev;
+      ev.kind = s.kind == input::StrokeEventKind::Begin      ? InputEvent::Kind::Down
+                : s.kind == input::StrokeEventKind::Continue ? InputEvent::Kind::Move
+                                                             : InputEvent::Kind::Up;
+      ev.position = {static_cast<float>(p.x), static_cast<float>(p.y)};
+      ev.pressure = s.sample.pressure;
+      ev.tiltX = s.sample.tiltX;
+      ev.tiltY = s.sample.tiltY;
+      safely(ev);
     }
-    if (!mTablet->connected()) std::cout << "tablet: disconnected; the mouse draws\n";
+    if (!arrived.connected) {
+      mTabletConnected = false;
+      std::cout << "tablet: disconnected; the mouse draws\n";
+    }
   }
 
   // Recreates the swapchain when the window's framebuffer changed size (the picture follows in
@@ -254,8 +259,7 @@ private:
     const glm::vec2 p(static_cast<float>(x), static_cast<float>(y));
     // With a tablet the pen draws (its kernel driver also moves the pointer: that press is not a
     // second stroke).
-    const bool left = glfwGetMouseButton(mWindow, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS &&
-                      !(mTablet && mTablet->connected());
+    const bool left = glfwGetMouseButton(mWindow, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS && !(mTablet && mTabletConnected);
     const bool right = glfwGetMouseButton(mWindow, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
     // Pressure from the modifiers (no tablet): Shift presses hard, Alt lightly.
     float pressure = mMousePressure;
@@ -757,7 +761,8 @@ private:
   std::optional<RecordedScript> mScript;
   std::size_t mScriptNext = 0;
   bool mScriptFailed = false;
-  std::unique_ptr<input::TabletInput> mTablet;
+  std::unique_ptr<input::TabletThread> mTablet;
+  bool mTabletConnected = true; // until its thread says otherwise (and the window has heard it)
   std::optional<compute::Stroke> mStroke;
   std::chrono::steady_clock::time_point mStrokeStart{};
   bool mMouseLeft = false;

@@ -18,6 +18,8 @@ struct StrokeEvent {
   // never ends on a zero-pressure point), with its time set to when the stroke ended.
   PenSample sample;
   StrokeEndReason reason = StrokeEndReason::None;
+
+  bool operator==(const StrokeEvent&) const = default;
 };
 
 class PenStroke {

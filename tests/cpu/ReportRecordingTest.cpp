@@ -4,10 +4,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "HidTestDescriptors.h"
 #include "ReportRecording.h"
 #include "TabletInput.h"
+#include "TabletThread.h"
 
 using namespace hs::app::input;
 using namespace hs::test;
@@ -85,6 +87,61 @@ TEST(ReportRecording, TabletInputRecordsWhatItReads) {
   ASSERT_TRUE(recorded.deviceLostAt);
   EXPECT_EQ(*recorded.deviceLostAt, source.reports.back().time) << "lost after the last report read";
   EXPECT_EQ(replaySamples(recorded), replaySamples(source));
+}
+
+// The window reads the tablet through a thread of its own: every stroke event arrives, in order,
+// the loss of the device only after the last of them, and the input comes back for its recording.
+TEST(TabletThread, HandsOverEveryEventInOrderThenTheLoss) {
+  const ReportRecording source = wacomSession();
+  TabletInput direct(std::make_unique<ReplayTablet>(source));
+  std::vector<StrokeEvent> expected;
+  while (direct.connected()) {
+    const auto events = direct.poll(0);
+    expected.insert(expected.end(), events.begin(), events.end());
+  }
+  ASSERT_GE(expected.size(), 3u);
+
+  auto input = std::make_unique<TabletInput>(std::make_unique<ReplayTablet>(source));
+  input->startRecording();
+  TabletThread thread(std::move(input));
+  EXPECT_EQ(thread.name(), "replay");
+  std::vector<StrokeEvent> got;
+  bool connected = true;
+  for (int i = 0; i < 5000 && connected; ++i) {
+    TabletThread::Arrived arrived = thread.take();
+    got.insert(got.end(), arrived.events.begin(), arrived.events.end());
+    connected = arrived.connected;
+    if (connected) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  EXPECT_FALSE(connected);
+  EXPECT_FALSE(thread.connected());
+  EXPECT_EQ(got, expected);
+  EXPECT_TRUE(thread.take().events.empty());
+  const std::unique_ptr<TabletInput> back = thread.stop();
+  ASSERT_TRUE(back);
+  EXPECT_EQ(back->stopRecording().reports, source.reports);
+}
+
+TEST(TabletThread, StopsWhileTheDeviceIsQuiet) {
+  // A device that never reports and is never lost (a replay would end at once).
+  struct Silent final : TabletDevice {
+    const std::vector<uint8_t>& reportDescriptor() const override { return descriptor; }
+    ReadStatus read(RawReport&, int timeoutMs) override {
+      std::this_thread::sleep_for(std::chrono::milliseconds(timeoutMs));
+      return ReadStatus::Timeout;
+    }
+    std::string name() const override { return "silent"; }
+    uint16_t vendorId() const override { return 0; }
+    uint16_t productId() const override { return 0; }
+    std::vector<uint8_t> descriptor = wacomSession().descriptor;
+  };
+  TabletThread thread(std::make_unique<TabletInput>(std::make_unique<Silent>()));
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  const TabletThread::Arrived arrived = thread.take();
+  EXPECT_TRUE(arrived.connected);
+  EXPECT_TRUE(arrived.events.empty());
+  EXPECT_TRUE(thread.stop()); // returns: the thread saw the stop between two reads
+  EXPECT_FALSE(thread.stop()) << "the input was given back once";
 }
 
 TEST(ReportRecording, TruncatedFileNamesOffset) {
