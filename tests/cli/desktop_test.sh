@@ -221,7 +221,12 @@ json.dump({"events": [{"frame": 20, "type": "save", "path": "unplugged.json"}, {
           open("unplugged-script.json", "w"))
 EOF2
 if "$hairsketch" --validation sketch "$fixtures/sketch_scene.json" --size 640x360 --tablet replay:pen.hsrec \
-    --script pen-script.json --recovery "$work/pen.recovery.json" > pen.log 2>&1; then pass; else fail "tablet session (exit $?)"; cat pen.log; fi
+    --record-tablet again.hsrec --script pen-script.json --recovery "$work/pen.recovery.json" > pen.log 2>&1; then
+  pass
+else
+  fail "tablet session (exit $?)"; cat pen.log
+fi
+cmp -s pen.hsrec again.hsrec && pass || fail "--record-tablet wrote the reports the session read"
 grep -q "\[vulkan" pen.log && fail "validation messages with the tablet" || pass
 python3 - pen.json <<'EOF2' && pass || fail "the pen's pressure and tilt reached the wisp"
 import json, sys
