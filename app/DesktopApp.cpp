@@ -57,6 +57,18 @@ const char* modeName(Mode m) {
 }
 
 
+// What a picture of the hairstyle at rest depends on, besides the document (its revision).
+struct PictureState {
+  glm::vec3 eye{0.0f};
+  glm::vec3 target{0.0f};
+  float fovYDegrees = 0.0f;
+  glm::uvec2 size{0};
+  std::uint64_t revision = UINT64_MAX;
+  bool live = false;
+  std::size_t liveSamples = 0;
+  bool operator==(const PictureState&) const = default;
+};
+
 class DesktopApp {
 public:
   DesktopApp(const DesktopOptions& options, const DeviceOptions& device, GLFWwindow* window)
@@ -546,10 +558,15 @@ private:
     };
     const compute::Camera view = camera();
     const RenderStyle style = styleOf(scene);
+    // At rest, a picture that would come out the same is not drawn again: the frame only copies it
+    // and draws the panels (an idle window, or one whose panels are being used, costs no render).
+    const PictureState state{view.eye, view.target, view.fovYDegrees, mFrameSize, mBuiltRevision, mLiveShown,
+                             mLiveSamples};
+    const bool redrawn = animating || forming || !(state == mPictureState);
     const auto frame = [&](VkCommandBuffer cmd) {
       if (animating) mFrame3d->recordAnimationFrame(cmd, mPhysicsFrame, view, style, live);
       else if (forming) mFrame3d->recordRun(cmd, view, style, live);
-      else mFrame3d->recordRedraw(cmd, view, style, live); // the hairstyle at rest is formed already
+      else if (redrawn) mFrame3d->recordRedraw(cmd, view, style, live); // the hairstyle at rest is formed already
     };
     const auto now = std::chrono::steady_clock::now();
     mFrameSeconds = std::chrono::duration<double>(now - mLastFrame).count();
@@ -566,6 +583,8 @@ private:
       if (w > 0 && h > 0) mPresenter.resize({static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h)});
     }
     if (!presented.submitted) return; // the same frame again next time
+    if (!redrawn) return;
+    mPictureState = state;
     mTimes = mFrame3d->passTimes();
     if (forming) {
       mFormed = true;
@@ -734,6 +753,7 @@ private:
   std::vector<engine::PassTime> mTimes;
   std::vector<engine::PassTime> mFormationTimes; // of the last frame that formed the hairstyle at rest
   bool mFormed = false;                          // the render points hold the current hairstyle at rest
+  PictureState mPictureState;                    // of the picture last drawn
   std::unique_ptr<LiveWisp> mLive;               // the wisp growing under the pen
   bool mLiveShown = false;
   std::size_t mLiveSamples = 0;                  // stroke samples the live wisp was formed from
