@@ -352,7 +352,7 @@ public:
         cpuFrames(row, cpu);
       }
     } else if (config.render) {
-      OfflineFrame offline(mContext, prepared, scene, glm::uvec2(kRenderWidth, kRenderHeight), true);
+      OfflineFrame offline(mContext, prepared, scene, PictureOptions{glm::uvec2(kRenderWidth, kRenderHeight)}, true);
       row.batches = 1;
       const auto& d = offline.simulation()->buffers();
       row.gpuBytes = offline.formation().buffers().deviceBytes() + d.masses.size() + d.rest.size() + d.rootFrames.size();

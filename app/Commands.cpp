@@ -106,7 +106,7 @@ int renderViews(const engine::Context& context, const compute::PreparedScene& pr
   const glm::uvec2 pictureSize =
       size.value_or(glm::uvec2(static_cast<unsigned>(scene.render.camera.width),
                                static_cast<unsigned>(scene.render.camera.height)));
-  OfflineFrame frame(context, prepared, scene, pictureSize, false);
+  OfflineFrame frame(context, prepared, scene, PictureOptions{pictureSize}, false);
   for (const RenderView& view : views) {
     const auto times = frame.run(view.camera, styleOf(scene));
     writePng(view.out, frame.readPixels(), pictureSize.x, pictureSize.y);
@@ -194,7 +194,8 @@ int playScene(const engine::Context& context, const compute::PreparedScene& prep
   std::filesystem::create_directories(options.outDir, error);
   if (error) throw std::runtime_error(options.outDir.string() + ": cannot create folder: " + error.message());
 
-  OfflineFrame frame(context, prepared, scene, pictureSize, true, options.showField);
+  OfflineFrame frame(context, prepared, scene, PictureOptions{pictureSize, VK_SAMPLE_COUNT_8_BIT, options.showField},
+                     true);
   if (const compute::KeyFramePlayer* player = frame.player()) {
     const compute::KeyFrameTimeline& timeline = player->timeline();
     std::cout << "key frames: " << timeline.keyCount() << " keys, " << timeline.trackCount() << " tracks, "

@@ -67,6 +67,11 @@ struct PictureState {
   bool live = false;
   std::size_t liveSamples = 0;
   bool operator==(const PictureState&) const = default;
+  // The same head and hairstyle seen the same way (the live wisp aside).
+  bool sameBackground(const PictureState& o) const {
+    return eye == o.eye && target == o.target && fovYDegrees == o.fovYDegrees && size == o.size &&
+           revision == o.revision;
+  }
 };
 
 class DesktopApp {
@@ -543,7 +548,9 @@ private:
     const compute::Scene& scene = mDocument.scene();
     mPrepared = std::make_unique<compute::PreparedScene>(compute::prepareScene(scene, "scene"));
     const bool animate = mMode == Mode::Physics || (mMode == Mode::KeyFrames && mPrepared->keyFrames);
-    mFrame3d = std::make_unique<OfflineFrame>(mContext, *mPrepared, scene, mFrameSize, animate, false, mSamples);
+    // At rest the picture of the hairstyle is kept, and a stroke being drawn is drawn over it.
+    mFrame3d = std::make_unique<OfflineFrame>(mContext, *mPrepared, scene,
+                                              PictureOptions{mFrameSize, mSamples, false, !animate}, animate);
   }
 
   // One submission: the frame's compute passes (the simulation or the key frames and the formation
@@ -560,13 +567,16 @@ private:
     const RenderStyle style = styleOf(scene);
     // At rest, a picture that would come out the same is not drawn again: the frame only copies it
     // and draws the panels (an idle window, or one whose panels are being used, costs no render).
+    // While a stroke is drawn, only its wisp is drawn, over the kept picture of the hairstyle.
     const PictureState state{view.eye, view.target, view.fovYDegrees, mFrameSize, mBuiltRevision, mLiveShown,
                              mLiveSamples};
-    const bool redrawn = animating || forming || !(state == mPictureState);
+    const bool sameHair = state.sameBackground(mPictureState) && !animating && !forming;
+    const bool redrawn = !sameHair || !(state == mPictureState);
     const auto frame = [&](VkCommandBuffer cmd) {
       if (animating) mFrame3d->recordAnimationFrame(cmd, mPhysicsFrame, view, style, live);
       else if (forming) mFrame3d->recordRun(cmd, view, style, live);
-      else if (redrawn) mFrame3d->recordRedraw(cmd, view, style, live); // the hairstyle at rest is formed already
+      else if (!sameHair) mFrame3d->recordRedraw(cmd, view, style, live); // the hairstyle at rest is formed already
+      else if (redrawn) mFrame3d->recordLiveOver(cmd, live);
     };
     const auto now = std::chrono::steady_clock::now();
     mFrameSeconds = std::chrono::duration<double>(now - mLastFrame).count();

@@ -65,8 +65,8 @@ engine::GraphicsPipelineDesc hairDesc(VkSampleCountFlagBits samples) {
 
 HairRenderer::HairRenderer(const engine::Context& context, const compute::Mesh& head, const compute::HairLayout& layout,
                            const compute::HairBuffers& hair, std::uint32_t width, std::uint32_t height,
-                           VkSampleCountFlagBits samples)
-    : mContext(context), mTarget(context, width, height, samples), mHeadIndexCount(static_cast<std::uint32_t>(head.indices.size())),
+                           VkSampleCountFlagBits samples, bool keepBackground)
+    : mContext(context), mTarget(context, width, height, samples, keepBackground), mHeadIndexCount(static_cast<std::uint32_t>(head.indices.size())),
       mCamera(context, sizeof(gpu::CameraGpu), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, engine::MemoryIntent::Upload,
               "camera"),
       mShading(context, sizeof(gpu::HairShadingGpu), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
@@ -151,13 +151,31 @@ void HairRenderer::record(VkCommandBuffer cmd, const compute::Camera& camera, co
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mHairPipeline.pipeline());
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mHairPipeline.layout(), 0, 1, &set, 0, nullptr);
   for (const WispDraw& draw : mDraws) vkCmdDraw(cmd, draw.vertexCount, draw.strandCount, 0, draw.firstStrand);
-  if (mLiveSet) {
-    set = mLiveSet->handle();
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mHairPipeline.layout(), 0, 1, &set, 0, nullptr);
-    for (const WispDraw& draw : mLiveDraws) vkCmdDraw(cmd, draw.vertexCount, draw.strandCount, 0, draw.firstStrand);
+  if (mTarget.keepable()) {
+    // The background without the live hair; the live hair drawn over it as recordLiveOver() will.
+    if (overlay) overlay(cmd);
+    mTarget.endRendering(cmd);
+    mTarget.keepBackground(cmd);
+    if (mLiveSet) recordLiveOver(cmd);
+    return;
   }
-
+  recordLiveDraws(cmd);
   if (overlay) overlay(cmd);
+  mTarget.endRendering(cmd);
+}
+
+void HairRenderer::recordLiveDraws(VkCommandBuffer cmd) const {
+  if (!mLiveSet) return;
+  const VkDescriptorSet set = mLiveSet->handle();
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mHairPipeline.pipeline());
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mHairPipeline.layout(), 0, 1, &set, 0, nullptr);
+  for (const WispDraw& draw : mLiveDraws) vkCmdDraw(cmd, draw.vertexCount, draw.strandCount, 0, draw.firstStrand);
+}
+
+void HairRenderer::recordLiveOver(VkCommandBuffer cmd) {
+  if (!mTarget.hasBackground()) throw std::logic_error("HairRenderer::recordLiveOver: no background was kept");
+  mTarget.beginRenderingOver(cmd);
+  recordLiveDraws(cmd);
   mTarget.endRendering(cmd);
 }
 

@@ -36,10 +36,11 @@ struct RenderStyle {
 
 class HairRenderer {
 public:
-  // `samples` per pixel (the device's largest supported count up to it).
+  // `samples` per pixel (the device's largest supported count up to it). With `keepBackground`,
+  // every record() keeps the head and the hairstyle as the background recordLiveOver() draws on.
   HairRenderer(const engine::Context& context, const compute::Mesh& head, const compute::HairLayout& layout,
                const compute::HairBuffers& hair, std::uint32_t width, std::uint32_t height,
-               VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_8_BIT);
+               VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_8_BIT, bool keepBackground = false);
 
   // Updates the camera and shading uniforms (host writes: call before recording, not while a
   // previous frame using them is in flight) and records the draw. `overlay`, when given, records
@@ -47,6 +48,11 @@ public:
   // FieldArrowRenderer), with the target's viewport and depth and cameraBuffer() already current.
   void record(VkCommandBuffer cmd, const compute::Camera& camera, const RenderStyle& style,
               const std::function<void(VkCommandBuffer)>& overlay = {});
+  // Draws the live hair alone over the background the last record() kept (same camera: the
+  // hairstyle and the view have not changed since), so a stroke being drawn costs its own wisp's
+  // draw, not the whole head of hair's. Needs `keepBackground` and a record() before.
+  void recordLiveOver(VkCommandBuffer cmd);
+  bool hasBackground() const { return mTarget.hasBackground(); }
   // Draws a second hairstyle after this one in the same pass (the wisp growing under the pen,
   // LiveWisp), with the instanced draws of `layout`; nullptr draws no more. `hair` must stay alive
   // until the next call. Not while a frame drawing the previous one is in flight.
@@ -70,6 +76,7 @@ private:
     std::uint32_t firstStrand;
   };
   static std::vector<WispDraw> drawsOf(const compute::HairLayout& layout);
+  void recordLiveDraws(VkCommandBuffer cmd) const;
   std::vector<WispDraw> mDraws;
   std::vector<WispDraw> mLiveDraws;
   std::uint32_t mHeadIndexCount;

@@ -16,22 +16,22 @@ float OfflineFrame::renderCollisionMargin(const compute::PreparedScene& prepared
 }
 
 OfflineFrame::OfflineFrame(const engine::Context& context, const compute::PreparedScene& prepared,
-                           const compute::Scene& scene, std::optional<glm::uvec2> pictureSize, bool animate,
-                           bool showField, VkSampleCountFlagBits samples)
+                           const compute::Scene& scene, std::optional<PictureOptions> picture, bool animate)
     : mContext(context), mScene(prepared), mHeadDistance(context, *prepared.distance),
       mFormation(context, prepared.layout, prepared.patch, &mHeadDistance, renderCollisionMargin(prepared)),
       // The hair's passes, the extra passes' one mark, the render.
       mTimer(context, compute::WispFormation::kPassCount +
                           std::max(compute::Simulation::kPassCount, compute::KeyFramePlayer::kPassCount) + 2) {
-  if (showField && (!pictureSize || !animate || prepared.keyFrames))
+  const bool showField = picture && picture->showField;
+  if (showField && (!animate || prepared.keyFrames))
     throw std::invalid_argument("showing the force field needs an animated, rendered physics scene");
   if (animate && prepared.keyFrames)
     mPlayer.emplace(context, prepared, scene, mFormation, mHeadDistance);
   else if (animate)
     mSimulation.emplace(context, prepared, scene, mFormation, *prepared.distance, mHeadDistance);
-  if (pictureSize)
-    mRenderer.emplace(context, prepared.head->mesh(), prepared.layout, mFormation.buffers(), pictureSize->x,
-                      pictureSize->y, samples);
+  if (picture)
+    mRenderer.emplace(context, prepared.head->mesh(), prepared.layout, mFormation.buffers(), picture->size.x,
+                      picture->size.y, picture->samples, picture->keepBackground);
   if (showField)
     mFieldArrows.emplace(context, *mRenderer, mSimulation->field().buffers(),
                          FieldArrowRenderer::maxStrength(prepared.forceSegments));
@@ -50,6 +50,15 @@ void OfflineFrame::record(VkCommandBuffer cmd, const std::function<void(VkComman
       mRenderer->record(cmd, camera, style);
     mTimer.mark(cmd, "render");
   }
+}
+
+void OfflineFrame::recordLiveOver(VkCommandBuffer cmd, const ExtraPasses& extra) {
+  if (!mRenderer) throw std::logic_error("OfflineFrame has no renderer");
+  mTimer.begin(cmd);
+  if (extra) extra(cmd, &mTimer);
+  engine::computeToVertex(cmd);
+  mRenderer->recordLiveOver(cmd);
+  mTimer.mark(cmd, "render");
 }
 
 std::function<void(VkCommandBuffer)> OfflineFrame::animationPasses(std::uint32_t frame) {

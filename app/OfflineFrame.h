@@ -21,16 +21,25 @@
 
 namespace hs::app {
 
+// The picture an OfflineFrame draws.
+struct PictureOptions {
+  glm::uvec2 size{0};
+  VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_8_BIT; // per pixel
+  // The simulation's GSFS field drawn as arrows over every frame (FieldArrowRenderer); needs
+  // `animate` and a scene without key frames.
+  bool showField = false;
+  // Each picture kept as the background recordLiveOver() draws the live hair on (the window).
+  bool keepBackground = false;
+};
+
 class OfflineFrame {
 public:
-  // Without a size, no renderer is created (export needs only the strands). With `animate`, a
+  // Without a picture, no renderer is created (export needs only the strands). With `animate`, a
   // scene with key frames gets a KeyFramePlayer (key frames, or the hybrid with physics), any
-  // other a Simulation built from the scene's physics settings and force strokes. With `showField`
-  // (needs both a size and `animate`, else std::invalid_argument), the simulation's GSFS field is
-  // drawn as arrows over every frame (FieldArrowRenderer). `samples`: the renderer's per pixel.
+  // other a Simulation built from the scene's physics settings and force strokes. Throws
+  // std::invalid_argument for `showField` without animated physics.
   OfflineFrame(const engine::Context& context, const compute::PreparedScene& prepared, const compute::Scene& scene,
-               std::optional<glm::uvec2> pictureSize, bool animate, bool showField = false,
-               VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_8_BIT);
+               std::optional<PictureOptions> picture, bool animate);
 
   // More compute passes of the same frame, recorded after the hair's and before the render (the
   // wisp growing under the pen); they may mark one timestamp of their own.
@@ -57,6 +66,9 @@ public:
                     const ExtraPasses& extra = {});
   void recordAnimationFrame(VkCommandBuffer cmd, std::uint32_t frame, const compute::Camera& camera,
                             const RenderStyle& style, const ExtraPasses& extra = {});
+  // The extra passes and the live hair drawn over the last picture kept (keepBackground; the
+  // hairstyle and the camera as they were): the picture of a stroke being drawn.
+  void recordLiveOver(VkCommandBuffer cmd, const ExtraPasses& extra);
   std::vector<engine::PassTime> passTimes() const { return mTimer.passTimes(); }
 
   // How far render points are pushed out of the head (the same for any hair drawn with the scene).

@@ -1,5 +1,7 @@
 #include "Image.h"
 
+#include <stdexcept>
+
 #include "Buffer.h"
 #include "Context.h"
 #include "VulkanCheck.h"
@@ -43,6 +45,11 @@ Image::Image(const Context& context, std::uint32_t width, std::uint32_t height, 
   }
   HS_VK(vkBindImageMemory(context.device(), mImage, mMemory, 0));
 
+  // An image only copied to and from (a kept picture) has no view.
+  constexpr VkImageUsageFlags kViewed = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
+                                        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
+                                        VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_INPUT_ATTACHMENT_BIT;
+  if (!(usage & kViewed)) return;
   VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
   view.image = mImage;
   view.viewType = VK_IMAGE_VIEW_TYPE_2D;
@@ -77,29 +84,57 @@ void transitionImage(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspe
   vkCmdPipelineBarrier2(cmd, &dep);
 }
 
+namespace {
+constexpr VkImageUsageFlags kCopies = VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+constexpr VkPipelineStageFlags2 kColorStage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+constexpr VkAccessFlags2 kColorAccess = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT;
+constexpr VkPipelineStageFlags2 kDepthStages =
+    VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+constexpr VkAccessFlags2 kDepthAccess =
+    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT;
+// Whatever read the images last before they are written again: the render itself, a window's blit,
+// a readback or a kept background's copy.
+constexpr VkPipelineStageFlags2 kLastReads =
+    VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_BLIT_BIT;
+
+// Copies the whole of `from` (TRANSFER_SRC) into `to` (TRANSFER_DST); same size, format and samples.
+void copyWhole(VkCommandBuffer cmd, VkImage from, VkImage to, VkImageAspectFlags aspect, std::uint32_t w,
+               std::uint32_t h) {
+  VkImageCopy region{};
+  region.srcSubresource = {aspect, 0, 0, 1};
+  region.dstSubresource = {aspect, 0, 0, 1};
+  region.extent = {w, h, 1};
+  vkCmdCopyImage(cmd, from, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, to, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+}
+} // namespace
+
 OffscreenTarget::OffscreenTarget(const Context& context, std::uint32_t width, std::uint32_t height,
-                                 VkSampleCountFlagBits samples)
+                                 VkSampleCountFlagBits samples, bool keepable)
     : mContext(context), mWidth(width), mHeight(height), mSamples(supportedSamples(context, samples)),
       mColor(context, width, height, kColorFormat,
-             VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, mSamples,
-             VK_IMAGE_ASPECT_COLOR_BIT, "colour"),
-      mDepth(context, width, height, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, mSamples,
+             VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | (keepable ? kCopies : 0),
+             mSamples, VK_IMAGE_ASPECT_COLOR_BIT, "colour"),
+      mDepth(context, width, height, kDepthFormat,
+             VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | (keepable ? kCopies : 0), mSamples,
              VK_IMAGE_ASPECT_DEPTH_BIT, "depth"),
       mResolve(context, width, height, kColorFormat,
                VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_SAMPLE_COUNT_1_BIT,
-               VK_IMAGE_ASPECT_COLOR_BIT, "resolved colour") {}
+               VK_IMAGE_ASPECT_COLOR_BIT, "resolved colour") {
+  if (keepable) {
+    mKeptColor.emplace(context, width, height, kColorFormat, kCopies, mSamples, VK_IMAGE_ASPECT_COLOR_BIT,
+                       "kept colour");
+    mKeptDepth.emplace(context, width, height, kDepthFormat, kCopies, mSamples, VK_IMAGE_ASPECT_DEPTH_BIT,
+                       "kept depth");
+  }
+}
 
 void OffscreenTarget::beginRendering(VkCommandBuffer cmd, const float clearColor[4]) const {
-  const auto colorStage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
-  const auto colorAccess = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT;
   transitionImage(cmd, mColor.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                  VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, colorStage, 0, colorStage, colorAccess);
+                  VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorStage | kLastReads, 0, kColorStage, kColorAccess);
   transitionImage(cmd, mResolve.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                  VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, colorStage, 0, colorStage, colorAccess);
-  const auto depthStages = VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+                  VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorStage | kLastReads, 0, kColorStage, kColorAccess);
   transitionImage(cmd, mDepth.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                  VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, depthStages, 0, depthStages,
-                  VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
+                  VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, kDepthStages | kLastReads, 0, kDepthStages, kDepthAccess);
 
   VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   color.imageView = mColor.view();
@@ -111,15 +146,20 @@ void OffscreenTarget::beginRendering(VkCommandBuffer cmd, const float clearColor
     color.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
     color.resolveImageView = mResolve.view();
     color.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    color.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    // The samples are kept only when they may become a background.
+    color.storeOp = keepable() ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE;
   }
   VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   depth.imageView = mDepth.view();
   depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
   depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  depth.storeOp = keepable() ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE;
   depth.clearValue.depthStencil = {1.0f, 0};
+  beginRenderingWith(cmd, color, depth);
+}
 
+void OffscreenTarget::beginRenderingWith(VkCommandBuffer cmd, const VkRenderingAttachmentInfo& color,
+                                         const VkRenderingAttachmentInfo& depth) const {
   VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
   info.renderArea = {{0, 0}, {mWidth, mHeight}};
   info.layerCount = 1;
@@ -135,6 +175,73 @@ void OffscreenTarget::beginRendering(VkCommandBuffer cmd, const float clearColor
 }
 
 void OffscreenTarget::endRendering(VkCommandBuffer cmd) const { vkCmdEndRendering(cmd); }
+
+void OffscreenTarget::keepBackground(VkCommandBuffer cmd) {
+  if (!keepable()) throw std::logic_error("keepBackground: the target was not made keepable");
+  transitionImage(cmd, mColor.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                  VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, kColorStage, kColorAccess, VK_PIPELINE_STAGE_2_COPY_BIT,
+                  VK_ACCESS_2_TRANSFER_READ_BIT);
+  transitionImage(cmd, mDepth.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                  VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, kDepthStages, kDepthAccess, VK_PIPELINE_STAGE_2_COPY_BIT,
+                  VK_ACCESS_2_TRANSFER_READ_BIT);
+  for (const Image* kept : {&*mKeptColor, &*mKeptDepth})
+    transitionImage(cmd, kept->handle(),
+                    kept == &*mKeptColor ? VK_IMAGE_ASPECT_COLOR_BIT : VK_IMAGE_ASPECT_DEPTH_BIT,
+                    VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, 0,
+                    VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+  copyWhole(cmd, mColor.handle(), mKeptColor->handle(), VK_IMAGE_ASPECT_COLOR_BIT, mWidth, mHeight);
+  copyWhole(cmd, mDepth.handle(), mKeptDepth->handle(), VK_IMAGE_ASPECT_DEPTH_BIT, mWidth, mHeight);
+  for (const Image* kept : {&*mKeptColor, &*mKeptDepth})
+    transitionImage(cmd, kept->handle(),
+                    kept == &*mKeptColor ? VK_IMAGE_ASPECT_COLOR_BIT : VK_IMAGE_ASPECT_DEPTH_BIT,
+                    VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                    VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                    VK_ACCESS_2_TRANSFER_READ_BIT);
+  // Back to where endRendering() left it (single-sampled, mColor is the picture).
+  transitionImage(cmd, mColor.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                  VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
+                  VK_ACCESS_2_TRANSFER_READ_BIT, kColorStage, kColorAccess);
+  mHasBackground = true;
+}
+
+void OffscreenTarget::beginRenderingOver(VkCommandBuffer cmd) const {
+  if (!mHasBackground) throw std::logic_error("beginRenderingOver: no background was kept");
+  transitionImage(cmd, mColor.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                  VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, kColorStage | kLastReads, 0,
+                  VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+  transitionImage(cmd, mDepth.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                  VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, kDepthStages | kLastReads, 0, VK_PIPELINE_STAGE_2_COPY_BIT,
+                  VK_ACCESS_2_TRANSFER_WRITE_BIT);
+  copyWhole(cmd, mKeptColor->handle(), mColor.handle(), VK_IMAGE_ASPECT_COLOR_BIT, mWidth, mHeight);
+  copyWhole(cmd, mKeptDepth->handle(), mDepth.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, mWidth, mHeight);
+  transitionImage(cmd, mColor.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                  VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
+                  VK_ACCESS_2_TRANSFER_WRITE_BIT, kColorStage, kColorAccess);
+  transitionImage(cmd, mDepth.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                  VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
+                  VK_ACCESS_2_TRANSFER_WRITE_BIT, kDepthStages, kDepthAccess);
+  if (mSamples != VK_SAMPLE_COUNT_1_BIT)
+    transitionImage(cmd, mResolve.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                    VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorStage | kLastReads, 0, kColorStage,
+                    kColorAccess);
+
+  VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  color.imageView = mColor.view();
+  color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  color.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+  color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  if (mSamples != VK_SAMPLE_COUNT_1_BIT) {
+    color.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
+    color.resolveImageView = mResolve.view();
+    color.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  }
+  VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  depth.imageView = mDepth.view();
+  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  depth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+  depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  beginRenderingWith(cmd, color, depth);
+}
 
 std::vector<std::uint8_t> OffscreenTarget::readPixels() const {
   const VkDeviceSize bytes = VkDeviceSize{mWidth} * mHeight * 4;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,7 +22,7 @@ public:
   Image& operator=(const Image&) = delete;
 
   VkImage handle() const { return mImage; }
-  VkImageView view() const { return mView; }
+  VkImageView view() const { return mView; } // VK_NULL_HANDLE for an image that is only copied
   VkFormat format() const { return mFormat; }
 
 private:
@@ -42,8 +43,10 @@ public:
   static constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_UNORM;
   static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 
-  // `samples` is clamped to what the device supports for colour and depth.
-  OffscreenTarget(const Context& context, std::uint32_t width, std::uint32_t height, VkSampleCountFlagBits samples);
+  // `samples` is clamped to what the device supports for colour and depth. With `keepable`, a
+  // picture can be kept as the background of later pictures (keepBackground()).
+  OffscreenTarget(const Context& context, std::uint32_t width, std::uint32_t height, VkSampleCountFlagBits samples,
+                  bool keepable = false);
 
   std::uint32_t width() const { return mWidth; }
   std::uint32_t height() const { return mHeight; }
@@ -52,6 +55,15 @@ public:
   // Transitions the images and begins dynamic rendering with a clear; endRendering() resolves.
   void beginRendering(VkCommandBuffer cmd, const float clearColor[4]) const;
   void endRendering(VkCommandBuffer cmd) const;
+
+  // A keepable target can draw more over a picture without drawing it all again (the wisp growing
+  // under the pen over the hair at rest). keepBackground(), recorded after endRendering(), copies
+  // the picture's samples and depth aside; beginRenderingOver() copies them back and begins
+  // rendering on them, so what is drawn next is depth-tested against the kept picture.
+  bool keepable() const { return mKeptColor.has_value(); }
+  void keepBackground(VkCommandBuffer cmd);
+  bool hasBackground() const { return mHasBackground; }
+  void beginRenderingOver(VkCommandBuffer cmd) const;
   // The single-sample image holding the finished picture, in COLOR_ATTACHMENT_OPTIMAL after
   // endRendering() (usable as a transfer source: a window blits it to its swapchain image).
   VkImage pictureImage() const { return mSamples == VK_SAMPLE_COUNT_1_BIT ? mColor.handle() : mResolve.handle(); }
@@ -60,6 +72,9 @@ public:
   std::vector<std::uint8_t> readPixels() const;
 
 private:
+  void beginRenderingWith(VkCommandBuffer cmd, const VkRenderingAttachmentInfo& color,
+                          const VkRenderingAttachmentInfo& depth) const;
+
   const Context& mContext;
   std::uint32_t mWidth;
   std::uint32_t mHeight;
@@ -67,6 +82,9 @@ private:
   Image mColor;
   Image mDepth;
   Image mResolve;
+  std::optional<Image> mKeptColor; // with `keepable`: the kept picture's samples and depth
+  std::optional<Image> mKeptDepth;
+  bool mHasBackground = false;
 };
 
 } // namespace hs::engine

@@ -58,5 +58,56 @@ TEST_F(HairRendererTest, HairAppearsWhereTheStrandsProject) {
   EXPECT_NEAR(corner.b, style.background.b, 0.02f);
 }
 
+// The window draws a stroke being drawn over the kept picture of the hairstyle instead of drawing
+// everything again: that picture must be the one a single pass over the hairstyle and the live
+// hair gives, for the first live hair and for the next one drawn over the same background.
+TEST_F(HairRendererTest, LiveHairOverTheKeptPictureIsTheWholePicture) {
+  const auto head = compute::makeProceduralHead();
+  const auto patch = compute::ScalpPatch::fit(*head);
+  const TestHair hair = makeTestHair(patch, {60, 60, 60}, {12, 12, 12}, 7u, true);
+  const TestHair liveA = makeTestHair(patch, {40}, {9}, 11u, true);
+  const TestHair liveB = makeTestHair(patch, {40}, {14}, 12u, true);
+  compute::WispFormation formation(context(), hair.layout, patch);
+  compute::WispFormation formA(context(), liveA.layout, patch);
+  compute::WispFormation formB(context(), liveB.layout, patch);
+  context().submitAndWait([&](VkCommandBuffer cmd) {
+    formation.record(cmd, nullptr);
+    formA.record(cmd, nullptr);
+    formB.record(cmd, nullptr);
+    engine::computeToVertex(cmd);
+  });
+  const std::uint32_t width = 240, height = 180;
+  const compute::Camera camera = compute::orbitCamera(head->skull().center, 0.6f, 20.0f, 25.0f,
+                                                      static_cast<int>(width), static_cast<int>(height));
+  const app::RenderStyle style;
+  for (const VkSampleCountFlagBits samples : {VK_SAMPLE_COUNT_1_BIT, VK_SAMPLE_COUNT_4_BIT}) {
+    SCOPED_TRACE(samples);
+    app::HairRenderer whole(context(), head->mesh(), hair.layout, formation.buffers(), width, height, samples);
+    app::HairRenderer kept(context(), head->mesh(), hair.layout, formation.buffers(), width, height, samples, true);
+    auto wholePicture = [&](const TestHair& live, const compute::WispFormation& form) {
+      whole.setLiveHair(&form.buffers(), &live.layout);
+      context().submitAndWait([&](VkCommandBuffer cmd) { whole.record(cmd, camera, style); });
+      return whole.readPixels();
+    };
+    EXPECT_FALSE(kept.hasBackground());
+    kept.setLiveHair(&formA.buffers(), &liveA.layout);
+    context().submitAndWait([&](VkCommandBuffer cmd) { kept.record(cmd, camera, style); });
+    ASSERT_TRUE(kept.hasBackground());
+    const auto pictureA = kept.readPixels();
+    EXPECT_EQ(pictureA, wholePicture(liveA, formA));
+    kept.setLiveHair(&formB.buffers(), &liveB.layout);
+    context().submitAndWait([&](VkCommandBuffer cmd) { kept.recordLiveOver(cmd); });
+    const auto pictureB = kept.readPixels();
+    EXPECT_EQ(pictureB, wholePicture(liveB, formB));
+    EXPECT_NE(pictureA, pictureB) << "the two live wisps must differ on screen";
+    // No live hair: the kept picture alone, the hairstyle without any live wisp.
+    kept.setLiveHair(nullptr, nullptr);
+    context().submitAndWait([&](VkCommandBuffer cmd) { kept.recordLiveOver(cmd); });
+    whole.setLiveHair(nullptr, nullptr);
+    context().submitAndWait([&](VkCommandBuffer cmd) { whole.record(cmd, camera, style); });
+    EXPECT_EQ(kept.readPixels(), whole.readPixels());
+  }
+}
+
 } // namespace
 } // namespace hs::test
