@@ -385,6 +385,7 @@ private:
       force.strength = kForceStrength;
       force.startTime = static_cast<float>(mPhysicsFrame) / mDocument.scene().physics.frameRate;
       force.duration = kForceDuration;
+      force.depth = compute::ForceStrokeDesc::Depth::Through; // it blows the hair it was drawn over
       mDocument.addForceStroke(std::move(force));
       return;
     }
@@ -457,6 +458,15 @@ private:
     mSkeletonsRevision = mDocument.revision();
     mSkeletons.clear();
     const compute::Scene& scene = mDocument.scene();
+    // Without key frames the prepared scene has captured them all already, one for one.
+    if (!scene.keyFrames.enabled() && mPrepared && mBuiltRevision == mDocument.revision() &&
+        mPrepared->wisps.size() == scene.wisps.size()) {
+      for (const compute::CapturedWisp& c : mPrepared->wisps) {
+        std::vector<glm::vec3>& points = mSkeletons.emplace_back();
+        for (const compute::CapturedPoint& p : c.points) points.push_back(p.position);
+      }
+      return mSkeletons;
+    }
     for (const compute::WispDesc& w : mDocument.editedWisps()) {
       std::vector<glm::vec3>& points = mSkeletons.emplace_back();
       try {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <utility>
 #include <sstream>
@@ -248,20 +249,51 @@ std::vector<gpu::ForceSegmentGpu> liftForceStroke(const ForceStrokeDesc& stroke,
   const Camera& camera = stroke.stroke.camera;
   const glm::vec3 center = head.skull().center;
   const glm::vec3 normal = camera.forward();
-  std::vector<glm::vec3> points;
-  points.reserve(samples.size());
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    const Ray ray = camera.rayThroughPixel(samples[i].screen);
-    const float denominator = glm::dot(ray.direction, normal);
-    const float t = glm::dot(center - ray.origin, normal) / denominator;
-    const glm::vec3 p = ray.origin + t * ray.direction;
-    if (!(denominator > 0.0f) || !(t > 0.0f) || !finite(p))
-      throw std::invalid_argument("force stroke: sample " + std::to_string(i) +
-                                  " cannot be lifted: the head centre " + describe(center) +
-                                  " is not in front of the stroke's camera");
-    points.push_back(p);
+  // The samples on the plane facing the camera `offset` behind the head's centre; nothing when a
+  // sample's ray does not reach it in front of the camera.
+  const auto lift = [&](float offset) -> std::optional<std::vector<glm::vec3>> {
+    const glm::vec3 onPlane = center + offset * normal;
+    std::vector<glm::vec3> points;
+    points.reserve(samples.size());
+    for (const StrokeSample& sample : samples) {
+      const Ray ray = camera.rayThroughPixel(sample.screen);
+      const float denominator = glm::dot(ray.direction, normal);
+      const float t = glm::dot(onPlane - ray.origin, normal) / denominator;
+      const glm::vec3 p = ray.origin + t * ray.direction;
+      if (!(denominator > 0.0f) || !(t > 0.0f) || !finite(p)) return std::nullopt;
+      points.push_back(p);
+    }
+    return points;
+  };
+  const auto atCentre = lift(0.0f);
+  if (!atCentre)
+    throw std::invalid_argument("force stroke: its samples cannot be lifted: the head centre " + describe(center) +
+                                " is not in front of the stroke's camera");
+  if (stroke.depth == ForceStrokeDesc::Depth::Plane)
+    return splitAtCellWalls(*atCentre, grid, stroke.strength, stroke.startTime, stroke.duration);
+
+  // Through: the same lift on planes one cell apart across the whole grid box in depth, so every
+  // cell the stroke covers on screen gets it.
+  const glm::vec3 size(grid.cellSize);
+  const float step = std::min({size.x, size.y, size.z});
+  const glm::vec3 low(grid.origin);
+  const glm::vec3 high = low + size * glm::vec3(static_cast<float>(grid.cellsX), static_cast<float>(grid.cellsY),
+                                                static_cast<float>(grid.cellsZ));
+  float nearest = std::numeric_limits<float>::infinity(), farthest = -nearest;
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::vec3 p((corner & 1) ? high.x : low.x, (corner & 2) ? high.y : low.y, (corner & 4) ? high.z : low.z);
+    const float depth = glm::dot(p - center, normal);
+    nearest = std::min(nearest, depth);
+    farthest = std::max(farthest, depth);
   }
-  return splitAtCellWalls(points, grid, stroke.strength, stroke.startTime, stroke.duration);
+  std::vector<gpu::ForceSegmentGpu> segments;
+  for (int k = static_cast<int>(std::ceil(nearest / step)); k <= static_cast<int>(std::floor(farthest / step)); ++k) {
+    const auto points = lift(static_cast<float>(k) * step);
+    if (!points) continue; // that plane is behind the camera
+    const auto more = splitAtCellWalls(*points, grid, stroke.strength, stroke.startTime, stroke.duration);
+    segments.insert(segments.end(), more.begin(), more.end());
+  }
+  return segments;
 }
 
 std::vector<gpu::ForceSegmentGpu> liftForceStrokes(std::span<const ForceStrokeDesc> strokes, const Head& head,

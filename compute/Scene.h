@@ -92,10 +92,16 @@ struct PhysicsDesc {
 // A global simulation force stroke (GSFS, §4.1.2, Fig. 7): drawn on the screen in physics mode, it
 // becomes a force field along its path.
 struct ForceStrokeDesc {
+  // Where the stroke acts in depth: on the plane through the head's centre facing its camera (the
+  // paper's reading), or all the way through the grid under the stroke as seen from its camera
+  // (every hair the stroke was drawn over, in front of the head or behind it).
+  enum class Depth { Plane, Through };
+
   Stroke stroke;              // screen samples and the camera they were drawn with
   float strength = 40.0f;     // acceleration in scene units / s^2
   float startTime = 0.0f;     // seconds on the timeline
   float duration = 1.0f;      // a gust fades out linearly over this time; <= 0: a steady wind
+  Depth depth = Depth::Plane;
 };
 
 // Key-frame animation (§4.2). Key 0 is the scene's `wisps`; every later key is either a whole new

@@ -589,12 +589,20 @@ public:
   }
 
   ForceStrokeDesc forceStroke(const Json& v, const std::string& path) const {
-    const Fields f = object(v, path, {"stroke", "strength", "startTime", "duration"});
+    const Fields f = object(v, path, {"stroke", "strength", "startTime", "duration", "depth"});
     ForceStrokeDesc d;
     d.stroke = stroke(required(f, "stroke", "a stroke (an object with camera and samples)"), f.pathOf("stroke"));
     read(f, "strength", d.strength, anyFinite());
     read(f, "startTime", d.startTime, atLeast(0));
     read(f, "duration", d.duration, anyFinite());
+    if (const Json* depth = f.find("depth")) {
+      const std::string expected = "\"plane\" or \"through\"";
+      if (!depth->is_string()) fail(f.pathOf("depth"), expected, describe(*depth));
+      const auto& k = depth->get_ref<const std::string&>();
+      if (k == "plane") d.depth = ForceStrokeDesc::Depth::Plane;
+      else if (k == "through") d.depth = ForceStrokeDesc::Depth::Through;
+      else fail(f.pathOf("depth"), expected, describe(*depth));
+    }
     return d;
   }
 

@@ -86,7 +86,8 @@ Json toJson(const ForceStrokeDesc& f) {
   return Json{{"stroke", toJson(f.stroke)},
               {"strength", jsonNumber(f.strength)},
               {"startTime", jsonNumber(f.startTime)},
-              {"duration", jsonNumber(f.duration)}};
+              {"duration", jsonNumber(f.duration)},
+              {"depth", f.depth == ForceStrokeDesc::Depth::Through ? "through" : "plane"}};
 }
 
 Json toJson(const WispDesc& w) {

@@ -43,9 +43,14 @@ ev.append({"frame": f, "type": "screenshot", "path": "two.png"})
 ev.append({"frame": f + 1, "type": "key", "key": "ctrl+z"})
 ev.append({"frame": f + 3, "type": "screenshot", "path": "undone.png"})
 ev.append({"frame": f + 4, "type": "key", "key": "2"})  # physics mode: the hair animates
-ev.append({"frame": f + 8, "type": "key", "key": "1"})
-ev.append({"frame": f + 9, "type": "save", "path": "saved.json"})
-ev.append({"frame": f + 10, "type": "quit"})
+for i, x in enumerate(range(250, 450, 40)):  # a gust drawn across the hair, left to right
+    ev.append({"frame": f + 6 + i, "type": "down" if i == 0 else "up" if x + 40 >= 450 else "move", "x": x, "y": 200})
+# The gust is part of the scene: the simulation starts again from rest with it.
+ev.append({"frame": f + 13, "type": "screenshot", "path": "physics-start.png"})
+ev.append({"frame": f + 45, "type": "screenshot", "path": "physics-later.png"})
+ev.append({"frame": f + 46, "type": "key", "key": "1"})
+ev.append({"frame": f + 47, "type": "save", "path": "saved.json"})
+ev.append({"frame": f + 48, "type": "quit"})
 json.dump({"events": ev}, open("draw.json", "w"))
 ev = []
 f = stroke(ev, 2, 0, 0.5)
@@ -71,6 +76,11 @@ echo "second stroke: $inside pixels changed around it, $outside elsewhere"
 [ "${outside:-1}" -lt 200 ] && pass || fail "nothing changed away from the second stroke ($outside pixels)"
 cmp -s one.png undone.png && pass || fail "undo took the second stroke away, and only it"
 grep -q "mode: physics" draw.log && pass || fail "the session switched to physics mode"
+read -r _ a _ b <<< "$(python3 "$fixtures/png_check.py" physics-start.png physics-later.png 0 0 0 0)"
+echo "physics mode: $((a + b)) pixels changed as the hair moved"
+[ $((a + b)) -gt 50 ] && pass || fail "the hair moves in physics mode ($((a + b)) pixels changed)"
+python3 -c 'import json,sys; sys.exit(len(json.load(open("saved.json")).get("forceStrokes", [])) != 1)' &&
+  pass || fail "the gust drawn in physics mode is a force stroke of the saved scene"
 "$hairsketch" info saved.json > info.txt 2>&1 && pass || fail "the saved scene loads"
 grep -q "^wisps: 1 " info.txt && pass || fail "the saved scene has the one wisp left after undo: $(grep wisps info.txt)"
 python3 - "$fixtures/small_scene.json" saved.json <<'EOF' && pass || fail "the saved wisp is the drawn stroke"

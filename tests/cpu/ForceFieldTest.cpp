@@ -328,6 +328,29 @@ TEST(ForceField, StrokesAddUp) {
   for (std::size_t i = 0; i < f1.size(); ++i) EXPECT_FLOAT_EQ(f2[i].x, 2.0f * f1[i].x) << "cell " << i;
 }
 
+// A stroke drawn "through" acts on every cell under it as its camera saw it, at every depth of the
+// grid, not only on the plane through the head's centre: here both z layers under the stroke.
+TEST(ForceField, AStrokeThroughTheGridPushesEveryLayerUnderIt) {
+  const gpu::GridGpu grid = smallGrid();
+  ForceStrokeDesc stroke = strokeThrough({{0.05f, 0.15f, 0.05f}, {0.15f, 0.15f, 0.05f}, {0.25f, 0.15f, 0.05f}},
+                                         40.0f, 0.0f, 0.0f);
+  const auto onPlane = reference::forceField(grid, liftForceStroke(stroke, boxHead(), grid), 0.5f, 0);
+  stroke.depth = ForceStrokeDesc::Depth::Through;
+  const auto segments = liftForceStroke(stroke, boxHead(), grid);
+  const auto through = reference::forceField(grid, segments, 0.5f, 0);
+  std::set<int> layers;
+  for (const auto& seg : segments) layers.insert(static_cast<int>(0.5f * (seg.start.z + seg.end.z) / 0.1f));
+  EXPECT_EQ(layers, (std::set<int>{0, 1})) << "one lifted copy per layer of cells in depth";
+  for (int z = 0; z < 2; ++z)
+    for (int y = 0; y < 3; ++y)
+      for (int x = 0; x < 4; ++x) {
+        SCOPED_TRACE("cell (" + std::to_string(x) + "," + std::to_string(y) + "," + std::to_string(z) + ")");
+        const bool under = y == 1 && x <= 2;
+        EXPECT_NEAR(through[cellIndex(grid, {x, y, z})].x, under ? 40.0f : 0.0f, 1e-3f);
+        EXPECT_NEAR(onPlane[cellIndex(grid, {x, y, z})].x, under && z == 0 ? 40.0f : 0.0f, 1e-3f);
+      }
+}
+
 TEST(ForceField, FalloffReachesNeighbourCellsWithLessWeight) {
   const gpu::GridGpu grid = smallGrid();
   const std::vector<gpu::ForceSegmentGpu> s{segment({0.12f, 0.15f, 0.05f}, {0.18f, 0.15f, 0.05f}, 6.0f, 0, 0)};

@@ -141,6 +141,7 @@ void expectSameScene(const Scene& a, const Scene& b) {
     EXPECT_EQ(a.forceStrokes[i].strength, b.forceStrokes[i].strength);
     EXPECT_EQ(a.forceStrokes[i].startTime, b.forceStrokes[i].startTime);
     EXPECT_EQ(a.forceStrokes[i].duration, b.forceStrokes[i].duration);
+    EXPECT_EQ(a.forceStrokes[i].depth, b.forceStrokes[i].depth);
   }
 }
 
@@ -220,6 +221,7 @@ Scene sampleScene() {
     f.strength = k == 0 ? 35.5f : -12.0f;
     f.startTime = 0.25f * float(k);
     f.duration = k == 0 ? 1.5f : 0.0f;
+    f.depth = k == 0 ? ForceStrokeDesc::Depth::Plane : ForceStrokeDesc::Depth::Through;
     s.forceStrokes.push_back(f);
   }
   return s;
@@ -500,6 +502,7 @@ TEST(SceneIo, PhysicsRoundTripsAndTakesDefaults) {
   EXPECT_EQ(partial.forceStrokes[0].strength, defaults.strength);
   EXPECT_EQ(partial.forceStrokes[0].startTime, defaults.startTime);
   EXPECT_EQ(partial.forceStrokes[0].duration, defaults.duration);
+  EXPECT_EQ(partial.forceStrokes[0].depth, ForceStrokeDesc::Depth::Plane);
   expectSameCamera(partial.forceStrokes[0].stroke.camera, Camera{}, "default camera");
   EXPECT_EQ(partial.forceStrokes[0].stroke.samples[1].screen, glm::vec2(30.0f, 20.0f));
 }
@@ -566,12 +569,14 @@ TEST(SceneIo, ForceStrokesAreChecked) {
             "nothing");
   EXPECT_EQ(parseEdited([](Json& j) { j["forceStrokes"][0]["startTime"] = -1; }),
             "scene.json: forceStrokes[0].startTime: expected a finite number >= 0, got -1");
+  EXPECT_EQ(parseEdited([](Json& j) { j["forceStrokes"][0]["depth"] = "deep"; }),
+            "scene.json: forceStrokes[0].depth: expected \"plane\" or \"through\", got a string (\"deep\")");
   EXPECT_CONTAINS(parseEdited([](Json& j) { j["forceStrokes"][0]["stroke"]["samples"][2]["x"] = "left"; }),
                   "forceStrokes[0].stroke.samples[2].x: expected a finite number, got a string (\"left\")");
   EXPECT_CONTAINS(parseEdited([](Json& j) { j["forceStrokes"][1]["stroke"]["camera"]["width"] = 2; }),
                   "forceStrokes[1].stroke.camera.width: expected an integer in [16,16384], got 2");
   EXPECT_CONTAINS(parseEdited([](Json& j) { j["forceStrokes"][1]["gust"] = true; }),
-                  "forceStrokes[1]: expected only the keys {stroke, strength, startTime, duration}, got unknown "
+                  "forceStrokes[1]: expected only the keys {stroke, strength, startTime, duration, depth}, got unknown "
                   "key \"gust\"");
   EXPECT_EQ(parseEdited([](Json& j) { j["forceStrokes"] = Json::object(); }),
             "scene.json: forceStrokes: expected an array of force strokes, got an object");
