@@ -458,9 +458,10 @@ private:
     mSkeletonsRevision = mDocument.revision();
     mSkeletons.clear();
     const compute::Scene& scene = mDocument.scene();
-    // Without key frames the prepared scene has captured them all already, one for one.
-    if (!scene.keyFrames.enabled() && mPrepared && mBuiltRevision == mDocument.revision() &&
-        mPrepared->wisps.size() == scene.wisps.size()) {
+    // The prepared scene has captured them all already, one for one, unless it is a key-frame
+    // timeline (its wisps are tracks).
+    if (mPrepared && !mPrepared->keyFrames && mBuiltRevision == mDocument.revision() &&
+        mPrepared->wisps.size() == mDocument.editedWisps().size()) {
       for (const compute::CapturedWisp& c : mPrepared->wisps) {
         std::vector<glm::vec3>& points = mSkeletons.emplace_back();
         for (const compute::CapturedPoint& p : c.points) points.push_back(p.position);
@@ -555,11 +556,16 @@ private:
     mBuiltRevision = mDocument.revision();
     mFrameSize = {e.width, e.height};
     mPhysicsFrame = 0;
-    const compute::Scene& scene = mDocument.scene();
-    mPrepared = std::make_unique<compute::PreparedScene>(compute::prepareScene(scene, "scene"));
+    // Sketch mode shows the hairstyle strokes edit: with key frames, the last key at rest.
+    mViewScene = mDocument.scene();
+    if (mMode == Mode::Sketch && mViewScene.keyFrames.enabled()) {
+      mViewScene.wisps = mDocument.editedWisps();
+      mViewScene.keyFrames = {};
+    }
+    mPrepared = std::make_unique<compute::PreparedScene>(compute::prepareScene(mViewScene, "scene"));
     const bool animate = mMode == Mode::Physics || (mMode == Mode::KeyFrames && mPrepared->keyFrames);
     // At rest the picture of the hairstyle is kept, and a stroke being drawn is drawn over it.
-    mFrame3d = std::make_unique<OfflineFrame>(mContext, *mPrepared, scene,
+    mFrame3d = std::make_unique<OfflineFrame>(mContext, *mPrepared, mViewScene,
                                               PictureOptions{mFrameSize, mSamples, false, !animate}, animate);
   }
 
@@ -666,6 +672,8 @@ private:
         mSelected = std::clamp(mSelected, 0, static_cast<int>(wisps.size()) - 1);
         const auto index = static_cast<std::size_t>(mSelected);
         ImGui::TextDisabled("Ctrl+click a wisp to select it");
+        if (const std::size_t keys = scene.keyFrames.keys.size())
+          ImGui::TextDisabled("strokes edit key %zu (key frames: the last key)", keys);
         // The selected wisp's skeleton, over the picture (in sketch mode, where it is at rest).
         if (mMode == Mode::Sketch && index < skeletons().size()) {
           const compute::Camera view = camera();
@@ -768,6 +776,7 @@ private:
   std::unique_ptr<compute::Head> mHead; // what strokes are captured on before they become wisps
   compute::ScalpPatch mPatch;
   Panels mPanels;
+  compute::Scene mViewScene; // what mPrepared was made from: the document's scene, or in sketch mode its edited key
   std::unique_ptr<compute::PreparedScene> mPrepared;
   std::unique_ptr<OfflineFrame> mFrame3d;
   std::vector<engine::PassTime> mTimes;

@@ -120,9 +120,18 @@ ev.append({"frame": f + 1, "type": "pick", "x": 20, "y": 340})
 ev.append({"frame": f + 2, "type": "pick", "x": s[2][0] + 2, "y": s[2][1]})
 ev.append({"frame": f + 3, "type": "key", "key": "delete"})
 ev.append({"frame": f + 5, "type": "save", "path": "picked.json"})
-ev.append({"frame": f + 6, "type": "resize", "width": 800, "height": 450})
-ev.append({"frame": f + 10, "type": "screenshot", "path": "resized.png"})
-ev.append({"frame": f + 11, "type": "quit"})
+# A key frame: the window shows the key strokes edit, with the stroke drawn on it.
+ev.append({"frame": f + 6, "type": "key", "key": "k"})
+ev.append({"frame": f + 8, "type": "screenshot", "path": "key1-before.png"})
+f += 9
+for i, (x, y) in enumerate(s):
+    kind = "down" if i == 0 else "up" if i == len(s) - 1 else "move"
+    ev.append({"frame": f, "type": kind, "x": x, "y": y, "pressure": 0.5})
+    f += 1
+ev.append({"frame": f + 2, "type": "screenshot", "path": "key1-after.png"})
+ev.append({"frame": f + 3, "type": "resize", "width": 800, "height": 450})
+ev.append({"frame": f + 7, "type": "screenshot", "path": "resized.png"})
+ev.append({"frame": f + 8, "type": "quit"})
 json.dump({"events": ev}, open("grow.json", "w"))
 EOF
 if "$hairsketch" --validation sketch "$fixtures/sketch_scene.json" --size 640x360 --script grow.json \
@@ -147,6 +156,9 @@ wisps = json.load(open(sys.argv[1]))["wisps"]
 assert len(wisps) == 1, len(wisps)
 assert abs(wisps[0]["stroke"]["samples"][0]["x"] - (342.5 - 45)) < 1e-3, wisps[0]["stroke"]["samples"][0]
 EOF
+read -r _ a _ b <<< "$(python3 "$fixtures/png_check.py" key1-before.png key1-after.png 317 109 435 249)"
+echo "a stroke on key 1: $a pixels changed around it, $b elsewhere"
+[ "${a:-0}" -gt 300 ] && [ "${b:-1}" -lt 200 ] && pass || fail "sketch mode shows the key frame strokes edit"
 python3 - resized.png "$fixtures" <<'EOF' && pass || fail "the picture follows the resized window"
 import sys
 sys.path.insert(0, sys.argv[2])
