@@ -193,40 +193,12 @@ private:
   }
 
   void openTablet() {
-    const std::string& t = mOptions.tablet;
-    if (t == "none") return;
     const auto log = [](const std::string& message) { std::cout << "tablet: " << message << "\n"; };
-    input::TabletOptions options;
-    options.log = log;
-    std::unique_ptr<input::TabletDevice> device;
-    try {
-      if (t.rfind("replay:", 0) == 0) {
-        device = std::make_unique<input::ReplayTablet>(input::readRecording(t.substr(7)), t.substr(7));
-      } else if (t == "usb") {
-        device = input::openUsbTablet(options);
-      } else if (t.rfind("hidraw:", 0) == 0) {
-        device = input::openHidrawTablet(t.substr(7), options);
-      } else if (t == "hidraw" || t == "auto") {
-        device = input::openFirstHidrawTablet(options);
-      } else {
-        throw std::invalid_argument("--tablet: expected auto, hidraw, hidraw:PATH, usb, replay:FILE or none, got \"" +
-                                    t + "\"");
-      }
-      if (!device) {
-        if (t != "auto") throw std::runtime_error("--tablet " + t + ": no tablet found");
-        return; // the mouse it is
-      }
-      auto tablet = std::make_unique<input::TabletInput>(std::move(device), log);
-      if (mOptions.recordTablet) tablet->startRecording();
-      mTablet = std::make_unique<input::TabletThread>(std::move(tablet));
-    } catch (const std::invalid_argument&) {
-      throw;
-    } catch (const std::exception& e) {
-      if (t != "auto") throw;
-      std::cout << "tablet: none usable (" << e.what() << "); the mouse draws\n";
-      return;
-    }
-    std::cout << "tablet: " << mTablet->name() << "\n";
+    std::unique_ptr<input::TabletInput> tablet = input::openTabletInput(mOptions.tablet, log);
+    if (!tablet) return; // the mouse it is
+    if (mOptions.recordTablet) tablet->startRecording();
+    std::cout << "tablet: " << tablet->device().name() << "\n";
+    mTablet = std::make_unique<input::TabletThread>(std::move(tablet));
   }
 
   // The pen's reports since the last frame (read on the tablet's thread) become the same events as

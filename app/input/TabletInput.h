@@ -43,4 +43,12 @@ private:
   bool mConnected = true;
 };
 
+// The pen input a window's --tablet names: "auto" (the first hidraw tablet with a pen, or nothing
+// when there is none or it cannot be used: the mouse draws, and `log` says why), "hidraw",
+// "hidraw:/dev/hidrawN", "usb" (libusb), "replay:FILE.hsrec" (a recording), or "none" (nothing).
+// Throws std::invalid_argument for another name; for a named source that cannot be opened, the
+// source's error (TabletError, RecordingError, HidDescriptorError) or TabletError when it has no
+// tablet.
+std::unique_ptr<TabletInput> openTabletInput(const std::string& spec, const WarningSink& log);
+
 } // namespace hs::app::input

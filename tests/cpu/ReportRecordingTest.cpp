@@ -144,6 +144,29 @@ TEST(TabletThread, StopsWhileTheDeviceIsQuiet) {
   EXPECT_FALSE(thread.stop()) << "the input was given back once";
 }
 
+// The window's --tablet: a recording replays, "none" and an "auto" with no tablet give the mouse
+// (saying why), a bad name or a named source that cannot be opened is an error naming it.
+TEST(TabletInput, OpensWhatTheTabletOptionNames) {
+  const auto path = tempPath("open.hsrec");
+  writeRecording(path, wacomSession());
+  std::vector<std::string> said;
+  const WarningSink log = [&](const std::string& m) { said.push_back(m); };
+  const auto replay = openTabletInput("replay:" + path.string(), log);
+  ASSERT_TRUE(replay);
+  EXPECT_EQ(replay->device().name(), path.string());
+  EXPECT_FALSE(openTabletInput("none", log));
+  EXPECT_THROW(openTabletInput("wacom", log), std::invalid_argument);
+  EXPECT_THROW(openTabletInput("replay:" + (path.parent_path() / "missing.hsrec").string(), log), RecordingError);
+  EXPECT_THROW(openTabletInput("hidraw:/nonexistent/hidraw9", log), TabletError);
+  if (!std::filesystem::exists("/dev/hidraw0")) {
+    said.clear();
+    EXPECT_FALSE(openTabletInput("auto", log)) << "no hidraw node here: the mouse draws";
+    ASSERT_FALSE(said.empty());
+    EXPECT_NE(said.back().find("the mouse draws"), std::string::npos) << said.back();
+  }
+  std::filesystem::remove(path);
+}
+
 TEST(ReportRecording, TruncatedFileNamesOffset) {
   const std::vector<uint8_t> bytes = encodeRecording(wacomSession());
   const std::size_t headerAndDescriptor = 20 + kWacomPen.size();
