@@ -29,6 +29,7 @@
 #include "PngFile.h"
 #include "PreparedScene.h"
 #include "InputScript.h"
+#include "OrbitView.h"
 #include "SceneDocument.h"
 #include "TabletInput.h"
 #include "TabletThread.h"
@@ -88,12 +89,7 @@ public:
       std::cout << "unsaved work from an earlier session is in " << mDocument.recoveryPath().string()
                 << ": press R (or start with --recover) to open it\n";
     }
-    const compute::Camera& c = mDocument.scene().render.camera;
-    mTarget = c.target;
-    mDistance = glm::length(c.eye - c.target);
-    const glm::vec3 d = (c.eye - c.target) / mDistance;
-    mElevation = glm::degrees(std::asin(std::clamp(d.y, -1.0f, 1.0f)));
-    mAzimuth = glm::degrees(std::atan2(d.x, d.z));
+    mView = OrbitView::lookingAs(mDocument.scene().render.camera);
     if (options.script) mScript = loadScript(*options.script);
     const bool cpu = mContext.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
     mSamples = static_cast<VkSampleCountFlagBits>(options.samples ? options.samples : cpu ? 1u : 8u);
@@ -188,8 +184,7 @@ private:
 
   compute::Camera camera() const {
     const VkExtent2D e = mPresenter.extent();
-    return compute::orbitCamera(mTarget, mDistance, mAzimuth, mElevation, static_cast<int>(e.width),
-                                static_cast<int>(e.height), mDocument.scene().render.camera.fovYDegrees);
+    return mView.camera(static_cast<int>(e.width), static_cast<int>(e.height));
   }
 
   void openTablet() {
@@ -306,8 +301,7 @@ private:
       break;
     case K::Move:
       if (mOrbiting) {
-        mAzimuth -= 0.3f * (e.position.x - mOrbitFrom.x);
-        mElevation = std::clamp(mElevation + 0.3f * (e.position.y - mOrbitFrom.y), -80.0f, 80.0f);
+        mView.drag(e.position - mOrbitFrom);
         mOrbitFrom = e.position;
       } else if (mStroke) {
         addSample(e);
@@ -325,7 +319,7 @@ private:
       mOrbitFrom = e.position;
       break;
     case K::OrbitUp: mOrbiting = false; break;
-    case K::Zoom: mDistance = std::clamp(mDistance * std::pow(0.9f, e.amount), 0.2f, 5.0f); break;
+    case K::Zoom: mView.zoom(e.amount); break;
     case K::Key: key(e.text); break;
     case K::Resize: glfwSetWindowSize(mWindow, e.size.x, e.size.y); break;
     case K::Screenshot: screenshot(e.text); break;
@@ -790,10 +784,7 @@ private:
   bool mMouseRight = false;
   bool mOrbiting = false;
   glm::vec2 mOrbitFrom{0.0f};
-  glm::vec3 mTarget{0.0f};
-  float mDistance = 0.75f;
-  float mAzimuth = 30.0f;
-  float mElevation = 10.0f;
+  OrbitView mView;
 };
 
 DesktopApp* appOf(GLFWwindow* window) { return static_cast<DesktopApp*>(glfwGetWindowUserPointer(window)); }
