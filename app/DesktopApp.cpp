@@ -145,7 +145,14 @@ public:
     else return;
     safely({InputEvent::Kind::Key, {}, 0.5f, 0.0f, std::string(ctrl ? "ctrl+" : "") + (shift ? "shift+" : "") + name});
   }
-  void onScroll(double dy) { safely({InputEvent::Kind::Zoom, {}, 0.5f, static_cast<float>(dy), {}}); }
+  // The wheel zooms; with Shift it sets the mouse's pen pressure (no tablet), 5 % a step.
+  void onScroll(double dy) {
+    if (glfwGetKey(mWindow, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS || glfwGetKey(mWindow, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS) {
+      mMousePressure = std::clamp(mMousePressure + 0.05f * static_cast<float>(dy), 0.0f, 1.0f);
+      return;
+    }
+    safely({InputEvent::Kind::Zoom, {}, 0.5f, static_cast<float>(dy), {}});
+  }
 
   // From GLFW's callbacks: nothing may be thrown through its C code.
   void safely(const InputEvent& e) {
@@ -204,6 +211,12 @@ private:
     const VkExtent2D e = mPresenter.extent();
     const input::TabletMapping mapping(mTablet->aspect(), e.width, e.height);
     const input::TabletThread::Arrived arrived = mTablet->take();
+    if (arrived.latest && !arrived.latest->inRange) mPen.reset();
+    if (arrived.latest && arrived.latest->inRange) {
+      const input::WindowPoint p = mapping.toWindow(arrived.latest->x, arrived.latest->y);
+      mPen = PenCursor{{static_cast<float>(p.x), static_cast<float>(p.y)}, arrived.latest->pressure,
+                       arrived.latest->tip};
+    }
     for (const input::StrokeEvent& s : arrived.events) {
       const input::WindowPoint p = mapping.toWindow(s.sample.x, s.sample.y);
       InputEvent ev;
@@ -218,6 +231,7 @@ private:
     }
     if (!arrived.connected) {
       mTabletConnected = false;
+      mPen.reset();
       std::cout << "tablet: disconnected; the mouse draws\n";
     }
   }
@@ -599,6 +613,12 @@ private:
   void panels() {
     const compute::Scene& scene = mDocument.scene();
     ImDrawList* draw = ImGui::GetBackgroundDrawList();
+    // Where the pen is, touching or hovering (a libusb tablet does not move the pointer).
+    if (mPen) {
+      const ImVec2 at(mPen->position.x, mPen->position.y);
+      draw->AddCircle(at, 6.0f, IM_COL32(20, 20, 20, 200), 16, 1.5f);
+      if (mPen->touching) draw->AddCircleFilled(at, 2.0f + 4.0f * mPen->pressure, IM_COL32(90, 50, 20, 200));
+    }
     // The stroke being drawn, as a line while it has no hair (a force stroke, or one that does not
     // start on the scalp): thicker where it is pressed harder.
     if (mStroke && mStroke->samples.size() >= 2 && !mLiveShown) {
@@ -778,6 +798,12 @@ private:
   bool mScriptFailed = false;
   std::unique_ptr<input::TabletThread> mTablet;
   bool mTabletConnected = true; // until its thread says otherwise (and the window has heard it)
+  struct PenCursor {
+    glm::vec2 position;
+    float pressure;
+    bool touching;
+  };
+  std::optional<PenCursor> mPen; // the tablet pen's latest place in the window
   std::optional<compute::Stroke> mStroke;
   std::chrono::steady_clock::time_point mStrokeStart{};
   bool mMouseLeft = false;

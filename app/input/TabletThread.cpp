@@ -14,10 +14,14 @@ TabletThread::~TabletThread() { stop(); }
 
 void TabletThread::readLoop() {
   while (!mStop.load() && mInput->connected()) {
+    const double before = mInput->lastSample() ? mInput->lastSample()->time : -1.0;
     std::vector<StrokeEvent> events = mInput->poll(kReadTimeoutMs);
-    if (events.empty()) continue;
+    const std::optional<PenSample>& last = mInput->lastSample();
+    const bool moved = last && last->time != before;
+    if (events.empty() && !moved) continue;
     const std::lock_guard lock(mMutex);
     mArrived.insert(mArrived.end(), events.begin(), events.end());
+    if (moved) mLatest = last;
   }
   mConnected.store(mInput->connected());
 }
@@ -29,6 +33,7 @@ TabletThread::Arrived TabletThread::take() {
   arrived.connected = mConnected.load();
   const std::lock_guard lock(mMutex);
   arrived.events.swap(mArrived);
+  arrived.latest.swap(mLatest);
   return arrived;
 }
 

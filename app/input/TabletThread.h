@@ -24,8 +24,9 @@ public:
   TabletThread& operator=(const TabletThread&) = delete;
 
   struct Arrived {
-    std::vector<StrokeEvent> events; // in the order the reports came
-    bool connected = true;           // false once the device was lost (or a replay ended)
+    std::vector<StrokeEvent> events;   // in the order the reports came
+    std::optional<PenSample> latest;   // the newest sample since the last take(), hovering included
+    bool connected = true;             // false once the device was lost (or a replay ended)
   };
   // The stroke events since the last call.
   Arrived take();
@@ -45,6 +46,7 @@ private:
   double mAspect;
   std::mutex mMutex;
   std::vector<StrokeEvent> mArrived; // guarded by mMutex
+  std::optional<PenSample> mLatest;  // guarded by mMutex
   std::atomic<bool> mConnected{true};
   std::atomic<bool> mStop{false};
   std::thread mThread; // last: starts once everything above is set

@@ -106,9 +106,11 @@ TEST(TabletThread, HandsOverEveryEventInOrderThenTheLoss) {
   TabletThread thread(std::move(input));
   EXPECT_EQ(thread.name(), "replay");
   std::vector<StrokeEvent> got;
+  std::optional<PenSample> latest;
   bool connected = true;
   for (int i = 0; i < 5000 && connected; ++i) {
     TabletThread::Arrived arrived = thread.take();
+    if (arrived.latest) latest = arrived.latest;
     got.insert(got.end(), arrived.events.begin(), arrived.events.end());
     connected = arrived.connected;
     if (connected) std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -116,6 +118,8 @@ TEST(TabletThread, HandsOverEveryEventInOrderThenTheLoss) {
   EXPECT_FALSE(connected);
   EXPECT_FALSE(thread.connected());
   EXPECT_EQ(got, expected);
+  ASSERT_TRUE(latest);
+  EXPECT_EQ(*latest, replaySamples(source).back()) << "the newest sample, for the pen's cursor";
   EXPECT_TRUE(thread.take().events.empty());
   const std::unique_ptr<TabletInput> back = thread.stop();
   ASSERT_TRUE(back);
