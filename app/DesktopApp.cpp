@@ -310,6 +310,7 @@ private:
     switch (e.kind) {
     case K::Down:
       mStroke = compute::Stroke{camera(), {}};
+      mLiveFailed = false;
       mStrokeStart = std::chrono::steady_clock::now();
       addSample(e);
       break;
@@ -397,7 +398,7 @@ private:
   // stroke so far is captured on the host and its one wisp formed on the GPU (LiveWisp) each frame
   // new samples arrived. A stroke that does not (yet) start on the scalp shows as a line only.
   void updateLiveWisp() {
-    if (!mStroke || mMode == Mode::Physics || mStroke->samples.size() < 2) return;
+    if (!mStroke || mMode == Mode::Physics || mStroke->samples.size() < 2 || mLiveFailed) return;
     if (mLiveShown && mStroke->samples.size() == mLiveSamples) return;
     mLiveSamples = mStroke->samples.size();
     const compute::Scene& scene = mDocument.scene();
@@ -408,6 +409,18 @@ private:
       hideLiveWisp();
       return;
     }
+    try {
+      showLiveWisp(captured);
+    } catch (const std::exception& e) {
+      // The stroke is still captured when the pen lifts; only its preview is missing.
+      hideLiveWisp();
+      mLiveFailed = true;
+      std::cerr << "hairsketch: the stroke cannot be shown while drawn: " << e.what() << "\n";
+    }
+  }
+
+  void showLiveWisp(const compute::CapturedWisp& captured) {
+    const compute::Scene& scene = mDocument.scene();
     const compute::WispDesc desc = newWisp();
     const compute::WispStyle style{desc.strandCount, desc.thicknessRoot, desc.thicknessTip, desc.thicknessJitter,
                                    desc.seed};
@@ -529,6 +542,7 @@ private:
   void rebuildIfChanged() {
     const VkExtent2D e = mPresenter.extent();
     if (mBuiltRevision == mDocument.revision() && mFrameSize == glm::uvec2(e.width, e.height)) return;
+    const bool edited = mBuiltRevision != mDocument.revision();
     hideLiveWisp(); // the renderer it was drawn by goes
     mFrame3d.reset();
     mPrepared.reset();
@@ -542,11 +556,24 @@ private:
       mViewScene.wisps = mDocument.editedWisps();
       mViewScene.keyFrames = {};
     }
-    mPrepared = std::make_unique<compute::PreparedScene>(compute::prepareScene(mViewScene, "scene"));
-    const bool animate = mMode == Mode::Physics || (mMode == Mode::KeyFrames && mPrepared->keyFrames);
-    // At rest the picture of the hairstyle is kept, and a stroke being drawn is drawn over it.
-    mFrame3d = std::make_unique<OfflineFrame>(mContext, *mPrepared, mViewScene,
-                                              PictureOptions{mFrameSize, mSamples, false, !animate}, animate);
+    try {
+      mPrepared = std::make_unique<compute::PreparedScene>(compute::prepareScene(mViewScene, "scene"));
+      const bool animate = mMode == Mode::Physics || (mMode == Mode::KeyFrames && mPrepared->keyFrames);
+      // At rest the picture of the hairstyle is kept, and a stroke being drawn is drawn over it.
+      mFrame3d = std::make_unique<OfflineFrame>(mContext, *mPrepared, mViewScene,
+                                                PictureOptions{mFrameSize, mSamples, false, !animate}, animate);
+    } catch (const std::exception& e) {
+      // An edit the GPU cannot take (more hair than a buffer holds, say) is taken back, and said
+      // why; the hairstyle before it is built again next frame. Nothing to take back: the scene
+      // itself cannot be shown, which is the caller's error.
+      mFrame3d.reset();
+      mPrepared.reset();
+      if (!edited || !mDocument.canUndo()) throw;
+      const std::string what = mDocument.undoName();
+      mDocument.undo();
+      std::cerr << "hairsketch: \"" << what << "\" was taken back: " << e.what() << "\n";
+      rebuildIfChanged();
+    }
   }
 
   // One submission: the frame's compute passes (the simulation or the key frames and the formation
@@ -771,6 +798,7 @@ private:
   PictureState mPictureState;                    // of the picture last drawn
   std::unique_ptr<LiveWisp> mLive;               // the wisp growing under the pen
   bool mLiveShown = false;
+  bool mLiveFailed = false;                      // this stroke's preview could not be made
   std::size_t mLiveSamples = 0;                  // stroke samples the live wisp was formed from
   std::vector<std::vector<glm::vec3>> mSkeletons; // skeletons(), at document revision:
   std::uint64_t mSkeletonsRevision = UINT64_MAX;

@@ -170,6 +170,40 @@ assert dark > 300, dark  # the remaining wisp is drawn
 EOF
 grep -q "window: 800x450" grow.log && pass || fail "the window reported its new size"
 
+# More hair than one storage binding holds (lavapipe: 128 MiB of render points): the stroke that
+# would pass the limit is taken back with the reason, the session goes on, and nothing is lost.
+python3 - saved.json <<'EOF'
+import json, sys
+scene = json.load(open(sys.argv[1]))  # the first session's: one wisp drawn in this window
+wisp = scene["wisps"][0]
+scene["wisps"] = []
+scene["forceStrokes"] = []
+for k in range(7):  # 6 x 20,000 + 9,000 strands of 65 render points: 134.2 of 134.2 MB
+    w = json.loads(json.dumps(wisp))
+    w["strands"] = 20000 if k < 6 else 9000
+    w["seed"] = k + 1
+    scene["wisps"].append(w)
+json.dump(scene, open("heavy.json", "w"))
+ev = []
+for i, s in enumerate(wisp["stroke"]["samples"]):
+    kind = "down" if i == 0 else "up" if i == len(wisp["stroke"]["samples"]) - 1 else "move"
+    ev.append({"frame": 3 + i, "type": kind, "x": s["x"] - 30, "y": s["y"], "pressure": 0.5})
+ev.append({"frame": 20, "type": "save", "path": "heavy-saved.json"})
+ev.append({"frame": 21, "type": "quit"})
+json.dump({"events": ev}, open("heavy-script.json", "w"))
+EOF
+if "$hairsketch" sketch heavy.json --size 640x360 --script heavy-script.json --recovery "$work/heavy.recovery.json" \
+    > heavy.log 2>&1; then pass; else fail "session over the binding limit (exit $?)"; tail -5 heavy.log; fi
+if grep -q "maxStorageBufferRange" heavy.log; then
+  grep -q '"draw wisp" was taken back: render points' heavy.log && pass || fail "the stroke over the limit was taken back"
+  python3 -c 'import json,sys; sys.exit(len(json.load(open("heavy-saved.json"))["wisps"]) != 7)' &&
+    pass || fail "the hairstyle before the stroke is kept and saved"
+else
+  echo "this device holds more than 134 MB in one binding: the stroke was kept"
+  python3 -c 'import json,sys; sys.exit(len(json.load(open("heavy-saved.json"))["wisps"]) != 8)' &&
+    pass || fail "the stroke is kept on a device that holds it"
+fi
+
 # Killed mid-session: the recovery file holds both finished strokes.
 "$hairsketch" sketch "$fixtures/sketch_scene.json" --size 640x360 --script killed.json \
   --recovery "$work/killed.recovery.json" > killed.log 2>&1 &
