@@ -58,6 +58,20 @@ const char* modeName(Mode m) {
 }
 
 
+// What the capture head and the live wisp were made from: when it changes, they are made again.
+struct HeadPrint {
+  glm::vec3 center{0.0f};
+  float radius = 0.0f;
+  std::size_t vertices = 0;
+  glm::vec3 patchMiddle{0.0f};
+  glm::vec3 patchCorner{0.0f};
+  std::uint32_t samplesPerSegment = 0;
+  float spiralStep = 0.0f;
+  float fuzzinessRadius = 0.0f;
+  std::uint32_t distanceResolution = 0;
+  bool operator==(const HeadPrint&) const = default;
+};
+
 // What a picture of the hairstyle at rest depends on, besides the document (its revision).
 struct PictureState {
   glm::vec3 eye{0.0f};
@@ -93,8 +107,7 @@ public:
     if (options.script) mScript = loadScript(*options.script);
     const bool cpu = mContext.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
     mSamples = static_cast<VkSampleCountFlagBits>(options.samples ? options.samples : cpu ? 1u : 8u);
-    std::cout << "device: " << mContext.properties().deviceName << ", " << mSamples << " sample"
-              << (mSamples > 1 ? "s" : "") << " per pixel\n";
+    std::cout << "device: " << mContext.properties().deviceName << "\n";
     openTablet();
   }
 
@@ -200,7 +213,7 @@ private:
     if (!tablet) return; // the mouse it is
     if (mOptions.recordTablet) tablet->startRecording();
     std::cout << "tablet: " << tablet->device().name() << "\n";
-    mTablet = std::make_unique<input::TabletThread>(std::move(tablet));
+    mTablet = std::make_unique<input::TabletThread>(std::move(tablet), log);
   }
 
   // The pen's reports since the last frame (read on the tablet's thread) become the same events as
@@ -232,6 +245,7 @@ private:
     if (!arrived.connected) {
       mTabletConnected = false;
       mPen.reset();
+      if (mStroke) finishStroke(); // a stroke its reading left open ends where it got to
       std::cout << "tablet: disconnected; the mouse draws\n";
     }
   }
@@ -399,16 +413,18 @@ private:
   // new samples arrived. A stroke that does not (yet) start on the scalp shows as a line only.
   void updateLiveWisp() {
     if (!mStroke || mMode == Mode::Physics || mStroke->samples.size() < 2 || mLiveFailed) return;
-    if (mLiveShown && mStroke->samples.size() == mLiveSamples) return;
-    mLiveSamples = mStroke->samples.size();
+    const std::size_t samples = mStroke->samples.size();
+    if (samples == mLiveSamples) return; // nothing new since the last capture
     const compute::Scene& scene = mDocument.scene();
     compute::CapturedWisp captured;
     try {
       captured = compute::StrokeCapture(*mHead, mPatch, scene.style, scene.capture).capture(*mStroke);
     } catch (const compute::CaptureError&) {
       hideLiveWisp();
+      mLiveSamples = samples; // not on the scalp (yet): tried again when the stroke grows
       return;
     }
+    mLiveSamples = samples;
     try {
       showLiveWisp(captured);
     } catch (const std::exception& e) {
@@ -481,6 +497,7 @@ private:
   void pick(glm::vec2 pixel) {
     const auto picked = pickWisp(skeletons(), camera(), mHead->mesh(), pixel);
     if (!picked) {
+      mSelected = -1; // nothing selected: Delete deletes nothing
       std::cout << "no wisp at (" << pixel.x << ", " << pixel.y << ")\n";
       return;
     }
@@ -507,9 +524,10 @@ private:
       mPaused = !mPaused;
     } else if (k == "delete") {
       const std::size_t count = mDocument.editedWisps().size();
-      if (count > 0) {
-        const auto index = static_cast<std::size_t>(std::clamp(mSelected, 0, static_cast<int>(count) - 1));
+      if (mSelected >= 0 && count > 0) {
+        const auto index = static_cast<std::size_t>(std::min(mSelected, static_cast<int>(count) - 1));
         mDocument.removeWisp(index);
+        mSelected = -1;
         std::cout << "wisp " << index << " deleted\n";
       }
     } else if (k == "r") {
@@ -542,7 +560,6 @@ private:
   void rebuildIfChanged() {
     const VkExtent2D e = mPresenter.extent();
     if (mBuiltRevision == mDocument.revision() && mFrameSize == glm::uvec2(e.width, e.height)) return;
-    const bool edited = mBuiltRevision != mDocument.revision();
     hideLiveWisp(); // the renderer it was drawn by goes
     mFrame3d.reset();
     mPrepared.reset();
@@ -563,17 +580,58 @@ private:
       mFrame3d = std::make_unique<OfflineFrame>(mContext, *mPrepared, mViewScene,
                                                 PictureOptions{mFrameSize, mSamples, false, !animate}, animate);
     } catch (const std::exception& e) {
-      // An edit the GPU cannot take (more hair than a buffer holds, say) is taken back, and said
-      // why; the hairstyle before it is built again next frame. Nothing to take back: the scene
-      // itself cannot be shown, which is the caller's error.
       mFrame3d.reset();
       mPrepared.reset();
-      if (!edited || !mDocument.canUndo()) throw;
+      takeBack(e);
+      return;
+    }
+    followHead();
+    if (mGood.revision == UINT64_MAX) {
+      const VkSampleCountFlagBits samples = mFrame3d->renderer()->samples(); // as the device allows
+      std::cout << "picture: " << samples << " sample" << (samples > 1 ? "s" : "") << " per pixel\n";
+    }
+    mGood = {mDocument.revision(), mMode};
+    mTookBack = false;
+  }
+
+  // What could not be built is taken back once, and said why: an edit the GPU cannot take (more
+  // hair than a buffer holds, say) is undone, a mode that cannot show the hairstyle is left for the
+  // one before. Anything else (the scene as it was opened, a window too large) is the caller's.
+  void takeBack(const std::exception& e) {
+    const bool built = mGood.revision != UINT64_MAX;
+    if (!built || mTookBack) throw;
+    mTookBack = true;
+    if (mDocument.revision() != mGood.revision && mDocument.canUndo()) {
       const std::string what = mDocument.undoName();
       mDocument.undo();
       std::cerr << "hairsketch: \"" << what << "\" was taken back: " << e.what() << "\n";
-      rebuildIfChanged();
+    } else if (mMode != mGood.mode) {
+      std::cerr << "hairsketch: " << modeName(mMode) << " mode cannot show this hairstyle: " << e.what() << "\n";
+      mMode = mGood.mode;
+      mBuiltRevision = UINT64_MAX;
+    } else {
+      throw;
     }
+    rebuildIfChanged();
+  }
+
+  // Strokes are captured on the document's head: when another scene came in (a recovery opened,
+  // say) with another head or scalp, the capture head follows and the live wisp is made anew.
+  void followHead() {
+    const compute::Head& head = *mPrepared->head;
+    const HeadPrint print{head.skull().center, head.skull().radius, head.mesh().positions.size(),
+                          mPrepared->patch.position({0.5f, 0.5f}), mPrepared->patch.position({0.1f, 0.9f}),
+                          compute::formationSettings(mViewScene).samplesPerSegment,
+                          compute::formationSettings(mViewScene).spiralStepRadians,
+                          compute::formationSettings(mViewScene).fuzzinessRadius,
+                          mViewScene.physics.distanceResolution};
+    if (print == mHeadPrint) return;
+    if (mHeadPrint.vertices != 0) {
+      mHead = compute::loadHead(mDocument.scene().head);
+      mPatch = compute::ScalpPatch::fit(*mHead, mDocument.scene().head.scalp);
+    }
+    mLive.reset();
+    mHeadPrint = print;
   }
 
   // One submission: the frame's compute passes (the simulation or the key frames and the formation
@@ -681,8 +739,12 @@ private:
       ImGui::InputInt("strands (new wisps)", &mNewStrands);
       mNewStrands = std::clamp(mNewStrands, 1, 20000);
       const std::vector<compute::WispDesc>& wisps = mDocument.editedWisps();
-      if (!wisps.empty()) {
-        mSelected = std::clamp(mSelected, 0, static_cast<int>(wisps.size()) - 1);
+      if (!wisps.empty() && mSelected < 0) {
+        ImGui::TextDisabled("no wisp selected: Ctrl+click one");
+        if (ImGui::Button("select the last wisp")) mSelected = static_cast<int>(wisps.size()) - 1;
+      }
+      if (!wisps.empty() && mSelected >= 0) {
+        mSelected = std::min(mSelected, static_cast<int>(wisps.size()) - 1);
         const auto index = static_cast<std::size_t>(mSelected);
         ImGui::TextDisabled("Ctrl+click a wisp to select it");
         if (const std::size_t keys = scene.keyFrames.keys.size())
@@ -730,6 +792,7 @@ private:
         if (ImGui::Button("delete wisp")) {
           mDocument.removeWisp(index);
           mSelectedFor = SIZE_MAX;
+          mSelected = -1;
         }
       }
     }
@@ -796,6 +859,12 @@ private:
   std::vector<engine::PassTime> mFormationTimes; // of the last frame that formed the hairstyle at rest
   bool mFormed = false;                          // the render points hold the current hairstyle at rest
   PictureState mPictureState;                    // of the picture last drawn
+  struct Built {
+    std::uint64_t revision = UINT64_MAX;
+    Mode mode = Mode::Sketch;
+  } mGood;                                       // the last document revision and mode that were built
+  bool mTookBack = false;                        // takeBack() ran since
+  HeadPrint mHeadPrint;                          // of mHead, mPatch and mLive
   std::unique_ptr<LiveWisp> mLive;               // the wisp growing under the pen
   bool mLiveShown = false;
   bool mLiveFailed = false;                      // this stroke's preview could not be made
@@ -810,7 +879,7 @@ private:
   std::chrono::steady_clock::time_point mLastFrame = std::chrono::steady_clock::now();
   float mMousePressure = 0.5f;
   int mNewStrands = 100;
-  int mSelected = 0;
+  int mSelected = -1; // the selected wisp of editedWisps(), -1 for none
   std::size_t mSelectedFor = SIZE_MAX; // the wisp mEdited was taken from
   std::uint64_t mEditedRevision = UINT64_MAX; // ... at this document revision
   compute::WispDesc mEdited;

@@ -53,9 +53,10 @@ public:
   // draw, not the whole head of hair's. Needs `keepBackground` and a record() before.
   void recordLiveOver(VkCommandBuffer cmd);
   bool hasBackground() const { return mTarget.hasBackground(); }
-  // Draws a second hairstyle after this one in the same pass (the wisp growing under the pen,
-  // LiveWisp), with the instanced draws of `layout`; nullptr draws no more. `hair` must stay alive
-  // until the next call. Not while a frame drawing the previous one is in flight.
+  // Draws a second hairstyle after this one (the wisp growing under the pen, LiveWisp), with the
+  // instanced draws of `layout`: in the same pass, or with `keepBackground` in a pass of its own
+  // over the kept picture. nullptr draws no more. `hair` must stay alive until the next call. Not
+  // while a frame drawing the previous one is in flight.
   void setLiveHair(const compute::HairBuffers* hair, const compute::HairLayout* layout);
   std::vector<std::uint8_t> readPixels() const { return mTarget.readPixels(); }
   // The finished picture, in COLOR_ATTACHMENT_OPTIMAL after record() (a window blits it).

@@ -29,7 +29,7 @@ class LiveWisp {
 public:
   // Buffers for `style.strandCount` strands, formed like the scene's hair: `settings` and the
   // render points pushed `collisionMargin` out of `head` (uploaded here; the field need not outlive
-  // this). Starts with `first` staged.
+  // this). `first` is in the buffers from the start.
   LiveWisp(const engine::Context& context, const compute::ScalpPatch& patch, const compute::HeadDistanceField& head,
            float collisionMargin, const compute::FormationSettings& settings, const compute::CapturedWisp& first,
            const compute::WispStyle& style);

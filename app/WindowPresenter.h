@@ -70,7 +70,8 @@ public:
   // `picture`), then copies `picture` (w x h, COLOR_ATTACHMENT_OPTIMAL after `frame`) to the next
   // swapchain image, records `overlay` (the panels) over it and presents it; only the copy waits for
   // the image. Returns when the GPU has finished (one frame in flight). Nothing is submitted when no
-  // image could be acquired.
+  // image could be acquired. An exception from `frame` leaves the presenter unusable (the window
+  // ends on it).
   Presented present(const std::function<void(VkCommandBuffer)>& frame, VkImage picture, std::uint32_t w,
                     std::uint32_t h, const std::function<void(VkCommandBuffer)>& overlay) {
     std::uint32_t index = 0;

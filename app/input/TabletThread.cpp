@@ -1,18 +1,32 @@
 #include "TabletThread.h"
 
+#include <string>
+
 namespace hs::app::input {
 
 namespace {
 constexpr int kReadTimeoutMs = 10; // how long a stop() may wait for the reading thread
 }
 
-TabletThread::TabletThread(std::unique_ptr<TabletInput> input)
-    : mInput(std::move(input)), mName(mInput->device().name()), mAspect(mInput->decoder().aspect()),
+TabletThread::TabletThread(std::unique_ptr<TabletInput> input, WarningSink log)
+    : mInput(std::move(input)), mLog(std::move(log)), mName(mInput->device().name()),
+      mAspect(mInput->decoder().aspect()),
       mThread([this] { readLoop(); }) {}
 
 TabletThread::~TabletThread() { stop(); }
 
 void TabletThread::readLoop() {
+  try {
+    readReports();
+    mConnected.store(mInput->connected());
+  } catch (const std::exception& e) {
+    // Nothing may leave the thread: the tablet counts as lost (a stroke it had begun ends unfinished).
+    logTablet(mLog, std::string("reading stopped: ") + e.what());
+    mConnected.store(false);
+  }
+}
+
+void TabletThread::readReports() {
   while (!mStop.load() && mInput->connected()) {
     const double before = mInput->lastSample() ? mInput->lastSample()->time : -1.0;
     std::vector<StrokeEvent> events = mInput->poll(kReadTimeoutMs);
@@ -23,7 +37,6 @@ void TabletThread::readLoop() {
     mArrived.insert(mArrived.end(), events.begin(), events.end());
     if (moved) mLatest = last;
   }
-  mConnected.store(mInput->connected());
 }
 
 TabletThread::Arrived TabletThread::take() {

@@ -17,8 +17,9 @@ namespace hs::app::input {
 
 class TabletThread {
 public:
-  // Starts reading `input` at once; `input` is this object's until stop().
-  explicit TabletThread(std::unique_ptr<TabletInput> input);
+  // Starts reading `input` at once; `input` is this object's until stop(). An error while reading
+  // is said through `log` and counts as the device lost.
+  explicit TabletThread(std::unique_ptr<TabletInput> input, WarningSink log = nullptr);
   ~TabletThread();
   TabletThread(const TabletThread&) = delete;
   TabletThread& operator=(const TabletThread&) = delete;
@@ -40,8 +41,10 @@ public:
 
 private:
   void readLoop();
+  void readReports();
 
   std::unique_ptr<TabletInput> mInput;
+  WarningSink mLog;
   std::string mName;
   double mAspect;
   std::mutex mMutex;
