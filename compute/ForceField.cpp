@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <optional>
 #include <utility>
 #include <sstream>
@@ -272,13 +273,16 @@ std::vector<gpu::ForceSegmentGpu> liftForceStroke(const ForceStrokeDesc& stroke,
   if (stroke.depth == ForceStrokeDesc::Depth::Plane)
     return splitAtCellWalls(*atCentre, grid, stroke.strength, stroke.startTime, stroke.duration);
 
-  // Through: the same lift on planes one cell apart across the whole grid box in depth, so every
-  // cell the stroke covers on screen gets it.
+  // Through: the same lift on planes half a cell apart across the whole grid box in depth, so no
+  // cell the stroke covers on screen lies between two planes. A cell crossed on several planes
+  // would feel the stroke as often, and a plane lying on a cell wall can cut its crossing into
+  // pieces; each segment is weighted by 1 / (planes crossing its cell x that plane's pieces in it),
+  // so every covered cell feels `strength` once, along the planes' mean direction.
   const glm::vec3 size(grid.cellSize);
-  const float step = std::min({size.x, size.y, size.z});
+  const float step = 0.5f * std::min({size.x, size.y, size.z});
   const glm::vec3 low(grid.origin);
-  const glm::vec3 high = low + size * glm::vec3(static_cast<float>(grid.cellsX), static_cast<float>(grid.cellsY),
-                                                static_cast<float>(grid.cellsZ));
+  const glm::ivec3 cells(static_cast<int>(grid.cellsX), static_cast<int>(grid.cellsY), static_cast<int>(grid.cellsZ));
+  const glm::vec3 high = low + size * glm::vec3(cells);
   float nearest = std::numeric_limits<float>::infinity(), farthest = -nearest;
   for (int corner = 0; corner < 8; ++corner) {
     const glm::vec3 p((corner & 1) ? high.x : low.x, (corner & 2) ? high.y : low.y, (corner & 4) ? high.z : low.z);
@@ -286,13 +290,32 @@ std::vector<gpu::ForceSegmentGpu> liftForceStroke(const ForceStrokeDesc& stroke,
     nearest = std::min(nearest, depth);
     farthest = std::max(farthest, depth);
   }
+  // The cell a segment belongs to, as force_field.comp finds it: the one holding its midpoint.
+  const auto cellOf = [&](const gpu::ForceSegmentGpu& seg) {
+    const glm::vec3 rel = (0.5f * (glm::vec3(seg.start) + glm::vec3(seg.end)) - low) / size;
+    const glm::ivec3 c = glm::clamp(glm::ivec3(glm::floor(rel)), glm::ivec3(0), cells - 1);
+    return (static_cast<std::size_t>(c.z) * cells.y + c.y) * cells.x + c.x;
+  };
   std::vector<gpu::ForceSegmentGpu> segments;
+  std::vector<std::size_t> cellOfSegment;
+  std::vector<std::uint32_t> pieceCount; // per segment: its plane's pieces in its cell (set below)
+  std::vector<std::uint32_t> planesInCell(static_cast<std::size_t>(cells.x) * cells.y * cells.z, 0);
   for (int k = static_cast<int>(std::ceil(nearest / step)); k <= static_cast<int>(std::floor(farthest / step)); ++k) {
     const auto points = lift(static_cast<float>(k) * step);
     if (!points) continue; // that plane is behind the camera
-    const auto more = splitAtCellWalls(*points, grid, stroke.strength, stroke.startTime, stroke.duration);
-    segments.insert(segments.end(), more.begin(), more.end());
+    const std::size_t first = segments.size();
+    std::map<std::size_t, std::uint32_t> pieces; // this plane's pieces per cell
+    for (const gpu::ForceSegmentGpu& seg : splitAtCellWalls(*points, grid, stroke.strength, stroke.startTime,
+                                                            stroke.duration)) {
+      const std::size_t cell = cellOf(seg);
+      if (pieces[cell]++ == 0) ++planesInCell[cell];
+      segments.push_back(seg);
+      cellOfSegment.push_back(cell);
+    }
+    for (std::size_t i = first; i < segments.size(); ++i) pieceCount.push_back(pieces[cellOfSegment[i]]);
   }
+  for (std::size_t i = 0; i < segments.size(); ++i)
+    segments[i].strength /= static_cast<float>(planesInCell[cellOfSegment[i]] * pieceCount[i]);
   return segments;
 }
 

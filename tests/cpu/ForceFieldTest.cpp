@@ -349,6 +349,22 @@ TEST(ForceField, AStrokeThroughTheGridPushesEveryLayerUnderIt) {
         EXPECT_NEAR(through[cellIndex(grid, {x, y, z})].x, under ? 40.0f : 0.0f, 1e-3f);
         EXPECT_NEAR(onPlane[cellIndex(grid, {x, y, z})].x, under && z == 0 ? 40.0f : 0.0f, 1e-3f);
       }
+  // Seen at a slant, cells are crossed on one or two planes: none feels more than the stroke's
+  // strength, and every layer has cells that feel all of it.
+  ForceStrokeDesc slanted = stroke;
+  slanted.stroke.camera.eye = {0.2f + 0.6f, 0.15f, 0.8f};
+  for (auto& sample : slanted.stroke.samples) sample.screen = slanted.stroke.camera.project(
+      glm::vec3(0.05f + 0.1f * static_cast<float>(&sample - slanted.stroke.samples.data()), 0.15f, 0.05f));
+  const auto slantedField = reference::forceField(grid, liftForceStroke(slanted, boxHead(), grid), 0.5f, 0);
+  std::set<int> fullLayers;
+  for (int z = 0; z < 2; ++z)
+    for (int y = 0; y < 3; ++y)
+      for (int x = 0; x < 4; ++x) {
+        const float f = glm::length(glm::vec3(slantedField[cellIndex(grid, {x, y, z})]));
+        EXPECT_LE(f, 40.0f + 1e-3f) << "cell (" << x << "," << y << "," << z << ")";
+        if (f > 40.0f - 1e-3f) fullLayers.insert(z);
+      }
+  EXPECT_EQ(fullLayers, (std::set<int>{0, 1}));
 }
 
 TEST(ForceField, FalloffReachesNeighbourCellsWithLessWeight) {
