@@ -1,7 +1,7 @@
 // Reads a tablet on a thread of its own, so that no report is lost while a frame takes long: the
-// kernel keeps only a few dozen hidraw reports, and a USB tablet's interrupt endpoint is read only
-// while a transfer asks for it, whereas a pen reports 100 to 200 times a second. The window takes
-// what has arrived once a frame.
+// kernel keeps only 64 hidraw reports (HIDRAW_BUFFER_SIZE), and a USB tablet's interrupt endpoint
+// is read only while a transfer asks for it, whereas a pen reports 100 to 200 times a second. The
+// window takes what has arrived once a frame.
 #pragma once
 
 #include <atomic>
