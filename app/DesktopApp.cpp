@@ -460,42 +460,26 @@ private:
     mLiveSamples = 0;
   }
 
-  // Each drawn wisp's skeleton at rest, as captured from its stroke (or given), for picking and for
-  // showing the selection; taken again when the document changes.
-  const std::vector<std::vector<glm::vec3>>& skeletons() {
-    if (mSkeletonsRevision == mDocument.revision()) return mSkeletons;
-    mSkeletonsRevision = mDocument.revision();
-    mSkeletons.clear();
-    const compute::Scene& scene = mDocument.scene();
-    // The prepared scene has captured them all already, one for one, unless it is a key-frame
-    // timeline (its wisps are tracks).
-    if (mPrepared && !mPrepared->keyFrames && mBuiltRevision == mDocument.revision() &&
-        mPrepared->wisps.size() == mDocument.editedWisps().size()) {
-      for (const compute::CapturedWisp& c : mPrepared->wisps) {
-        std::vector<glm::vec3>& points = mSkeletons.emplace_back();
-        for (const compute::CapturedPoint& p : c.points) points.push_back(p.position);
-      }
-      return mSkeletons;
-    }
-    for (const compute::WispDesc& w : mDocument.editedWisps()) {
-      std::vector<glm::vec3>& points = mSkeletons.emplace_back();
-      try {
-        if (w.stroke) {
-          const compute::CapturedWisp c =
-              compute::StrokeCapture(*mHead, mPatch, w.style ? *w.style : scene.style, scene.capture).capture(*w.stroke);
-          for (const compute::CapturedPoint& p : c.points) points.push_back(p.position);
-        } else {
-          for (const compute::CapturedPoint& p : w.controlPoints) points.push_back(p.position);
-        }
-      } catch (const compute::CaptureError&) {
-        points.clear(); // cannot be picked
-      }
-    }
-    return mSkeletons;
+  // The wisps strokes edit, as the prepared scene captured them (at rest), one for one with
+  // editedWisps(): null when the picture is a key-frame timeline (its wisps are tracks).
+  const std::vector<compute::CapturedWisp>* editedSkeletons() const {
+    if (!mPrepared || mPrepared->keyFrames || mBuiltRevision != mDocument.revision()) return nullptr;
+    return &mPrepared->wisps;
   }
 
   void pick(glm::vec2 pixel) {
-    const auto picked = pickWisp(skeletons(), camera(), mHead->mesh(), pixel);
+    rebuildIfChanged(); // the wisps as they are now
+    const std::vector<compute::CapturedWisp>* wisps = editedSkeletons();
+    if (!wisps || mMode != Mode::Sketch) {
+      std::cout << "wisps are selected in sketch mode (key 1)\n";
+      return;
+    }
+    std::vector<std::vector<glm::vec3>> skeletons;
+    for (const compute::CapturedWisp& w : *wisps) {
+      std::vector<glm::vec3>& points = skeletons.emplace_back();
+      for (const compute::CapturedPoint& p : w.points) points.push_back(p.position);
+    }
+    const auto picked = pickWisp(skeletons, camera(), mHead->mesh(), pixel);
     if (!picked) {
       mSelected = -1; // nothing selected: Delete deletes nothing
       std::cout << "no wisp at (" << pixel.x << ", " << pixel.y << ")\n";
@@ -750,11 +734,12 @@ private:
         if (const std::size_t keys = scene.keyFrames.keys.size())
           ImGui::TextDisabled("strokes edit key %zu (key frames: the last key)", keys);
         // The selected wisp's skeleton, over the picture (in sketch mode, where it is at rest).
-        if (mMode == Mode::Sketch && index < skeletons().size()) {
+        const std::vector<compute::CapturedWisp>* skeletons = editedSkeletons();
+        if (mMode == Mode::Sketch && skeletons && index < skeletons->size()) {
           const compute::Camera view = camera();
-          const std::vector<glm::vec3>& points = skeletons()[index];
+          const std::vector<compute::CapturedPoint>& points = (*skeletons)[index].points;
           for (std::size_t i = 1; i < points.size(); ++i) {
-            const glm::vec2 a = view.project(points[i - 1]), b = view.project(points[i]);
+            const glm::vec2 a = view.project(points[i - 1].position), b = view.project(points[i].position);
             draw->AddLine(ImVec2(a.x, a.y), ImVec2(b.x, b.y), IM_COL32(255, 200, 40, 200), 1.5f);
           }
         }
@@ -869,8 +854,6 @@ private:
   bool mLiveShown = false;
   bool mLiveFailed = false;                      // this stroke's preview could not be made
   std::size_t mLiveSamples = 0;                  // stroke samples the live wisp was formed from
-  std::vector<std::vector<glm::vec3>> mSkeletons; // skeletons(), at document revision:
-  std::uint64_t mSkeletonsRevision = UINT64_MAX;
   bool mPicking = false;                         // a Ctrl+click is held
   glm::ivec2 mWindowPixels{0};                   // the framebuffer size last seen
   int mCopyKey = 0;                              // the key "copy this key" copies

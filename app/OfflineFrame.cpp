@@ -82,22 +82,15 @@ void OfflineFrame::recordAnimationFrame(VkCommandBuffer cmd, std::uint32_t frame
   record(cmd, animationPasses(frame), extra, camera, style);
 }
 
-std::vector<engine::PassTime> OfflineFrame::run(const compute::Camera& camera, const RenderStyle& style,
-                                                const ExtraPasses& extra) {
-  mContext.submitAndWait([&](VkCommandBuffer cmd) { recordRun(cmd, camera, style, extra); });
-  return mTimer.passTimes();
-}
-
-std::vector<engine::PassTime> OfflineFrame::redraw(const compute::Camera& camera, const RenderStyle& style,
-                                                   const ExtraPasses& extra) {
-  mContext.submitAndWait([&](VkCommandBuffer cmd) { recordRedraw(cmd, camera, style, extra); });
+std::vector<engine::PassTime> OfflineFrame::run(const compute::Camera& camera, const RenderStyle& style) {
+  mContext.submitAndWait([&](VkCommandBuffer cmd) { recordRun(cmd, camera, style); });
   return mTimer.passTimes();
 }
 
 std::vector<engine::PassTime> OfflineFrame::runAnimationFrame(std::uint32_t frame, const compute::Camera& camera,
-                                                              const RenderStyle& style, const ExtraPasses& extra) {
+                                                              const RenderStyle& style) {
   const auto passes = animationPasses(frame); // throws before anything is submitted
-  mContext.submitAndWait([&](VkCommandBuffer cmd) { record(cmd, passes, extra, camera, style); });
+  mContext.submitAndWait([&](VkCommandBuffer cmd) { record(cmd, passes, {}, camera, style); });
   return mTimer.passTimes();
 }
 

@@ -46,20 +46,17 @@ public:
   using ExtraPasses = std::function<void(VkCommandBuffer, engine::GpuTimer*)>;
 
   // The hairstyle at rest: forms the hair and, if there is a renderer, draws it.
-  std::vector<engine::PassTime> run(const compute::Camera& camera, const RenderStyle& style,
-                                    const ExtraPasses& extra = {});
-  // Draws the hair the last frame formed, without forming it again (for frames in which only the
-  // camera or the extra passes changed).
-  std::vector<engine::PassTime> redraw(const compute::Camera& camera, const RenderStyle& style,
-                                       const ExtraPasses& extra = {});
+  std::vector<engine::PassTime> run(const compute::Camera& camera, const RenderStyle& style);
   // Animation frame `frame` (0, 1, 2, ... in order): plays or simulates one frame, forms and draws
   // the hair.
   std::vector<engine::PassTime> runAnimationFrame(std::uint32_t frame, const compute::Camera& camera,
-                                                  const RenderStyle& style, const ExtraPasses& extra = {});
+                                                  const RenderStyle& style);
 
-  // The same three frames recorded into the caller's command buffer, which submits them with more
-  // of its own (a window records its present after them); passTimes() gives their GPU times once
-  // that submission has finished. Host writes (the renderer's uniforms): one frame in flight.
+  // The same frames recorded into the caller's command buffer, which submits them with more of its
+  // own (a window records its present after them); passTimes() gives their GPU times once that
+  // submission has finished. Host writes (the renderer's uniforms): one frame in flight.
+  // recordRedraw() draws the hair the last frame formed, without forming it again (frames in which
+  // only the camera or the extra passes changed).
   void recordRun(VkCommandBuffer cmd, const compute::Camera& camera, const RenderStyle& style,
                  const ExtraPasses& extra = {});
   void recordRedraw(VkCommandBuffer cmd, const compute::Camera& camera, const RenderStyle& style,

@@ -276,6 +276,28 @@ public:
     return {v, path};
   }
 
+  // One of a few names (`"builtin"`, `"obj"` or `"ply"`) into `out`, when the key is there.
+  template <typename T>
+  void readChoice(const Fields& f, const char* key, std::initializer_list<std::pair<const char*, T>> choices,
+                  T& out) const {
+    const Json* v = f.find(key);
+    if (!v) return;
+    std::string expected;
+    std::size_t i = 0;
+    for (const auto& c : choices) {
+      if (i > 0) expected.append(i + 1 == choices.size() ? " or " : ", ");
+      expected.append("\"").append(c.first).append("\"");
+      ++i;
+    }
+    if (!v->is_string()) fail(f.pathOf(key), expected, describe(*v));
+    for (const auto& c : choices)
+      if (v->get_ref<const std::string&>() == c.first) {
+        out = c.second;
+        return;
+      }
+    fail(f.pathOf(key), expected, describe(*v));
+  }
+
   double number(const Json& v, const std::string& path, const Range& range) const {
     if (!v.is_number()) fail(path, range.text, describe(v));
     const double d = v.get<double>();
@@ -495,15 +517,9 @@ public:
   HeadDesc head(const Json& v, const std::string& path) const {
     const Fields f = object(v, path, {"kind", "path", "scale", "up", "front", "scalp"});
     HeadDesc h;
-    if (const Json* kind = f.find("kind")) {
-      const std::string expected = "\"builtin\", \"obj\" or \"ply\"";
-      if (!kind->is_string()) fail(f.pathOf("kind"), expected, describe(*kind));
-      const auto& k = kind->get_ref<const std::string&>();
-      if (k == "builtin") h.kind = HeadDesc::Kind::Builtin;
-      else if (k == "obj") h.kind = HeadDesc::Kind::Obj;
-      else if (k == "ply") h.kind = HeadDesc::Kind::Ply;
-      else fail(f.pathOf("kind"), expected, describe(*kind));
-    }
+    readChoice<HeadDesc::Kind>(
+        f, "kind", {{"builtin", HeadDesc::Kind::Builtin}, {"obj", HeadDesc::Kind::Obj}, {"ply", HeadDesc::Kind::Ply}},
+        h.kind);
     if (const Json* p = f.find("path")) {
       if (!p->is_string()) fail(f.pathOf("path"), "a file path string", describe(*p));
       h.path = fs::path(p->get_ref<const std::string&>());
@@ -595,14 +611,8 @@ public:
     read(f, "strength", d.strength, anyFinite());
     read(f, "startTime", d.startTime, atLeast(0));
     read(f, "duration", d.duration, anyFinite());
-    if (const Json* depth = f.find("depth")) {
-      const std::string expected = "\"plane\" or \"through\"";
-      if (!depth->is_string()) fail(f.pathOf("depth"), expected, describe(*depth));
-      const auto& k = depth->get_ref<const std::string&>();
-      if (k == "plane") d.depth = ForceStrokeDesc::Depth::Plane;
-      else if (k == "through") d.depth = ForceStrokeDesc::Depth::Through;
-      else fail(f.pathOf("depth"), expected, describe(*depth));
-    }
+    readChoice<ForceStrokeDesc::Depth>(
+        f, "depth", {{"plane", ForceStrokeDesc::Depth::Plane}, {"through", ForceStrokeDesc::Depth::Through}}, d.depth);
     return d;
   }
 
