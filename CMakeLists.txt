@@ -15,6 +15,7 @@ option(HAIRSKETCH_TESTS "Build the test suites" ON)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(Warnings)
 include(Shaders)
+include(Modules)
 
 find_package(Vulkan REQUIRED COMPONENTS glslangValidator)
 find_package(glm REQUIRED)
@@ -27,10 +28,12 @@ if(HAIRSKETCH_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Dependency order: app -> compute -> engine; shaders are embedded into compute and app.
+# Dependency order: app -> {compute, reference} -> engine; shaders are embedded into compute/gpu and
+# app/render. Each folder is a target (cmake/Modules.cmake); docs/architecture.md has the rules.
 add_subdirectory(engine)
 add_subdirectory(shaders)
 add_subdirectory(compute)
+add_subdirectory(reference)
 add_subdirectory(app)
 
 if(HAIRSKETCH_TESTS)

@@ -3,17 +3,34 @@ include(GoogleTest)
 
 get_filename_component(HS_SHARED_DATA_DIR ${PROJECT_SOURCE_DIR}/../shared/data ABSOLUTE)
 
-# CPU tests: no Vulkan device needed.
-file(GLOB HS_CPU_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpu/*.cpp)
-add_executable(hs_cpu_tests ${HS_CPU_TEST_SOURCES})
-target_link_libraries(hs_cpu_tests PRIVATE hs_app hs_warnings GTest::gtest_main)
-target_compile_definitions(hs_cpu_tests PRIVATE HS_SHARED_DATA_DIR="${HS_SHARED_DATA_DIR}")
-gtest_discover_tests(hs_cpu_tests PROPERTIES LABELS cpu DISCOVERY_TIMEOUT 60)
+# CPU tests: no Vulkan device needed. One binary per area, each linking only what it tests.
+set(HS_INPUT_TESTS HidDescriptorTest MousePenTest PenReportTest PenStrokeTest PenWindowMappingTest ReportRecordingTest)
+set(HS_DOCUMENT_TESTS OrbitViewTest SceneDocumentTest)
+set(HS_ENGINE_TESTS VulkanCheckTest)
+function(hs_cpu_test_binary name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LINK" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LINK} hs_warnings GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE HS_SHARED_DATA_DIR="${HS_SHARED_DATA_DIR}")
+  gtest_discover_tests(${name} PROPERTIES LABELS cpu DISCOVERY_TIMEOUT 60)
+endfunction()
+list(TRANSFORM HS_INPUT_TESTS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/cpu/ OUTPUT_VARIABLE input_sources)
+list(TRANSFORM input_sources APPEND .cpp)
+list(TRANSFORM HS_DOCUMENT_TESTS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/cpu/ OUTPUT_VARIABLE document_sources)
+list(TRANSFORM document_sources APPEND .cpp)
+list(TRANSFORM HS_ENGINE_TESTS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/cpu/ OUTPUT_VARIABLE engine_sources)
+list(TRANSFORM engine_sources APPEND .cpp)
+file(GLOB compute_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpu/*.cpp)
+list(REMOVE_ITEM compute_sources ${input_sources} ${document_sources} ${engine_sources})
+hs_cpu_test_binary(hs_cpu_tests SOURCES ${compute_sources} LINK hs_prepare hs_content hs_reference)
+hs_cpu_test_binary(hs_input_tests SOURCES ${input_sources} LINK hs_input)
+hs_cpu_test_binary(hs_document_tests SOURCES ${document_sources} LINK hs_document)
+hs_cpu_test_binary(hs_engine_tests SOURCES ${engine_sources} LINK hs_engine)
 
 # GPU tests: one validated Vulkan context per binary (tests/gpu/GpuTest.h).
 file(GLOB HS_GPU_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gpu/*.cpp)
 add_executable(hs_gpu_tests ${HS_GPU_TEST_SOURCES})
-target_link_libraries(hs_gpu_tests PRIVATE hs_app hs_warnings GTest::gtest)
+target_link_libraries(hs_gpu_tests PRIVATE hs_gpu hs_reference hs_render hs_bench hs_window hs_warnings GTest::gtest)
 target_compile_definitions(hs_gpu_tests PRIVATE HS_SHARED_DATA_DIR="${HS_SHARED_DATA_DIR}")
 gtest_discover_tests(hs_gpu_tests PROPERTIES LABELS gpu DISCOVERY_TIMEOUT 60)
 
@@ -36,3 +53,11 @@ set_tests_properties(cli.import PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME cli.desktop
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/desktop_test.sh $<TARGET_FILE:hairsketch> ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 set_tests_properties(cli.desktop PROPERTIES LABELS cli TIMEOUT 300)
+
+# The folder rule is a compile error: compute/model's include path sees the model and not the
+# folders above it (tests/layout/include_rule_test.sh).
+add_test(NAME layout.include_rule
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layout/include_rule_test.sh ${CMAKE_CXX_COMPILER}
+                 "-I$<JOIN:$<TARGET_PROPERTY:hs_model,INTERFACE_INCLUDE_DIRECTORIES>,;-I>"
+         COMMAND_EXPAND_LISTS)
+set_tests_properties(layout.include_rule PROPERTIES LABELS cpu TIMEOUT 60)

@@ -10,6 +10,7 @@
 #include "PreparedScene.h"
 #include "Head.h"
 #include "Scene.h"
+#include "SceneFile.h"
 #include "StrokeCapture.h"
 
 namespace hs::compute {

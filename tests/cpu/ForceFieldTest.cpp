@@ -15,7 +15,7 @@
 
 #include "ForceField.h"
 #include "Head.h"
-#include "reference/ForceFieldReference.h"
+#include "ForceFieldReference.h"
 
 namespace hs::compute {
 namespace {

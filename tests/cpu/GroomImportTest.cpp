@@ -17,7 +17,8 @@
 #include "Head.h"
 #include "PreparedScene.h"
 #include "Scene.h"
-#include "reference/FormationReference.h"
+#include "SceneFile.h"
+#include "FormationReference.h"
 
 using namespace hs::compute;
 

@@ -14,6 +14,7 @@
 
 #include "Head.h"
 #include "HeadDistanceField.h"
+#include "HeadFile.h"
 
 using namespace hs::compute;
 

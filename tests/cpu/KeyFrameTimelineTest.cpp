@@ -9,6 +9,7 @@
 #include "KeyFrameTimeline.h"
 #include "MassSampling.h"
 #include "Scene.h"
+#include "SceneFile.h"
 #include "SceneJson.h"
 
 namespace hs::compute {

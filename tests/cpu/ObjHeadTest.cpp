@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "Head.h"
+#include "HeadFile.h"
 #include "MeshDistanceGrid.h"
 
 using namespace hs::compute;

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "Head.h"
+#include "HeadFile.h"
 #include "ScalpPatch.h"
 
 using namespace hs::compute;

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "SceneDocument.h"
+#include "SceneFile.h"
 
 namespace hs::app {
 namespace {

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "Scene.h"
+#include "SceneFile.h"
 #include "hair_shared.h"
 
 namespace hs::compute {

@@ -5,6 +5,7 @@
 #include "DemoScene.h"
 #include "PreparedScene.h"
 #include "Scene.h"
+#include "SceneFile.h"
 
 namespace hs::compute {
 namespace {

@@ -16,8 +16,8 @@
 #include "HeadDistanceField.h"
 #include "PhysicsModel.h"
 #include "ReconstructPass.h"
-#include "reference/DynamicsReference.h"
-#include "reference/ForceFieldReference.h"
+#include "DynamicsReference.h"
+#include "ForceFieldReference.h"
 
 namespace hs::test {
 namespace {

@@ -12,7 +12,7 @@
 #include "ImitatorOffsetsPass.h"
 #include "SkeletonFramesPass.h"
 #include "SpiralRootsPass.h"
-#include "reference/FormationReference.h"
+#include "FormationReference.h"
 
 namespace hs::test {
 namespace {

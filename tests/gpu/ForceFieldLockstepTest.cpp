@@ -12,7 +12,7 @@
 #include "ForceFieldPass.h"
 #include "FormationFixtures.h"
 #include "GpuTest.h"
-#include "reference/ForceFieldReference.h"
+#include "ForceFieldReference.h"
 
 namespace hs::test {
 namespace {

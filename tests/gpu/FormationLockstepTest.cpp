@@ -11,7 +11,7 @@
 #include "SkeletonFramesPass.h"
 #include "SplineExpandPass.h"
 #include "SpiralRootsPass.h"
-#include "reference/FormationReference.h"
+#include "FormationReference.h"
 
 namespace hs::test {
 namespace {

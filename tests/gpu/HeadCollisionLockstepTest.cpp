@@ -24,7 +24,8 @@
 #include "HeadCollisionPass.h"
 #include "HeadDistanceBuffers.h"
 #include "HeadDistanceField.h"
-#include "reference/CollisionReference.h"
+#include "HeadFile.h"
+#include "CollisionReference.h"
 
 namespace hs::test {
 namespace {

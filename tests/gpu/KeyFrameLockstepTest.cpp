@@ -20,7 +20,7 @@
 #include "HairBuffers.h"
 #include "PhysicsModel.h"
 #include "keyframe_shared.h"
-#include "reference/KeyFrameReference.h"
+#include "KeyFrameReference.h"
 
 namespace hs::test {
 namespace {

@@ -12,8 +12,8 @@
 #include "LiveWisp.h"
 #include "OfflineFrame.h"
 #include "PreparedScene.h"
-#include "reference/CollisionReference.h"
-#include "reference/FormationReference.h"
+#include "CollisionReference.h"
+#include "FormationReference.h"
 
 namespace hs::test {
 namespace {

@@ -139,9 +139,9 @@ TEST_F(PhysicsInvariants, AtRestNothingMoves) {
   }
   const Drift last = maxDrift(rig.masses(), model);
   std::printf("[ measured ] at rest, 250 frames: largest mass drift %.3g m (mass %zu, wisp %zu, after frame %u), "
-              "%.3g m after frame 250; load-time estimate %.3g m\n",
+              "%.3g m after frame 250\n",
               static_cast<double>(worst.distance), worst.mass, wispOf(p.prepared->layout, worst.mass), worstFrame,
-              static_cast<double>(last.distance), static_cast<double>(model.equilibriumError));
+              static_cast<double>(last.distance));
 }
 
 TEST_F(PhysicsInvariants, RootsStayPinned) {

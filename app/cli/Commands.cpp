@@ -1,0 +1,336 @@
+#include "Commands.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <numeric>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "AnimationExport.h"
+#include "Context.h"
+#include "CyHairFile.h"
+#include "FullStrands.h"
+#include "OfflineFrame.h"
+#include "PngFile.h"
+#include "PreparedScene.h"
+#include "Scene.h"
+#include "SceneFile.h"
+#include "UsdExport.h"
+#include "VideoEncoder.h"
+
+namespace hs::app {
+
+namespace {
+
+std::string withThousands(std::uint64_t n) {
+  std::string digits = std::to_string(n);
+  for (int i = static_cast<int>(digits.size()) - 3; i > 0; i -= 3) digits.insert(static_cast<std::size_t>(i), ",");
+  return digits;
+}
+
+} // namespace
+
+void printSummary(const engine::Context& context, const compute::PreparedScene& scene) {
+  std::cout << "device: " << context.deviceName() << " (" << context.driverName() << ")\n";
+  for (const auto& candidate : context.deviceReport())
+    if (!candidate.chosen) std::cout << "  also found: " << candidate.name << ": " << candidate.verdict << "\n";
+  std::cout << "head: " << scene.head->description() << "\n";
+  std::cout << "hair: " << scene.layout.wispCount() << " wisps, " << withThousands(scene.layout.strandCount())
+            << " strands, " << withThousands(scene.layout.strandPointCount) << " control points, "
+            << withThousands(scene.layout.renderPointCount) << " render points\n";
+}
+
+namespace {
+
+void printProgress(std::uint32_t done, std::uint32_t total) {
+  constexpr int kWidth = 30;
+  const int filled = static_cast<int>(static_cast<double>(done) / total * kWidth);
+  std::cerr << "\r[" << std::string(static_cast<std::size_t>(filled), '#') << std::string(static_cast<std::size_t>(kWidth - filled), ' ')
+            << "] " << done << "/" << total << std::flush;
+}
+
+void printPassTimes(const std::vector<engine::PassTime>& times) {
+  double total = 0.0;
+  std::cout << "GPU time per pass:\n";
+  for (const auto& t : times) {
+    std::cout << "  " << std::left << std::setw(18) << t.name << std::right << std::fixed << std::setprecision(3)
+              << std::setw(9) << t.milliseconds << " ms\n";
+    total += t.milliseconds;
+  }
+  std::cout << "  " << std::left << std::setw(18) << "total" << std::right << std::setw(9) << total << " ms\n";
+  std::cout.unsetf(std::ios::floatfield);
+}
+
+} // namespace
+
+glm::uvec2 parseSize(const std::string& text) {
+  unsigned w = 0, h = 0;
+  char x = 0, extra = 0;
+  std::istringstream in(text);
+  if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || (in >> extra))
+    throw std::invalid_argument("--size: expected WIDTHxHEIGHT such as 1280x720, got \"" + text + "\"");
+  if (w < 16 || h < 16 || w > 16384 || h > 16384)
+    throw std::invalid_argument("--size: each side must be in [16, 16384], got \"" + text + "\"");
+  return {w, h};
+}
+
+int renderViews(const compute::Scene& scene, const std::string& sourceName, const std::vector<RenderView>& views,
+                std::optional<glm::uvec2> size, const DeviceOptions& device) {
+  const compute::PreparedScene prepared = compute::prepareScene(scene, sourceName);
+  engine::Context context = makeContext(device);
+  printSummary(context, prepared);
+  return renderViews(context, prepared, scene, views, size);
+}
+
+int renderViews(const engine::Context& context, const compute::PreparedScene& prepared, const compute::Scene& scene,
+                const std::vector<RenderView>& views, std::optional<glm::uvec2> size) {
+  const glm::uvec2 pictureSize =
+      size.value_or(glm::uvec2(static_cast<unsigned>(scene.render.camera.width),
+                               static_cast<unsigned>(scene.render.camera.height)));
+  OfflineFrame frame(context, prepared, scene, PictureOptions{pictureSize}, false);
+  for (const RenderView& view : views) {
+    const auto times = frame.run(view.camera, styleOf(scene));
+    writePng(view.out, frame.readPixels(), pictureSize.x, pictureSize.y);
+    std::cout << "picture: " << view.out.string() << " (" << pictureSize.x << "x" << pictureSize.y << ", "
+              << frame.renderer()->samples() << "x MSAA)\n";
+    printPassTimes(times);
+  }
+  return 0;
+}
+
+int runRender(const RenderOptions& options, const DeviceOptions& device) {
+  const compute::Scene scene = compute::loadScene(options.scene);
+  return renderViews(scene, options.scene.string(), std::vector<RenderView>{{scene.render.camera, options.out}},
+                     options.size, device);
+}
+
+int runExport(const ExportOptions& options, const DeviceOptions& device) {
+  if (options.format != "hair" && options.format != "usd")
+    throw std::invalid_argument("--format: expected \"hair\" (cyHair) or \"usd\" (USD text), got \"" + options.format + "\"");
+  if (options.points != "render" && options.points != "control")
+    throw std::invalid_argument("--points: expected \"render\" or \"control\", got \"" + options.points + "\"");
+  if (options.frames) return runUsdAnimationExport(options, device);
+  const compute::Scene scene = compute::loadScene(options.scene);
+  const bool animate = options.frame.has_value();
+  engine::Context context = makeContext(device);
+  const compute::PreparedScene prepared = animate ? prepareForAnimation(context, scene, options.scene.string())
+                                                  : compute::prepareScene(scene, options.scene.string());
+  printSummary(context, prepared);
+  OfflineFrame frame(context, prepared, scene, std::nullopt, animate);
+  std::vector<engine::PassTime> times;
+  if (!animate) {
+    times = frame.run(scene.render.camera, styleOf(scene));
+  } else {
+    for (std::uint32_t f = 0; f <= *options.frame; ++f) times = frame.runAnimationFrame(f, scene.render.camera, styleOf(scene));
+    std::cout << "frame: " << *options.frame << " (" << std::fixed << std::setprecision(3)
+              << static_cast<float>(*options.frame) * frame.frameSeconds() << " s)\n";
+    std::cout.unsetf(std::ios::floatfield);
+  }
+  const compute::StrandSet strands = options.points == "control" ? frame.readControlPoints() : frame.readStrands();
+  const std::string info = "hairsketch export of " + options.scene.filename().string();
+  if (options.format == "usd")
+    compute::writeUsda(std::span<const compute::StrandSet>(&strands, 1), options.out,
+                       {scene.physics.frameRate, 1.0, info});
+  else
+    compute::writeCyHair(strands, options.out, info);
+  std::cout << "strands: " << options.out.string() << " (" << (options.format == "usd" ? "USD" : "cyHair") << ", "
+            << options.points << " points, " << withThousands(strands.pointCounts.size()) << " strands, "
+            << withThousands(strands.points.size()) << " points)\n";
+  printPassTimes(times);
+  return 0;
+}
+
+int runPlay(const PlayOptions& options, const DeviceOptions& device) {
+  if (options.frames && (*options.frames < 1 || *options.frames > 100000))
+    throw std::invalid_argument("--frames: expected an integer in [1, 100000], got " + std::to_string(*options.frames));
+  if (options.video && !findFfmpeg())
+    throw std::runtime_error("--video: ffmpeg is not installed (Debian: apt-get install ffmpeg); the PNG frames "
+                             "can be written without --video");
+  const compute::Scene scene = compute::loadScene(options.scene);
+  return playScene(scene, options.scene.string(), options, device);
+}
+
+compute::PreparedScene prepareForAnimation(const engine::Context& context, const compute::Scene& scene,
+                                           const std::string& sourceName) {
+  compute::PreparedScene prepared = compute::prepareScene(scene, sourceName);
+  if (!scene.physics.fullStrands) return prepared;
+  std::cout << "full-strand mode: every strand is simulated\n";
+  return compute::expandToFullStrands(context, std::move(prepared), scene);
+}
+
+int playScene(const compute::Scene& scene, const std::string& sourceName, const PlayOptions& options,
+              const DeviceOptions& device) {
+  engine::Context context = makeContext(device);
+  const compute::PreparedScene prepared = prepareForAnimation(context, scene, sourceName);
+  printSummary(context, prepared);
+  return playScene(context, prepared, scene, options);
+}
+
+int playScene(const engine::Context& context, const compute::PreparedScene& prepared, const compute::Scene& scene,
+              const PlayOptions& options) {
+  const glm::uvec2 pictureSize =
+      options.size.value_or(glm::uvec2(static_cast<unsigned>(scene.render.camera.width),
+                                       static_cast<unsigned>(scene.render.camera.height)));
+  std::error_code error;
+  std::filesystem::create_directories(options.outDir, error);
+  if (error) throw std::runtime_error(options.outDir.string() + ": cannot create folder: " + error.message());
+
+  OfflineFrame frame(context, prepared, scene, PictureOptions{pictureSize, VK_SAMPLE_COUNT_8_BIT, options.showField},
+                     true);
+  if (const compute::KeyFramePlayer* player = frame.player()) {
+    const compute::KeyFrameTimeline& timeline = player->timeline();
+    std::cout << "key frames: " << timeline.keyCount() << " keys, " << timeline.trackCount() << " tracks, "
+              << timeline.frameCount() << " frames at " << scene.physics.frameRate << " fps";
+    if (player->hybrid())
+      std::cout << "; hybrid with physics (weight " << scene.keyFrames.physicsWeight << ", "
+                << prepared.forceSegments.size() << " force segments)";
+    std::cout << "\n";
+  } else {
+    std::cout << "physics: " << scene.physics.subSteps << " sub-steps a frame at " << scene.physics.frameRate
+              << " fps, " << prepared.forceSegments.size() << " force segments from " << scene.forceStrokes.size()
+              << " strokes\n";
+  }
+  const std::uint32_t frames = options.frames.value_or(
+      prepared.keyFrames ? static_cast<std::uint32_t>(std::min<std::uint64_t>(prepared.keyFrames->frameCount(), 100000))
+                         : 120u);
+  std::map<std::string, std::vector<double>> samples;
+  std::vector<std::string> order;
+  for (std::uint32_t f = 0; f < frames; ++f) {
+    const auto times = frame.runAnimationFrame(f, scene.render.camera, styleOf(scene));
+    for (const auto& t : times) {
+      if (!samples.count(t.name)) order.push_back(t.name);
+      samples[t.name].push_back(t.milliseconds);
+    }
+    char name[32];
+    std::snprintf(name, sizeof(name), "frame-%05u.png", f);
+    writePng(options.outDir / name, frame.readPixels(), pictureSize.x, pictureSize.y);
+    printProgress(f + 1, frames);
+  }
+  std::cerr << "\n";
+  std::cout << "frames: " << frames << " in " << options.outDir.string() << " (frame-00000.png ...)\n";
+  std::vector<engine::PassTime> medians;
+  for (const auto& name : order) {
+    auto v = samples[name];
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    medians.push_back({name, v[v.size() / 2]});
+  }
+  std::cout << "median over frames, ";
+  printPassTimes(medians);
+  if (options.video) {
+    const auto ffmpeg = findFfmpeg();
+    if (!ffmpeg) throw std::runtime_error("--video: ffmpeg is not installed (Debian: apt-get install ffmpeg)");
+    encodeVideo(*ffmpeg, options.outDir, scene.physics.frameRate, *options.video);
+    std::cout << "video: " << options.video->string() << "\n";
+  }
+  return 0;
+}
+
+int runInfo(const InfoOptions& options) {
+  const compute::Scene scene = compute::loadScene(options.scene);
+  const compute::PreparedScene prepared = compute::prepareScene(scene, options.scene.string());
+  const auto& layout = prepared.layout;
+  std::uint32_t minPoints = UINT32_MAX, maxPoints = 0;
+  std::size_t loops = 0;
+  for (const auto& w : layout.wisps) {
+    minPoints = std::min(minPoints, w.controlPointCount);
+    maxPoints = std::max(maxPoints, w.controlPointCount);
+  }
+  for (const auto& w : prepared.wisps) loops += w.loopCount;
+  std::size_t strokes = 0;
+  for (const auto& w : scene.wisps) strokes += w.stroke ? 1 : 0;
+  const double meanPoints = static_cast<double>(layout.strandPointCount) / layout.strandCount();
+  const double meanRender = static_cast<double>(layout.renderPointCount) / layout.strandCount();
+
+  nlohmann::ordered_json j;
+  j["scene"] = options.scene.string();
+  j["version"] = scene.version;
+  j["head"] = prepared.head->description();
+  j["wisps"] = layout.wispCount();
+  j["wispsFromStrokes"] = strokes;
+  j["loops"] = loops;
+  j["strands"] = layout.strandCount();
+  j["controlPointsPerStrand"] = {{"min", minPoints}, {"mean", meanPoints}, {"max", maxPoints}};
+  j["renderPointsPerStrand"] = {{"mean", meanRender}, {"max", layout.maxRenderPointsPerStrand}};
+  j["controlPoints"] = layout.strandPointCount;
+  j["renderPoints"] = layout.renderPointCount;
+  j["samplesPerSegment"] = scene.render.samplesPerSegment;
+  j["keyFrames"] = nlohmann::json::array();
+  std::string keyFrameText = "none\n";
+  if (prepared.keyFrames) {
+    const compute::KeyFrameTimeline& timeline = *prepared.keyFrames;
+    const auto keyWisps = compute::resolveKeyFrames(scene, options.scene.string());
+    std::ostringstream text;
+    text << timeline.keyCount() << " keys over " << timeline.frameCount() << " frames ("
+         << std::fixed << std::setprecision(2)
+         << static_cast<double>(timeline.frameCount() - 1) / scene.physics.frameRate << " s), " << std::defaultfloat
+         << timeline.trackCount() << " tracks, drag noise " << scene.keyFrames.dragNoise << ", "
+         << (scene.keyFrames.physicsWeight > 0.0f ? "hybrid with physics, weight " + std::to_string(scene.keyFrames.physicsWeight)
+                                                  : std::string("pure key frames"))
+         << "\n";
+    for (std::uint32_t k = 0; k < timeline.keyCount(); ++k) {
+      std::uint64_t strands = 0;
+      for (const auto& w : keyWisps[k]) strands += w.strandCount;
+      nlohmann::ordered_json key{{"key", k}, {"frame", timeline.keyStarts[k]}, {"wisps", keyWisps[k].size()},
+                                 {"strands", strands}};
+      text << "  key " << k << " at frame " << timeline.keyStarts[k] << ": " << keyWisps[k].size() << " wisps, "
+           << withThousands(strands) << " strands";
+      if (k > 0) {
+        const compute::KeyFrameDesc& d = scene.keyFrames.keys[k - 1];
+        key["inbetweens"] = d.inbetweens;
+        if (d.wisps) {
+          key["change"] = "hairstyle";
+          text << " (a new hairstyle)";
+        } else {
+          key["change"] = {{"replaced", d.replace.size()}, {"removed", d.remove.size()}, {"added", d.add.size()}};
+          text << " (" << d.replace.size() << " re-sketched, " << d.remove.size() << " removed, " << d.add.size()
+               << " added)";
+        }
+      }
+      text << "\n";
+      j["keyFrames"].push_back(std::move(key));
+    }
+    j["keyFrameTimeline"] = {{"frames", timeline.frameCount()}, {"tracks", timeline.trackCount()},
+                             {"dragNoise", scene.keyFrames.dragNoise}, {"seed", scene.keyFrames.seed},
+                             {"physicsWeight", scene.keyFrames.physicsWeight}};
+    keyFrameText = text.str();
+  }
+  const compute::PhysicsDesc& p = scene.physics;
+  j["physics"] = {{"enabled", p.enabled},           {"frameRate", p.frameRate},
+                  {"subSteps", p.subSteps},         {"lengthIterations", p.lengthIterations},
+                  {"gravity", {p.gravity.x, p.gravity.y, p.gravity.z}},
+                  {"damping", p.damping},           {"rootStiffness", p.rootStiffness},
+                  {"bendStiffness", p.bendStiffness}, {"shapeStiffness", p.shapeStiffness},
+                  {"collisionMargin", p.collisionMargin}, {"friction", p.friction},
+                  {"fieldResolution", p.fieldResolution}, {"fieldFalloffCells", p.fieldFalloffCells},
+                  {"distanceResolution", p.distanceResolution}, {"fullStrands", p.fullStrands}};
+  j["forceStrokes"] = nlohmann::json::array();
+  for (const auto& f : scene.forceStrokes)
+    j["forceStrokes"].push_back({{"samples", f.stroke.samples.size()}, {"strength", f.strength},
+                                 {"startTime", f.startTime}, {"duration", f.duration}});
+  if (options.json) {
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << "scene: " << options.scene.string() << " (version " << scene.version << ")\n"
+            << "head: " << prepared.head->description() << "\n"
+            << "wisps: " << layout.wispCount() << " (" << strokes << " from raw strokes, " << loops
+            << " loops made into curls)\n"
+            << "strands: " << withThousands(layout.strandCount()) << "\n"
+            << "control points per strand: " << minPoints << " to " << maxPoints << " (mean " << std::fixed
+            << std::setprecision(1) << meanPoints << ")\n"
+            << "render points per strand: mean " << meanRender << ", max " << layout.maxRenderPointsPerStrand
+            << " (" << scene.render.samplesPerSegment << " per segment)\n"
+            << "render points: " << withThousands(layout.renderPointCount) << "\n"
+            << "key frames: " << keyFrameText
+            << "physics: " << (p.enabled ? "on" : "off") << ", " << p.frameRate << " fps, " << p.subSteps
+            << " sub-steps, gravity (" << p.gravity.x << ", " << p.gravity.y << ", " << p.gravity.z << "), bend "
+            << p.bendStiffness << ", root " << p.rootStiffness << ", shape " << p.shapeStiffness << "\n"
+            << "force strokes: " << scene.forceStrokes.size() << "\n";
+  return 0;
+}
+
+} // namespace hs::app

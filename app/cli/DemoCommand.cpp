@@ -1,0 +1,75 @@
+#include <filesystem>
+#include <iostream>
+
+#include "Commands.h"
+#include "Context.h"
+#include "DemoScene.h"
+#include "OfflineFrame.h"
+#include "PreparedScene.h"
+#include "PngFile.h"
+#include "Scene.h"
+#include "SceneFile.h"
+
+namespace hs::app {
+
+int runDemo(const DemoOptions& options, const DeviceOptions& device) {
+  compute::Scene scene = compute::makeDemoScene();
+  std::error_code error;
+  std::filesystem::create_directories(options.outDir, error);
+  if (error) throw std::runtime_error(options.outDir.string() + ": cannot create folder: " + error.message());
+  if (options.sceneOut) {
+    compute::saveScene(scene, *options.sceneOut);
+    std::cout << "scene: " << options.sceneOut->string() << "\n";
+  }
+
+  // The demo camera first, then the sides and back, so the whole sketched hairstyle is seen.
+  struct View {
+    const char* name;
+    float azimuth;
+    float elevation;
+  };
+  const View views[] = {{"front", 0.0f, 0.0f}, {"left", -90.0f, 8.0f}, {"back", 180.0f, 12.0f}, {"right", 90.0f, 8.0f}};
+  std::vector<RenderView> shots;
+  for (const View& view : views) {
+    const compute::Camera& c = scene.render.camera;
+    compute::Camera camera = c;
+    if (view.azimuth != 0.0f || view.elevation != 0.0f)
+      camera = compute::orbitCamera(c.target, glm::length(c.eye - c.target), view.azimuth, view.elevation, c.width,
+                                    c.height, c.fovYDegrees);
+    shots.push_back({camera, options.outDir / (std::string("demo-") + view.name + ".png")});
+  }
+  const compute::PreparedScene prepared = compute::prepareScene(scene, "built-in demo");
+  engine::Context context = makeContext(device);
+  printSummary(context, prepared);
+  renderViews(context, prepared, scene, shots, options.size);
+  if (options.frames > 0) {
+    // The animation: at rest, a gust blows through, the hair settles (half size by default).
+    PlayOptions play;
+    play.outDir = options.outDir / "animation";
+    play.frames = options.frames;
+    play.size = options.size.value_or(glm::uvec2(static_cast<unsigned>(scene.render.camera.width / 2),
+                                                 static_cast<unsigned>(scene.render.camera.height / 2)));
+    playScene(context, prepared, scene, play);
+  }
+  if (options.keyFrameFrames.value_or(1) > 0) {
+    // The key-frame animation: the fringe re-sketched, the hair growing, a new hairstyle.
+    const compute::Scene keyScene = compute::makeDemoKeyFrameScene();
+    if (options.sceneOut) {
+      std::filesystem::path keyOut = *options.sceneOut;
+      keyOut.replace_filename(keyOut.stem().string() + "-keyframes" + keyOut.extension().string());
+      compute::saveScene(keyScene, keyOut);
+      std::cout << "scene: " << keyOut.string() << "\n";
+    }
+    const compute::PreparedScene keyPrepared = compute::prepareScene(keyScene, "built-in key-frame demo");
+    printSummary(context, keyPrepared);
+    PlayOptions play;
+    play.outDir = options.outDir / "keyframes";
+    play.frames = options.keyFrameFrames;
+    play.size = options.size.value_or(glm::uvec2(static_cast<unsigned>(keyScene.render.camera.width / 2),
+                                                 static_cast<unsigned>(keyScene.render.camera.height / 2)));
+    playScene(context, keyPrepared, keyScene, play);
+  }
+  return 0;
+}
+
+} // namespace hs::app

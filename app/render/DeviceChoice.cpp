@@ -1,0 +1,14 @@
+#include "DeviceChoice.h"
+
+#include "Context.h"
+
+namespace hs::app {
+
+engine::Context makeContext(const DeviceOptions& device) {
+  engine::ContextOptions options;
+  options.deviceFilter = device.device;
+  options.validation = device.validation;
+  return engine::Context(options);
+}
+
+} // namespace hs::app

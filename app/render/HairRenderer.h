@@ -1,0 +1,100 @@
+// Draws the head and every strand into an offscreen target, straight from the formation's device
+// buffers (no readback of strand data). record() only records; the caller orders it after the
+// formation passes with a compute-to-vertex barrier.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <vulkan/vulkan.h>
+
+#include "Buffer.h"
+#include "Camera.h"
+#include "DescriptorSet.h"
+#include "GraphicsPipeline.h"
+#include "Image.h"
+
+namespace hs::compute {
+struct HairBuffers;
+struct HairLayout;
+struct Mesh;
+struct Scene;
+} // namespace hs::compute
+
+namespace hs::app {
+
+struct RenderStyle {
+  glm::vec3 rootColor{0.16f, 0.09f, 0.05f};
+  glm::vec3 tipColor{0.38f, 0.24f, 0.13f};
+  glm::vec3 skinColor{0.86f, 0.68f, 0.56f};
+  glm::vec3 background{0.80f, 0.83f, 0.88f};
+  glm::vec3 lightDirection{0.45f, 0.75f, 0.5f}; // toward the light
+  float opacity = 0.85f;
+};
+
+// The renderer's colours from the scene's render settings.
+RenderStyle styleOf(const compute::Scene& scene);
+
+class HairRenderer {
+public:
+  // `samples` per pixel (the device's largest supported count up to it). With `keepBackground`,
+  // every record() keeps the head and the hairstyle as the background recordLiveOver() draws on.
+  HairRenderer(const engine::Context& context, const compute::Mesh& head, const compute::HairLayout& layout,
+               const compute::HairBuffers& hair, std::uint32_t width, std::uint32_t height,
+               VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_8_BIT, bool keepBackground = false);
+
+  // Updates the camera and shading uniforms (host writes: call before recording, not while a
+  // previous frame using them is in flight) and records the draw. `overlay`, when given, records
+  // more draws into the same rendering scope after the hair (debug views such as
+  // FieldArrowRenderer), with the target's viewport and depth and cameraBuffer() already current.
+  void record(VkCommandBuffer cmd, const compute::Camera& camera, const RenderStyle& style,
+              const std::function<void(VkCommandBuffer)>& overlay = {});
+  // Draws the live hair alone over the background the last record() kept (same camera: the
+  // hairstyle and the view have not changed since), so a stroke being drawn costs its own wisp's
+  // draw, not the whole head of hair's. Needs `keepBackground` and a record() before.
+  void recordLiveOver(VkCommandBuffer cmd);
+  bool hasBackground() const { return mTarget.hasBackground(); }
+  // Draws a second hairstyle after this one (the wisp growing under the pen, LiveWisp), with the
+  // instanced draws of `layout`: in the same pass, or with `keepBackground` in a pass of its own
+  // over the kept picture. nullptr draws no more. `hair` must stay alive until the next call. Not
+  // while a frame drawing the previous one is in flight.
+  void setLiveHair(const compute::HairBuffers* hair, const compute::HairLayout* layout);
+  std::vector<std::uint8_t> readPixels() const { return mTarget.readPixels(); }
+  // The finished picture, in COLOR_ATTACHMENT_OPTIMAL after record() (a window blits it).
+  VkImage pictureImage() const { return mTarget.pictureImage(); }
+  std::uint32_t width() const { return mTarget.width(); }
+  std::uint32_t height() const { return mTarget.height(); }
+  VkSampleCountFlagBits samples() const { return mTarget.samples(); }
+  // The uniform CameraGpu that record() writes, for overlays to bind.
+  const engine::Buffer& cameraBuffer() const { return mCamera; }
+
+private:
+  const engine::Context& mContext;
+  engine::OffscreenTarget mTarget;
+  // One instanced draw per wisp: its strands all have the same number of render points.
+  struct WispDraw {
+    std::uint32_t vertexCount;
+    std::uint32_t strandCount;
+    std::uint32_t firstStrand;
+  };
+  static std::vector<WispDraw> drawsOf(const compute::HairLayout& layout);
+  void recordLiveDraws(VkCommandBuffer cmd) const;
+  std::vector<WispDraw> mDraws;
+  std::vector<WispDraw> mLiveDraws;
+  std::uint32_t mHeadIndexCount;
+  engine::Buffer mCamera;
+  engine::Buffer mShading;
+  engine::Buffer mHeadPositions;
+  engine::Buffer mHeadNormals;
+  engine::Buffer mHeadIndices;
+  engine::GraphicsPipeline mHeadPipeline;
+  engine::GraphicsPipeline mHairPipeline;
+  engine::DescriptorSet mHeadSet;
+  engine::DescriptorSet mHairSet;
+  std::optional<engine::DescriptorSet> mLiveSet;
+};
+
+} // namespace hs::app
