@@ -1,0 +1,253 @@
+#include "DesktopWindow.h"
+
+
+#define GLFW_INCLUDE_VULKAN
+#include <GLFW/glfw3.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_vulkan.h>
+#include <nlohmann/json.hpp>
+
+#include "Barriers.h"
+#include "Context.h"
+#include "DemoScene.h"
+#include "HairRenderer.h"
+#include "HeadDistanceField.h"
+#include "LiveWisp.h"
+#include "OfflineFrame.h"
+#include "PngFile.h"
+#include "PreparedScene.h"
+#include "InputScript.h"
+#include "OrbitView.h"
+#include "SceneDocument.h"
+#include "SceneFile.h"
+#include "TabletInput.h"
+#include "TabletThread.h"
+#include "TabletMapping.h"
+#include "StrokeCapture.h"
+#include "Panels.h"
+#include "Presenter.h"
+#include "WispPicking.h"
+#include "VulkanCheck.h"
+
+namespace hs::app {
+
+void DesktopWindow::drawFrame() {
+  const compute::Scene& scene = mDocument.scene();
+  const bool animating = mFrame3d->simulation() || mFrame3d->player();
+  const bool forming = !animating && !mFormed;
+  const OfflineFrame::ExtraPasses live = [this](VkCommandBuffer cmd, engine::GpuTimer* timer) {
+    if (mLiveShown) mLive->record(cmd, timer);
+  };
+  const compute::Camera view = camera();
+  const RenderStyle style = styleOf(scene);
+  // At rest, a picture that would come out the same is not drawn again: the frame only copies it
+  // and draws the panels (an idle window, or one whose panels are being used, costs no render).
+  // While a stroke is drawn, only its wisp is drawn, over the kept picture of the hairstyle.
+  const PictureState state{view.eye, view.target, view.fovYDegrees, mFrameSize, mBuiltRevision, mLiveShown,
+                           mLiveSamples};
+  const bool sameHair = state.sameBackground(mPictureState) && !animating && !forming;
+  const bool redrawn = !sameHair || !(state == mPictureState);
+  const auto frame = [&](VkCommandBuffer cmd) {
+    if (animating) mFrame3d->recordAnimationFrame(cmd, mPhysicsFrame, view, style, live);
+    else if (forming) mFrame3d->recordRun(cmd, view, style, live);
+    else if (!sameHair) mFrame3d->recordRedraw(cmd, view, style, live); // the hairstyle at rest is formed already
+    else if (redrawn) mFrame3d->recordLiveOver(cmd, live);
+  };
+  const auto now = std::chrono::steady_clock::now();
+  mFrameSeconds = std::chrono::duration<double>(now - mLastFrame).count();
+  mLastFrame = now;
+  mPanels.newFrame();
+  panels(); // shows the previous frame's times
+  ImGui::Render();
+  const HairRenderer& renderer = *mFrame3d->renderer();
+  const engine::Presenter::Presented presented =
+      mPresenter.present(frame, renderer.pictureImage(), renderer.width(), renderer.height(), &Panels::record);
+  if (presented.resize) {
+    int w = 0, h = 0;
+    glfwGetFramebufferSize(mWindow, &w, &h);
+    if (w > 0 && h > 0) mPresenter.resize({static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h)});
+  }
+  if (!presented.submitted) return; // the same frame again next time
+  if (!redrawn) return;
+  mPictureState = state;
+  mTimes = mFrame3d->passTimes();
+  if (forming) {
+    mFormed = true;
+    mFormationTimes = mTimes;
+  }
+  if (animating) {
+    if (!mPaused) ++mPhysicsFrame;
+    if (mFrame3d->player() && mPhysicsFrame >= mFrame3d->player()->timeline().frameCount()) mPhysicsFrame = 0;
+  }
+  double total = 0.0;
+  for (const auto& t : mTimes) total += t.milliseconds;
+  std::ostringstream title;
+  title << "hairsketch - " << modeName(mMode) << " - " << scene.wisps.size() << " wisps - GPU " << std::fixed
+        << std::setprecision(1) << total << " ms" << (mDocument.dirty() ? " - unsaved" : "");
+  glfwSetWindowTitle(mWindow, title.str().c_str());
+}
+
+void DesktopWindow::panels() {
+  const compute::Scene& scene = mDocument.scene();
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  // Where the pen is, touching or hovering (a libusb tablet does not move the pointer).
+  if (mPen) {
+    const ImVec2 at(mPen->position.x, mPen->position.y);
+    draw->AddCircle(at, 6.0f, IM_COL32(20, 20, 20, 200), 16, 1.5f);
+    if (mPen->touching) draw->AddCircleFilled(at, 2.0f + 4.0f * mPen->pressure, IM_COL32(90, 50, 20, 200));
+  }
+  // The stroke being drawn, as a line while it has no hair (a force stroke, or one that does not
+  // start on the scalp): thicker where it is pressed harder.
+  if (mStroke && mStroke->samples.size() >= 2 && !mLiveShown) {
+    const ImU32 colour = mMode == Mode::Physics ? IM_COL32(60, 120, 255, 220) : IM_COL32(90, 50, 20, 220);
+    for (std::size_t i = 1; i < mStroke->samples.size(); ++i) {
+      const compute::StrokeSample& a = mStroke->samples[i - 1];
+      const compute::StrokeSample& b = mStroke->samples[i];
+      draw->AddLine(ImVec2(a.screen.x, a.screen.y), ImVec2(b.screen.x, b.screen.y), colour, 1.0f + 4.0f * b.pressure);
+    }
+  }
+  ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(300, 0), ImGuiCond_FirstUseEver);
+  ImGui::Begin("hairsketch");
+  int mode = static_cast<int>(mMode);
+  ImGui::RadioButton("sketch", &mode, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("physics", &mode, 1);
+  ImGui::SameLine();
+  ImGui::RadioButton("key frames", &mode, 2);
+  if (mode != static_cast<int>(mMode)) setMode(static_cast<Mode>(mode));
+  ImGui::Text("%.1f fps, %zu wisps, %u strands", mFrameSeconds > 0 ? 1.0 / mFrameSeconds : 0.0, scene.wisps.size(),
+              mPrepared ? mPrepared->layout.strandCount() : 0u);
+  if (ImGui::CollapsingHeader("GPU time per pass")) {
+    for (const auto& t : mTimes) ImGui::Text("%-18s %8.3f ms", t.name.c_str(), t.milliseconds);
+    if (mFormed && !mFrame3d->simulation() && !mFrame3d->player()) {
+      ImGui::TextDisabled("the hairstyle, when last formed:");
+      for (const auto& t : mFormationTimes)
+        if (t.name != "render") ImGui::TextDisabled("%-18s %8.3f ms", t.name.c_str(), t.milliseconds);
+    }
+  }
+  if (ImGui::CollapsingHeader("Sketch", ImGuiTreeNodeFlags_DefaultOpen)) {
+    ImGui::SliderFloat("mouse pressure", &mMousePressure, 0.0f, 1.0f);
+    ImGui::InputInt("strands (new wisps)", &mNewStrands);
+    mNewStrands = std::clamp(mNewStrands, 1, 20000);
+    const std::vector<compute::WispDesc>& wisps = mDocument.editedWisps();
+    if (!wisps.empty() && mSelected < 0) {
+      ImGui::TextDisabled("no wisp selected: Ctrl+click one");
+      if (ImGui::Button("select the last wisp")) mSelected = static_cast<int>(wisps.size()) - 1;
+    }
+    if (!wisps.empty() && mSelected >= 0) {
+      mSelected = std::min(mSelected, static_cast<int>(wisps.size()) - 1);
+      const auto index = static_cast<std::size_t>(mSelected);
+      ImGui::TextDisabled("Ctrl+click a wisp to select it");
+      if (const std::size_t keys = scene.keyFrames.keys.size())
+        ImGui::TextDisabled("strokes edit key %zu (key frames: the last key)", keys);
+      // The selected wisp's skeleton, over the picture (in sketch mode, where it is at rest).
+      const std::vector<compute::CapturedWisp>* skeletons = editedSkeletons();
+      if (mMode == Mode::Sketch && skeletons && index < skeletons->size()) {
+        const compute::Camera view = camera();
+        const std::vector<compute::CapturedPoint>& points = (*skeletons)[index].points;
+        for (std::size_t i = 1; i < points.size(); ++i) {
+          const glm::vec2 a = view.project(points[i - 1].position), b = view.project(points[i].position);
+          draw->AddLine(ImVec2(a.x, a.y), ImVec2(b.x, b.y), IM_COL32(255, 200, 40, 200), 1.5f);
+        }
+      }
+      // Taken again when another wisp is chosen or the document changed (an undo, say).
+      if (ImGui::SliderInt("wisp", &mSelected, 0, static_cast<int>(wisps.size()) - 1) || mSelectedFor != index ||
+          mEditedRevision != mDocument.revision()) {
+        mSelectedFor = static_cast<std::size_t>(mSelected);
+        mEditedRevision = mDocument.revision();
+        mEdited = wisps[mSelectedFor];
+        if (!mEdited.style) mEdited.style = scene.style;
+      }
+      // Each field is one undoable step when its edit ends.
+      bool commit = false;
+      int strands = static_cast<int>(mEdited.strandCount);
+      ImGui::InputInt("its strands", &strands);
+      mEdited.strandCount = static_cast<std::uint32_t>(std::clamp(strands, 1, 20000));
+      commit |= ImGui::IsItemDeactivatedAfterEdit();
+      float mm[2] = {1000.0f * mEdited.thicknessRoot, 1000.0f * mEdited.thicknessTip};
+      ImGui::SliderFloat2("width root/tip (mm)", mm, 0.05f, 5.0f);
+      mEdited.thicknessRoot = mm[0] / 1000.0f;
+      mEdited.thicknessTip = mm[1] / 1000.0f;
+      commit |= ImGui::IsItemDeactivatedAfterEdit();
+      compute::StyleCurve& closeness = mEdited.style->pressureToCloseness;
+      float spread[2] = {1000.0f * closeness.outputMin, 1000.0f * closeness.outputMax};
+      ImGui::SliderFloat2("pressure -> closeness (x1000)", spread, 0.0f, 5.0f);
+      closeness.outputMin = spread[0] / 1000.0f;
+      closeness.outputMax = std::max(spread[1], spread[0]) / 1000.0f;
+      commit |= ImGui::IsItemDeactivatedAfterEdit();
+      ImGui::SliderFloat("closeness gamma", &closeness.gamma, 0.2f, 5.0f);
+      commit |= ImGui::IsItemDeactivatedAfterEdit();
+      compute::StyleCurve& fuzz = mEdited.style->tiltToFuzziness;
+      ImGui::SliderFloat("tilt -> fuzziness (max)", &fuzz.outputMax, 0.0f, 1.0f);
+      commit |= ImGui::IsItemDeactivatedAfterEdit();
+      if (commit) mDocument.replaceWisp(index, mEdited, "change wisp style");
+      if (ImGui::Button("delete wisp")) {
+        mDocument.removeWisp(index);
+        mSelectedFor = SIZE_MAX;
+        mSelected = -1;
+      }
+    }
+  }
+  if (ImGui::CollapsingHeader("Physics")) {
+    if (ImGui::Button(mPaused ? "play" : "pause")) mPaused = !mPaused;
+    ImGui::SameLine();
+    if (ImGui::Button("reset")) mPhysicsFrame = 0;
+    ImGui::Text("%zu force strokes (draw in physics mode)", scene.forceStrokes.size());
+  }
+  if (ImGui::CollapsingHeader("Key frames")) {
+    const std::size_t keys = scene.keyFrames.keys.size();
+    ImGui::Text("%zu keys after key 0", keys);
+    if (ImGui::Button("add key (copy)")) mDocument.addKeyFrame(24);
+    ImGui::SameLine();
+    if (ImGui::Button("delete last key")) mDocument.removeLastKeyFrame();
+    // Any key again at the end (a timeline that comes back to an earlier pose).
+    mCopyKey = std::clamp(mCopyKey, 0, static_cast<int>(keys));
+    ImGui::SetNextItemWidth(90.0f);
+    ImGui::InputInt("##copykey", &mCopyKey);
+    ImGui::SameLine();
+    if (ImGui::Button("copy this key to the end")) mDocument.copyKeyFrame(static_cast<std::size_t>(mCopyKey), 24);
+    if (keys > 0) {
+      int n = static_cast<int>(scene.keyFrames.keys.back().inbetweens);
+      ImGui::InputInt("in-betweens (last key)", &n);
+      if (ImGui::IsItemDeactivatedAfterEdit())
+        mDocument.setInbetweens(keys, static_cast<std::uint32_t>(std::clamp(n, 1, 10000)));
+    }
+    if (mFrame3d && mFrame3d->player()) {
+      int frame = static_cast<int>(mPhysicsFrame);
+      if (ImGui::SliderInt("frame", &frame, 0, static_cast<int>(mFrame3d->player()->timeline().frameCount()) - 1))
+        mPhysicsFrame = static_cast<std::uint32_t>(frame);
+    }
+  }
+  ImGui::BeginDisabled(!mDocument.canUndo());
+  if (ImGui::Button("undo")) mDocument.undo();
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!mDocument.canRedo());
+  if (ImGui::Button("redo")) mDocument.redo();
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  if (ImGui::Button("save")) save(mDocument.path() ? mDocument.path()->string() : "hairsketch-scene.json");
+  ImGui::End();
+}
+
+void DesktopWindow::screenshot(const std::string& path) {
+  const HairRenderer& r = *mFrame3d->renderer();
+  writePng(path, r.readPixels(), r.width(), r.height());
+  std::cout << "screenshot: " << path << "\n";
+}
+
+} // namespace hs::app
