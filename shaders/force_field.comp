@@ -7,7 +7,7 @@
 // is deterministic. timeFactor: 0 before the stroke's startTime; then a gust (duration > 0) fades
 // linearly to 0 over its duration, a steady wind (duration <= 0) stays at 1.
 //
-// CPU twin: compute/reference/ForceFieldReference.cpp, forceField().
+// CPU twin: reference/ForceFieldReference.cpp, forceField().
 #include "hair_shared.h"
 
 layout(local_size_x = kWorkgroupSize, local_size_x_id = 0) in; // size: ComputePass::setWorkgroupSize

@@ -8,7 +8,7 @@
 // root's fraction. Writes the hair's skeleton control points and each wisp's root (u,v), which the
 // formation passes then read. One track per invocation.
 //
-// CPU twin: compute/reference/KeyFrameReference.cpp, interpolateKeyFrames().
+// CPU twin: reference/KeyFrameReference.cpp, interpolateKeyFrames().
 #include "keyframe_shared.h"
 #include "keyframe_easing.glsl"
 #include "drag_noise.glsl"

@@ -7,7 +7,7 @@
 // hair lengthens and a key's new shape is what bending returns to. Detail vectors are zero: the
 // masses are the path's nodes. One track per invocation.
 //
-// CPU twin: compute/reference/KeyFrameReference.cpp, keyFrameTargets().
+// CPU twin: reference/KeyFrameReference.cpp, keyFrameTargets().
 #include "keyframe_shared.h"
 
 layout(local_size_x = kWorkgroupSize) in;

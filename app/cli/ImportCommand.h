@@ -1,5 +1,5 @@
 // `hairsketch import FILE --head HEAD --out SCENE.json`: a groom made elsewhere becomes a scene of
-// wisps with explicit imitators (compute/GroomImport.h, docs/import.md).
+// wisps with explicit imitators (compute/io/GroomImport.h, docs/import.md).
 #pragma once
 
 #include <filesystem>

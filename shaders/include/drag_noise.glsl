@@ -1,4 +1,4 @@
-// Viscous air drag noise of §4.2.4, restated line for line from compute/DragNoise.cpp (dragNoise,
+// Viscous air drag noise of §4.2.4, restated line for line from compute/prepare/DragNoise.cpp (dragNoise,
 // keyFade). Each axis is its own call (no per-invocation array indexed in a loop: LAVAPIPE.md).
 #ifndef HAIRSKETCH_DRAG_NOISE_GLSL
 #define HAIRSKETCH_DRAG_NOISE_GLSL

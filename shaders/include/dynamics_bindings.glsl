@@ -26,7 +26,7 @@ ChainFrame rootFrameOf(uint wisp) {
 vec3 fromFrame(ChainFrame f, vec3 local) { return local.x * f.t + local.y * f.n + local.z * f.b; }
 
 // The next frame along the mass chain: tangent along the segment, normal projected from the
-// previous frame (compute/StrandDecomposition.cpp, chainFrames).
+// previous frame (compute/prepare/StrandDecomposition.cpp, chainFrames).
 ChainFrame advance(ChainFrame f, vec3 from, vec3 to) {
   vec3 d = to - from;
   float len = length(d);

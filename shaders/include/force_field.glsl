@@ -5,7 +5,7 @@
 // The INCLUDING shader declares, at bindings of its own set:
 //   a uniform block with a member `GridGpu fieldGrid;` (e.g. binding kBindingFieldGrid), and
 //   a buffer with `vec4 fieldForces[];` (one acceleration per cell, xyz; readable).
-// The CPU twin is compute/reference/ForceFieldReference.cpp, fieldForce().
+// The CPU twin is reference/ForceFieldReference.cpp, fieldForce().
 #ifndef HAIRSKETCH_FORCE_FIELD_GLSL
 #define HAIRSKETCH_FORCE_FIELD_GLSL
 

@@ -1,5 +1,5 @@
 // Integer hashing for seeded randomness that is identical on every device and in the C++
-// reference (compute/reference/Hash.h): PCG output permutation of an LCG step.
+// reference (compute/model/Hash.h): PCG output permutation of an LCG step.
 #ifndef HAIRSKETCH_HASH_GLSL
 #define HAIRSKETCH_HASH_GLSL
 

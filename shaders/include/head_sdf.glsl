@@ -1,5 +1,5 @@
 // Head signed distance on the collision grid (values at cell corners): trilinear distance, its
-// gradient and pushing a point out of the head. The GLSL statement of compute/HeadDistanceField.cpp,
+// gradient and pushing a point out of the head. The GLSL statement of compute/geometry/HeadDistanceField.cpp,
 // in the same order of operations (change both together); the lockstep tests compare them.
 //
 // The INCLUDING shader declares, before including this file, with binding indices of its own set:

@@ -1,4 +1,4 @@
-// Slow-in/slow-out profiles of §4.2.4, restated line for line from compute/KeyFrameEasing.cpp
+// Slow-in/slow-out profiles of §4.2.4, restated line for line from compute/prepare/KeyFrameEasing.cpp
 // (easedFraction); docs/keyframes.md has the table of profiles.
 #ifndef HAIRSKETCH_KEYFRAME_EASING_GLSL
 #define HAIRSKETCH_KEYFRAME_EASING_GLSL

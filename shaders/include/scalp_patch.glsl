@@ -1,4 +1,4 @@
-// GLSL evaluation of the 6x6 Catmull-Rom scalp patch; the definition is in compute/ScalpPatch.h.
+// GLSL evaluation of the 6x6 Catmull-Rom scalp patch; the definition is in compute/geometry/ScalpPatch.h.
 // Requires a uniform block instance `uScalp` with member `scalp` of type ScalpPatchGpu.
 #ifndef HAIRSKETCH_SCALP_PATCH_GLSL
 #define HAIRSKETCH_SCALP_PATCH_GLSL

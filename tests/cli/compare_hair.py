@@ -34,7 +34,7 @@ def axis(text):
 
 
 def default_front(up):
-    """compute/UpAxis.h: +z for y or x up (negated with -y), -y for z up (+y for -z)."""
+    """compute/geometry/UpAxis.h: +z for y or x up (negated with -y), -y for z up (+y for -z)."""
     if up[1]:
         return (0.0, 0.0, up[1])
     if up[2]:

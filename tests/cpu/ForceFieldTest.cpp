@@ -1,5 +1,5 @@
 // GSFS (§4.1.2, Fig. 7) on the CPU: the force grid around a head, strokes lifted and cut at the
-// cell walls, and the field of compute/reference/ForceFieldReference (the GPU kernel's twin): a
+// cell walls, and the field of reference/ForceFieldReference (the GPU kernel's twin): a
 // stroke pushes exactly the cells it crosses, gusts fade, steady winds stay, strokes add up, and
 // bad input is refused by name.
 #include <gtest/gtest.h>

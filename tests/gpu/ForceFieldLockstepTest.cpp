@@ -1,6 +1,6 @@
 // Lockstep test of the GSFS field splat: ForceFieldPass (force_field.comp) runs alone on the GPU
 // over seeded strokes on a grid whose cell count is not a multiple of the workgroup size, and
-// every cell is compared with compute/reference/ForceFieldReference at the same time and falloff.
+// every cell is compared with reference/ForceFieldReference at the same time and falloff.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Lockstep tests of the key-frame kernels against compute/reference/KeyFrameReference.cpp:
+// Lockstep tests of the key-frame kernels against reference/KeyFrameReference.cpp:
 // keyframe_interpolate.comp over seeded tracks (an odd count, so the bounds guard runs; varied node
 // counts, one-node tracks included; every per-axis ease combination; roots that move on the scalp
 // and roots that stay), with the property that every key plays back as sketched; and
