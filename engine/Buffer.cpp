@@ -1,3 +1,4 @@
+// Buffers by memory intent, staging uploads and readbacks; see Buffer.h.
 #include "Buffer.h"
 
 #include <sstream>
@@ -136,7 +137,7 @@ void checkStorageRange(const Context& context, VkDeviceSize bytes, const std::st
   const VkDeviceSize limit = context.limits().maxStorageBufferRange;
   if (bytes > limit)
     throw std::runtime_error(name + ": " + mebibytes(bytes) + " exceeds this device's maxStorageBufferRange of " +
-                             mebibytes(limit) + " (" + context.deviceName() + "); use fewer strands or points");
+                             mebibytes(limit) + " (" + context.deviceName() + "); split the data or make it smaller");
 }
 
 } // namespace hs::engine

@@ -19,7 +19,8 @@ enum class MemoryIntent { Device, Upload, Readback };
 class Buffer {
 public:
   Buffer() = default;
-  // `name` appears in errors ("render points: 200 MiB exceeds maxStorageBufferRange 128 MiB").
+  // `name` is the caller's name for the data; it appears in every error about the buffer
+  // ("cannot allocate 200.0 MiB for 'particles': ...").
   Buffer(const Context& context, VkDeviceSize size, VkBufferUsageFlags usage, MemoryIntent intent,
          std::string name);
   ~Buffer();

@@ -1,3 +1,4 @@
+// The Vulkan context: instance, device choice, queue and command pool; see Context.h.
 #include "Context.h"
 
 #include <algorithm>
@@ -38,17 +39,17 @@ std::string lowercase(std::string s) {
   return s;
 }
 
-// Why a device cannot run hairsketch, or empty if it can.
 bool hasDeviceExtension(VkPhysicalDevice device, const char* name) {
   std::uint32_t count = 0;
-  vkEnumerateDeviceExtensionProperties(device, nullptr, &count, nullptr);
+  HS_VK(vkEnumerateDeviceExtensionProperties(device, nullptr, &count, nullptr));
   std::vector<VkExtensionProperties> extensions(count);
-  vkEnumerateDeviceExtensionProperties(device, nullptr, &count, extensions.data());
+  HS_VK(vkEnumerateDeviceExtensionProperties(device, nullptr, &count, extensions.data()));
   for (const auto& e : extensions)
     if (std::strcmp(e.extensionName, name) == 0) return true;
   return false;
 }
 
+// Why a device cannot run this program, or empty if it can.
 std::string rejection(VkPhysicalDevice device, std::uint32_t& queueFamily, bool swapchain) {
   if (swapchain && !hasDeviceExtension(device, VK_KHR_SWAPCHAIN_EXTENSION_NAME)) return "no VK_KHR_swapchain";
   VkPhysicalDeviceProperties props{};
@@ -103,6 +104,8 @@ Context::~Context() { destroy(); }
 
 void Context::destroy() {
   if (mDevice) {
+    // Unchecked on purpose: this runs in the destructor and while a failed constructor unwinds, where
+    // throwing would terminate or hide the first error, and a lost device is torn down all the same.
     vkDeviceWaitIdle(mDevice);
     vkDestroyCommandPool(mDevice, mCommandPool, nullptr);
     vkDestroyDevice(mDevice, nullptr);

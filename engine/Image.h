@@ -56,8 +56,8 @@ public:
   void beginRendering(VkCommandBuffer cmd, const float clearColor[4]) const;
   void endRendering(VkCommandBuffer cmd) const;
 
-  // A keepable target can draw more over a picture without drawing it all again (the wisp growing
-  // under the pen over the hair at rest). keepBackground(), recorded after endRendering(), copies
+  // A keepable target can draw more over a picture without drawing it all again (a stroke growing
+  // under the pen over a scene at rest). keepBackground(), recorded after endRendering(), copies
   // the picture's samples and depth aside; beginRenderingOver() copies them back and begins
   // rendering on them, so what is drawn next is depth-tested against the kept picture.
   bool keepable() const { return mKeptColor.has_value(); }

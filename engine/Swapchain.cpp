@@ -1,3 +1,4 @@
+// The window's swapchain: creation, recreation on resize, acquire and present; see Swapchain.h.
 #include "Swapchain.h"
 
 #include <algorithm>
@@ -112,14 +113,15 @@ void Swapchain::create(VkExtent2D size, VkSwapchainKHR old) {
 }
 
 void Swapchain::recreate(VkExtent2D size) {
-  vkDeviceWaitIdle(mContext.device());
+  HS_VK(vkDeviceWaitIdle(mContext.device()));
   create(size, mSwapchain);
 }
 
 bool Swapchain::acquire(VkSemaphore ready, std::uint32_t& index) {
   const VkResult r = vkAcquireNextImageKHR(mContext.device(), mSwapchain, UINT64_MAX, ready, VK_NULL_HANDLE, &index);
   if (r == VK_ERROR_OUT_OF_DATE_KHR) return false;
-  if (r != VK_SUBOPTIMAL_KHR) HS_VK(r);
+  // Suboptimal still gave an image: use it, and let present() report that the swapchain is stale.
+  if (r != VK_SUBOPTIMAL_KHR) check(r, "vkAcquireNextImageKHR");
   return true;
 }
 
@@ -132,7 +134,7 @@ bool Swapchain::present(std::uint32_t index, VkSemaphore done) {
   info.pImageIndices = &index;
   const VkResult r = vkQueuePresentKHR(mContext.queue(), &info);
   if (r == VK_ERROR_OUT_OF_DATE_KHR || r == VK_SUBOPTIMAL_KHR) return false;
-  HS_VK(r);
+  check(r, "vkQueuePresentKHR");
   return true;
 }
 

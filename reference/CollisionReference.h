@@ -1,6 +1,7 @@
-// Plain C++ of head_collision.comp: the same loop over strands and points, with the sampling done by
-// HeadDistanceField's own methods (the C++ statement of head_sdf.glsl, in the same order of
-// operations), so a lockstep test compares the kernel with it and only rounding differs.
+// Plain C++ of head_collision.comp: the same loop over strands and points, with the sampling of
+// head_sdf.glsl restated here on the field's grid data rather than taken from HeadDistanceField's
+// own distance()/pushOutside() (the code the GLSL was transcribed from), in the same order of
+// operations, so a lockstep test checks the kernel independently and only rounding differs.
 #pragma once
 
 #include <span>
@@ -14,6 +15,11 @@ class HeadDistanceField;
 }
 
 namespace hs::compute::reference {
+
+// head_sdf.glsl's pushOutOfHead(): while the sampled distance at p is below `margin` (at most 24
+// times), p moves by the shortfall along the sampled gradient. For the dynamics reference's
+// collision callback, so that it too can leave HeadDistanceField::pushOutside() out.
+glm::vec3 headPushOutside(const HeadDistanceField& field, glm::vec3 p, float margin);
 
 // Pushes renderPoints[firstRenderPoint + 1 .. + renderPointCount) of every strand out of the head
 // to at least `margin` (xyz only, w kept; roots and points already outside untouched), in place.

@@ -1,3 +1,4 @@
+// CPU twin of dynamics.comp and reconstruct.comp; see DynamicsReference.h.
 #include "DynamicsReference.h"
 
 #include <cmath>

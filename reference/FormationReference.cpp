@@ -1,9 +1,10 @@
+// CPU twin of the formation kernels (spiral roots to spline expansion); see FormationReference.h.
 #include "FormationReference.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "ScalpPatch.h"
+#include "ScalpPatch.h" // the scalp surface is the roots' geometry input, evaluated as given, not a rule under test
 
 namespace hs::compute::reference {
 

@@ -5,16 +5,17 @@
 #include <stdexcept>
 #include <string>
 
-#include "DragNoise.h"
-#include "KeyFrameEasing.h"
+#include "KeyFrameMotion.h"
+// Only to place a moving root on the scalp: the patch is the kernel's geometry input, not the rule under test.
 #include "ScalpPatch.h"
 
 namespace hs::compute::reference {
 namespace {
 
-glm::bvec3 axisMask(std::uint32_t mask) {
-  return {(mask & 1u) != 0u, (mask & 2u) != 0u, (mask & 4u) != 0u};
-}
+bool maskBit(std::uint32_t mask, std::uint32_t axis) { return ((mask >> axis) & 1u) != 0u; }
+
+// a (1 - f) + b f: exactly a at f = 0 and exactly b at f = 1.
+glm::vec3 blend(glm::vec3 a, glm::vec3 b, glm::vec3 f) { return a * (glm::vec3(1.0f) - f) + b * f; }
 
 void requireInside(std::size_t end, std::size_t size, const char* what, std::size_t index) {
   if (end > size)
@@ -31,25 +32,31 @@ void interpolateKeyFrames(const ScalpPatch& patch, std::span<const gpu::KeyTrans
   requireInside(std::size_t{transition + 1} * trackCount, transitions.size(), "transition", transition);
   requireInside(std::size_t{transition + 2} * nodesPerKey, keyNodes.size(), "transition", transition);
   requireInside(trackCount, wisps.size(), "track count", trackCount);
-  const float fade = keyFade(t);
   for (std::uint32_t track = 0; track < trackCount; ++track) {
     const gpu::KeyTransitionGpu& k = transitions[std::size_t{transition} * trackCount + track];
     requireInside(std::size_t{k.firstNode} + k.nodeCount, std::min<std::size_t>(nodesPerKey, controlPoints.size()),
                   "track", track);
-    const glm::vec3 f = easedFractions(t, axisMask(k.easeStartMask), axisMask(k.easeEndMask));
-    const float fRoot = easedFraction(t, k.easeStartMask != 0u, k.easeEndMask != 0u);
+    // Per axis: slow-in/slow-out only on the axes whose direction reverses at that key.
+    const glm::vec3 f(keyEasedFraction(t, maskBit(k.easeStartMask, 0u), maskBit(k.easeEndMask, 0u)),
+                      keyEasedFraction(t, maskBit(k.easeStartMask, 1u), maskBit(k.easeEndMask, 1u)),
+                      keyEasedFraction(t, maskBit(k.easeStartMask, 2u), maskBit(k.easeEndMask, 2u)));
+    // The root, closeness and fuzziness ease wherever any axis does.
+    const float fRoot = keyEasedFraction(t, k.easeStartMask != 0u, k.easeEndMask != 0u);
     const glm::vec2 uvA(k.rootUV.x, k.rootUV.y);
     const glm::vec2 uvB(k.rootUV.z, k.rootUV.w);
     const glm::vec2 uv = uvA * (1.0f - fRoot) + uvB * fRoot;
+    const bool rootMoves = uvA != uvB;
     wisps[track].rootUV = uv;
+    const float fade = keyNoiseFade(t);
     const std::size_t baseA = std::size_t{transition} * nodesPerKey + k.firstNode;
     const std::size_t baseB = baseA + nodesPerKey;
     for (std::uint32_t j = 0; j < k.nodeCount; ++j) {
       const gpu::ControlPointGpu& a = keyNodes[baseA + j];
       const gpu::ControlPointGpu& b = keyNodes[baseB + j];
-      glm::vec3 p = glm::vec3(a.position) * (glm::vec3(1.0f) - f) + glm::vec3(b.position) * f;
-      if (j == 0 && uvA != uvB) p = patch.position(uv);
-      p += dragNoise(k.seed, track, a.position.w, seconds, k.noiseAmplitude) * fade;
+      glm::vec3 p = blend(glm::vec3(a.position), glm::vec3(b.position), f);
+      // A moving root slides on the scalp instead of cutting through it.
+      if (j == 0 && rootMoves) p = patch.position(uv);
+      p += keyDragNoise(k.seed, track, a.position.w, seconds, k.noiseAmplitude) * fade;
       gpu::ControlPointGpu& c = controlPoints[std::size_t{k.firstNode} + j];
       c.position = glm::vec4(p, 1.0f);
       c.closeness = a.closeness * (1.0f - fRoot) + b.closeness * fRoot;

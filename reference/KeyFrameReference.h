@@ -1,7 +1,8 @@
-// Plain C++ of the key-frame kernels (keyframe_interpolate.comp, keyframe_targets.comp), built on
-// the host rules themselves (KeyFrameEasing, DragNoise, ScalpPatch) in the kernels' order of
-// operations, so the lockstep tests compare the GLSL restatements with them and only rounding
-// (GLSL sin, the patch evaluation) differs.
+// Plain C++ of the key-frame kernels (keyframe_interpolate.comp, keyframe_targets.comp), written
+// apart from compute/prepare's KeyFrameEasing and DragNoise (the easing and noise are restated in
+// KeyFrameMotion) in the kernels' order of operations, so the lockstep tests check the GLSL
+// against an independent statement of the rules and only rounding (sin, the patch evaluation)
+// differs. Only the scalp patch, the kernel's geometry input, is evaluated by ScalpPatch itself.
 #pragma once
 
 #include <cstdint>
