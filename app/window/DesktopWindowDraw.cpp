@@ -20,6 +20,7 @@
 #include <backends/imgui_impl_vulkan.h>
 #include <nlohmann/json.hpp>
 
+#include "ParameterRanges.h"
 #include "Barriers.h"
 #include "Context.h"
 #include "DemoScene.h"
@@ -44,9 +45,33 @@
 
 namespace hs::app {
 
+namespace {
+
+// The panel's sliders keep inside the scene's parameter ranges (the reader would refuse anything
+// else when the scene is saved and opened again); where a range is open-ended, the slider shows a
+// span of its own inside it.
+constexpr compute::ParameterRange kPressure = compute::parameterRange("wisps[].stroke.samples[].pressure");
+constexpr compute::ParameterRange kStrands = compute::parameterRange("wisps[].strands");
+constexpr compute::ParameterRange kThickness = compute::parameterRange("wisps[].thicknessRoot");
+constexpr compute::ParameterRange kCloseness = compute::parameterRange("style.pressureToCloseness.outputMax");
+constexpr compute::ParameterRange kGamma = compute::parameterRange("style.pressureToCloseness.gamma");
+constexpr compute::ParameterRange kFuzziness = compute::parameterRange("style.tiltToFuzziness.outputMax");
+
+float sliderMin(const compute::ParameterRange& r, float shown) {
+  return r.hasLo() ? std::max(static_cast<float>(r.lo), shown) : shown;
+}
+float sliderMax(const compute::ParameterRange& r, float shown) {
+  return r.hasHi() ? std::min(static_cast<float>(r.hi), shown) : shown;
+}
+int clampTo(const compute::ParameterRange& r, int v) {
+  return std::clamp(v, static_cast<int>(r.lo), static_cast<int>(r.hi));
+}
+
+} // namespace
+
 void DesktopWindow::drawFrame() {
   const compute::Scene& scene = mDocument.scene();
-  const bool animating = mFrame3d->simulation() || mFrame3d->player();
+  const bool animating = mFrame3d->frame().motion() != compute::Frame::Motion::Rest;
   const bool forming = !animating && !mFormed;
   const OfflineFrame::ExtraPasses live = [this](VkCommandBuffer cmd, engine::GpuTimer* timer) {
     if (mLiveShown) mLive->record(cmd, timer);
@@ -90,7 +115,7 @@ void DesktopWindow::drawFrame() {
   }
   if (animating) {
     if (!mPaused) ++mPhysicsFrame;
-    if (mFrame3d->player() && mPhysicsFrame >= mFrame3d->player()->timeline().frameCount()) mPhysicsFrame = 0;
+    if (mFrame3d->frame().timeline() && mPhysicsFrame >= mFrame3d->frame().timeline()->frameCount()) mPhysicsFrame = 0;
   }
   double total = 0.0;
   for (const auto& t : mTimes) total += t.milliseconds;
@@ -133,16 +158,17 @@ void DesktopWindow::panels() {
               mPrepared ? mPrepared->layout.strandCount() : 0u);
   if (ImGui::CollapsingHeader("GPU time per pass")) {
     for (const auto& t : mTimes) ImGui::Text("%-18s %8.3f ms", t.name.c_str(), t.milliseconds);
-    if (mFormed && !mFrame3d->simulation() && !mFrame3d->player()) {
+    if (mFormed && mFrame3d->frame().motion() == compute::Frame::Motion::Rest) {
       ImGui::TextDisabled("the hairstyle, when last formed:");
       for (const auto& t : mFormationTimes)
         if (t.name != "render") ImGui::TextDisabled("%-18s %8.3f ms", t.name.c_str(), t.milliseconds);
     }
   }
   if (ImGui::CollapsingHeader("Sketch", ImGuiTreeNodeFlags_DefaultOpen)) {
-    ImGui::SliderFloat("mouse pressure", &mMousePressure, 0.0f, 1.0f);
+    ImGui::SliderFloat("mouse pressure", &mMousePressure, static_cast<float>(kPressure.lo),
+                       static_cast<float>(kPressure.hi));
     ImGui::InputInt("strands (new wisps)", &mNewStrands);
-    mNewStrands = std::clamp(mNewStrands, 1, 20000);
+    mNewStrands = clampTo(kStrands, mNewStrands);
     const std::vector<compute::WispDesc>& wisps = mDocument.editedWisps();
     if (!wisps.empty() && mSelected < 0) {
       ImGui::TextDisabled("no wisp selected: Ctrl+click one");
@@ -176,23 +202,26 @@ void DesktopWindow::panels() {
       bool commit = false;
       int strands = static_cast<int>(mEdited.strandCount);
       ImGui::InputInt("its strands", &strands);
-      mEdited.strandCount = static_cast<std::uint32_t>(std::clamp(strands, 1, 20000));
+      mEdited.strandCount = static_cast<std::uint32_t>(clampTo(kStrands, strands));
       commit |= ImGui::IsItemDeactivatedAfterEdit();
       float mm[2] = {1000.0f * mEdited.thicknessRoot, 1000.0f * mEdited.thicknessTip};
-      ImGui::SliderFloat2("width root/tip (mm)", mm, 0.05f, 5.0f);
+      ImGui::SliderFloat2("width root/tip (mm)", mm, 1000.0f * sliderMin(kThickness, 0.00005f),
+                          1000.0f * sliderMax(kThickness, 0.005f));
       mEdited.thicknessRoot = mm[0] / 1000.0f;
       mEdited.thicknessTip = mm[1] / 1000.0f;
       commit |= ImGui::IsItemDeactivatedAfterEdit();
       compute::StyleCurve& closeness = mEdited.style->pressureToCloseness;
       float spread[2] = {1000.0f * closeness.outputMin, 1000.0f * closeness.outputMax};
-      ImGui::SliderFloat2("pressure -> closeness (x1000)", spread, 0.0f, 5.0f);
+      ImGui::SliderFloat2("pressure -> closeness (x1000)", spread, 1000.0f * sliderMin(kCloseness, 0.0f),
+                          1000.0f * sliderMax(kCloseness, 0.005f));
       closeness.outputMin = spread[0] / 1000.0f;
       closeness.outputMax = std::max(spread[1], spread[0]) / 1000.0f;
       commit |= ImGui::IsItemDeactivatedAfterEdit();
-      ImGui::SliderFloat("closeness gamma", &closeness.gamma, 0.2f, 5.0f);
+      ImGui::SliderFloat("closeness gamma", &closeness.gamma, sliderMin(kGamma, 0.2f), sliderMax(kGamma, 5.0f));
       commit |= ImGui::IsItemDeactivatedAfterEdit();
       compute::StyleCurve& fuzz = mEdited.style->tiltToFuzziness;
-      ImGui::SliderFloat("tilt -> fuzziness (max)", &fuzz.outputMax, 0.0f, 1.0f);
+      ImGui::SliderFloat("tilt -> fuzziness (max)", &fuzz.outputMax, sliderMin(kFuzziness, 0.0f),
+                         sliderMax(kFuzziness, 1.0f));
       commit |= ImGui::IsItemDeactivatedAfterEdit();
       if (commit) mDocument.replaceWisp(index, mEdited, "change wisp style");
       if (ImGui::Button("delete wisp")) {
@@ -226,9 +255,9 @@ void DesktopWindow::panels() {
       if (ImGui::IsItemDeactivatedAfterEdit())
         mDocument.setInbetweens(keys, static_cast<std::uint32_t>(std::clamp(n, 1, 10000)));
     }
-    if (mFrame3d && mFrame3d->player()) {
+    if (const compute::KeyFrameTimeline* timeline = mFrame3d ? mFrame3d->frame().timeline() : nullptr) {
       int frame = static_cast<int>(mPhysicsFrame);
-      if (ImGui::SliderInt("frame", &frame, 0, static_cast<int>(mFrame3d->player()->timeline().frameCount()) - 1))
+      if (ImGui::SliderInt("frame", &frame, 0, static_cast<int>(timeline->frameCount()) - 1))
         mPhysicsFrame = static_cast<std::uint32_t>(frame);
     }
   }

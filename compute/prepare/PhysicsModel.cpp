@@ -1,10 +1,15 @@
+// Building the physical model: the sketched skeletons decomposed into masses and pre-stressed so
+// they rest as drawn. Every setting is first checked against its kParameterRanges entry, the range
+// the scene reader enforces, so a scene that loads also builds, and one built in C++ fails the same.
 #include "PhysicsModel.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
+#include "ParameterRanges.h"
 #include "ScalpPatch.h"
 #include "StrandDecomposition.h"
 
@@ -15,27 +20,51 @@ namespace {
 using glm::vec3;
 using glm::vec4;
 
-void checkRange(const char* name, float value, float lo, float hi) {
-  if (!std::isfinite(value) || value < lo || value > hi)
-    throw std::invalid_argument(std::string("physics.") + name + ": expected a number in [" + std::to_string(lo) +
-                                ", " + std::to_string(hi) + "], got " + std::to_string(value));
+std::string formatValue(float v) {
+  if (std::isnan(v)) return "NaN";
+  if (std::isinf(v)) return v > 0.0f ? "Infinity" : "-Infinity";
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+[[noreturn]] void refuse(const std::string& field, const ParameterRange& range, const std::string& got) {
+  throw std::invalid_argument(field + ": expected " + range.text() + ", got " + got);
+}
+
+// A PhysicsDesc built in C++ (a test, the bench, the window) meets the rules a file does, in the
+// reader's words; gravity's components are named like the reader's paths (physics.gravity[1]).
+void check(const ParameterRange& range, float value) { checkParameter(range, value); }
+void check(const ParameterRange& range, std::uint32_t value) {
+  if (!range.contains(static_cast<double>(value))) refuse(std::string(range.field), range, std::to_string(value));
+}
+void check(const ParameterRange& range, vec3 value) {
+  for (int i = 0; i < 3; ++i)
+    if (!range.containsFloat(value[i]))
+      refuse(std::string(range.field) + "[" + std::to_string(i) + "]", range, formatValue(value[i]));
+}
+
+void checkPhysics(const PhysicsDesc& p) {
+  check(parameterRange("physics.gravity"), p.gravity);
+  check(parameterRange("physics.frameRate"), p.frameRate);
+  check(parameterRange("physics.subSteps"), p.subSteps);
+  check(parameterRange("physics.lengthIterations"), p.lengthIterations);
+  check(parameterRange("physics.damping"), p.damping);
+  check(parameterRange("physics.rootStiffness"), p.rootStiffness);
+  check(parameterRange("physics.bendStiffness"), p.bendStiffness);
+  check(parameterRange("physics.shapeStiffness"), p.shapeStiffness);
+  check(parameterRange("physics.collisionMargin"), p.collisionMargin);
+  check(parameterRange("physics.friction"), p.friction);
 }
 
 } // namespace
 
+void checkParameter(const ParameterRange& range, float value) {
+  if (!range.containsFloat(value)) refuse(std::string(range.field), range, formatValue(value));
+}
+
 gpu::DynamicsParamsGpu dynamicsParams(const PhysicsDesc& p, std::uint32_t wispCount) {
-  checkRange("frameRate", p.frameRate, 1.0f, 1000.0f);
-  checkRange("damping", p.damping, 0.0f, 0.999f);
-  checkRange("rootStiffness", p.rootStiffness, 0.0f, 1.0f);
-  // Below about 0.5, the pulls of a long chain of masses on each other resonate and the strand
-  // runs away (seen on the demo's 30-mass wisps at 0.4); the range keeps every strand stable.
-  checkRange("bendStiffness", p.bendStiffness, 0.5f, 1.0f);
-  checkRange("shapeStiffness", p.shapeStiffness, 0.0f, 1.0f);
-  checkRange("friction", p.friction, 0.0f, 1.0f);
-  checkRange("collisionMargin", p.collisionMargin, 0.0f, 1.0f);
-  for (int i = 0; i < 3; ++i) checkRange("gravity", p.gravity[i], -1e5f, 1e5f);
-  if (p.subSteps < 1 || p.subSteps > 64)
-    throw std::invalid_argument("physics.subSteps: expected an integer in [1, 64], got " + std::to_string(p.subSteps));
+  checkPhysics(p);
   gpu::DynamicsParamsGpu g{};
   g.gravity = vec4(p.gravity, 0.0f);
   g.stepSeconds = 1.0f / (p.frameRate * static_cast<float>(p.subSteps));
@@ -55,9 +84,6 @@ gpu::DynamicsParamsGpu dynamicsParams(const PhysicsDesc& p, std::uint32_t wispCo
 PhysicsModel buildPhysicsModel(const HairLayout& layout, const std::vector<CapturedWisp>& wisps,
                                const ScalpPatch& patch, const Head& head, const PhysicsDesc& physics,
                                const std::function<vec3(vec3)>& pushOut) {
-  if (physics.lengthIterations < 1 || physics.lengthIterations > 64)
-    throw std::invalid_argument("physics.lengthIterations: expected an integer in [1, 64], got " +
-                                std::to_string(physics.lengthIterations));
   PhysicsModel model;
   model.params = dynamicsParams(physics, layout.wispCount());
   model.params.useCollision = pushOut ? 1u : 0u;
