@@ -15,6 +15,7 @@ layout(location = 2) out float vAlong;
 layout(location = 3) out float vCoverage;
 layout(location = 4) out float vSide;
 layout(location = 5) flat out uint vStrand;
+layout(push_constant) uniform Push { HairDrawPush push; };
 
 void main() {
   StrandGpu strand = strands[gl_InstanceIndex];
@@ -45,5 +46,5 @@ void main() {
   vAlong = count > 1u ? float(i) / float(count - 1u) : 0.0;
   vCoverage = widthPixels / drawnPixels;
   vSide = side;
-  vStrand = uint(gl_InstanceIndex);
+  vStrand = push.firstStrand + uint(gl_InstanceIndex);
 }

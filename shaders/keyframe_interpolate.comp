@@ -51,7 +51,7 @@ void main() {
       vec3 dPdu, dPdv;
       evaluatePatch(uv, p, dPdu, dPdv);
     }
-    p += dragNoise(k.seed, track, a.position.w, push.seconds, k.noiseAmplitude) * fade;
+    p += dragNoise(k.seed, push.firstTrack + track, a.position.w, push.seconds, k.noiseAmplitude) * fade;
     ControlPointGpu c;
     c.position = vec4(p, 1.0);
     c.closeness = a.closeness * (1.0 - fRoot) + b.closeness * fRoot;

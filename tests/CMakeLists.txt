@@ -43,6 +43,11 @@ set_tests_properties(cli.commands PROPERTIES LABELS cli TIMEOUT 300)
 add_test(NAME cli.bench COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_test.sh $<TARGET_FILE:hairsketch>)
 set_tests_properties(cli.bench PROPERTIES LABELS cli TIMEOUT 300)
 
+# Hair past one storage binding (--max-binding-mib 1): render, play and export write the same files.
+add_test(NAME cli.batches
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/batches_test.sh $<TARGET_FILE:hairsketch> ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+set_tests_properties(cli.batches PROPERTIES LABELS cli TIMEOUT 300)
+
 # Real files in and out: groom import, round trip, USD read back with usd-core (skips what it lacks).
 add_test(NAME cli.import
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/import_test.sh $<TARGET_FILE:hairsketch>

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "BandwidthPass.h"
+#include "BenchConfigs.h"
 #include "BenchCpuFrame.h"
 #include "BenchReport.h"
 #include "DeviceChoice.h"
@@ -17,7 +18,8 @@
 #include "Context.h"
 #include "DemoScene.h"
 #include "GpuTimer.h"
-#include "HairBatches.h"
+#include "Frame.h"
+#include "Passes.h"
 #include "HeadDistanceBuffers.h"
 #include "OfflineFrame.h"
 #include "PreparedScene.h"
@@ -31,117 +33,7 @@ namespace hs::app {
 
 namespace {
 
-struct BenchConfig {
-  std::string name;
-  std::string group;
-  compute::SyntheticSpec spec;
-  bool fullStrands = false;
-  bool render = false;            // the whole frame drawn at 1280x720 (OfflineFrame)
-  std::optional<double> paperFps; // Table 1 of the paper
-  std::string target;
-  bool keyFrames = false;         // the hairstyle swings right, then left, over three key frames
-  float physicsWeight = 0.0f;     // > 0: the physics-key-frame hybrid
-};
-
 constexpr std::uint32_t kRenderWidth = 1280, kRenderHeight = 720;
-constexpr std::uint32_t kSweepPoints = 32;
-// Strands per wisp in the sweeps, as in the demo (15,449 strands over 150 wisps): past that the
-// Archimedes spiral carries imitators far from their skeleton and into the head, and the rows would
-// measure a hairstyle nobody sketches.
-constexpr std::uint64_t kSweepStrandsPerWisp = 100;
-
-std::uint32_t sweepWisps(std::uint64_t strands) {
-  return static_cast<std::uint32_t>(
-      std::max<std::uint64_t>(std::min<std::uint64_t>(150, strands), strands / kSweepStrandsPerWisp));
-}
-
-std::string countName(std::uint64_t n) {
-  if (n >= 1000000 && n % 1000000 == 0) return std::to_string(n / 1000000) + "M";
-  if (n >= 1000 && n % 1000 == 0) return std::to_string(n / 1000) + "k";
-  return std::to_string(n);
-}
-
-// The paper's Table 1: wisps, strands and the frame rate it measured.
-struct Table1 {
-  std::uint32_t wisps;
-  std::uint64_t strands;
-  double fps;
-};
-constexpr Table1 kTable1[] = {{50, 1250, 36.0}, {50, 5000, 24.0}, {100, 2000, 25.0}};
-
-// Key frames (§4.2): each Table 1 configuration played over three keys (KeyFramePlayer), pure and
-// as the hybrid with physics.
-std::vector<BenchConfig> keyFrameConfigs(const BenchOptions& options) {
-  std::vector<BenchConfig> out;
-  for (const Table1& t : kTable1) {
-    const std::string id = std::to_string(t.wisps) + "x" + std::to_string(t.strands);
-    for (const float weight : {0.0f, 0.5f}) {
-      BenchConfig c{"table1-" + id + (weight > 0.0f ? "-hybrid" : "-keyframes"), "table1", {t.wisps, t.strands, 0},
-                    false, false, t.fps, ""};
-      c.target = "compute >= 10x paper fps (" + std::to_string(static_cast<int>(10 * t.fps)) + ")";
-      c.keyFrames = true;
-      c.physicsWeight = weight;
-      out.push_back(c);
-    }
-    if (options.quick) break;
-  }
-  return out;
-}
-
-// Keys 1 and 2 of a key-frame row: every wisp swung 3 cm to the right at its tip, then to the left,
-// so the direction reverses at key 1 and slow-in/slow-out works there.
-void addSwingKeys(compute::Scene& scene) {
-  for (const float side : {1.0f, -1.0f}) {
-    compute::KeyFrameDesc key;
-    key.inbetweens = 23;
-    std::vector<compute::WispDesc> wisps = scene.wisps;
-    for (compute::WispDesc& w : wisps)
-      for (std::size_t j = 1; j < w.controlPoints.size(); ++j)
-        w.controlPoints[j].position.x +=
-            side * 0.03f * static_cast<float>(j) / static_cast<float>(w.controlPoints.size() - 1);
-    key.wisps = std::move(wisps);
-    scene.keyFrames.keys.push_back(std::move(key));
-  }
-}
-
-std::vector<BenchConfig> configurations(const BenchOptions& options) {
-  std::vector<BenchConfig> out;
-  for (const Table1& t : kTable1) {
-    const std::string id = std::to_string(t.wisps) + "x" + std::to_string(t.strands);
-    BenchConfig c{"table1-" + id, "table1", {t.wisps, t.strands, 0}, false, false, t.fps, ""};
-    c.target = "compute >= 10x paper fps (" + std::to_string(static_cast<int>(10 * t.fps)) + ")";
-    out.push_back(c);
-    BenchConfig r{"render-" + id, "render", {t.wisps, t.strands, 0}, false, true, t.fps, ""};
-    r.target = "rendered 1280x720 frame >= paper fps (" + std::to_string(static_cast<int>(t.fps)) + ")";
-    out.push_back(r);
-    if (options.quick) break;
-  }
-  for (const BenchConfig& k : keyFrameConfigs(options)) out.push_back(k);
-
-  std::vector<std::uint64_t> sweep = options.strands;
-  if (sweep.empty())
-    sweep = options.quick ? std::vector<std::uint64_t>{1000} : std::vector<std::uint64_t>{1000, 10000, 100000, 1000000};
-  for (std::uint64_t n : sweep) {
-    BenchConfig c{"strands-" + countName(n), "strands", {sweepWisps(n), n, kSweepPoints}, false, false, {}, ""};
-    if (n == 100000) c.target = "compute >= 60 fps";
-    out.push_back(c);
-  }
-  if (!options.quick)
-    for (std::uint32_t points : {8u, 16u, 64u})
-      out.push_back({"points-" + std::to_string(points), "points", {150, 10000, points}, false, false, {}, ""});
-
-  const std::vector<std::uint64_t> full =
-      options.quick ? std::vector<std::uint64_t>{1000} : std::vector<std::uint64_t>{10000, 50000, 100000};
-  for (std::uint64_t n : full) {
-    BenchConfig c{"full-" + countName(n), "full", {sweepWisps(n), n, kSweepPoints}, true, false, {}, ""};
-    if (n == 50000) c.target = "60 Hz with stretch <= 1 %";
-    if (n == 100000) c.target = "dynamics <= 8 ns per point per step";
-    out.push_back(c);
-  }
-  if (!options.only.empty())
-    std::erase_if(out, [&](const BenchConfig& c) { return c.name.find(options.only) == std::string::npos; });
-  return out;
-}
 
 BenchStat statOf(std::vector<double> values) {
   BenchStat s;
@@ -167,53 +59,33 @@ void accumulate(const std::vector<engine::PassTime>& times, std::vector<std::str
   for (const auto& [name, ms] : frame) samples[name].push_back(ms);
 }
 
-// Compulsory bytes of each pass: every element of every buffer the kernel reads or writes, once.
-std::map<std::string, std::uint64_t> passBytes(const std::vector<const compute::HairLayout*>& layouts,
-                                               const compute::PreparedScene& prepared) {
+// Compulsory bytes of each pass over every batch (the table in Passes.h).
+std::map<std::string, std::uint64_t> passBytes(const compute::Frame& frame, const compute::PreparedScene& prepared) {
   std::map<std::string, std::uint64_t> bytes;
-  const gpu::GridGpu& g = prepared.forceGrid;
-  const std::uint64_t cells = std::uint64_t{g.cellsX} * g.cellsY * g.cellsZ;
-  bytes["force field"] = (cells * 16 + prepared.forceSegments.size() * sizeof(gpu::ForceSegmentGpu)) * layouts.size();
-  for (const compute::HairLayout* layout : layouts) {
-    const compute::HairLayout& l = *layout;
-    const std::uint64_t W = l.wispCount(), S = l.strandCount(), CP = l.controlPoints.size();
-    const std::uint64_t SP = l.strandPointCount, RP = l.renderPointCount;
-    bytes["dynamics"] += CP * (2 * sizeof(gpu::MassGpu) + sizeof(gpu::MassRestGpu)) +
-                         W * (sizeof(gpu::FrameGpu) + sizeof(gpu::WispGpu));
-    bytes["reconstruct"] += CP * (sizeof(gpu::MassGpu) + sizeof(gpu::MassRestGpu) + 16) +
-                            W * (sizeof(gpu::FrameGpu) + sizeof(gpu::WispGpu));
-    bytes["skeleton frames"] += CP * (sizeof(gpu::ControlPointGpu) + sizeof(gpu::FrameGpu)) +
-                                W * (sizeof(gpu::WispGpu) + sizeof(gpu::StrandRootGpu));
-    bytes["imitator offsets"] += S * (sizeof(gpu::StrandGpu) + sizeof(gpu::StrandRootGpu)) +
-                                 CP * (sizeof(gpu::ControlPointGpu) + sizeof(gpu::FrameGpu)) + SP * 16;
-    std::uint64_t fuzzy = 0;
-    for (const gpu::WispGpu& w : l.wisps) {
-      bool any = false;
-      for (std::uint32_t j = 1; j < w.controlPointCount; ++j)
-        any = any || l.controlPoints[w.firstControlPoint + j].fuzziness > 0.0f;
-      if (!any) continue;
-      for (std::uint32_t s = w.firstStrand + 1; s < w.firstStrand + w.strandCount; ++s) fuzzy += l.strands[s].pointCount;
-    }
-    bytes["fuzziness"] += S * sizeof(gpu::StrandGpu) + fuzzy * 32;
-    bytes["spline expand"] += S * sizeof(gpu::StrandGpu) + SP * 16 + RP * 16;
-    bytes["head collision"] += S * sizeof(gpu::StrandGpu) + RP * 32;
-    bytes["spiral roots"] += S * (sizeof(gpu::StrandGpu) + sizeof(gpu::StrandRootGpu));
-    // Key frames: both keys' nodes read, the skeletons written, each track's transition and wisp.
-    bytes["key frames"] += CP * 3 * sizeof(gpu::ControlPointGpu) + W * (sizeof(gpu::KeyTransitionGpu) + sizeof(gpu::WispGpu));
-    bytes["key targets"] += CP * (sizeof(gpu::ControlPointGpu) + sizeof(gpu::MassRestGpu)) +
-                            W * (sizeof(gpu::WispGpu) + sizeof(gpu::FrameGpu) + sizeof(gpu::MassGpu));
-  }
+  for (const compute::PassInfo& pass : compute::kPasses)
+    for (const compute::Frame::Batch& b : frame.batches())
+      bytes[std::string(pass.name)] += compute::passBytes(pass.pass, b.scene->layout, prepared);
   return bytes;
 }
 
+// The names of a measured frame's passes, each once in the order of their first timestamp (batches
+// repeat them), with the render after them when the frame draws a picture.
+std::vector<std::string> passNames(const std::vector<compute::Pass>& passes, bool render) {
+  std::vector<std::string> names;
+  for (compute::Pass p : passes)
+    if (std::find(names.begin(), names.end(), compute::passName(p)) == names.end()) names.emplace_back(compute::passName(p));
+  if (render) names.emplace_back(compute::passName(compute::Pass::Render));
+  return names;
+}
+
 // Largest |segment / rest length - 1| over every simulated segment, in percent.
-double stretchPercent(const engine::Context& context, const compute::HairBatches& batches) {
+double stretchPercent(const engine::Context& context, const compute::Frame& frame) {
   double worst = 0.0;
-  for (const compute::HairBatches::Batch& b : batches.batches()) {
+  for (const compute::Frame::Batch& b : frame.batches()) {
     if (!b.simulation) continue;
     const auto masses = engine::readBufferAs<gpu::MassGpu>(context, b.simulation->buffers().masses);
     const auto& rest = b.simulation->model().rest;
-    for (const gpu::WispGpu& w : b.scene.layout.wisps)
+    for (const gpu::WispGpu& w : b.scene->layout.wisps)
       for (std::uint32_t j = 1; j < w.controlPointCount; ++j) {
         const std::uint32_t i = w.firstControlPoint + j;
         const double restLength = rest[i].target.w;
@@ -338,48 +210,44 @@ public:
       totals.push_back(total);
     };
 
-    if (config.keyFrames) {
-      // One frame: the key-frame pass (and the hybrid's), every formation pass; no picture.
-      OfflineFrame offline(mContext, prepared, scene, std::nullopt, true);
-      row.batches = 1;
-      row.gpuBytes = offline.formation().buffers().deviceBytes();
-      if (config.physicsWeight > 0.0f) row.masses = prepared.layout.controlPoints.size();
+    if (config.keyFrames || config.render) {
+      // Key-frame rows: the key-frame pass (and the hybrid's) and every formation pass, no picture.
+      // Render rows: the physics frame and the picture at 1280x720.
+      std::optional<PictureOptions> picture;
+      if (config.render) picture = PictureOptions{glm::uvec2(kRenderWidth, kRenderHeight)};
+      OfflineFrame offline(mContext, prepared, scene, picture, true, mRun.maxBindingBytes);
+      row.batches = static_cast<std::uint32_t>(offline.frame().batches().size());
+      row.gpuBytes = offline.frame().deviceBytes();
+      row.masses = offline.frame().massCount();
       const RenderStyle style = styleOf(scene);
       for (std::uint32_t f = 0; f <= warmup + frames; ++f) record(offline.runAnimationFrame(f, scene.render.camera, style), f);
-      fillPasses(row, order, samples, passBytes({&prepared.layout}, prepared));
-      if (!mOptions.noCpu) {
+      fillPasses(row, order, samples, passBytes(offline.frame(), prepared));
+      row.framePasses = passNames(offline.frame().passes(warmup + frames), config.render);
+      if (config.keyFrames && !mOptions.noCpu) {
         BenchCpuFrame cpu(prepared, scene, renderMargin(prepared), mRun.cpuThreads);
         cpuFrames(row, cpu);
       }
-    } else if (config.render) {
-      OfflineFrame offline(mContext, prepared, scene, PictureOptions{glm::uvec2(kRenderWidth, kRenderHeight)}, true);
-      row.batches = 1;
-      const auto& d = offline.simulation()->buffers();
-      row.gpuBytes = offline.formation().buffers().deviceBytes() + d.masses.size() + d.rest.size() + d.rootFrames.size();
-      row.masses = offline.simulation()->model().masses.size();
-      const RenderStyle style = styleOf(scene);
-      for (std::uint32_t f = 0; f <= warmup + frames; ++f) record(offline.runAnimationFrame(f, scene.render.camera, style), f);
-      fillPasses(row, order, samples, passBytes({&prepared.layout}, prepared));
     } else {
       compute::HeadDistanceBuffers head(mContext, *prepared.distance);
       const float margin = renderMargin(prepared);
-      compute::HairBatches batches(mContext, prepared, scene, head, margin, mRun.maxBindingBytes);
-      row.batches = static_cast<std::uint32_t>(batches.batches().size());
-      row.gpuBytes = batches.deviceBytes() + head.deviceBytes();
-      row.masses = batches.massCount();
-      engine::GpuTimer timer(mContext, batches.passesPerFrame() + 1);
+      const compute::Frame frame(mContext, prepared, scene,
+                                 scene.physics.enabled ? compute::Frame::Motion::Physics : compute::Frame::Motion::Rest,
+                                 head, margin, mRun.maxBindingBytes);
+      row.batches = static_cast<std::uint32_t>(frame.batches().size());
+      row.gpuBytes = frame.deviceBytes() + head.deviceBytes();
+      row.masses = frame.massCount();
+      engine::GpuTimer timer(mContext, frame.timerSlots());
       for (std::uint32_t f = 0; f <= warmup + frames; ++f) {
         mContext.submitAndWait([&](VkCommandBuffer cmd) {
           timer.begin(cmd);
-          batches.recordFrame(cmd, &timer, f);
+          frame.record(cmd, &timer, f);
         });
         record(timer.passTimes(), f);
       }
-      row.stretchPercent = stretchPercent(mContext, batches);
-      std::vector<const compute::HairLayout*> layouts;
-      for (const compute::HairBatches::Batch& b : batches.batches()) layouts.push_back(&b.scene.layout);
-      fillPasses(row, order, samples, passBytes(layouts, prepared));
-      if (!mOptions.noCpu) cpuBaseline(row, batches, prepared, scene, margin);
+      row.stretchPercent = stretchPercent(mContext, frame);
+      fillPasses(row, order, samples, passBytes(frame, prepared));
+      row.framePasses = passNames(frame.passes(warmup + frames), false);
+      if (!mOptions.noCpu) cpuBaseline(row, frame, prepared, scene, margin);
     }
     row.frame = statOf(totals);
     for (const BenchPass& p : row.passes)
@@ -412,9 +280,9 @@ private:
     }
   }
 
-  void cpuBaseline(BenchRow& row, const compute::HairBatches& batches, const compute::PreparedScene& prepared,
+  void cpuBaseline(BenchRow& row, const compute::Frame& frame, const compute::PreparedScene& prepared,
                    const compute::Scene& scene, float margin) {
-    BenchCpuFrame cpu(batches, prepared, scene, margin, mRun.cpuThreads);
+    BenchCpuFrame cpu(frame, prepared, scene, margin, mRun.cpuThreads);
     cpuFrames(row, cpu);
   }
 

@@ -66,6 +66,9 @@ struct BenchRow {
   std::uint32_t batches = 0;
   std::uint64_t gpuBytes = 0; // device memory of the hair system's buffers
   std::vector<BenchPass> passes;
+  // The passes the frame recorder says the measured frames record (Frame::passes), each once: what
+  // `passes` must hold.
+  std::vector<std::string> framePasses;
   BenchStat frame;            // whole frame, GPU
   std::optional<double> cpuFrameMs;
   std::optional<double> nsPerPointStep; // dynamics / (masses x sub-steps)

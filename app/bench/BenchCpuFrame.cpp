@@ -6,7 +6,8 @@
 #include <stdexcept>
 #include <thread>
 
-#include "HairBatches.h"
+#include "Frame.h"
+#include "HairSlices.h"
 #include "HeadDistanceField.h"
 #include "PreparedScene.h"
 #include "Scene.h"
@@ -41,14 +42,14 @@ std::vector<compute::WispRange> splitEvenly(const compute::HairLayout& layout, u
 
 } // namespace
 
-BenchCpuFrame::BenchCpuFrame(const compute::HairBatches& batches, const compute::PreparedScene& prepared,
+BenchCpuFrame::BenchCpuFrame(const compute::Frame& frame, const compute::PreparedScene& prepared,
                              const compute::Scene& scene, float renderMargin, unsigned threads)
     : mField(*prepared.distance), mGrid(prepared.forceGrid), mSegments(prepared.forceSegments),
       mFalloffCells(scene.physics.fieldFalloffCells), mFrameSeconds(1.0f / scene.physics.frameRate),
       mRenderMargin(renderMargin), mThreads(std::max(1u, threads)) {
-  for (const compute::HairBatches::Batch& batch : batches.batches()) {
+  for (const compute::Frame::Batch& batch : frame.batches()) {
     if (!batch.simulation) throw std::invalid_argument("the CPU baseline needs a scene with physics");
-    const compute::HairLayout& layout = batch.scene.layout;
+    const compute::HairLayout& layout = batch.scene->layout;
     for (const compute::WispRange& range : splitEvenly(layout, mThreads)) {
       Part part;
       part.layout = compute::sliceLayout(layout, range);

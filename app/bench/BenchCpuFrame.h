@@ -17,7 +17,7 @@
 #include "keyframe_shared.h"
 
 namespace hs::compute {
-class HairBatches;
+class Frame;
 class HeadDistanceField;
 struct PreparedScene;
 struct Scene;
@@ -29,7 +29,7 @@ class BenchCpuFrame {
 public:
   // Takes the batches' layouts and physics models (so full-strand mode is the same hairstyle as on
   // the GPU) and splits each into `threads` parts of consecutive wisps.
-  BenchCpuFrame(const compute::HairBatches& batches, const compute::PreparedScene& prepared,
+  BenchCpuFrame(const compute::Frame& frame, const compute::PreparedScene& prepared,
                 const compute::Scene& scene, float renderMargin, unsigned threads);
 
   // The key-frame frame of a prepared key-frame scene (KeyFramePlayer): the interpolation, in the

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "AtomicFile.h"
+#include "Passes.h"
 #include "SvgPlot.h"
 
 namespace hs::app {
@@ -107,6 +108,9 @@ void writeBenchJson(const std::filesystem::path& path, const BenchRun& run) {
   j["vulkanApi"] = run.vulkanApi;
   j["subgroupSize"] = run.subgroupSize;
   j["maxStorageBufferRange"] = run.maxStorageBufferRange;
+  j["passTable"] = nlohmann::json::array();
+  for (const compute::PassInfo& pass : compute::kPasses)
+    j["passTable"].push_back({{"name", pass.name}, {"shader", pass.shader}});
   j["maxBindingBytes"] = run.maxBindingBytes;
   j["heapBytes"] = run.heapBytes;
   j["cpuThreads"] = run.cpuThreads;
@@ -145,6 +149,7 @@ void writeBenchJson(const std::filesystem::path& path, const BenchRun& run) {
                           {"stretchPercent", optional(r.stretchPercent)},
                           {"target", r.target},
                           {"met", optional(r.met)}};
+    row["framePasses"] = r.framePasses;
     row["passes"] = nlohmann::json::array();
     for (const BenchPass& p : r.passes)
       row["passes"].push_back({{"name", p.name},

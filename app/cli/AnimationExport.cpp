@@ -20,9 +20,9 @@ int runUsdAnimationExport(const ExportOptions& options, const DeviceOptions& dev
   const std::uint32_t frameCount = *options.frames;
   const compute::Scene scene = compute::loadScene(options.scene);
   engine::Context context = makeContext(device);
-  const compute::PreparedScene prepared = prepareForAnimation(context, scene, options.scene.string());
+  compute::PreparedScene prepared = prepareForAnimation(scene, options.scene.string());
   printSummary(context, prepared);
-  OfflineFrame frame(context, prepared, scene, std::nullopt, true);
+  OfflineFrame frame(context, prepared, scene, std::nullopt, true, device.maxBindingBytes());
   RenderStyle style; // nothing is drawn
   std::vector<compute::StrandSet> frames;
   frames.reserve(frameCount);

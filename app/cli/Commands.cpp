@@ -13,7 +13,6 @@
 #include "AnimationExport.h"
 #include "Context.h"
 #include "CyHairFile.h"
-#include "FullStrands.h"
 #include "OfflineFrame.h"
 #include "PngFile.h"
 #include "PreparedScene.h"
@@ -53,6 +52,12 @@ void printProgress(std::uint32_t done, std::uint32_t total) {
             << "] " << done << "/" << total << std::flush;
 }
 
+// Hair past one storage binding is drawn in batches; say how many.
+void printBatches(const OfflineFrame& frame) {
+  const std::size_t batches = frame.frame().batches().size();
+  if (batches > 1) std::cout << "batches: " << batches << " (the hair is split to fit the storage binding limit)\n";
+}
+
 void printPassTimes(const std::vector<engine::PassTime>& times) {
   double total = 0.0;
   std::cout << "GPU time per pass:\n";
@@ -80,18 +85,19 @@ glm::uvec2 parseSize(const std::string& text) {
 
 int renderViews(const compute::Scene& scene, const std::string& sourceName, const std::vector<RenderView>& views,
                 std::optional<glm::uvec2> size, const DeviceOptions& device) {
-  const compute::PreparedScene prepared = compute::prepareScene(scene, sourceName);
+  compute::PreparedScene prepared = compute::prepareScene(scene, sourceName);
   engine::Context context = makeContext(device);
   printSummary(context, prepared);
-  return renderViews(context, prepared, scene, views, size);
+  return renderViews(context, prepared, scene, views, size, device.maxBindingBytes());
 }
 
-int renderViews(const engine::Context& context, const compute::PreparedScene& prepared, const compute::Scene& scene,
-                const std::vector<RenderView>& views, std::optional<glm::uvec2> size) {
+int renderViews(const engine::Context& context, compute::PreparedScene& prepared, const compute::Scene& scene,
+                const std::vector<RenderView>& views, std::optional<glm::uvec2> size, std::uint64_t maxBindingBytes) {
   const glm::uvec2 pictureSize =
       size.value_or(glm::uvec2(static_cast<unsigned>(scene.render.camera.width),
                                static_cast<unsigned>(scene.render.camera.height)));
-  OfflineFrame frame(context, prepared, scene, PictureOptions{pictureSize}, false);
+  OfflineFrame frame(context, prepared, scene, PictureOptions{pictureSize}, false, maxBindingBytes);
+  printBatches(frame);
   for (const RenderView& view : views) {
     const auto times = frame.run(view.camera, styleOf(scene));
     writePng(view.out, frame.readPixels(), pictureSize.x, pictureSize.y);
@@ -117,10 +123,11 @@ int runExport(const ExportOptions& options, const DeviceOptions& device) {
   const compute::Scene scene = compute::loadScene(options.scene);
   const bool animate = options.frame.has_value();
   engine::Context context = makeContext(device);
-  const compute::PreparedScene prepared = animate ? prepareForAnimation(context, scene, options.scene.string())
-                                                  : compute::prepareScene(scene, options.scene.string());
+  compute::PreparedScene prepared = animate ? prepareForAnimation(scene, options.scene.string())
+                                            : compute::prepareScene(scene, options.scene.string());
   printSummary(context, prepared);
-  OfflineFrame frame(context, prepared, scene, std::nullopt, animate);
+  OfflineFrame frame(context, prepared, scene, std::nullopt, animate, device.maxBindingBytes());
+  printBatches(frame);
   std::vector<engine::PassTime> times;
   if (!animate) {
     times = frame.run(scene.render.camera, styleOf(scene));
@@ -154,24 +161,22 @@ int runPlay(const PlayOptions& options, const DeviceOptions& device) {
   return playScene(scene, options.scene.string(), options, device);
 }
 
-compute::PreparedScene prepareForAnimation(const engine::Context& context, const compute::Scene& scene,
-                                           const std::string& sourceName) {
+compute::PreparedScene prepareForAnimation(const compute::Scene& scene, const std::string& sourceName) {
   compute::PreparedScene prepared = compute::prepareScene(scene, sourceName);
-  if (!scene.physics.fullStrands) return prepared;
-  std::cout << "full-strand mode: every strand is simulated\n";
-  return compute::expandToFullStrands(context, std::move(prepared), scene);
+  if (scene.physics.fullStrands && !prepared.keyFrames) std::cout << "full-strand mode: every strand is simulated\n";
+  return prepared;
 }
 
 int playScene(const compute::Scene& scene, const std::string& sourceName, const PlayOptions& options,
               const DeviceOptions& device) {
   engine::Context context = makeContext(device);
-  const compute::PreparedScene prepared = prepareForAnimation(context, scene, sourceName);
+  compute::PreparedScene prepared = prepareForAnimation(scene, sourceName);
   printSummary(context, prepared);
-  return playScene(context, prepared, scene, options);
+  return playScene(context, prepared, scene, options, device.maxBindingBytes());
 }
 
-int playScene(const engine::Context& context, const compute::PreparedScene& prepared, const compute::Scene& scene,
-              const PlayOptions& options) {
+int playScene(const engine::Context& context, compute::PreparedScene& prepared, const compute::Scene& scene,
+              const PlayOptions& options, std::uint64_t maxBindingBytes) {
   const glm::uvec2 pictureSize =
       options.size.value_or(glm::uvec2(static_cast<unsigned>(scene.render.camera.width),
                                        static_cast<unsigned>(scene.render.camera.height)));
@@ -180,12 +185,13 @@ int playScene(const engine::Context& context, const compute::PreparedScene& prep
   if (error) throw std::runtime_error(options.outDir.string() + ": cannot create folder: " + error.message());
 
   OfflineFrame frame(context, prepared, scene, PictureOptions{pictureSize, VK_SAMPLE_COUNT_8_BIT, options.showField},
-                     true);
-  if (const compute::KeyFramePlayer* player = frame.player()) {
-    const compute::KeyFrameTimeline& timeline = player->timeline();
+                     true, maxBindingBytes);
+  printBatches(frame);
+  if (const compute::KeyFrameTimeline* keys = frame.frame().timeline()) {
+    const compute::KeyFrameTimeline& timeline = *keys;
     std::cout << "key frames: " << timeline.keyCount() << " keys, " << timeline.trackCount() << " tracks, "
               << timeline.frameCount() << " frames at " << scene.physics.frameRate << " fps";
-    if (player->hybrid())
+    if (frame.frame().hybrid())
       std::cout << "; hybrid with physics (weight " << scene.keyFrames.physicsWeight << ", "
                 << prepared.forceSegments.size() << " force segments)";
     std::cout << "\n";

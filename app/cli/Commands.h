@@ -72,8 +72,8 @@ struct RenderView {
 int renderViews(const compute::Scene& scene, const std::string& sourceName, const std::vector<RenderView>& views,
                 std::optional<glm::uvec2> size, const DeviceOptions& device);
 
-int renderViews(const engine::Context& context, const compute::PreparedScene& prepared, const compute::Scene& scene,
-                const std::vector<RenderView>& views, std::optional<glm::uvec2> size);
+int renderViews(const engine::Context& context, compute::PreparedScene& prepared, const compute::Scene& scene,
+                const std::vector<RenderView>& views, std::optional<glm::uvec2> size, std::uint64_t maxBindingBytes = 0);
 
 int runRender(const RenderOptions& options, const DeviceOptions& device);
 int runExport(const ExportOptions& options, const DeviceOptions& device);
@@ -81,12 +81,12 @@ int runPlay(const PlayOptions& options, const DeviceOptions& device);
 // Simulates and renders `options.frames` frames of a scene to numbered PNG files.
 int playScene(const compute::Scene& scene, const std::string& sourceName, const PlayOptions& options,
               const DeviceOptions& device);
-int playScene(const engine::Context& context, const compute::PreparedScene& prepared, const compute::Scene& scene,
-              const PlayOptions& options);
+int playScene(const engine::Context& context, compute::PreparedScene& prepared, const compute::Scene& scene,
+              const PlayOptions& options, std::uint64_t maxBindingBytes = 0);
 
-// prepareScene, then, in full-strand mode (physics.fullStrands), one simulated wisp per strand.
-compute::PreparedScene prepareForAnimation(const engine::Context& context, const compute::Scene& scene,
-                                           const std::string& sourceName);
+// prepareScene, saying so in full-strand mode (physics.fullStrands: the frame simulates one wisp
+// per strand, batch by batch).
+compute::PreparedScene prepareForAnimation(const compute::Scene& scene, const std::string& sourceName);
 void printSummary(const engine::Context& context, const compute::PreparedScene& prepared);
 
 int runDemo(const DemoOptions& options, const DeviceOptions& device);

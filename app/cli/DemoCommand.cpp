@@ -38,7 +38,7 @@ int runDemo(const DemoOptions& options, const DeviceOptions& device) {
                                     c.height, c.fovYDegrees);
     shots.push_back({camera, options.outDir / (std::string("demo-") + view.name + ".png")});
   }
-  const compute::PreparedScene prepared = compute::prepareScene(scene, "built-in demo");
+  compute::PreparedScene prepared = compute::prepareScene(scene, "built-in demo");
   engine::Context context = makeContext(device);
   printSummary(context, prepared);
   renderViews(context, prepared, scene, shots, options.size);
@@ -60,7 +60,7 @@ int runDemo(const DemoOptions& options, const DeviceOptions& device) {
       compute::saveScene(keyScene, keyOut);
       std::cout << "scene: " << keyOut.string() << "\n";
     }
-    const compute::PreparedScene keyPrepared = compute::prepareScene(keyScene, "built-in key-frame demo");
+    compute::PreparedScene keyPrepared = compute::prepareScene(keyScene, "built-in key-frame demo");
     printSummary(context, keyPrepared);
     PlayOptions play;
     play.outDir = options.outDir / "keyframes";

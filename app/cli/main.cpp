@@ -1,5 +1,6 @@
 // hairsketch: sketch hair on a 3D head, form it and animate it on the GPU. Subcommands render,
 // export, play, demo, info and bench; see --help of each.
+#include <array>
 #include <exception>
 #include <iostream>
 
@@ -122,8 +123,22 @@ int main(int argc, char** argv) {
   benchCmd->add_option("--max-binding-mib", benchMaxBinding,
                        "Variant: split hair into batches of at most this many MiB per binding (default: the device limit)");
 
+  // Hair past one storage binding is split into batches; a smaller limit forces batches (tests).
+  const std::array batchedCommands{renderCmd, exportCmd, playCmd, sketchCmd};
+  std::int64_t maxBindingMiB = 0;
+  for (CLI::App* cmd : batchedCommands)
+    cmd->add_option("--max-binding-mib", maxBindingMiB,
+                    "Split the hair into batches of at most this many MiB per storage binding (default: the device limit)");
+
   CLI11_PARSE(app, argc, argv);
   try {
+    for (CLI::App* cmd : batchedCommands) {
+      if (!*cmd || !cmd->count("--max-binding-mib")) continue;
+      if (maxBindingMiB < 1 || maxBindingMiB > 4096)
+        throw std::invalid_argument("--max-binding-mib: expected an integer in [1, 4096], got " +
+                                    std::to_string(maxBindingMiB));
+      device.maxBindingMiB = static_cast<std::uint32_t>(maxBindingMiB);
+    }
     if (*renderCmd) {
       if (!size.empty()) render.size = parseSize(size);
       return runRender(render, device);

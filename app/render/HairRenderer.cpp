@@ -66,6 +66,7 @@ engine::GraphicsPipelineDesc headDesc(VkSampleCountFlagBits samples) {
 
 engine::GraphicsPipelineDesc hairDesc(VkSampleCountFlagBits samples) {
   auto desc = pipelineDesc(hair_vert_spv, hair_frag_spv, kHairBindings, samples);
+  desc.pushConstantBytes = sizeof(gpu::HairDrawPush);
   desc.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP;
   desc.blend = true;
   return desc;
@@ -73,9 +74,9 @@ engine::GraphicsPipelineDesc hairDesc(VkSampleCountFlagBits samples) {
 
 } // namespace
 
-HairRenderer::HairRenderer(const engine::Context& context, const compute::Mesh& head, const compute::HairLayout& layout,
-                           const compute::HairBuffers& hair, std::uint32_t width, std::uint32_t height,
-                           VkSampleCountFlagBits samples, bool keepBackground)
+HairRenderer::HairRenderer(const engine::Context& context, const compute::Mesh& head, std::span<const HairSource> hair,
+                           std::uint32_t width, std::uint32_t height, VkSampleCountFlagBits samples,
+                           bool keepBackground)
     : mContext(context), mTarget(context, width, height, samples, keepBackground), mHeadIndexCount(static_cast<std::uint32_t>(head.indices.size())),
       mCamera(context, sizeof(gpu::CameraGpu), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, engine::MemoryIntent::Upload,
               "camera"),
@@ -92,36 +93,33 @@ HairRenderer::HairRenderer(const engine::Context& context, const compute::Mesh& 
                std::initializer_list<engine::BoundBuffer>{{kHeadBindings[0], &mCamera},
                                                           {kHeadBindings[1], &mShading},
                                                           {kHeadBindings[2], &mHeadPositions},
-                                                          {kHeadBindings[3], &mHeadNormals}}),
-      mHairSet(context, mHairPipeline.setLayout(),
-               std::initializer_list<engine::BoundBuffer>{{kHairBindings[0], &mCamera},
-                                                          {kHairBindings[1], &mShading},
-                                                          {kHairBindings[2], &hair.renderPoints},
-                                                          {kHairBindings[3], &hair.strands}}) {
+                                                          {kHeadBindings[3], &mHeadNormals}}) {
   if (head.normals.size() != head.positions.size()) throw std::invalid_argument("head mesh has no normals");
-  mDraws = drawsOf(layout);
+  mHair.reserve(hair.size());
+  for (const HairSource& source : hair) mHair.push_back(hairSet(source));
 }
 
-std::vector<HairRenderer::WispDraw> HairRenderer::drawsOf(const compute::HairLayout& layout) {
-  std::vector<WispDraw> draws;
-  draws.reserve(layout.wisps.size());
+HairRenderer::HairSet HairRenderer::hairSet(const HairSource& source) const {
+  HairSet hair{engine::DescriptorSet(mContext, mHairPipeline.setLayout(),
+                                     std::initializer_list<engine::BoundBuffer>{
+                                         {kHairBindings[0], &mCamera},
+                                         {kHairBindings[1], &mShading},
+                                         {kHairBindings[2], &source.buffers->renderPoints},
+                                         {kHairBindings[3], &source.buffers->strands}}),
+               {},
+               source.firstStrand};
+  const compute::HairLayout& layout = *source.layout;
+  hair.draws.reserve(layout.wisps.size());
   for (const gpu::WispGpu& w : layout.wisps) {
     const std::uint32_t renderPoints = layout.strands[w.firstStrand].renderPointCount;
-    draws.push_back({2 * renderPoints, w.strandCount, w.firstStrand});
+    hair.draws.push_back({2 * renderPoints, w.strandCount, w.firstStrand});
   }
-  return draws;
+  return hair;
 }
 
 void HairRenderer::setLiveHair(const compute::HairBuffers* hair, const compute::HairLayout* layout) {
-  mLiveSet.reset();
-  mLiveDraws.clear();
-  if (!hair || !layout) return;
-  mLiveSet.emplace(mContext, mHairPipeline.setLayout(),
-                   std::initializer_list<engine::BoundBuffer>{{kHairBindings[0], &mCamera},
-                                                              {kHairBindings[1], &mShading},
-                                                              {kHairBindings[2], &hair->renderPoints},
-                                                              {kHairBindings[3], &hair->strands}});
-  mLiveDraws = drawsOf(*layout);
+  mLive.reset();
+  if (hair && layout) mLive.emplace(hairSet({layout, hair}));
 }
 
 void HairRenderer::record(VkCommandBuffer cmd, const compute::Camera& camera, const RenderStyle& style,
@@ -157,35 +155,34 @@ void HairRenderer::record(VkCommandBuffer cmd, const compute::Camera& camera, co
   vkCmdBindIndexBuffer(cmd, mHeadIndices.handle(), 0, VK_INDEX_TYPE_UINT32);
   vkCmdDrawIndexed(cmd, mHeadIndexCount, 1, 0, 0, 0);
 
-  set = mHairSet.handle();
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mHairPipeline.pipeline());
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mHairPipeline.layout(), 0, 1, &set, 0, nullptr);
-  for (const WispDraw& draw : mDraws) vkCmdDraw(cmd, draw.vertexCount, draw.strandCount, 0, draw.firstStrand);
+  for (const HairSet& hair : mHair) recordHair(cmd, hair);
   if (mTarget.keepable()) {
     // The background without the live hair; the live hair drawn over it as recordLiveOver() will.
     if (overlay) overlay(cmd);
     mTarget.endRendering(cmd);
     mTarget.keepBackground(cmd);
-    if (mLiveSet) recordLiveOver(cmd);
+    if (mLive) recordLiveOver(cmd);
     return;
   }
-  recordLiveDraws(cmd);
+  if (mLive) recordHair(cmd, *mLive);
   if (overlay) overlay(cmd);
   mTarget.endRendering(cmd);
 }
 
-void HairRenderer::recordLiveDraws(VkCommandBuffer cmd) const {
-  if (!mLiveSet) return;
-  const VkDescriptorSet set = mLiveSet->handle();
+void HairRenderer::recordHair(VkCommandBuffer cmd, const HairSet& hair) const {
+  const VkDescriptorSet set = hair.set.handle();
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mHairPipeline.pipeline());
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mHairPipeline.layout(), 0, 1, &set, 0, nullptr);
-  for (const WispDraw& draw : mLiveDraws) vkCmdDraw(cmd, draw.vertexCount, draw.strandCount, 0, draw.firstStrand);
+  const gpu::HairDrawPush push{hair.firstStrand, 0, 0, 0};
+  vkCmdPushConstants(cmd, mHairPipeline.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                     sizeof(push), &push);
+  for (const WispDraw& draw : hair.draws) vkCmdDraw(cmd, draw.vertexCount, draw.strandCount, 0, draw.firstStrand);
 }
 
 void HairRenderer::recordLiveOver(VkCommandBuffer cmd) {
   if (!mTarget.hasBackground()) throw std::logic_error("HairRenderer::recordLiveOver: no background was kept");
   mTarget.beginRenderingOver(cmd);
-  recordLiveDraws(cmd);
+  if (mLive) recordHair(cmd, *mLive);
   mTarget.endRendering(cmd);
 }
 

@@ -4,8 +4,10 @@
 #pragma once
 
 #include <cstdint>
+#include <array>
 #include <functional>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -38,13 +40,28 @@ struct RenderStyle {
 // The renderer's colours from the scene's render settings.
 RenderStyle styleOf(const compute::Scene& scene);
 
+// One batch of hair to draw: its layout, the buffers its render points were formed in, and the
+// index its first strand has in the whole hairstyle.
+struct HairSource {
+  const compute::HairLayout* layout;
+  const compute::HairBuffers* buffers;
+  std::uint32_t firstStrand = 0;
+};
+
 class HairRenderer {
 public:
+  // Draws every batch of `hair` (one descriptor set each; they must outlive the renderer).
   // `samples` per pixel (the device's largest supported count up to it). With `keepBackground`,
   // every record() keeps the head and the hairstyle as the background recordLiveOver() draws on.
+  HairRenderer(const engine::Context& context, const compute::Mesh& head, std::span<const HairSource> hair,
+               std::uint32_t width, std::uint32_t height, VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_8_BIT,
+               bool keepBackground = false);
+  // One batch.
   HairRenderer(const engine::Context& context, const compute::Mesh& head, const compute::HairLayout& layout,
                const compute::HairBuffers& hair, std::uint32_t width, std::uint32_t height,
-               VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_8_BIT, bool keepBackground = false);
+               VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_8_BIT, bool keepBackground = false)
+      : HairRenderer(context, head, std::span<const HairSource>(std::array{HairSource{&layout, &hair}}), width,
+                     height, samples, keepBackground) {}
 
   // Updates the camera and shading uniforms (host writes: call before recording, not while a
   // previous frame using them is in flight) and records the draw. `overlay`, when given, records
@@ -80,10 +97,14 @@ private:
     std::uint32_t strandCount;
     std::uint32_t firstStrand;
   };
-  static std::vector<WispDraw> drawsOf(const compute::HairLayout& layout);
-  void recordLiveDraws(VkCommandBuffer cmd) const;
-  std::vector<WispDraw> mDraws;
-  std::vector<WispDraw> mLiveDraws;
+  // A batch of hair: its descriptor set and its draws.
+  struct HairSet {
+    engine::DescriptorSet set;
+    std::vector<WispDraw> draws;
+    std::uint32_t firstStrand;
+  };
+  HairSet hairSet(const HairSource& source) const;
+  void recordHair(VkCommandBuffer cmd, const HairSet& hair) const;
   std::uint32_t mHeadIndexCount;
   engine::Buffer mCamera;
   engine::Buffer mShading;
@@ -93,8 +114,8 @@ private:
   engine::GraphicsPipeline mHeadPipeline;
   engine::GraphicsPipeline mHairPipeline;
   engine::DescriptorSet mHeadSet;
-  engine::DescriptorSet mHairSet;
-  std::optional<engine::DescriptorSet> mLiveSet;
+  std::vector<HairSet> mHair;
+  std::optional<HairSet> mLive;
 };
 
 } // namespace hs::app

@@ -6,8 +6,29 @@
 #include "Barriers.h"
 #include "Buffer.h"
 #include "Context.h"
+#include "Simulation.h"
+#include "WispFormation.h"
 
 namespace hs::app {
+
+namespace {
+
+compute::Frame::Motion motionOf(const compute::PreparedScene& prepared, bool animate) {
+  if (!animate) return compute::Frame::Motion::Rest;
+  return prepared.keyFrames ? compute::Frame::Motion::KeyFrames : compute::Frame::Motion::Physics;
+}
+
+std::vector<HairSource> sourcesOf(const compute::Frame& frame) {
+  std::vector<HairSource> sources;
+  std::uint32_t firstStrand = 0;
+  for (const compute::Frame::Batch& b : frame.batches()) {
+    sources.push_back({&b.scene->layout, &b.formation->buffers(), firstStrand});
+    firstStrand += b.scene->layout.strandCount();
+  }
+  return sources;
+}
+
+} // namespace
 
 // Rendered strands rest on the skin, not in it: half a percent of the skull radius (0.44 mm on the
 // built-in head), thinner than the physical masses' margin, which keeps whole segments clear.
@@ -15,32 +36,29 @@ float OfflineFrame::renderCollisionMargin(const compute::PreparedScene& prepared
   return 0.005f * prepared.head->skull().radius;
 }
 
-OfflineFrame::OfflineFrame(const engine::Context& context, const compute::PreparedScene& prepared,
-                           const compute::Scene& scene, std::optional<PictureOptions> picture, bool animate)
-    : mContext(context), mScene(prepared), mHeadDistance(context, *prepared.distance),
-      mFormation(context, prepared.layout, prepared.patch, &mHeadDistance, renderCollisionMargin(prepared)),
+OfflineFrame::OfflineFrame(const engine::Context& context, compute::PreparedScene& prepared,
+                           const compute::Scene& scene, std::optional<PictureOptions> picture, bool animate,
+                           std::uint64_t maxBindingBytes)
+    : mContext(context), mHeadDistance(context, *prepared.distance),
+      mFrame(context, prepared, scene, motionOf(prepared, animate), mHeadDistance, renderCollisionMargin(prepared),
+             maxBindingBytes),
       // The hair's passes, the extra passes' one mark, the render.
-      mTimer(context, compute::WispFormation::kPassCount +
-                          std::max(compute::Simulation::kPassCount, compute::KeyFramePlayer::kPassCount) + 2) {
+      mTimer(context, mFrame.timerSlots(2)) {
   const bool showField = picture && picture->showField;
-  if (showField && (!animate || prepared.keyFrames))
+  if (showField && mFrame.motion() != compute::Frame::Motion::Physics)
     throw std::invalid_argument("showing the force field needs an animated, rendered physics scene");
-  if (animate && prepared.keyFrames)
-    mPlayer.emplace(context, prepared, scene, mFormation, mHeadDistance);
-  else if (animate)
-    mSimulation.emplace(context, prepared, scene, mFormation, *prepared.distance, mHeadDistance);
   if (picture)
-    mRenderer.emplace(context, prepared.head->mesh(), prepared.layout, mFormation.buffers(), picture->size.x,
-                      picture->size.y, picture->samples, picture->keepBackground);
-  if (showField)
-    mFieldArrows.emplace(context, *mRenderer, mSimulation->field().buffers(),
+    mRenderer.emplace(context, prepared.head->mesh(), sourcesOf(mFrame), picture->size.x, picture->size.y,
+                      picture->samples, picture->keepBackground);
+  if (showField) // every batch splats the same strokes into the same grid: the first one's field
+    mFieldArrows.emplace(context, *mRenderer, mFrame.batches().front().simulation->field().buffers(),
                          FieldArrowRenderer::maxStrength(prepared.forceSegments));
 }
 
-void OfflineFrame::record(VkCommandBuffer cmd, const std::function<void(VkCommandBuffer)>& passes,
-                          const ExtraPasses& extra, const compute::Camera& camera, const RenderStyle& style) {
+void OfflineFrame::record(VkCommandBuffer cmd, std::optional<std::uint64_t> frame, const ExtraPasses& extra,
+                          const compute::Camera& camera, const RenderStyle& style) {
   mTimer.begin(cmd);
-  if (passes) passes(cmd);
+  if (frame) mFrame.record(cmd, &mTimer, *frame);
   if (extra) extra(cmd, &mTimer);
   if (mRenderer) {
     engine::computeToVertex(cmd);
@@ -48,7 +66,7 @@ void OfflineFrame::record(VkCommandBuffer cmd, const std::function<void(VkComman
       mRenderer->record(cmd, camera, style, [this](VkCommandBuffer c) { mFieldArrows->record(c); });
     else
       mRenderer->record(cmd, camera, style);
-    mTimer.mark(cmd, "render");
+    mTimer.mark(cmd, std::string(compute::passName(compute::Pass::Render)));
   }
 }
 
@@ -58,28 +76,25 @@ void OfflineFrame::recordLiveOver(VkCommandBuffer cmd, const ExtraPasses& extra)
   if (extra) extra(cmd, &mTimer);
   engine::computeToVertex(cmd);
   mRenderer->recordLiveOver(cmd);
-  mTimer.mark(cmd, "render");
-}
-
-std::function<void(VkCommandBuffer)> OfflineFrame::animationPasses(std::uint32_t frame) {
-  if (mPlayer) return [this, frame](VkCommandBuffer cmd) { mPlayer->recordFrame(cmd, &mTimer, frame); };
-  if (!mSimulation) throw std::logic_error("OfflineFrame was made without animation");
-  return [this, frame](VkCommandBuffer cmd) { mSimulation->recordFrame(cmd, &mTimer, frame); };
+  mTimer.mark(cmd, std::string(compute::passName(compute::Pass::Render)));
 }
 
 void OfflineFrame::recordRun(VkCommandBuffer cmd, const compute::Camera& camera, const RenderStyle& style,
                              const ExtraPasses& extra) {
-  record(cmd, [this](VkCommandBuffer c) { mFormation.record(c, &mTimer); }, extra, camera, style);
+  if (mFrame.motion() != compute::Frame::Motion::Rest)
+    throw std::logic_error("OfflineFrame::recordRun: the frame was made to animate");
+  record(cmd, 0, extra, camera, style);
 }
 
 void OfflineFrame::recordRedraw(VkCommandBuffer cmd, const compute::Camera& camera, const RenderStyle& style,
                                 const ExtraPasses& extra) {
-  record(cmd, {}, extra, camera, style);
+  record(cmd, std::nullopt, extra, camera, style);
 }
 
 void OfflineFrame::recordAnimationFrame(VkCommandBuffer cmd, std::uint32_t frame, const compute::Camera& camera,
                                         const RenderStyle& style, const ExtraPasses& extra) {
-  record(cmd, animationPasses(frame), extra, camera, style);
+  if (mFrame.motion() == compute::Frame::Motion::Rest) throw std::logic_error("OfflineFrame was made without animation");
+  record(cmd, frame, extra, camera, style);
 }
 
 std::vector<engine::PassTime> OfflineFrame::run(const compute::Camera& camera, const RenderStyle& style) {
@@ -89,15 +104,15 @@ std::vector<engine::PassTime> OfflineFrame::run(const compute::Camera& camera, c
 
 std::vector<engine::PassTime> OfflineFrame::runAnimationFrame(std::uint32_t frame, const compute::Camera& camera,
                                                               const RenderStyle& style) {
-  const auto passes = animationPasses(frame); // throws before anything is submitted
-  mContext.submitAndWait([&](VkCommandBuffer cmd) { record(cmd, passes, {}, camera, style); });
+  if (mFrame.motion() == compute::Frame::Motion::Rest) // before anything is submitted
+    throw std::logic_error("OfflineFrame was made without animation");
+  mContext.submitAndWait([&](VkCommandBuffer cmd) { record(cmd, frame, {}, camera, style); });
   return mTimer.passTimes();
 }
 
 float OfflineFrame::frameSeconds() const {
-  if (mPlayer) return mPlayer->frameSeconds();
-  if (!mSimulation) throw std::logic_error("OfflineFrame was made without animation");
-  return mSimulation->frameSeconds();
+  if (mFrame.motion() == compute::Frame::Motion::Rest) throw std::logic_error("OfflineFrame was made without animation");
+  return mFrame.frameSeconds();
 }
 
 std::vector<std::uint8_t> OfflineFrame::readPixels() const {
@@ -105,38 +120,27 @@ std::vector<std::uint8_t> OfflineFrame::readPixels() const {
   return mRenderer->readPixels();
 }
 
-compute::StrandSet OfflineFrame::readStrands() const {
-  const auto points = engine::readBufferAs<glm::vec4>(mContext, mFormation.buffers().renderPoints);
+compute::StrandSet OfflineFrame::readPoints(bool render) const {
   compute::StrandSet set;
-  set.pointCounts.reserve(mScene.layout.strands.size());
-  set.points.reserve(points.size());
-  set.thickness.reserve(points.size());
-  for (const gpu::StrandGpu& s : mScene.layout.strands) {
-    set.pointCounts.push_back(s.renderPointCount);
-    for (std::uint32_t i = 0; i < s.renderPointCount; ++i) {
-      const glm::vec4& p = points[s.firstRenderPoint + i];
-      set.points.emplace_back(p);
-      set.thickness.push_back(p.w);
+  for (const compute::Frame::Batch& b : mFrame.batches()) {
+    const compute::HairBuffers& buffers = b.formation->buffers();
+    const auto points = engine::readBufferAs<glm::vec4>(mContext, render ? buffers.renderPoints : buffers.strandPoints);
+    for (const gpu::StrandGpu& s : b.scene->layout.strands) {
+      const std::uint32_t first = render ? s.firstRenderPoint : s.firstPoint;
+      const std::uint32_t count = render ? s.renderPointCount : s.pointCount;
+      set.pointCounts.push_back(count);
+      for (std::uint32_t i = 0; i < count; ++i) {
+        const glm::vec4& p = points[first + i];
+        set.points.emplace_back(p);
+        set.thickness.push_back(p.w);
+      }
     }
   }
   return set;
 }
 
-compute::StrandSet OfflineFrame::readControlPoints() const {
-  const auto points = engine::readBufferAs<glm::vec4>(mContext, mFormation.buffers().strandPoints);
-  compute::StrandSet set;
-  set.pointCounts.reserve(mScene.layout.strands.size());
-  set.points.reserve(points.size());
-  set.thickness.reserve(points.size());
-  for (const gpu::StrandGpu& s : mScene.layout.strands) {
-    set.pointCounts.push_back(s.pointCount);
-    for (std::uint32_t i = 0; i < s.pointCount; ++i) {
-      const glm::vec4& p = points[s.firstPoint + i];
-      set.points.emplace_back(p);
-      set.thickness.push_back(p.w);
-    }
-  }
-  return set;
-}
+compute::StrandSet OfflineFrame::readStrands() const { return readPoints(true); }
+
+compute::StrandSet OfflineFrame::readControlPoints() const { return readPoints(false); }
 
 } // namespace hs::app

@@ -1,7 +1,8 @@
-// Headless frames of a prepared scene: every pass of a frame — the simulation when animating, the
-// formation passes, the render — recorded into one command buffer in order with the barriers
-// between them and a GPU timestamp after each pass, then submitted once. Pictures and strands are
-// read back only after the frame has finished.
+// Frames of a prepared scene with their picture: the hair's passes (compute::Frame: the physics or
+// the key frames when animating, the formation, every batch of a hairstyle larger than one storage
+// binding) and the render, recorded into one command buffer with a GPU timestamp after each pass,
+// then submitted once (or recorded into a window's command buffer). Pictures and strands are read
+// back only after the frame has finished.
 #pragma once
 
 #include <cstdint>
@@ -11,13 +12,11 @@
 
 #include "CyHairFile.h"
 #include "FieldArrowRenderer.h"
+#include "Frame.h"
 #include "GpuTimer.h"
 #include "HairRenderer.h"
 #include "HeadDistanceBuffers.h"
-#include "KeyFramePlayer.h"
 #include "PreparedScene.h"
-#include "Simulation.h"
-#include "WispFormation.h"
 
 namespace hs::app {
 
@@ -35,11 +34,13 @@ struct PictureOptions {
 class OfflineFrame {
 public:
   // Without a picture, no renderer is created (export needs only the strands). With `animate`, a
-  // scene with key frames gets a KeyFramePlayer (key frames, or the hybrid with physics), any
-  // other a Simulation built from the scene's physics settings and force strokes. Throws
-  // std::invalid_argument for `showField` without animated physics.
-  OfflineFrame(const engine::Context& context, const compute::PreparedScene& prepared, const compute::Scene& scene,
-               std::optional<PictureOptions> picture, bool animate);
+  // scene with key frames plays them (key frames, or the hybrid with physics), any other simulates
+  // its physics settings and force strokes. The hair is split into batches of at most
+  // `maxBindingBytes` per storage binding (0: the device's limit). `prepared` must outlive the
+  // frame (its head is lent to the batches while they are built). Throws std::invalid_argument
+  // for `showField` without animated physics.
+  OfflineFrame(const engine::Context& context, compute::PreparedScene& prepared, const compute::Scene& scene,
+               std::optional<PictureOptions> picture, bool animate, std::uint64_t maxBindingBytes = 0);
 
   // More compute passes of the same frame, recorded after the hair's and before the render (the
   // wisp growing under the pen); they may mark one timestamp of their own.
@@ -76,25 +77,23 @@ public:
   // Every strand's control points (the formation's strand points, before spline expansion and head
   // collision), thickness = width at each point.
   compute::StrandSet readControlPoints() const;
-  const compute::WispFormation& formation() const { return mFormation; }
-  const compute::Simulation* simulation() const { return mSimulation ? &*mSimulation : nullptr; }
-  const compute::KeyFramePlayer* player() const { return mPlayer ? &*mPlayer : nullptr; }
+  // The hair's passes and buffers, batch by batch.
+  const compute::Frame& frame() const { return mFrame; }
   // Seconds between animation frames (needs `animate`).
   float frameSeconds() const;
   const HairRenderer* renderer() const { return mRenderer ? &*mRenderer : nullptr; }
   HairRenderer* renderer() { return mRenderer ? &*mRenderer : nullptr; }
 
 private:
-  void record(VkCommandBuffer cmd, const std::function<void(VkCommandBuffer)>& passes, const ExtraPasses& extra,
+  // The hair's passes of `frame` (none: draw the hair already formed), the extra passes, the render.
+  void record(VkCommandBuffer cmd, std::optional<std::uint64_t> frame, const ExtraPasses& extra,
               const compute::Camera& camera, const RenderStyle& style);
-  std::function<void(VkCommandBuffer)> animationPasses(std::uint32_t frame);
+  // Every strand of every batch, with the points of one of the formation's buffers.
+  compute::StrandSet readPoints(bool render) const;
 
   const engine::Context& mContext;
-  const compute::PreparedScene& mScene;
   compute::HeadDistanceBuffers mHeadDistance;
-  compute::WispFormation mFormation;
-  std::optional<compute::Simulation> mSimulation;
-  std::optional<compute::KeyFramePlayer> mPlayer;
+  compute::Frame mFrame;
   std::optional<HairRenderer> mRenderer;
   std::optional<FieldArrowRenderer> mFieldArrows; // binds the renderer's camera and the simulation's field
   engine::GpuTimer mTimer;

@@ -63,7 +63,8 @@ constexpr auto kAutosaveInterval = std::chrono::milliseconds(1000); // at most t
 } // namespace
 
 DesktopWindow::DesktopWindow(const DesktopOptions& options, const DeviceOptions& device, GLFWwindow* window)
-    : mOptions(options), mWindow(window), mContext(makeWindowContext(device)),
+    : mOptions(options), mWindow(window), mMaxBindingBytes(device.maxBindingBytes()),
+      mContext(makeWindowContext(device)),
       mPresenter(mContext, createSurface(mContext, window), framebufferExtent(window), options.vsync), mDocument(initialScene(options), options.scene, recoveryOf(options)),
       mHead(compute::loadHead(mDocument.scene().head)), mPatch(compute::ScalpPatch::fit(*mHead, mDocument.scene().head.scalp)),
       mPanels(mContext, window, mPresenter) {
@@ -220,7 +221,8 @@ void DesktopWindow::rebuildIfChanged() {
     const bool animate = mMode == Mode::Physics || (mMode == Mode::KeyFrames && mPrepared->keyFrames);
     // At rest the picture of the hairstyle is kept, and a stroke being drawn is drawn over it.
     mFrame3d = std::make_unique<OfflineFrame>(mContext, *mPrepared, mViewScene,
-                                              PictureOptions{mFrameSize, mSamples, false, !animate}, animate);
+                                              PictureOptions{mFrameSize, mSamples, false, !animate}, animate,
+                                              mMaxBindingBytes);
   } catch (const std::exception& e) {
     mFrame3d.reset();
     mPrepared.reset();
@@ -228,6 +230,8 @@ void DesktopWindow::rebuildIfChanged() {
     return;
   }
   followHead();
+  if (const std::size_t batches = mFrame3d->frame().batches().size(); batches > 1)
+    std::cout << "batches: " << batches << " (the hair is split to fit the storage binding limit)\n";
   if (mGood.revision == UINT64_MAX) {
     const VkSampleCountFlagBits samples = mFrame3d->renderer()->samples(); // as the device allows
     std::cout << "picture: " << samples << " sample" << (samples > 1 ? "s" : "") << " per pixel\n";

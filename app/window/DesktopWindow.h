@@ -168,6 +168,7 @@ private:
 
   const DesktopOptions& mOptions;
   GLFWwindow* mWindow;
+  std::uint64_t mMaxBindingBytes; // hair past it (or past the device's limit) is drawn in batches
   engine::Context mContext;
   engine::Presenter mPresenter;
   SceneDocument mDocument;

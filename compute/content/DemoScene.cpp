@@ -6,6 +6,8 @@
 // view is kept only if the captured strand follows the meant path, stays near the head and hangs
 // down (a plane through the root facing a bad view turns a wisp into a stick pointing away).
 // Only the 2D strokes and their cameras end up in the scene, so capture decides the 3D shape.
+// Longer than 400 lines because it is content: the demo hairstyle (roots, combed paths, waves and
+// loops, the views that draw them) and its key frames, written out as the rules an artist follows.
 #include "DemoScene.h"
 
 #include <algorithm>

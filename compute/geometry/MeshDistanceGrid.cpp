@@ -1,6 +1,8 @@
 // Builds the signed distance grid of a mesh: exact point-triangle distances found through a bucket
 // grid of triangles, signed by angle-weighted pseudonormals, evaluated at every grid node in
 // parallel. ~17k faces at 80 cells take a fraction of a second.
+// Longer than 400 lines because it is one algorithm (bucketed exact distances, pseudonormal signs,
+// the grid built and sampled) that reads best whole.
 #include "MeshDistanceGrid.h"
 
 #include <algorithm>

@@ -44,10 +44,11 @@ const KeyFrameBuffers& checked(const KeyFrameBuffers& b, std::uint32_t tracks, s
 
 KeyFrameInterpolatePass::KeyFrameInterpolatePass(const engine::Context& context, const KeyFrameBuffers& buffers,
                                                  std::uint32_t trackCount, std::uint32_t transitionCount,
-                                                 std::uint32_t nodesPerKey)
+                                                 std::uint32_t nodesPerKey, std::uint32_t firstTrack)
     : mTrackCount(trackCount),
       mTransitionCount(transitionCount),
       mNodesPerKey(nodesPerKey),
+      mFirstTrack(firstTrack),
       mPass(context, keyframe_interpolate_comp_spv,
             std::initializer_list<engine::BoundBuffer>{
                 {kSlots[0], checked(buffers, trackCount, transitionCount, nodesPerKey).patch},
@@ -68,6 +69,7 @@ void KeyFrameInterpolatePass::record(VkCommandBuffer cmd, std::uint32_t transiti
   push.nodesPerKey = mNodesPerKey;
   push.t = t;
   push.seconds = seconds;
+  push.firstTrack = mFirstTrack;
   mPass.dispatch(cmd, mTrackCount, push);
 }
 

@@ -28,9 +28,10 @@ struct KeyFrameBuffers {
 class KeyFrameInterpolatePass {
 public:
   // Every buffer must outlive the pass. Throws std::invalid_argument naming the buffer if one is
-  // missing or smaller than the counts need.
+  // missing or smaller than the counts need. `firstTrack`: the index of track 0 in the whole
+  // hairstyle when these tracks are a batch of it (the drag noise follows each track's own index).
   KeyFrameInterpolatePass(const engine::Context& context, const KeyFrameBuffers& buffers, std::uint32_t trackCount,
-                          std::uint32_t transitionCount, std::uint32_t nodesPerKey);
+                          std::uint32_t transitionCount, std::uint32_t nodesPerKey, std::uint32_t firstTrack = 0);
 
   // The in-between at fraction t of transition `transition` (0 = its key A, 1 = key B);
   // `seconds` is the timeline time the drag noise is evaluated at. Throws std::out_of_range for a
@@ -44,6 +45,7 @@ private:
   std::uint32_t mTrackCount;
   std::uint32_t mTransitionCount;
   std::uint32_t mNodesPerKey;
+  std::uint32_t mFirstTrack;
   ComputePass mPass;
 };
 

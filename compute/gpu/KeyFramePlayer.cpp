@@ -4,7 +4,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "Barriers.h"
 #include "DynamicsBuffers.h"
 #include "DynamicsPass.h"
 #include "ForceFieldPass.h"
@@ -20,14 +19,9 @@ constexpr float kMinHybridPull = 0.001f; // the pull per sub-step the weight int
 } // namespace
 
 PhysicsModel buildHybridModel(const HairLayout& layout, const PhysicsDesc& physics, float physicsWeight) {
-  if (!(physicsWeight >= 0.0f && physicsWeight <= 1.0f))
-    throw std::invalid_argument("keyFrames.physicsWeight: expected a number in [0,1], got " +
-                                std::to_string(physicsWeight));
-  if (physics.lengthIterations < 1 || physics.lengthIterations > 64)
-    throw std::invalid_argument("physics.lengthIterations: expected an integer in [1, 64], got " +
-                                std::to_string(physics.lengthIterations));
+  checkParameter(parameterRange("keyFrames.physicsWeight"), physicsWeight);
   PhysicsModel model;
-  model.params = dynamicsParams(physics, layout.wispCount());
+  model.params = dynamicsParams(physics, layout.wispCount()); // every physics.* range
   // Geometric in the weight: each halving of the pull doubles what gravity and the wind can do to
   // the path, so the weight reads evenly from 0 (the path itself, pull 1) to 1 (the scene's pull).
   model.params.shapeStiffness =
@@ -46,30 +40,12 @@ PhysicsModel buildHybridModel(const HairLayout& layout, const PhysicsDesc& physi
   return model;
 }
 
-struct KeyFramePlayer::Hybrid {
-  Hybrid(const engine::Context& context, const PreparedScene& prepared, const Scene& scene,
-         const WispFormation& formation, const HeadDistanceBuffers& head)
-      : model(buildHybridModel(prepared.layout, scene.physics, scene.keyFrames.physicsWeight)),
-        buffers(context, withField(model, !prepared.forceSegments.empty())),
-        field(context, prepared.forceGrid, prepared.forceSegments, scene.physics.fieldFalloffCells),
-        targets(context, formation.buffers(), buffers),
-        dynamics(context, formation.buffers(), buffers, head, field.buffers(), model.sweeps),
-        reconstruct(context, formation.buffers(), buffers) {}
-
-  static PhysicsModel& withField(PhysicsModel& m, bool on) {
-    m.params.useForceField = on ? 1u : 0u;
-    return m;
-  }
-
-  PhysicsModel model;
-  DynamicsBuffers buffers;
-  ForceFieldPass field;
-  KeyFrameTargetsPass targets;
-  DynamicsPass dynamics;
-  ReconstructPass reconstruct;
-};
-
 namespace {
+
+PhysicsModel& withField(PhysicsModel& m, bool on) {
+  m.params.useForceField = on ? 1u : 0u;
+  return m;
+}
 
 const KeyFrameTimeline& timelineOf(const PreparedScene& prepared) {
   if (!prepared.keyFrames) throw std::invalid_argument("key-frame playback: the scene has no key frames");
@@ -78,17 +54,26 @@ const KeyFrameTimeline& timelineOf(const PreparedScene& prepared) {
 
 } // namespace
 
-KeyFramePlayer::KeyFramePlayer(const engine::Context& context, const PreparedScene& prepared, const Scene& scene,
+KeyFramePlayer::Hybrid::Hybrid(const engine::Context& context, const PreparedScene& prepared, const Scene& scene,
                                const WispFormation& formation, const HeadDistanceBuffers& head)
-    : mFormation(formation),
-      mTimeline(timelineOf(prepared)),
+    : model(buildHybridModel(prepared.layout, scene.physics, scene.keyFrames.physicsWeight)),
+      buffers(context, withField(model, !prepared.forceSegments.empty())),
+      field(context, prepared.forceGrid, prepared.forceSegments, scene.physics.fieldFalloffCells),
+      targets(context, formation.buffers(), buffers),
+      dynamics(context, formation.buffers(), buffers, head, field.buffers(), model.sweeps),
+      reconstruct(context, formation.buffers(), buffers) {}
+
+KeyFramePlayer::KeyFramePlayer(const engine::Context& context, const PreparedScene& prepared, const Scene& scene,
+                               const WispFormation& formation, const HeadDistanceBuffers& head,
+                               std::uint32_t firstTrack)
+    : mTimeline(timelineOf(prepared)),
       mFrameSeconds(1.0f / scene.physics.frameRate),
       mTransitions(engine::createStorageBuffer(context, mTimeline.transitions, "key transitions")),
       mKeyNodes(engine::createStorageBuffer(context, mTimeline.keyNodes, "key nodes")),
       mInterpolate(context,
                    KeyFrameBuffers{&formation.buffers().patch, &mTransitions, &mKeyNodes,
                                    &formation.buffers().controlPoints, &formation.buffers().wisps},
-                   mTimeline.trackCount(), mTimeline.transitionCount(), mTimeline.nodesPerKey) {
+                   mTimeline.trackCount(), mTimeline.transitionCount(), mTimeline.nodesPerKey, firstTrack) {
   if (scene.keyFrames.physicsWeight > 0.0f)
     mHybrid = std::make_unique<Hybrid>(context, prepared, scene, formation, head);
 }
@@ -96,30 +81,5 @@ KeyFramePlayer::KeyFramePlayer(const engine::Context& context, const PreparedSce
 KeyFramePlayer::~KeyFramePlayer() = default;
 
 const ForceFieldPass* KeyFramePlayer::field() const { return mHybrid ? &mHybrid->field : nullptr; }
-
-void KeyFramePlayer::recordFrame(VkCommandBuffer cmd, engine::GpuTimer* timer, std::uint64_t frame) const {
-  auto mark = [&](const char* name) {
-    if (timer) timer->mark(cmd, name);
-  };
-  const KeyFrameTimeline::Position at = mTimeline.at(frame);
-  const float seconds = static_cast<float>(static_cast<double>(frame) * mFrameSeconds);
-  mInterpolate.record(cmd, at.transition, at.t, seconds); // skeletons and roots on the key-frame path
-  mark("key frames");
-  engine::computeToCompute(cmd);
-  if (mHybrid) {
-    mHybrid->targets.record(cmd); // the path becomes what the masses are pulled toward
-    mark("key targets");
-    mHybrid->field.record(cmd, seconds);
-    mark("force field");
-    engine::computeToCompute(cmd);
-    mHybrid->dynamics.record(cmd);
-    mark("dynamics");
-    engine::computeToCompute(cmd);
-    mHybrid->reconstruct.record(cmd);
-    mark("reconstruct");
-    engine::computeToCompute(cmd);
-  }
-  mFormation.record(cmd, timer); // roots move in (u,v) between keys: every formation pass
-}
 
 } // namespace hs::compute

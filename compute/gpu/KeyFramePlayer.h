@@ -2,8 +2,8 @@
 // skeleton from one key toward the next; in the hybrid, the dynamics then simulate the skeletons
 // pulled toward that path (gravity, GSFS strokes and head collision still act); then the
 // formation passes rebuild the spiral roots (roots move in (u,v) between keys), imitators,
-// fuzziness, render points and their collision. recordFrame() is the one place that orders those
-// passes and their barriers. Everything the frames need is uploaded once.
+// fuzziness, render points and their collision. This object holds the timeline's buffers and the
+// passes; Frame::record() orders them. Everything the frames need is uploaded once.
 #pragma once
 
 #include <cstdint>
@@ -12,14 +12,17 @@
 #include <vulkan/vulkan.h>
 
 #include "Buffer.h"
-#include "GpuTimer.h"
+#include "DynamicsBuffers.h"
+#include "DynamicsPass.h"
+#include "ForceFieldPass.h"
 #include "KeyFrameInterpolatePass.h"
+#include "KeyFrameTargetsPass.h"
 #include "KeyFrameTimeline.h"
 #include "PhysicsModel.h"
+#include "ReconstructPass.h"
 
 namespace hs::compute {
 
-class ForceFieldPass;
 struct HeadDistanceBuffers;
 struct PreparedScene;
 struct Scene;
@@ -29,25 +32,39 @@ class WispFormation;
 // frames (the world axes: rest directions are re-expressed in them every frame), and the scene's
 // physics settings with the shape pull toward the key-frame path set by physicsWeight w: per
 // sub-step, shapeStiffness^w (at least 0.001^w), so 1 at w = 0 (the path itself) and the scene's
-// shapeStiffness at w = 1. Throws
-// std::invalid_argument naming the setting for an out-of-range physics parameter.
+// shapeStiffness at w = 1. Throws std::invalid_argument for a setting outside its kParameterRanges
+// entry, in the scene reader's words (as buildPhysicsModel does; physicsWeight is
+// keyFrames.physicsWeight).
 PhysicsModel buildHybridModel(const HairLayout& layout, const PhysicsDesc& physics, float physicsWeight);
 
 class KeyFramePlayer {
 public:
-  static constexpr std::uint32_t kPassCount = 5; // key frames, key targets, force field, dynamics, reconstruct
-
   // `prepared` must hold a key-frame timeline (prepareScene of a scene with keyFrames), else
   // std::invalid_argument. Everything given must outlive the player.
+  // `firstTrack`: the index of the prepared scene's first track in the whole hairstyle, when it is
+  // a batch of it.
   KeyFramePlayer(const engine::Context& context, const PreparedScene& prepared, const Scene& scene,
-                 const WispFormation& formation, const HeadDistanceBuffers& head);
+                 const WispFormation& formation, const HeadDistanceBuffers& head, std::uint32_t firstTrack = 0);
   ~KeyFramePlayer();
 
-  // Records timeline frame `frame` (time = frame / frameRate; any order, except that the hybrid
-  // simulates, so it expects frames in order from 0): "key frames", in the hybrid "key targets",
-  // "force field", "dynamics" and "reconstruct", then every formation pass, with a timestamp
-  // after each when `timer` is given.
-  void recordFrame(VkCommandBuffer cmd, engine::GpuTimer* timer, std::uint64_t frame) const;
+  // The hybrid's passes over the same buffers, in the order Frame::record() records them after the
+  // interpolation: the path becomes the masses' rest state (targets) and the GSFS field is
+  // splatted, then dynamics and reconstruct as in a physics frame.
+  struct Hybrid {
+    Hybrid(const engine::Context& context, const PreparedScene& prepared, const Scene& scene,
+           const WispFormation& formation, const HeadDistanceBuffers& head);
+    PhysicsModel model;
+    DynamicsBuffers buffers;
+    ForceFieldPass field;
+    KeyFrameTargetsPass targets;
+    DynamicsPass dynamics;
+    ReconstructPass reconstruct;
+  };
+
+  // Skeletons and roots on the key-frame path (record with timeline().at(frame)).
+  const KeyFrameInterpolatePass& interpolate() const { return mInterpolate; }
+  // The hybrid's passes; null for pure key frames.
+  const Hybrid* hybridPasses() const { return mHybrid.get(); }
 
   const KeyFrameTimeline& timeline() const { return mTimeline; }
   bool hybrid() const { return mHybrid != nullptr; }
@@ -57,9 +74,6 @@ public:
   float frameSeconds() const { return mFrameSeconds; }
 
 private:
-  struct Hybrid;
-
-  const WispFormation& mFormation;
   const KeyFrameTimeline& mTimeline;
   float mFrameSeconds;
   engine::Buffer mTransitions;

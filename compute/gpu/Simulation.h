@@ -2,7 +2,7 @@
 // for the frame's time, the skeletons' masses take all sub-steps of the frame, the skeleton control
 // points are rebuilt from masses and detail vectors, and the formation passes rebuild every
 // imitator, its fuzziness, its render points and their collision with the head from them, all on
-// the GPU. recordFrame() is the one place that orders those passes and their barriers.
+// the GPU. This object holds the state and the passes; Frame::record() orders them.
 #pragma once
 
 #include <vector>
@@ -12,7 +12,6 @@
 #include "DynamicsBuffers.h"
 #include "DynamicsPass.h"
 #include "ForceFieldPass.h"
-#include "GpuTimer.h"
 #include "PhysicsModel.h"
 #include "ReconstructPass.h"
 
@@ -26,25 +25,22 @@ class WispFormation;
 
 class Simulation {
 public:
-  static constexpr std::uint32_t kPassCount = 4; // roots, field, dynamics, reconstruct + followers
-
   Simulation(const engine::Context& context, const PreparedScene& prepared, const Scene& scene,
              const WispFormation& formation, const HeadDistanceField& field, const HeadDistanceBuffers& head);
 
-  // Records frame `frame` (time = frame / frameRate; frames are recorded in order from 0): on frame
-  // 0 the spiral roots, then "force field", "dynamics", "reconstruct" and the formation's
-  // followers, with a timestamp after each pass when `timer` is given.
-  void recordFrame(VkCommandBuffer cmd, engine::GpuTimer* timer, std::uint32_t frame) const;
+  // The passes of a physics frame, in the order Frame::record() records them: the GSFS field at the
+  // frame's time, every sub-step of the masses, the skeletons from masses and detail vectors.
+  const ForceFieldPass& field() const { return mField; }
+  const DynamicsPass& dynamics() const { return mDynamics; }
+  const ReconstructPass& reconstruct() const { return mReconstruct; }
 
   const PhysicsModel& model() const { return mModel; }
   // The simulation state on the device (masses, rest data), for tests and tools to read back.
   const DynamicsBuffers& buffers() const { return mBuffers; }
-  // The GSFS field pass; its buffers().forces hold the field of the last recorded frame.
-  const ForceFieldPass& field() const { return mField; }
+  // The field's buffers().forces hold the field of the last recorded frame.
   float frameSeconds() const { return mFrameSeconds; }
 
 private:
-  const WispFormation& mFormation;
   PhysicsModel mModel;
   float mFrameSeconds;
   DynamicsBuffers mBuffers;

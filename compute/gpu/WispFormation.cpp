@@ -2,14 +2,16 @@
 
 #include "Barriers.h"
 #include "Context.h"
+#include "Passes.h"
 
 namespace hs::compute {
 
 WispFormation::WispFormation(const engine::Context& context, const HairLayout& layout, const ScalpPatch& patch,
                              const HeadDistanceBuffers* head, float collisionMargin, const HairCapacity& capacity)
-    : mContext(context), mBuffers(context, layout, patch, capacity), mSpiralRoots(context, mBuffers),
-      mSkeletonFrames(context, mBuffers), mImitatorOffsets(context, mBuffers), mFuzziness(context, mBuffers),
-      mSplineExpand(context, mBuffers), mTimer(context, kPassCount) {
+    : mContext(context), mBuffers(context, layout, patch, capacity),
+      mSpiralRoots(context, mBuffers, Pass::SpiralRoots), mSkeletonFrames(context, mBuffers, Pass::SkeletonFrames),
+      mImitatorOffsets(context, mBuffers, Pass::ImitatorOffsets), mFuzziness(context, mBuffers, Pass::Fuzziness),
+      mSplineExpand(context, mBuffers, Pass::SplineExpand), mTimer(context, static_cast<std::uint32_t>(kPasses.size())) {
   if (head) mCollision.emplace(context, mBuffers, *head, collisionMargin);
 }
 
@@ -21,28 +23,28 @@ void WispFormation::record(VkCommandBuffer cmd, engine::GpuTimer* timer) const {
 
 void WispFormation::recordRoots(VkCommandBuffer cmd, engine::GpuTimer* timer) const {
   mSpiralRoots.record(cmd); // roots of every strand on the patch
-  if (timer) timer->mark(cmd, "spiral roots");
+  if (timer) timer->mark(cmd, std::string(passName(Pass::SpiralRoots)));
 }
 
 void WispFormation::recordFollowers(VkCommandBuffer cmd, engine::GpuTimer* timer) const {
-  auto mark = [&](const char* name) {
-    if (timer) timer->mark(cmd, name);
+  auto mark = [&](Pass pass) {
+    if (timer) timer->mark(cmd, std::string(passName(pass)));
   };
   mSkeletonFrames.record(cmd);  // frames along skeletons, from the skeleton roots' normals
-  mark("skeleton frames");
+  mark(Pass::SkeletonFrames);
   engine::computeToCompute(cmd);
   mImitatorOffsets.record(cmd); // strand control points from skeleton + carried offsets
-  mark("imitator offsets");
+  mark(Pass::ImitatorOffsets);
   engine::computeToCompute(cmd);
   mFuzziness.record(cmd);       // perturbs the imitator control points in place
-  mark("fuzziness");
+  mark(Pass::Fuzziness);
   engine::computeToCompute(cmd);
   mSplineExpand.record(cmd);    // render points
-  mark("spline expand");
+  mark(Pass::SplineExpand);
   if (mCollision) {
     engine::computeToCompute(cmd);
     mCollision->record(cmd);    // render points out of the head
-    mark("head collision");
+    mark(Pass::HeadCollision);
   }
 }
 

@@ -8,21 +8,15 @@
 
 #include <vulkan/vulkan.h>
 
-#include "FuzzinessPass.h"
+#include "FormationPass.h"
 #include "GpuTimer.h"
 #include "HairBuffers.h"
 #include "HeadCollisionPass.h"
-#include "ImitatorOffsetsPass.h"
-#include "SkeletonFramesPass.h"
-#include "SplineExpandPass.h"
-#include "SpiralRootsPass.h"
 
 namespace hs::compute {
 
 class WispFormation {
 public:
-  static constexpr std::uint32_t kPassCount = 6;
-
   // With `head`, render points are finally pushed out of the head by `collisionMargin`
   // (HeadCollisionPass), so no rendered point ends inside it; `head` must outlive this object.
   // `capacity` leaves room in the point buffers for skeletons that grow later (the layout's wisp and
@@ -31,9 +25,8 @@ public:
                 const HeadDistanceBuffers* head = nullptr, float collisionMargin = 0.0f,
                 const HairCapacity& capacity = {});
 
-  // Records all passes; with a timer, a timestamp after each ("spiral roots", "skeleton frames",
-  // "imitator offsets", "fuzziness", "spline expand", "head collision"). Ends with the render points
-  // written.
+  // Records all passes; with a timer, a timestamp after each (named from Passes.h). Ends with the
+  // render points written.
   void record(VkCommandBuffer cmd, engine::GpuTimer* timer) const;
   // Only the spiral roots (the first frame of an animation; they never move afterwards).
   void recordRoots(VkCommandBuffer cmd, engine::GpuTimer* timer) const;
@@ -44,15 +37,16 @@ public:
   std::vector<engine::PassTime> run();
 
   const HairBuffers& buffers() const { return mBuffers; }
+  bool collides() const { return mCollision.has_value(); }
 
 private:
   const engine::Context& mContext;
   HairBuffers mBuffers;
-  SpiralRootsPass mSpiralRoots;
-  SkeletonFramesPass mSkeletonFrames;
-  ImitatorOffsetsPass mImitatorOffsets;
-  FuzzinessPass mFuzziness;
-  SplineExpandPass mSplineExpand;
+  FormationPass mSpiralRoots;
+  FormationPass mSkeletonFrames;
+  FormationPass mImitatorOffsets;
+  FormationPass mFuzziness;
+  FormationPass mSplineExpand;
   std::optional<HeadCollisionPass> mCollision;
   engine::GpuTimer mTimer;
 };

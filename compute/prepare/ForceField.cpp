@@ -69,6 +69,16 @@ std::optional<std::pair<float, float>> clipToBox(glm::vec3 a, glm::vec3 b, glm::
 
 } // namespace
 
+gpu::ForceSegmentGpu forceSegment(glm::vec3 a, glm::vec3 b, float strength, float startTime, float duration) {
+  gpu::ForceSegmentGpu s{};
+  s.start = glm::vec4(a, 1.0f);
+  s.end = glm::vec4(b, 1.0f);
+  s.strength = strength;
+  s.startTime = startTime;
+  s.duration = duration;
+  return s;
+}
+
 gpu::GridGpu forceGrid(const Head& head, std::uint32_t resolution) {
   if (resolution < kMinForceGridResolution || resolution > kMaxForceGridResolution)
     throw std::invalid_argument("force grid resolution: expected an integer in [" +
@@ -125,15 +135,7 @@ std::vector<gpu::ForceSegmentGpu> splitAtCellWalls(std::span<const glm::vec3> po
   };
 
   std::vector<gpu::ForceSegmentGpu> out;
-  const auto emit = [&](glm::vec3 a, glm::vec3 b) {
-    gpu::ForceSegmentGpu s{};
-    s.start = glm::vec4(a, 1.0f);
-    s.end = glm::vec4(b, 1.0f);
-    s.strength = strength;
-    s.startTime = startTime;
-    s.duration = duration;
-    out.push_back(s);
-  };
+  const auto emit = [&](glm::vec3 a, glm::vec3 b) { out.push_back(forceSegment(a, b, strength, startTime, duration)); };
 
   // The crossing of the current cell: where the stroke entered it, the polyline vertices since,
   // and the cell itself once a piece longer than a sliver has been seen in it.

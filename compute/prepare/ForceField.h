@@ -31,6 +31,9 @@ inline constexpr float kMinForceSegmentCells = 1e-3f;
 // std::invalid_argument for a resolution outside [1, 256] or a mesh with no extent.
 gpu::GridGpu forceGrid(const Head& head, std::uint32_t resolution);
 
+// One piece of a force stroke from a to b: what the GSFS kernel splats.
+gpu::ForceSegmentGpu forceSegment(glm::vec3 a, glm::vec3 b, float strength, float startTime, float duration);
+
 // Cuts a 3D polyline at every crossing with the grid's cell walls, keeping only what lies inside
 // the grid box: one segment per cell crossing, from the point where the stroke enters the cell to
 // where it leaves it (or starts/ends inside it), Fig. 7's "force vector between these points".

@@ -155,6 +155,16 @@ HS_CONST uint kBindingRenderShading = 3u;  // uniform HairShadingGpu
 HS_CONST uint kBindingHeadPositions = 4u;  // vec4[] head mesh positions (head pipeline)
 HS_CONST uint kBindingHeadNormals = 5u;    // vec4[] head mesh normals (head pipeline)
 
+// Push constants of a draw of hair: the index its strand 0 has in the whole hairstyle (a batch's
+// first strand), so the per-strand colour variation is the same whichever batch draws the strand.
+struct HairDrawPush {
+  uint firstStrand;
+  uint pad0;
+  uint pad1;
+  uint pad2;
+};
+HS_SIZE_CHECK(HairDrawPush, 16);
+
 // ---------------------------------------------------------------------------------------------
 // Physics (§4.1)
 

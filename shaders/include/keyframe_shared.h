@@ -31,7 +31,7 @@ struct KeyFramePush {
   uint nodesPerKey;  // nodes of one key in keyNodes (= skeleton control points of the hair)
   float t;           // fraction of the transition in [0,1]: 0 = key A, 1 = key B
   float seconds;     // timeline time, for the drag noise (continuous across keys)
-  uint pad0;
+  uint firstTrack;   // the first track's index in the whole hairstyle (a batch's), for the drag noise
   uint pad1;
   uint pad2;
 };

@@ -6,19 +6,7 @@
 # Usage: bench_test.sh PATH/TO/hairsketch
 set -u
 hairsketch="$1"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-passes=0
-
-pass() { passes=$((passes + 1)); }
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-
-expect_error() {
-  local name="$1" text="$2"; shift 2
-  if "$@" > "$work/err.txt" 2>&1; then fail "$name: exited 0"; return; fi
-  if grep -qF -- "$text" "$work/err.txt"; then pass; else fail "$name: output lacks \"$text\""; cat "$work/err.txt"; fi
-}
+source "$(dirname "$0")/common.sh"
 
 if "$hairsketch" bench --quick --json "$work/bench.json" --csv "$work/bench.csv" --plot "$work/bench.svg" \
     > "$work/table.txt" 2> "$work/progress.txt"; then pass; else fail "bench --quick (exit $?)"; cat "$work/progress.txt"; fi
@@ -33,8 +21,9 @@ import json, sys
 path, min_batches = sys.argv[1], int(sys.argv[2])
 run = json.load(open(path))
 errors = []
-compute = ["force field", "dynamics", "reconstruct", "skeleton frames", "imitator offsets", "fuzziness",
-           "spline expand", "head collision"]
+# The passes come from the program's one table (compute/gpu/Passes.h) and its frame recorder.
+table = [p["name"] for p in run.get("passTable", [])]
+if len(table) < 12 or len(set(table)) != len(table): errors.append(f"pass table: {table}")
 if run.get("format") != "hairsketch-bench": errors.append("format")
 if not run.get("device") or not run.get("driver"): errors.append("device or driver missing")
 if not run["bandwidthFloor"]["gbPerSecond"] > 0: errors.append("bandwidth floor not positive")
@@ -46,20 +35,21 @@ for row in run["rows"]:
         if not row[key] > 0: errors.append(f"{name}: {key} = {row[key]}")
     if row["batches"] < min_batches: errors.append(f"{name}: {row['batches']} batches, expected >= {min_batches}")
     if not row["frame"]["medianMs"] > 0: errors.append(f"{name}: frame time {row['frame']['medianMs']}")
-    formation = ["spiral roots", "skeleton frames", "imitator offsets", "fuzziness", "spline expand", "head collision"]
-    if name.endswith("-keyframes"):
-        expected = ["key frames"] + formation
-    elif name.endswith("-hybrid"):
-        expected = ["key frames", "key targets", "force field", "dynamics", "reconstruct"] + formation
-    else:
-        expected = compute + (["render"] if row["group"] == "render" else [])
+    # What the frame recorder says the measured frames record, as timed; physics rows without the
+    # spiral roots (they run on frame 0 only), key-frame rows with them, render rows with the picture.
+    expected = row.get("framePasses", [])
     names = [p["name"] for p in row["passes"]]
+    if names != expected: errors.append(f"{name}: timed passes {names}, the frame records {expected}")
     for p in expected:
-        if p not in names: errors.append(f"{name}: pass '{p}' missing (has {names})")
+        if p not in table: errors.append(f"{name}: pass '{p}' is not in the pass table")
+    if name.endswith("-keyframes") and expected[:2] != ["key frames", "spiral roots"]: errors.append(f"{name}: {expected}")
+    if name.endswith("-hybrid") and expected[:5] != ["key frames", "key targets", "force field", "dynamics", "reconstruct"]:
+        errors.append(f"{name}: {expected}")
+    if row["group"] == "render" and expected[-1:] != ["render"]: errors.append(f"{name}: no render pass")
     for p in row["passes"]:
         for key in ("medianMs", "minMs", "maxMs"):
             if not p["gpu"][key] > 0: errors.append(f"{name}/{p['name']}: {key} = {p['gpu'][key]}")
-        if p["name"] in compute and not p["bytes"] > 0: errors.append(f"{name}/{p['name']}: no bytes")
+        if p["name"] != "render" and not p["bytes"] > 0: errors.append(f"{name}/{p['name']}: no bytes")
         if row["group"] != "render" and not (p["cpuMs"] or 0) > 0: errors.append(f"{name}/{p['name']}: no CPU time")
 for e in errors: print(e)
 sys.exit(1 if errors else 0)
@@ -98,5 +88,4 @@ expect_error "unknown row" "no row" "$hairsketch" bench --quick --only no-such-r
 expect_error "unknown variant" "--variant" "$hairsketch" bench --quick --variant fast
 [ ! -e "$work/none.json" ] && pass || fail "a refused run writes no JSON"
 
-echo "bench_test: $passes passed, $failures failed"
-[ "$failures" -eq 0 ]
+finish bench_test

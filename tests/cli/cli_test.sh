@@ -5,26 +5,7 @@
 set -u
 hairsketch="$1"
 fixtures="$2"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-passes=0
-
-pass() { passes=$((passes + 1)); }
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-
-# expect_ok NAME COMMAND...: the command exits 0.
-expect_ok() {
-  local name="$1"; shift
-  if "$@" > "$work/out.txt" 2>&1; then pass; else fail "$name (exit $?)"; cat "$work/out.txt"; fi
-}
-
-# expect_error NAME TEXT COMMAND...: the command exits non-zero and its output contains TEXT.
-expect_error() {
-  local name="$1" text="$2"; shift 2
-  if "$@" > "$work/out.txt" 2>&1; then fail "$name: exited 0"; return; fi
-  if grep -qF -- "$text" "$work/out.txt"; then pass; else fail "$name: output lacks \"$text\""; cat "$work/out.txt"; fi
-}
+source "$(dirname "$0")/common.sh"
 
 scene="$fixtures/small_scene.json"
 
@@ -97,9 +78,16 @@ expect_error "stroke off the scalp" "off the scalp" "$hairsketch" render "$work/
 printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\n' > "$work/nofaces.obj"
 sed 's|"head": {"kind": "builtin"|"head": {"kind": "obj", "path": "nofaces.obj"|' "$scene" > "$work/obj.json"
 expect_error "OBJ without faces" "no faces" "$hairsketch" render "$work/obj.json" --out "$work/small.png"
+# A physics setting the solver cannot run (bendStiffness below 0.5) is refused when the scene is
+# read, by file and field, before anything is written: a scene that loads, plays.
+sed 's/"spiralStepDegrees": 30.0,/"spiralStepDegrees": 30.0, "physics": {"bendStiffness": 0.3},/' "$scene" > "$work/soft.json"
+expect_error "info of a too soft bend" "$work/soft.json: physics.bendStiffness: expected a number in [0.5,1], got 0.3" "$hairsketch" info "$work/soft.json"
+grep -q "^strands: " "$work/out.txt" && fail "a refused info printed the scene" || pass
+expect_error "play of a too soft bend" "$work/soft.json: physics.bendStiffness: expected a number in [0.5,1], got 0.3" "$hairsketch" play "$work/soft.json" --frames 3 --out "$work/soft" --size 160x90
+[ ! -e "$work/soft/frame-00000.png" ] && pass || fail "a refused play wrote a frame"
+[ -z "$(ls -A "$work/soft" 2>/dev/null)" ] && pass || fail "a refused play wrote into its folder"
 expect_error "bad size" "--size" "$hairsketch" render "$scene" --out "$work/small.png" --size 12xfoo
 expect_error "unwritable output" "cannot write" "$hairsketch" render "$scene" --out "$work/no/such/folder/x.png" --size 64x64
 cmp -s "$work/small.png" "$work/keep.png" && pass || fail "failed renders left the previous picture untouched"
 
-echo "cli: $passes passed, $failures failed"
-[ "$failures" -eq 0 ]
+finish cli

@@ -11,17 +11,13 @@ if ! command -v Xvfb > /dev/null; then
   echo "SKIP: Xvfb is not installed (Debian: apt-get install xvfb); the window cannot be tested"
   exit 0
 fi
-work=$(mktemp -d)
+source "$(dirname "$0")/common.sh"
 display=":$((90 + RANDOM % 400))"
 Xvfb "$display" -screen 0 1024x768x24 -nolisten tcp > "$work/xvfb.log" 2>&1 &
 xvfb=$!
 trap 'kill $xvfb 2> /dev/null; rm -rf "$work"' EXIT
 export DISPLAY="$display"
 for _ in $(seq 50); do [ -e "/tmp/.X11-unix/X${display#:}" ] && break; sleep 0.1; done
-failures=0
-passes=0
-pass() { passes=$((passes + 1)); }
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 cd "$work" || exit 1
 
 # Scripts: two strokes of the small scene's first wisp (the second 45 pixels to the left), in a
@@ -170,8 +166,8 @@ assert dark > 300, dark  # the remaining wisp is drawn
 EOF
 grep -q "window: 800x450" grow.log && pass || fail "the window reported its new size"
 
-# More hair than one storage binding holds (lavapipe: 128 MiB of render points): the stroke that
-# would pass the limit is taken back with the reason, the session goes on, and nothing is lost.
+# More hair than one storage binding holds (lavapipe: 128 MiB of render points): the window draws
+# it in batches, as render, play and bench do, and the stroke that passes the limit is kept.
 python3 - saved.json <<'EOF'
 import json, sys
 scene = json.load(open(sys.argv[1]))  # the first session's: one wisp drawn in this window
@@ -191,18 +187,32 @@ for i, s in enumerate(wisp["stroke"]["samples"]):
 ev.append({"frame": 20, "type": "save", "path": "heavy-saved.json"})
 ev.append({"frame": 21, "type": "quit"})
 json.dump({"events": ev}, open("heavy-script.json", "w"))
+# A recovery file whose one wisp is larger than 1 MiB of render points on its own.
+small = json.loads(json.dumps(scene))
+small["wisps"] = [json.loads(json.dumps(wisp))]
+small["wisps"][0]["strands"] = 1100  # 1,100 x 65 x 16 bytes: 1.14 MB
+json.dump(small, open("oversized-recovery.json", "w"))
+json.dump({"events": [{"frame": 3, "type": "key", "key": "r"}, {"frame": 8, "type": "save", "path": "oversized-saved.json"},
+                      {"frame": 9, "type": "quit"}]}, open("oversized-script.json", "w"))
 EOF
 if "$hairsketch" sketch heavy.json --size 640x360 --script heavy-script.json --recovery "$work/heavy.recovery.json" \
     > heavy.log 2>&1; then pass; else fail "session over the binding limit (exit $?)"; tail -5 heavy.log; fi
-if grep -q "maxStorageBufferRange" heavy.log; then
-  grep -q '"draw wisp" was taken back: render points' heavy.log && pass || fail "the stroke over the limit was taken back"
-  python3 -c 'import json,sys; sys.exit(len(json.load(open("heavy-saved.json"))["wisps"]) != 7)' &&
-    pass || fail "the hairstyle before the stroke is kept and saved"
-else
-  echo "this device holds more than 134 MB in one binding: the stroke was kept"
-  python3 -c 'import json,sys; sys.exit(len(json.load(open("heavy-saved.json"))["wisps"]) != 8)' &&
-    pass || fail "the stroke is kept on a device that holds it"
+python3 -c 'import json,sys; sys.exit(len(json.load(open("heavy-saved.json"))["wisps"]) != 8)' &&
+  pass || fail "the stroke past one binding is kept and saved"
+if grep -q "batches: " heavy.log; then pass; else
+  echo "this device holds the hairstyle in one binding: no batches"
 fi
+
+# An edit the GPU cannot take (here: a wisp larger than the binding limit given, opened from the
+# recovery file with R) is taken back with the reason; the session goes on and nothing is lost.
+if "$hairsketch" sketch "$fixtures/sketch_scene.json" --size 640x360 --max-binding-mib 1 --script oversized-script.json \
+    --recovery oversized-recovery.json > oversized.log 2>&1; then pass; else fail "oversized session (exit $?)"; tail -5 oversized.log; fi
+grep -q '"open recovery" was taken back: wisps\[0\]: does not fit one storage binding of 1048576 bytes' oversized.log &&
+  pass || { fail "the oversized recovery was taken back with the reason"; grep -i "taken back\|error" oversized.log; }
+python3 - "$fixtures/sketch_scene.json" <<'EOF' && pass || fail "the hairstyle before the edit is kept and saved"
+import json, sys
+sys.exit(len(json.load(open("oversized-saved.json"))["wisps"]) != len(json.load(open(sys.argv[1]))["wisps"]))
+EOF
 
 # Killed mid-session: the recovery file holds both finished strokes.
 "$hairsketch" sketch "$fixtures/sketch_scene.json" --size 640x360 --script killed.json \
@@ -298,5 +308,4 @@ grep -q "tablet: disconnected" unplugged.log && pass || fail "the session saw th
 python3 -c 'import json,sys; sys.exit(len(json.load(open("unplugged.json"))["wisps"]) != 1)' 2> /dev/null &&
   pass || fail "a stroke cut short by the unplug ends cleanly as a wisp"
 
-echo "desktop: $passes passed, $failures failed"
-[ "$failures" -eq 0 ]
+finish desktop

@@ -9,22 +9,7 @@ set -u
 hairsketch="$1"
 here="$2"
 data="$3"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-passes=0
-
-pass() { passes=$((passes + 1)); }
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-expect_ok() {
-  local name="$1"; shift
-  if "$@" > "$work/out.txt" 2>&1; then pass; else fail "$name (exit $?)"; cat "$work/out.txt"; fi
-}
-expect_error() {
-  local name="$1" text="$2"; shift 2
-  if "$@" > "$work/out.txt" 2>&1; then fail "$name: exited 0"; return; fi
-  if grep -qF -- "$text" "$work/out.txt"; then pass; else fail "$name: output lacks \"$text\""; cat "$work/out.txt"; fi
-}
+source "$(dirname "$0")/common.sh"
 python=$(command -v python3 || true)
 
 # ---- bad input: no data needed ----
@@ -124,5 +109,4 @@ if [ -n "$python" ]; then
   fi
 fi
 
-echo "import_test: $passes passed, $failures failed"
-[ "$failures" -eq 0 ]
+finish import_test

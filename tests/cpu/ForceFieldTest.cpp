@@ -2,6 +2,7 @@
 // cell walls, and the field of reference/ForceFieldReference (the GPU kernel's twin): a
 // stroke pushes exactly the cells it crosses, gusts fade, steady winds stay, strokes add up, and
 // bad input is refused by name.
+// Longer than 400 lines because it is one unit's test (the force field on the CPU), case by case.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -96,16 +97,6 @@ ForceStrokeDesc strokeThrough(const std::vector<glm::vec3>& world, float strengt
 const BoxHead& boxHead() {
   static const BoxHead head({0.1f, 0.05f, 0.0f}, {0.3f, 0.25f, 0.1f}); // centre (0.2, 0.15, 0.05)
   return head;
-}
-
-gpu::ForceSegmentGpu segment(glm::vec3 a, glm::vec3 b, float strength, float startTime, float duration) {
-  gpu::ForceSegmentGpu s{};
-  s.start = glm::vec4(a, 1.0f);
-  s.end = glm::vec4(b, 1.0f);
-  s.strength = strength;
-  s.startTime = startTime;
-  s.duration = duration;
-  return s;
 }
 
 std::string messageOf(const std::function<void()>& f) {
@@ -288,7 +279,7 @@ TEST(ForceField, GustFadesAndSteadyWindStays) {
   const gpu::GridGpu grid = smallGrid();
   const Cell cell{1, 1, 0};
   const glm::vec3 a(0.12f, 0.15f, 0.05f), b(0.18f, 0.15f, 0.05f);
-  const std::vector<gpu::ForceSegmentGpu> gust{segment(a, b, 10.0f, 1.0f, 2.0f)};
+  const std::vector<gpu::ForceSegmentGpu> gust{forceSegment(a, b, 10.0f, 1.0f, 2.0f)};
   const auto at = [&](const std::vector<gpu::ForceSegmentGpu>& s, float time) {
     return reference::forceField(grid, s, time, 0)[cellIndex(grid, cell)].x;
   };
@@ -300,7 +291,7 @@ TEST(ForceField, GustFadesAndSteadyWindStays) {
   EXPECT_EQ(at(gust, 10.0f), 0.0f); // and stays gone
 
   for (const float duration : {0.0f, -1.0f}) {
-    const std::vector<gpu::ForceSegmentGpu> steady{segment(a, b, 10.0f, 1.0f, duration)};
+    const std::vector<gpu::ForceSegmentGpu> steady{forceSegment(a, b, 10.0f, 1.0f, duration)};
     EXPECT_EQ(at(steady, 0.99f), 0.0f);
     EXPECT_EQ(at(steady, 1.0f), 10.0f);
     EXPECT_EQ(at(steady, 1000.0f), 10.0f);
@@ -311,10 +302,10 @@ TEST(ForceField, StrokesAddUp) {
   const gpu::GridGpu grid = smallGrid();
   const std::size_t cell = cellIndex(grid, {1, 1, 0});
   const glm::vec3 a(0.12f, 0.15f, 0.05f), b(0.18f, 0.15f, 0.05f), c(0.15f, 0.12f, 0.05f), d(0.15f, 0.18f, 0.05f);
-  const auto both = reference::forceField(grid, std::vector{segment(a, b, 3.0f, 0, 0), segment(c, d, 4.0f, 0, 0)}, 1, 0);
+  const auto both = reference::forceField(grid, std::vector{forceSegment(a, b, 3.0f, 0, 0), forceSegment(c, d, 4.0f, 0, 0)}, 1, 0);
   EXPECT_FLOAT_EQ(both[cell].x, 3.0f);
   EXPECT_FLOAT_EQ(both[cell].y, 4.0f);
-  const auto opposite = reference::forceField(grid, std::vector{segment(a, b, 3.0f, 0, 0), segment(b, a, 3.0f, 0, 0)}, 1, 0);
+  const auto opposite = reference::forceField(grid, std::vector{forceSegment(a, b, 3.0f, 0, 0), forceSegment(b, a, 3.0f, 0, 0)}, 1, 0);
   EXPECT_EQ(glm::vec3(opposite[cell]), glm::vec3(0.0f));
 
   // Whole strokes: liftForceStrokes concatenates, and two equal strokes double the field.
@@ -369,7 +360,7 @@ TEST(ForceField, AStrokeThroughTheGridPushesEveryLayerUnderIt) {
 
 TEST(ForceField, FalloffReachesNeighbourCellsWithLessWeight) {
   const gpu::GridGpu grid = smallGrid();
-  const std::vector<gpu::ForceSegmentGpu> s{segment({0.12f, 0.15f, 0.05f}, {0.18f, 0.15f, 0.05f}, 6.0f, 0, 0)};
+  const std::vector<gpu::ForceSegmentGpu> s{forceSegment({0.12f, 0.15f, 0.05f}, {0.18f, 0.15f, 0.05f}, 6.0f, 0, 0)};
   const auto none = reference::forceField(grid, s, 0.0f, 0);
   const auto one = reference::forceField(grid, s, 0.0f, 1);
   const auto two = reference::forceField(grid, s, 0.0f, 2);

@@ -6,12 +6,8 @@
 
 #include "Buffer.h"
 #include "FormationFixtures.h"
-#include "FuzzinessPass.h"
 #include "GpuTest.h"
 #include "HairBuffers.h"
-#include "ImitatorOffsetsPass.h"
-#include "SkeletonFramesPass.h"
-#include "SpiralRootsPass.h"
 #include "FormationReference.h"
 
 namespace hs::test {
@@ -19,17 +15,6 @@ namespace {
 
 using compute::HairBuffers;
 namespace reference = compute::reference;
-
-template <typename T>
-void upload(engine::Context& context, engine::Buffer& buffer, const std::vector<T>& data) {
-  engine::uploadBuffer(context, buffer, data.data(), data.size() * sizeof(T));
-}
-
-template <typename Pass>
-void runAlone(engine::Context& context, const HairBuffers& buffers) {
-  Pass pass(context, buffers);
-  context.submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd); });
-}
 
 // A formed wisp first (with fuzziness, so the explicit ones must be left alone), then explicit
 // wisps of 1, 61 and 4 strands whose imitators have 2 to 64 points: 71 strands in all, more than
@@ -109,16 +94,14 @@ TEST_F(ExplicitStrandsLockstep, PassesMatchTheReferenceAndKeepTheGivenShapeAtRes
   HairBuffers buffers(context(), layout, patch);
 
   const auto roots = reference::spiralRoots(layout, patch);
-  runAlone<compute::SpiralRootsPass>(context(), buffers);
-  EXPECT_TRUE(closeElements(engine::readBufferAs<gpu::StrandRootGpu>(context(), buffers.roots), roots, "strand root",
-                            2e-6f));
+  EXPECT_TRUE(kernelMatches(context(), buffers, compute::Pass::SpiralRoots, buffers.roots, roots, "strand root", 2e-6f));
 
   upload(context(), buffers.roots, roots);
   const auto frames = reference::skeletonFrames(layout, roots);
-  runAlone<compute::SkeletonFramesPass>(context(), buffers);
+  runAlone(context(), buffers, compute::Pass::SkeletonFrames);
   upload(context(), buffers.frames, frames);
   const auto points = reference::imitatorOffsets(layout, roots, frames);
-  runAlone<compute::ImitatorOffsetsPass>(context(), buffers);
+  runAlone(context(), buffers, compute::Pass::ImitatorOffsets);
   const auto gpuPoints = engine::readBufferAs<glm::vec4>(context(), buffers.strandPoints);
   EXPECT_TRUE(closeElements(gpuPoints, points, "strand point", 2e-6f));
 
@@ -137,7 +120,7 @@ TEST_F(ExplicitStrandsLockstep, PassesMatchTheReferenceAndKeepTheGivenShapeAtRes
   upload(context(), buffers.strandPoints, points);
   auto fuzzy = points;
   reference::fuzziness(layout, fuzzy);
-  runAlone<compute::FuzzinessPass>(context(), buffers);
+  runAlone(context(), buffers, compute::Pass::Fuzziness);
   const auto gpuFuzzy = engine::readBufferAs<glm::vec4>(context(), buffers.strandPoints);
   EXPECT_TRUE(closeElements(gpuFuzzy, fuzzy, "fuzzy strand point", 2e-6f));
   bool formedMoved = false;
@@ -172,7 +155,7 @@ TEST_F(ExplicitStrandsLockstep, ExplicitStrandsFollowAMovedSkeleton) {
   upload(context(), buffers.roots, roots);
   upload(context(), buffers.frames, frames);
   const auto points = reference::imitatorOffsets(moved, roots, frames);
-  runAlone<compute::ImitatorOffsetsPass>(context(), buffers);
+  runAlone(context(), buffers, compute::Pass::ImitatorOffsets);
   const auto gpuPoints = engine::readBufferAs<glm::vec4>(context(), buffers.strandPoints);
   EXPECT_TRUE(closeElements(gpuPoints, points, "moved strand point", 2e-6f));
 

@@ -12,10 +12,25 @@
 #include <gtest/gtest.h>
 #include <glm/glm.hpp>
 
+#include "Buffer.h"
+#include "Context.h"
+#include "FormationPass.h"
+#include "HairBuffers.h"
 #include "HairLayout.h"
 #include "ScalpPatch.h"
 
 namespace hs::test {
+
+template <typename T>
+void upload(engine::Context& context, engine::Buffer& buffer, const std::vector<T>& data) {
+  engine::uploadBuffer(context, buffer, data.data(), data.size() * sizeof(T));
+}
+
+// One formation kernel alone, submitted and waited for (its inputs uploaded by the test).
+inline void runAlone(engine::Context& context, const compute::HairBuffers& buffers, compute::Pass pass) {
+  const compute::FormationPass kernel(context, buffers, pass);
+  context.submitAndWait([&](VkCommandBuffer cmd) { kernel.record(cmd); });
+}
 
 inline compute::ScalpPatch capPatch(float radius = 0.1f) {
   std::array<glm::vec3, 36> points{};
@@ -109,6 +124,15 @@ template <typename T>
     return ::testing::AssertionFailure() << name << ": gpu has " << gpu.size() << ", cpu " << cpu.size();
   return closeFloats(reinterpret_cast<const float*>(gpu.data()), reinterpret_cast<const float*>(cpu.data()),
                      cpu.size() * sizeof(T) / sizeof(float), sizeof(T) / sizeof(float), name, atol, rtol);
+}
+
+// One formation kernel alone, then its output read back and compared with the reference's.
+template <typename T>
+::testing::AssertionResult kernelMatches(engine::Context& context, const compute::HairBuffers& buffers,
+                                         compute::Pass pass, const engine::Buffer& output,
+                                         const std::vector<T>& expected, const char* name, float atol) {
+  runAlone(context, buffers, pass);
+  return closeElements(engine::readBufferAs<T>(context, output), expected, name, atol);
 }
 
 } // namespace hs::test

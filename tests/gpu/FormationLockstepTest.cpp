@@ -4,13 +4,8 @@
 
 #include "Buffer.h"
 #include "FormationFixtures.h"
-#include "FuzzinessPass.h"
 #include "GpuTest.h"
 #include "HairBuffers.h"
-#include "ImitatorOffsetsPass.h"
-#include "SkeletonFramesPass.h"
-#include "SplineExpandPass.h"
-#include "SpiralRootsPass.h"
 #include "FormationReference.h"
 
 namespace hs::test {
@@ -18,17 +13,6 @@ namespace {
 
 using compute::HairBuffers;
 namespace reference = compute::reference;
-
-template <typename T>
-void upload(engine::Context& context, engine::Buffer& buffer, const std::vector<T>& data) {
-  engine::uploadBuffer(context, buffer, data.data(), data.size() * sizeof(T));
-}
-
-template <typename Pass>
-void runAlone(engine::Context& context, const HairBuffers& buffers) {
-  Pass pass(context, buffers);
-  context.submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd); });
-}
 
 struct Case {
   const char* name;
@@ -50,30 +34,25 @@ TEST_P(FormationLockstep, EveryPassMatchesItsReference) {
 
   // Spiral roots.
   const auto roots = reference::spiralRoots(layout, patch);
-  runAlone<compute::SpiralRootsPass>(context(), buffers);
-  EXPECT_TRUE(closeElements(engine::readBufferAs<gpu::StrandRootGpu>(context(), buffers.roots), roots, "strand root",
-                            2e-6f));
+  EXPECT_TRUE(kernelMatches(context(), buffers, compute::Pass::SpiralRoots, buffers.roots, roots, "strand root", 2e-6f));
 
   // Skeleton frames, from the reference roots.
   upload(context(), buffers.roots, roots);
   const auto frames = reference::skeletonFrames(layout, roots);
-  runAlone<compute::SkeletonFramesPass>(context(), buffers);
-  EXPECT_TRUE(closeElements(engine::readBufferAs<gpu::FrameGpu>(context(), buffers.frames), frames, "frame", 2e-5f));
+  EXPECT_TRUE(kernelMatches(context(), buffers, compute::Pass::SkeletonFrames, buffers.frames, frames, "frame", 2e-5f));
 
   // Imitator offsets, from the reference frames.
   upload(context(), buffers.frames, frames);
   const auto offsetPoints = reference::imitatorOffsets(layout, roots, frames);
-  runAlone<compute::ImitatorOffsetsPass>(context(), buffers);
-  EXPECT_TRUE(closeElements(engine::readBufferAs<glm::vec4>(context(), buffers.strandPoints), offsetPoints,
+  EXPECT_TRUE(kernelMatches(context(), buffers, compute::Pass::ImitatorOffsets, buffers.strandPoints, offsetPoints,
                             "strand point", 2e-6f));
 
   // Fuzziness, in place on the reference offsets.
   upload(context(), buffers.strandPoints, offsetPoints);
   auto fuzzyPoints = offsetPoints;
   reference::fuzziness(layout, fuzzyPoints);
-  runAlone<compute::FuzzinessPass>(context(), buffers);
-  const auto gpuFuzzy = engine::readBufferAs<glm::vec4>(context(), buffers.strandPoints);
-  EXPECT_TRUE(closeElements(gpuFuzzy, fuzzyPoints, "fuzzy strand point", 2e-6f));
+  EXPECT_TRUE(kernelMatches(context(), buffers, compute::Pass::Fuzziness, buffers.strandPoints, fuzzyPoints,
+                            "fuzzy strand point", 2e-6f));
   if (layout.strandCount() > layout.wispCount()) {
     EXPECT_NE(fuzzyPoints, offsetPoints) << "the case must exercise fuzziness";
   }
@@ -81,8 +60,7 @@ TEST_P(FormationLockstep, EveryPassMatchesItsReference) {
   // Spline expansion, from the reference fuzzy points.
   upload(context(), buffers.strandPoints, fuzzyPoints);
   const auto renderPoints = reference::splineExpand(layout, fuzzyPoints);
-  runAlone<compute::SplineExpandPass>(context(), buffers);
-  EXPECT_TRUE(closeElements(engine::readBufferAs<glm::vec4>(context(), buffers.renderPoints), renderPoints,
+  EXPECT_TRUE(kernelMatches(context(), buffers, compute::Pass::SplineExpand, buffers.renderPoints, renderPoints,
                             "render point", 5e-6f));
 }
 

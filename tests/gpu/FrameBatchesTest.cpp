@@ -1,4 +1,4 @@
-// HairBatches: a hairstyle split into batches of whole wisps (to pass the storage-binding limit)
+// Frame batches: a hairstyle split into batches of whole wisps (to pass the storage-binding limit)
 // must animate exactly as the unsplit one. Batches run the same kernels on the same per-wisp data,
 // so every render point matches bit for bit; the partition must cover every wisp once, in order,
 // each batch within the limit.
@@ -8,7 +8,8 @@
 
 #include "ComputePass.h"
 #include "GpuTest.h"
-#include "HairBatches.h"
+#include "Frame.h"
+#include "HairSlices.h"
 #include "Head.h"
 #include "HeadDistanceBuffers.h"
 #include "PhysicsFixtures.h"
@@ -18,7 +19,7 @@
 namespace hs::test {
 namespace {
 
-class HairBatchesTest : public GpuTest {};
+class FrameBatchesTest : public GpuTest {};
 
 compute::Scene windyScene(const compute::Head& head, bool fullStrands) {
   compute::Scene scene = makePhysicsScene(head);
@@ -32,13 +33,13 @@ std::vector<glm::vec4> animate(engine::Context& context, const compute::Scene& s
                                std::uint32_t frames, std::size_t& batchCount) {
   compute::PreparedScene prepared = compute::prepareScene(scene, "batches test");
   compute::HeadDistanceBuffers head(context, *prepared.distance);
-  compute::HairBatches batches(context, prepared, scene, head, 0.001f, maxBindingBytes);
+  const compute::Frame frame(context, prepared, scene, compute::Frame::Motion::Physics, head, 0.001f, maxBindingBytes);
   EXPECT_TRUE(prepared.head) << "the head is given back after the batches are built";
-  batchCount = batches.batches().size();
+  batchCount = frame.batches().size();
   for (std::uint32_t f = 0; f < frames; ++f)
-    context.submitAndWait([&](VkCommandBuffer cmd) { batches.recordFrame(cmd, nullptr, f); });
+    context.submitAndWait([&](VkCommandBuffer cmd) { frame.record(cmd, nullptr, f); });
   std::vector<glm::vec4> points;
-  for (const auto& b : batches.batches()) {
+  for (const auto& b : frame.batches()) {
     const auto part = engine::readBufferAs<glm::vec4>(context, b.formation->buffers().renderPoints);
     points.insert(points.end(), part.begin(), part.end());
   }
@@ -62,11 +63,11 @@ void expectSplitMatchesWhole(engine::Context& context, bool fullStrands) {
         << ") vs whole (" << whole[i].x << ", " << whole[i].y << ", " << whole[i].z << ")";
 }
 
-TEST_F(HairBatchesTest, SplitSkeletonHairAnimatesBitForBitAsWhole) { expectSplitMatchesWhole(context(), false); }
+TEST_F(FrameBatchesTest, SplitSkeletonHairAnimatesBitForBitAsWhole) { expectSplitMatchesWhole(context(), false); }
 
-TEST_F(HairBatchesTest, SplitFullStrandHairAnimatesBitForBitAsWhole) { expectSplitMatchesWhole(context(), true); }
+TEST_F(FrameBatchesTest, SplitFullStrandHairAnimatesBitForBitAsWhole) { expectSplitMatchesWhole(context(), true); }
 
-TEST_F(HairBatchesTest, PartitionCoversEveryWispOnceWithinTheLimit) {
+TEST_F(FrameBatchesTest, PartitionCoversEveryWispOnceWithinTheLimit) {
   const auto head = compute::makeProceduralHead();
   const compute::Scene scene = makePhysicsScene(*head);
   const compute::PreparedScene prepared = compute::prepareScene(scene, "batches test");
@@ -100,7 +101,7 @@ TEST_F(HairBatchesTest, PartitionCoversEveryWispOnceWithinTheLimit) {
 
 // The workgroup-size variant of `bench` changes only how invocations are grouped: the hair after
 // several frames is bit for bit the default's (whose kernels the lockstep tests check).
-TEST_F(HairBatchesTest, WorkgroupSizeVariantsAnimateBitForBitAsTheDefault) {
+TEST_F(FrameBatchesTest, WorkgroupSizeVariantsAnimateBitForBitAsTheDefault) {
   const auto head = compute::makeProceduralHead();
   const compute::Scene scene = windyScene(*head, false);
   std::size_t batches = 0;

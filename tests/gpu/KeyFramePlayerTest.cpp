@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "Barriers.h"
 #include "Buffer.h"
 #include "GpuTest.h"
+#include "Frame.h"
 #include "HeadDistanceBuffers.h"
 #include "KeyFramePlayer.h"
 #include "PhysicsFixtures.h"
@@ -84,13 +86,13 @@ compute::Scene makeKeyFrameScene() {
 
 class KeyFrameRig {
 public:
-  KeyFrameRig(const engine::Context& context, const compute::PreparedScene& prepared, const compute::Scene& scene)
+  KeyFrameRig(const engine::Context& context, compute::PreparedScene& prepared, const compute::Scene& scene)
       : mContext(context), mHead(context, *prepared.distance),
-        mFormation(context, prepared.layout, prepared.patch, &mHead, scene.physics.collisionMargin),
-        mPlayer(context, prepared, scene, mFormation, mHead) {}
+        mFrame(context, prepared, scene, compute::Frame::Motion::KeyFrames, mHead, scene.physics.collisionMargin),
+        mFormation(*mFrame.batches().front().formation), mPlayer(*mFrame.batches().front().player) {}
 
   void play(std::uint64_t frame) {
-    mContext.submitAndWait([&](VkCommandBuffer cmd) { mPlayer.recordFrame(cmd, nullptr, frame); });
+    mContext.submitAndWait([&](VkCommandBuffer cmd) { mFrame.record(cmd, nullptr, frame); });
   }
   std::vector<gpu::ControlPointGpu> controlPoints() const {
     return engine::readBufferAs<gpu::ControlPointGpu>(mContext, mFormation.buffers().controlPoints);
@@ -104,15 +106,16 @@ public:
 private:
   const engine::Context& mContext;
   compute::HeadDistanceBuffers mHead;
-  compute::WispFormation mFormation;
-  compute::KeyFramePlayer mPlayer;
+  compute::Frame mFrame; // one batch: the test hairstyles fit one binding
+  const compute::WispFormation& mFormation;
+  const compute::KeyFramePlayer& mPlayer;
 };
 
 class KeyFramePlayback : public GpuTest {};
 
 TEST_F(KeyFramePlayback, EveryKeyPlaysBackAsSketched) {
   const compute::Scene scene = makeKeyFrameScene();
-  const compute::PreparedScene prepared = compute::prepareScene(scene, "key-frame test");
+  compute::PreparedScene prepared = compute::prepareScene(scene, "key-frame test");
   ASSERT_TRUE(prepared.keyFrames);
   const compute::KeyFrameTimeline& timeline = *prepared.keyFrames;
   ASSERT_EQ(timeline.keyCount(), 3u);
@@ -159,7 +162,7 @@ TEST_F(KeyFramePlayback, EveryKeyPlaysBackAsSketched) {
 
 TEST_F(KeyFramePlayback, InBetweensMoveSmoothlyFromKeyToKey) {
   compute::Scene scene = makeKeyFrameScene();
-  const compute::PreparedScene prepared = compute::prepareScene(scene, "key-frame test");
+  compute::PreparedScene prepared = compute::prepareScene(scene, "key-frame test");
   const compute::KeyFrameTimeline& timeline = *prepared.keyFrames;
   KeyFrameRig rig(context(), prepared, scene);
   std::vector<gpu::ControlPointGpu> previous;
@@ -207,8 +210,8 @@ OffPath hybridOffPath(const engine::Context& context, float physicsWeight, bool 
   hybridScene.keyFrames.physicsWeight = physicsWeight;
   hybridScene.physics.fieldFalloffCells = 2;
   if (wind) hybridScene.forceStrokes.push_back(acrossTheHead(hybridScene, builtinHead(), 300.0f, 0.0f));
-  const compute::PreparedScene pure = compute::prepareScene(pureScene, "pure key frames");
-  const compute::PreparedScene hybrid = compute::prepareScene(hybridScene, "hybrid");
+  compute::PreparedScene pure = compute::prepareScene(pureScene, "pure key frames");
+  compute::PreparedScene hybrid = compute::prepareScene(hybridScene, "hybrid");
   KeyFrameRig pureRig(context, pure, pureScene);
   KeyFrameRig hybridRig(context, hybrid, hybridScene);
   EXPECT_TRUE(hybridRig.player().hybrid());
@@ -262,6 +265,42 @@ TEST_F(KeyFramePlayback, HybridFollowsTheKeysWhileGravityWindAndHeadAct) {
   EXPECT_GT(windy.mean, half.mean);     // and the wind adds to gravity
   EXPECT_GT(full.mean, windy.mean);
   EXPECT_LT(full.largest, 0.15f);       // still drawn to the keys: within 15 cm of them
+}
+
+// Key frames, and the hybrid with its physics, played in batches (past the storage-binding limit):
+// every render point of every frame bit for bit as the whole hairstyle's.
+TEST_F(KeyFramePlayback, SplitHairPlaysBitForBitAsWhole) {
+  for (const float weight : {0.0f, 0.5f}) {
+    compute::Scene scene = makeKeyFrameScene();
+    scene.keyFrames.physicsWeight = weight;
+    const auto play = [&](std::uint64_t maxBindingBytes, std::size_t& batches) {
+      compute::PreparedScene prepared = compute::prepareScene(scene, "key-frame batches test");
+      compute::HeadDistanceBuffers head(context(), *prepared.distance);
+      const compute::Frame frame(context(), prepared, scene, compute::Frame::Motion::KeyFrames, head,
+                                 scene.physics.collisionMargin, maxBindingBytes);
+      batches = frame.batches().size();
+      std::vector<glm::vec4> points;
+      for (std::uint64_t f = 0; f < 14; ++f) { // key 0, its in-betweens, key 1, on toward key 2
+        context().submitAndWait([&](VkCommandBuffer cmd) { frame.record(cmd, nullptr, f); });
+        for (const compute::Frame::Batch& b : frame.batches()) {
+          const auto part = engine::readBufferAs<glm::vec4>(context(), b.formation->buffers().renderPoints);
+          points.insert(points.end(), part.begin(), part.end());
+        }
+      }
+      return points;
+    };
+    std::size_t wholeBatches = 0, splitBatches = 0;
+    const auto whole = play(0, wholeBatches);
+    // A limit a third of one frame's render points forces at least three batches.
+    const auto split = play(whole.size() / 14 * sizeof(glm::vec4) / 3, splitBatches);
+    EXPECT_EQ(wholeBatches, 1u);
+    EXPECT_GE(splitBatches, 3u) << "physicsWeight " << weight;
+    ASSERT_EQ(split.size(), whole.size());
+    for (std::size_t i = 0; i < whole.size(); ++i)
+      ASSERT_EQ(std::memcmp(&split[i], &whole[i], sizeof(glm::vec4)), 0)
+          << "physicsWeight " << weight << ", render point " << i % (whole.size() / 14) << " of frame "
+          << i / (whole.size() / 14);
+  }
 }
 
 } // namespace

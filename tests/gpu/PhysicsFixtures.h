@@ -16,6 +16,7 @@
 #include "Context.h"
 #include "ForceField.h"
 #include "Head.h"
+#include "Frame.h"
 #include "HeadDistanceBuffers.h"
 #include "PreparedScene.h"
 #include "ScalpPatch.h"
@@ -114,21 +115,21 @@ inline compute::ForceStrokeDesc acrossTheHead(const compute::Scene& scene, const
   return force;
 }
 
-// One simulated hairstyle on the GPU: the head's distance buffers, the formation and the simulation,
+// One simulated hairstyle on the GPU: the head's distance buffers and its frame (the formation and the simulation),
 // fresh from a prepared scene (which must outlive the rig).
 class PhysicsRig {
 public:
-  PhysicsRig(const engine::Context& context, const compute::PreparedScene& prepared, const compute::Scene& scene)
+  PhysicsRig(const engine::Context& context, compute::PreparedScene& prepared, const compute::Scene& scene)
       : mContext(context), mHead(context, *prepared.distance),
-        mFormation(context, prepared.layout, prepared.patch, &mHead, scene.physics.collisionMargin),
-        mSimulation(context, prepared, scene, mFormation, *prepared.distance, mHead) {}
+        mFrame3d(context, prepared, scene, compute::Frame::Motion::Physics, mHead, scene.physics.collisionMargin),
+        mFormation(*mFrame3d.batches().front().formation), mSimulation(*mFrame3d.batches().front().simulation) {}
 
   // Records the next `frames` frames into one command buffer.
   void advance(std::uint32_t frames) {
     mContext.submitAndWait([&](VkCommandBuffer cmd) {
       for (std::uint32_t i = 0; i < frames; ++i) {
         if (mFrame > 0) engine::computeToCompute(cmd); // the previous frame's render points
-        mSimulation.recordFrame(cmd, nullptr, mFrame);
+        mFrame3d.record(cmd, nullptr, mFrame);
         ++mFrame;
       }
     });
@@ -149,8 +150,9 @@ public:
 private:
   const engine::Context& mContext;
   compute::HeadDistanceBuffers mHead;
-  compute::WispFormation mFormation;
-  compute::Simulation mSimulation;
+  compute::Frame mFrame3d; // one batch: the test hairstyles fit one binding
+  const compute::WispFormation& mFormation;
+  const compute::Simulation& mSimulation;
   std::uint32_t mFrame = 0;
 };
 

@@ -3,6 +3,7 @@
 // ends inside the head, extreme forces give no NaN, a gust's motion dies away, reruns are
 // bit-identical and a curl keeps its helix through a swing. Pass-by-pass agreement with the CPU
 // reference is the lockstep tests' job, not this file's.
+// Longer than 400 lines because each invariant has its own scene and measurement, side by side.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -33,7 +34,7 @@ bool finite(glm::vec3 p) { return std::isfinite(p.x) && std::isfinite(p.y) && st
 // them when it is made).
 struct Prepared {
   compute::Scene scene;
-  const compute::PreparedScene* prepared;
+  compute::PreparedScene* prepared;
 };
 
 Prepared prepare(compute::Scene scene) {
@@ -312,7 +313,7 @@ TEST_F(PhysicsInvariants, RerunIsBitIdentical) {
   };
   auto run = [&] {
     const compute::Scene scene = gustScene(0.5f);
-    const compute::PreparedScene prepared = compute::prepareScene(scene, "physics test scene");
+    compute::PreparedScene prepared = compute::prepareScene(scene, "physics test scene");
     PhysicsRig rig(context(), prepared, scene);
     rig.advance(30);
     rig.advance(30);

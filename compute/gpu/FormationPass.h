@@ -1,0 +1,37 @@
+// The five formation kernels (§3.5) share one shape: a pipeline over some of the hair's buffers and
+// one invocation per strand (or per wisp) with the formation's push constants. So they are one class,
+// built from the kernel's row of the formation table (FormationPass.cpp): its shader, the buffers it
+// binds and what it runs over.
+//   spiral roots      every strand's root on the Archimedes spiral around its wisp's root
+//   skeleton frames   rotation-minimising frames along every skeleton (one invocation per wisp)
+//   imitator offsets  imitator control points from the skeleton plus carried, closeness-scaled offsets
+//   fuzziness         seeded perturbation of imitator control points inside their fuzziness spheres
+//   spline expand     centripetal Catmull-Rom expansion of every strand into render points
+#pragma once
+
+#include <cstdint>
+
+#include <vulkan/vulkan.h>
+
+#include "ComputePass.h"
+#include "Passes.h"
+
+namespace hs::compute {
+
+struct HairBuffers;
+
+class FormationPass {
+public:
+  // `pass` is one of Pass::SpiralRoots, SkeletonFrames, ImitatorOffsets, Fuzziness, SplineExpand
+  // (std::invalid_argument otherwise).
+  FormationPass(const engine::Context& context, const HairBuffers& buffers, Pass pass);
+  void record(VkCommandBuffer cmd) const;
+  Pass pass() const { return mKernel; }
+
+private:
+  Pass mKernel;
+  ComputePass mPass;
+  std::uint32_t mCount;
+};
+
+} // namespace hs::compute

@@ -1,0 +1,65 @@
+#include "Passes.h"
+
+#include "HairLayout.h"
+#include "PreparedScene.h"
+#include "hair_shared.h"
+#include "keyframe_shared.h"
+
+namespace hs::compute {
+
+static_assert([] {
+  for (std::size_t i = 0; i < kPasses.size(); ++i)
+    if (static_cast<std::size_t>(kPasses[i].pass) != i) return false;
+  return true;
+}(), "kPasses is indexed by Pass");
+
+namespace {
+
+// Strand points of imitators of wisps with any fuzziness: the only points the fuzziness pass moves.
+std::uint64_t fuzzyPoints(const HairLayout& l) {
+  std::uint64_t fuzzy = 0;
+  for (const gpu::WispGpu& w : l.wisps) {
+    bool any = false;
+    for (std::uint32_t j = 1; j < w.controlPointCount; ++j)
+      any = any || l.controlPoints[w.firstControlPoint + j].fuzziness > 0.0f;
+    if (!any) continue;
+    for (std::uint32_t s = w.firstStrand + 1; s < w.firstStrand + w.strandCount; ++s) fuzzy += l.strands[s].pointCount;
+  }
+  return fuzzy;
+}
+
+} // namespace
+
+std::uint64_t passBytes(Pass pass, const HairLayout& l, const PreparedScene& prepared) {
+  const std::uint64_t W = l.wispCount(), S = l.strandCount(), CP = l.controlPoints.size();
+  const std::uint64_t SP = l.strandPointCount, RP = l.renderPointCount;
+  switch (pass) {
+  case Pass::KeyFrames: // both keys' nodes read, the skeletons written, each track's transition and wisp
+    return CP * 3 * sizeof(gpu::ControlPointGpu) + W * (sizeof(gpu::KeyTransitionGpu) + sizeof(gpu::WispGpu));
+  case Pass::KeyTargets:
+    return CP * (sizeof(gpu::ControlPointGpu) + sizeof(gpu::MassRestGpu)) +
+           W * (sizeof(gpu::WispGpu) + sizeof(gpu::FrameGpu) + sizeof(gpu::MassGpu));
+  case Pass::ForceField: {
+    const gpu::GridGpu& g = prepared.forceGrid;
+    const std::uint64_t cells = std::uint64_t{g.cellsX} * g.cellsY * g.cellsZ;
+    return cells * 16 + prepared.forceSegments.size() * sizeof(gpu::ForceSegmentGpu);
+  }
+  case Pass::Dynamics:
+    return CP * (2 * sizeof(gpu::MassGpu) + sizeof(gpu::MassRestGpu)) + W * (sizeof(gpu::FrameGpu) + sizeof(gpu::WispGpu));
+  case Pass::Reconstruct:
+    return CP * (sizeof(gpu::MassGpu) + sizeof(gpu::MassRestGpu) + 16) + W * (sizeof(gpu::FrameGpu) + sizeof(gpu::WispGpu));
+  case Pass::SpiralRoots: return S * (sizeof(gpu::StrandGpu) + sizeof(gpu::StrandRootGpu));
+  case Pass::SkeletonFrames:
+    return CP * (sizeof(gpu::ControlPointGpu) + sizeof(gpu::FrameGpu)) + W * (sizeof(gpu::WispGpu) + sizeof(gpu::StrandRootGpu));
+  case Pass::ImitatorOffsets:
+    return S * (sizeof(gpu::StrandGpu) + sizeof(gpu::StrandRootGpu)) +
+           CP * (sizeof(gpu::ControlPointGpu) + sizeof(gpu::FrameGpu)) + SP * 16;
+  case Pass::Fuzziness: return S * sizeof(gpu::StrandGpu) + fuzzyPoints(l) * 32;
+  case Pass::SplineExpand: return S * sizeof(gpu::StrandGpu) + SP * 16 + RP * 16;
+  case Pass::HeadCollision: return S * sizeof(gpu::StrandGpu) + RP * 32;
+  case Pass::Render: return 0;
+  }
+  return 0;
+}
+
+} // namespace hs::compute
