@@ -5,7 +5,7 @@
 // hash of (wisp seed, imitator index, point index), so a strand never flickers between frames or
 // runs. The skeleton strand and explicit (imported) strands are never perturbed. One strand per
 // invocation.
-#define HS_USE_STRAND_POINTS
+#define HS_KERNEL_BUFFERS HS_FUZZINESS_BUFFERS
 #include "formation_bindings.glsl"
 #include "hash.glsl"
 

@@ -7,9 +7,7 @@
 // Widths taper from root to tip. An explicit (imported) strand instead places each point from its
 // stored offset in the frame of the skeleton control point it follows (hair_shared.h), so it keeps
 // its exact shape at rest and follows the skeleton when it moves. One strand per invocation.
-#define HS_USE_FRAMES
-#define HS_USE_STRAND_POINTS
-#define HS_USE_EXPLICIT_OFFSETS
+#define HS_KERNEL_BUFFERS HS_IMITATOR_OFFSETS_BUFFERS
 #include "formation_bindings.glsl"
 
 void main() {

@@ -3,8 +3,7 @@
 // Rotation-minimising frames along each skeleton strand (double reflection), starting from the
 // scalp normal at the root. Imitator offsets are carried along the strand in these frames, so a
 // wisp keeps its cross-section where the skeleton bends. One wisp per invocation.
-#define HS_USE_FRAMES
-#define HS_WRITE_FRAMES
+#define HS_KERNEL_BUFFERS HS_SKELETON_FRAMES_BUFFERS
 #include "formation_bindings.glsl"
 
 vec3 pointAt(uint i) { return controlPoints[i].position.xyz; }

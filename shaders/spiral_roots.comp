@@ -5,9 +5,7 @@
 // closeness at the root; the point and normal come from the scalp patch. An explicit (imported)
 // strand keeps the root it was given, with the patch normal at the wisp's root (u,v). One strand per
 // invocation.
-#define HS_USE_PATCH
-#define HS_WRITE_ROOTS
-#define HS_USE_EXPLICIT_OFFSETS
+#define HS_KERNEL_BUFFERS HS_SPIRAL_ROOTS_BUFFERS
 #include "formation_bindings.glsl"
 #include "scalp_patch.glsl"
 

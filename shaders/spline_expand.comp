@@ -5,8 +5,7 @@
 // control points gets samplesPerSegment points, the first of which is the control point itself,
 // and the strand ends on its last control point. Width is interpolated linearly. One strand per
 // invocation.
-#define HS_USE_STRAND_POINTS
-#define HS_USE_RENDER_POINTS
+#define HS_KERNEL_BUFFERS HS_SPLINE_EXPAND_BUFFERS
 #include "formation_bindings.glsl"
 
 float knotInterval(vec3 a, vec3 b) { return max(sqrt(length(b - a)), 1e-6); }

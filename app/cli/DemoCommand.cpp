@@ -12,6 +12,21 @@
 
 namespace hs::app {
 
+namespace {
+
+// One of the demo's animations: OUT/`folder`, at half the scene camera's size unless --size says.
+PlayOptions animationOptions(const DemoOptions& options, const char* folder, std::optional<std::uint32_t> frames,
+                             const compute::Scene& scene) {
+  PlayOptions play;
+  play.outDir = options.outDir / folder;
+  play.frames = frames;
+  play.size = options.size.value_or(glm::uvec2(static_cast<unsigned>(scene.render.camera.width / 2),
+                                               static_cast<unsigned>(scene.render.camera.height / 2)));
+  return play;
+}
+
+} // namespace
+
 int runDemo(const DemoOptions& options, const DeviceOptions& device) {
   compute::Scene scene = compute::makeDemoScene();
   std::error_code error;
@@ -41,15 +56,11 @@ int runDemo(const DemoOptions& options, const DeviceOptions& device) {
   compute::PreparedScene prepared = compute::prepareScene(scene, "built-in demo");
   engine::Context context = makeContext(device);
   printSummary(context, prepared);
-  renderViews(context, prepared, scene, shots, options.size);
+  renderViews(context, prepared, scene, shots, options.size, device.maxBindingBytes());
   if (options.frames > 0) {
     // The animation: at rest, a gust blows through, the hair settles (half size by default).
-    PlayOptions play;
-    play.outDir = options.outDir / "animation";
-    play.frames = options.frames;
-    play.size = options.size.value_or(glm::uvec2(static_cast<unsigned>(scene.render.camera.width / 2),
-                                                 static_cast<unsigned>(scene.render.camera.height / 2)));
-    playScene(context, prepared, scene, play);
+    playScene(context, prepared, scene, animationOptions(options, "animation", options.frames, scene),
+              device.maxBindingBytes());
   }
   if (options.keyFrameFrames.value_or(1) > 0) {
     // The key-frame animation: the fringe re-sketched, the hair growing, a new hairstyle.
@@ -62,12 +73,8 @@ int runDemo(const DemoOptions& options, const DeviceOptions& device) {
     }
     compute::PreparedScene keyPrepared = compute::prepareScene(keyScene, "built-in key-frame demo");
     printSummary(context, keyPrepared);
-    PlayOptions play;
-    play.outDir = options.outDir / "keyframes";
-    play.frames = options.keyFrameFrames;
-    play.size = options.size.value_or(glm::uvec2(static_cast<unsigned>(keyScene.render.camera.width / 2),
-                                                 static_cast<unsigned>(keyScene.render.camera.height / 2)));
-    playScene(context, keyPrepared, keyScene, play);
+    playScene(context, keyPrepared, keyScene, animationOptions(options, "keyframes", options.keyFrameFrames, keyScene),
+              device.maxBindingBytes());
   }
   return 0;
 }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "HairBuffers.h"
+#include "formation_kernels.h"
 #include "hair_shared.h"
 #include "spirv/fuzziness_comp.h"
 #include "spirv/imitator_offsets_comp.h"
@@ -33,27 +34,21 @@ struct FormationKernel {
   std::vector<Slot> slots;
 };
 
+// The buffers of every kernel, from the lists its GLSL declares them from (formation_kernels.h).
+#define HS_PATCH() Slot{{gpu::kBindingPatch, kUniform}, &HairBuffers::patch},
+#define HS_BUFFER(slot, access, Type, name) Slot{{gpu::slot, kStorage}, &HairBuffers::name},
 const std::vector<FormationKernel>& formationKernels() {
-  static const Slot wisps{{gpu::kBindingWisps, kStorage}, &HairBuffers::wisps};
-  static const Slot controlPoints{{gpu::kBindingControlPoints, kStorage}, &HairBuffers::controlPoints};
-  static const Slot strands{{gpu::kBindingStrands, kStorage}, &HairBuffers::strands};
-  static const Slot roots{{gpu::kBindingStrandRoots, kStorage}, &HairBuffers::roots};
-  static const Slot frames{{gpu::kBindingFrames, kStorage}, &HairBuffers::frames};
-  static const Slot strandPoints{{gpu::kBindingStrandPoints, kStorage}, &HairBuffers::strandPoints};
-  static const Slot renderPoints{{gpu::kBindingRenderPoints, kStorage}, &HairBuffers::renderPoints};
-  static const Slot explicitOffsets{{gpu::kBindingExplicitOffsets, kStorage}, &HairBuffers::explicitOffsets};
-  static const Slot patch{{gpu::kBindingPatch, kUniform}, &HairBuffers::patch};
   static const std::vector<FormationKernel> kernels{
-      {Pass::SpiralRoots, spiral_roots_comp_spv, false, {patch, wisps, controlPoints, strands, roots, explicitOffsets}},
-      {Pass::SkeletonFrames, skeleton_frames_comp_spv, true, {wisps, controlPoints, strands, roots, frames}},
-      {Pass::ImitatorOffsets, imitator_offsets_comp_spv, false,
-       {wisps, controlPoints, strands, roots, explicitOffsets, frames, strandPoints}},
-      {Pass::Fuzziness, fuzziness_comp_spv, false, {wisps, controlPoints, strands, roots, strandPoints}},
-      {Pass::SplineExpand, spline_expand_comp_spv, false,
-       {wisps, controlPoints, strands, roots, strandPoints, renderPoints}},
+      {Pass::SpiralRoots, spiral_roots_comp_spv, false, {HS_SPIRAL_ROOTS_BUFFERS}},
+      {Pass::SkeletonFrames, skeleton_frames_comp_spv, true, {HS_SKELETON_FRAMES_BUFFERS}},
+      {Pass::ImitatorOffsets, imitator_offsets_comp_spv, false, {HS_IMITATOR_OFFSETS_BUFFERS}},
+      {Pass::Fuzziness, fuzziness_comp_spv, false, {HS_FUZZINESS_BUFFERS}},
+      {Pass::SplineExpand, spline_expand_comp_spv, false, {HS_SPLINE_EXPAND_BUFFERS}},
   };
   return kernels;
 }
+#undef HS_BUFFER
+#undef HS_PATCH
 
 const FormationKernel& kernelOf(Pass pass) {
   for (const FormationKernel& k : formationKernels())
