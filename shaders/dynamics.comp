@@ -11,7 +11,7 @@ layout(std140, set = 0, binding = kBindingDynamicsSdfGrid) uniform SdfGridBlock 
 layout(std430, set = 0, binding = kBindingDynamicsSdfValues) readonly buffer SdfValues { float sdfValues[]; };
 layout(std140, set = 0, binding = kBindingDynamicsFieldGrid) uniform FieldGridBlock { GridGpu fieldGrid; };
 layout(std430, set = 0, binding = kBindingDynamicsFieldForces) readonly buffer FieldForces { vec4 fieldForces[]; };
-layout(push_constant) uniform Push { uint sweeps; } push;
+layout(push_constant) uniform Push { DynamicsPush push; };
 
 #include "force_field.glsl"
 #include "head_sdf.glsl"

@@ -20,10 +20,6 @@ const engine::BufferBinding kDynamicsBindings[] = {
     {gpu::kBindingDynamicsSdfValues, kStorage}, {gpu::kBindingDynamicsFieldGrid, kUniform},
     {gpu::kBindingDynamicsFieldForces, kStorage}};
 
-struct SweepPush {
-  std::uint32_t sweeps;
-};
-
 } // namespace
 
 DynamicsPass::DynamicsPass(const engine::Context& context, const HairBuffers& hair, const DynamicsBuffers& d,
@@ -35,9 +31,9 @@ DynamicsPass::DynamicsPass(const engine::Context& context, const HairBuffers& ha
                {kDynamicsBindings[4], &d.params},   {kDynamicsBindings[5], &head.grid},
                {kDynamicsBindings[6], &head.values}, {kDynamicsBindings[7], &field.grid},
                {kDynamicsBindings[8], &field.forces}},
-            sizeof(SweepPush)),
+            sizeof(gpu::DynamicsPush)),
       mWispCount(hair.wispCount), mSweeps(sweeps) {}
 
-void DynamicsPass::record(VkCommandBuffer cmd) const { mPass.dispatch(cmd, mWispCount, SweepPush{mSweeps}); }
+void DynamicsPass::record(VkCommandBuffer cmd) const { mPass.dispatch(cmd, mWispCount, gpu::DynamicsPush{mSweeps, 0, 0, 0}); }
 
 } // namespace hs::compute

@@ -262,6 +262,15 @@ HS_CONST uint kBindingDynamicsSdfGrid = 5u;     // uniform GridGpu (head distanc
 HS_CONST uint kBindingDynamicsSdfValues = 6u;   // float[]
 HS_CONST uint kBindingDynamicsFieldGrid = 7u;   // uniform GridGpu (force field)
 HS_CONST uint kBindingDynamicsFieldForces = 8u; // vec4[]
+
+// Push constants of the dynamics kernel: length-constraint sweeps per sub-step.
+struct DynamicsPush {
+  uint sweeps;
+  uint pad0;
+  uint pad1;
+  uint pad2;
+};
+HS_SIZE_CHECK(DynamicsPush, 16);
 HS_CONST uint kBindingDynamicsControlPoints = 9u; // ControlPointGpu[], written by reconstruction
 
 #ifdef __cplusplus
