@@ -5,12 +5,9 @@
 // in the wisp's root frame, fixed to the head (root and bend stiffness) and each mass toward its target (shape), restore
 // every rest length exactly (follow the leader) and push masses out of the head with friction.
 // All sub-steps of a frame run in one dispatch. One wisp per invocation.
+#define HS_KERNEL_BUFFERS HS_DYNAMICS_BUFFERS
 #include "dynamics_bindings.glsl"
 
-layout(std140, set = 0, binding = kBindingDynamicsSdfGrid) uniform SdfGridBlock { GridGpu sdfGrid; };
-layout(std430, set = 0, binding = kBindingDynamicsSdfValues) readonly buffer SdfValues { float sdfValues[]; };
-layout(std140, set = 0, binding = kBindingDynamicsFieldGrid) uniform FieldGridBlock { GridGpu fieldGrid; };
-layout(std430, set = 0, binding = kBindingDynamicsFieldForces) readonly buffer FieldForces { vec4 fieldForces[]; };
 layout(push_constant) uniform Push { DynamicsPush push; };
 
 #include "force_field.glsl"

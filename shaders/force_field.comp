@@ -13,11 +13,11 @@
 layout(local_size_x = kWorkgroupSize, local_size_x_id = 0) in; // size: ComputePass::setWorkgroupSize
 layout(push_constant) uniform Push { ForceFieldPush push; };
 
-layout(std140, set = 0, binding = kBindingFieldGrid) uniform FieldGridBlock { GridGpu fieldGrid; };
-layout(std430, set = 0, binding = kBindingFieldSegments) readonly buffer SegmentBuffer { ForceSegmentGpu segments[]; };
-// Not writeonly: force_field.glsl below reads it, and is included so the compiler checks
-// fieldForce() against the same declarations the dynamics kernel will use.
-layout(std430, set = 0, binding = kBindingFieldForces) buffer ForceBuffer { vec4 fieldForces[]; };
+#define HS_KERNEL_BUFFERS HS_FORCE_FIELD_BUFFERS
+#include "kernel_buffers.glsl"
+
+// fieldForces is not writeonly: force_field.glsl below reads it, and is included so the compiler
+// checks fieldForce() against the same declarations the dynamics kernel uses.
 
 #include "force_field.glsl"
 

@@ -8,10 +8,8 @@
 layout(local_size_x = kWorkgroupSize, local_size_x_id = 0) in; // size: ComputePass::setWorkgroupSize
 layout(push_constant) uniform Push { CollisionPush push; };
 
-layout(std430, set = 0, binding = kBindingCollisionStrands) readonly buffer StrandBuffer { StrandGpu strands[]; };
-layout(std430, set = 0, binding = kBindingCollisionPoints) buffer PointBuffer { vec4 points[]; };
-layout(std140, set = 0, binding = kBindingCollisionSdfGrid) uniform SdfGridBlock { GridGpu sdfGrid; };
-layout(std430, set = 0, binding = kBindingCollisionSdfValues) readonly buffer SdfValueBuffer { float sdfValues[]; };
+#define HS_KERNEL_BUFFERS HS_HEAD_COLLISION_BUFFERS
+#include "kernel_buffers.glsl"
 
 #include "head_sdf.glsl"
 

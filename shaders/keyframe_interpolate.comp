@@ -16,11 +16,8 @@
 layout(local_size_x = kWorkgroupSize) in;
 layout(push_constant) uniform Push { KeyFramePush push; };
 
-layout(std140, set = 0, binding = kBindingKeyPatch) uniform PatchBlock { ScalpPatchGpu scalp; } uScalp;
-layout(std430, set = 0, binding = kBindingKeyTransitions) readonly buffer Transitions { KeyTransitionGpu transitions[]; };
-layout(std430, set = 0, binding = kBindingKeyNodes) readonly buffer KeyNodes { ControlPointGpu keyNodes[]; };
-layout(std430, set = 0, binding = kBindingKeyControlPoints) writeonly buffer ControlPoints { ControlPointGpu controlPoints[]; };
-layout(std430, set = 0, binding = kBindingKeyWisps) buffer Wisps { WispGpu wisps[]; };
+#define HS_KERNEL_BUFFERS HS_KEYFRAME_INTERPOLATE_BUFFERS
+#include "kernel_buffers.glsl"
 
 #include "scalp_patch.glsl"
 

@@ -13,11 +13,8 @@
 layout(local_size_x = kWorkgroupSize) in;
 layout(push_constant) uniform Push { KeyTargetsPush push; };
 
-layout(std430, set = 0, binding = kBindingTargetWisps) readonly buffer Wisps { WispGpu wisps[]; };
-layout(std430, set = 0, binding = kBindingTargetControlPoints) readonly buffer ControlPoints { ControlPointGpu controlPoints[]; };
-layout(std430, set = 0, binding = kBindingTargetMasses) buffer Masses { MassGpu masses[]; };
-layout(std430, set = 0, binding = kBindingTargetRest) writeonly buffer Rest { MassRestGpu rest[]; };
-layout(std430, set = 0, binding = kBindingTargetRootFrames) readonly buffer RootFrames { FrameGpu rootFrames[]; };
+#define HS_KERNEL_BUFFERS HS_KEYFRAME_TARGETS_BUFFERS
+#include "kernel_buffers.glsl"
 
 void main() {
   uint wisp = gl_GlobalInvocationID.x;

@@ -4,9 +4,8 @@
 // the frames carried along the current mass chain, so waves and curls ride on the swinging chain.
 // The formation passes then rebuild every imitator from these control points. One wisp per
 // invocation.
+#define HS_KERNEL_BUFFERS HS_RECONSTRUCT_BUFFERS
 #include "dynamics_bindings.glsl"
-
-layout(std430, set = 0, binding = kBindingDynamicsControlPoints) buffer ControlPoints { ControlPointGpu controlPoints[]; };
 
 void main() {
   uint wisp = gl_GlobalInvocationID.x;

@@ -1,28 +1,24 @@
 #include "HeadCollisionPass.h"
 
 #include <cmath>
-#include <initializer_list>
 #include <stdexcept>
 #include <string>
 
 #include "Buffer.h"
 #include "HairBuffers.h"
 #include "HeadDistanceBuffers.h"
-#include "hair_shared.h"
+#include "KernelBindings.h"
 #include "spirv/head_collision_comp.h"
 
 namespace hs::compute {
 
 namespace {
-constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-constexpr VkDescriptorType kUniform = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-
-constexpr engine::BufferBinding kSlots[] = {
-    {gpu::kBindingCollisionStrands, kStorage},
-    {gpu::kBindingCollisionPoints, kStorage},
-    {gpu::kBindingCollisionSdfGrid, kUniform},
-    {gpu::kBindingCollisionSdfValues, kStorage},
-};
+// The kernel's buffers, from the list its GLSL declares them from (kernel_bindings.h).
+std::vector<engine::BoundBuffer> boundBuffers(const engine::Buffer* strands, const engine::Buffer* points,
+                                              const HeadDistanceBuffers& head) {
+  const engine::Buffer *sdfGrid = &head.grid, *sdfValues = &head.values;
+  return {HS_HEAD_COLLISION_BUFFERS};
+}
 
 float checkedMargin(float margin) {
   if (!std::isfinite(margin) || margin < 0.0f) {
@@ -36,14 +32,7 @@ float checkedMargin(float margin) {
 HeadCollisionPass::HeadCollisionPass(const engine::Context& context, const engine::Buffer& strands,
                                      const engine::Buffer& renderPoints, std::uint32_t strandCount,
                                      const HeadDistanceBuffers& head, float margin)
-    : mPass(context, head_collision_comp_spv,
-            std::initializer_list<engine::BoundBuffer>{
-                {kSlots[0], &strands},
-                {kSlots[1], &renderPoints},
-                {kSlots[2], &head.grid},
-                {kSlots[3], &head.values},
-            },
-            sizeof(gpu::CollisionPush)),
+    : mPass(context, head_collision_comp_spv, boundBuffers(&strands, &renderPoints, head), sizeof(gpu::CollisionPush)),
       mCount(strandCount), mMargin(checkedMargin(margin)) {}
 
 HeadCollisionPass::HeadCollisionPass(const engine::Context& context, const HairBuffers& hair,

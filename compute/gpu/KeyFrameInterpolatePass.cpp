@@ -7,21 +7,11 @@
 #include <string>
 
 #include "Buffer.h"
-#include "keyframe_shared.h"
+#include "KernelBindings.h"
 #include "spirv/keyframe_interpolate_comp.h"
 
 namespace hs::compute {
 namespace {
-
-constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-
-constexpr std::array<engine::BufferBinding, 5> kSlots{{
-    {gpu::kBindingKeyPatch, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER},
-    {gpu::kBindingKeyTransitions, kStorage},
-    {gpu::kBindingKeyNodes, kStorage},
-    {gpu::kBindingKeyControlPoints, kStorage},
-    {gpu::kBindingKeyWisps, kStorage},
-}};
 
 const KeyFrameBuffers& checked(const KeyFrameBuffers& b, std::uint32_t tracks, std::uint32_t transitions,
                                std::uint32_t nodesPerKey) {
@@ -40,6 +30,13 @@ const KeyFrameBuffers& checked(const KeyFrameBuffers& b, std::uint32_t tracks, s
   return b;
 }
 
+// The kernel's buffers, from the list its GLSL declares them from (kernel_bindings.h).
+std::vector<engine::BoundBuffer> boundBuffers(const KeyFrameBuffers& b) {
+  const engine::Buffer *scalp = b.patch, *transitions = b.transitions, *keyNodes = b.keyNodes,
+                       *controlPoints = b.controlPoints, *wisps = b.wisps;
+  return {HS_KEYFRAME_INTERPOLATE_BUFFERS};
+}
+
 } // namespace
 
 KeyFrameInterpolatePass::KeyFrameInterpolatePass(const engine::Context& context, const KeyFrameBuffers& buffers,
@@ -49,14 +46,7 @@ KeyFrameInterpolatePass::KeyFrameInterpolatePass(const engine::Context& context,
       mTransitionCount(transitionCount),
       mNodesPerKey(nodesPerKey),
       mFirstTrack(firstTrack),
-      mPass(context, keyframe_interpolate_comp_spv,
-            std::initializer_list<engine::BoundBuffer>{
-                {kSlots[0], checked(buffers, trackCount, transitionCount, nodesPerKey).patch},
-                {kSlots[1], buffers.transitions},
-                {kSlots[2], buffers.keyNodes},
-                {kSlots[3], buffers.controlPoints},
-                {kSlots[4], buffers.wisps},
-            },
+      mPass(context, keyframe_interpolate_comp_spv, boundBuffers(checked(buffers, trackCount, transitionCount, nodesPerKey)),
             sizeof(gpu::KeyFramePush)) {}
 
 void KeyFrameInterpolatePass::record(VkCommandBuffer cmd, std::uint32_t transition, float t, float seconds) const {

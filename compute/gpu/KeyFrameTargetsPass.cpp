@@ -2,30 +2,24 @@
 
 #include "DynamicsBuffers.h"
 #include "HairBuffers.h"
-#include "keyframe_shared.h"
+#include "KernelBindings.h"
 #include "spirv/keyframe_targets_comp.h"
 
 namespace hs::compute {
 namespace {
 
-constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-
-const engine::BufferBinding kTargetBindings[] = {
-    {gpu::kBindingTargetWisps, kStorage}, {gpu::kBindingTargetControlPoints, kStorage},
-    {gpu::kBindingTargetMasses, kStorage}, {gpu::kBindingTargetRest, kStorage},
-    {gpu::kBindingTargetRootFrames, kStorage}};
+// The kernel's buffers, from the list its GLSL declares them from (kernel_bindings.h).
+std::vector<engine::BoundBuffer> boundBuffers(const HairBuffers& hair, const DynamicsBuffers& d) {
+  const engine::Buffer *wisps = &hair.wisps, *controlPoints = &hair.controlPoints, *masses = &d.masses,
+                       *rest = &d.rest, *rootFrames = &d.rootFrames;
+  return {HS_KEYFRAME_TARGETS_BUFFERS};
+}
 
 } // namespace
 
 KeyFrameTargetsPass::KeyFrameTargetsPass(const engine::Context& context, const HairBuffers& hair,
                                          const DynamicsBuffers& d)
-    : mPass(context, keyframe_targets_comp_spv,
-            std::initializer_list<engine::BoundBuffer>{{kTargetBindings[0], &hair.wisps},
-                                                       {kTargetBindings[1], &hair.controlPoints},
-                                                       {kTargetBindings[2], &d.masses},
-                                                       {kTargetBindings[3], &d.rest},
-                                                       {kTargetBindings[4], &d.rootFrames}},
-            sizeof(gpu::KeyTargetsPush)),
+    : mPass(context, keyframe_targets_comp_spv, boundBuffers(hair, d), sizeof(gpu::KeyTargetsPush)),
       mWispCount(hair.wispCount) {}
 
 void KeyFrameTargetsPass::record(VkCommandBuffer cmd) const {

@@ -2,29 +2,24 @@
 
 #include "DynamicsBuffers.h"
 #include "HairBuffers.h"
-#include "hair_shared.h"
+#include "KernelBindings.h"
 #include "spirv/reconstruct_comp.h"
 
 namespace hs::compute {
 
 namespace {
-constexpr VkDescriptorType kStorage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-constexpr VkDescriptorType kUniform = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
 
-const engine::BufferBinding kReconstructBindings[] = {
-    {gpu::kBindingDynamicsWisps, kStorage},      {gpu::kBindingDynamicsMasses, kStorage},
-    {gpu::kBindingDynamicsRest, kStorage},       {gpu::kBindingDynamicsRootFrames, kStorage},
-    {gpu::kBindingDynamicsParams, kUniform},     {gpu::kBindingDynamicsControlPoints, kStorage}};
+// The kernel's buffers, from the list its GLSL declares them from (kernel_bindings.h).
+std::vector<engine::BoundBuffer> boundBuffers(const HairBuffers& hair, const DynamicsBuffers& d) {
+  const engine::Buffer *wisps = &hair.wisps, *masses = &d.masses, *rest = &d.rest, *rootFrames = &d.rootFrames,
+                       *params = &d.params, *controlPoints = &hair.controlPoints;
+  return {HS_RECONSTRUCT_BUFFERS};
+}
 
 } // namespace
 
 ReconstructPass::ReconstructPass(const engine::Context& context, const HairBuffers& hair, const DynamicsBuffers& d)
-    : mPass(context, reconstruct_comp_spv,
-            std::initializer_list<engine::BoundBuffer>{
-               {kReconstructBindings[0], &hair.wisps}, {kReconstructBindings[1], &d.masses},
-               {kReconstructBindings[2], &d.rest},     {kReconstructBindings[3], &d.rootFrames},
-               {kReconstructBindings[4], &d.params},   {kReconstructBindings[5], &hair.controlPoints}},
-            0),
+    : mPass(context, reconstruct_comp_spv, boundBuffers(hair, d), 0),
       mWispCount(hair.wispCount) {}
 
 void ReconstructPass::record(VkCommandBuffer cmd) const { mPass.dispatch(cmd, mWispCount); }

@@ -1,16 +1,13 @@
-// Buffers of the dynamics kernels, from the binding indices in hair_shared.h.
+// What the dynamics kernels share: their buffers (the kernel defines HS_KERNEL_BUFFERS as its list
+// in kernel_bindings.h first) and the mass chain's frames.
 #ifndef HAIRSKETCH_DYNAMICS_BINDINGS_GLSL
 #define HAIRSKETCH_DYNAMICS_BINDINGS_GLSL
 
 #include "hair_shared.h"
 
 layout(local_size_x = kWorkgroupSize, local_size_x_id = 0) in; // size: ComputePass::setWorkgroupSize
+#include "kernel_buffers.glsl" // the kernel's HS_KERNEL_BUFFERS: HS_DYNAMICS_BUFFERS or HS_RECONSTRUCT_BUFFERS
 
-layout(std430, set = 0, binding = kBindingDynamicsWisps) readonly buffer WispBuffer { WispGpu wisps[]; };
-layout(std430, set = 0, binding = kBindingDynamicsMasses) buffer MassBuffer { MassGpu masses[]; };
-layout(std430, set = 0, binding = kBindingDynamicsRest) readonly buffer RestBuffer { MassRestGpu rest[]; };
-layout(std430, set = 0, binding = kBindingDynamicsRootFrames) readonly buffer RootFrameBuffer { FrameGpu rootFrames[]; };
-layout(std140, set = 0, binding = kBindingDynamicsParams) uniform ParamsBlock { DynamicsParamsGpu params; };
 
 struct ChainFrame {
   vec3 t;

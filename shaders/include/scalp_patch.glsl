@@ -1,5 +1,5 @@
 // GLSL evaluation of the 6x6 Catmull-Rom scalp patch; the definition is in compute/geometry/ScalpPatch.h.
-// Requires a uniform block instance `uScalp` with member `scalp` of type ScalpPatchGpu.
+// Requires the uniform `scalp` of type ScalpPatchGpu (HS_UNIFORM in kernel_bindings.h).
 #ifndef HAIRSKETCH_SCALP_PATCH_GLSL
 #define HAIRSKETCH_SCALP_PATCH_GLSL
 
@@ -20,10 +20,10 @@ vec3 patchControlPoint(int iu, int iv) {
   int cv = clamp(iv, 0, 5);
   int du = iu < 0 ? 1 : (iu > 5 ? -1 : 0);
   int dv = iv < 0 ? 1 : (iv > 5 ? -1 : 0);
-  vec3 p = uScalp.scalp.controlPoints[cv * 6 + cu].xyz;
-  vec3 pu = uScalp.scalp.controlPoints[cv * 6 + cu + du].xyz;
-  vec3 pv = uScalp.scalp.controlPoints[(cv + dv) * 6 + cu].xyz;
-  vec3 puv = uScalp.scalp.controlPoints[(cv + dv) * 6 + cu + du].xyz;
+  vec3 p = scalp.controlPoints[cv * 6 + cu].xyz;
+  vec3 pu = scalp.controlPoints[cv * 6 + cu + du].xyz;
+  vec3 pv = scalp.controlPoints[(cv + dv) * 6 + cu].xyz;
+  vec3 puv = scalp.controlPoints[(cv + dv) * 6 + cu + du].xyz;
   float eu = du != 0 ? 1.0 : 0.0;
   float ev = dv != 0 ? 1.0 : 0.0;
   // Bilinear extrapolation: P + eu (P - Pu) + ev (P - Pv) + eu ev (P - Pu - Pv + Puv).
