@@ -1,45 +1,15 @@
 #include "DesktopWindow.h"
 
-
-#define GLFW_INCLUDE_VULKAN
-#include <GLFW/glfw3.h>
-
 #include <chrono>
-#include <cmath>
-#include <cstdlib>
-#include <fstream>
-#include <functional>
-#include <iomanip>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <stdexcept>
 
-#include <imgui.h>
-#include <backends/imgui_impl_glfw.h>
-#include <backends/imgui_impl_vulkan.h>
 #include <nlohmann/json.hpp>
 
-#include "Barriers.h"
-#include "Context.h"
 #include "DemoScene.h"
-#include "HairRenderer.h"
-#include "HeadDistanceField.h"
-#include "LiveWisp.h"
-#include "OfflineFrame.h"
-#include "PngFile.h"
-#include "PreparedScene.h"
-#include "InputScript.h"
-#include "OrbitView.h"
-#include "SceneDocument.h"
 #include "SceneFile.h"
 #include "TabletInput.h"
-#include "TabletThread.h"
-#include "TabletMapping.h"
-#include "StrokeCapture.h"
-#include "Panels.h"
-#include "Presenter.h"
-#include "WispPicking.h"
 #include "VulkanCheck.h"
 
 namespace hs::app {
