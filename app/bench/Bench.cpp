@@ -12,6 +12,7 @@
 #include "BandwidthPass.h"
 #include "BenchConfigs.h"
 #include "BenchCpuFrame.h"
+#include "BenchMeasure.h"
 #include "BenchReport.h"
 #include "DeviceChoice.h"
 #include "ComputePass.h"
@@ -21,7 +22,7 @@
 #include "Frame.h"
 #include "Passes.h"
 #include "HeadDistanceBuffers.h"
-#include "OfflineFrame.h"
+#include "RenderedFrame.h"
 #include "PreparedScene.h"
 #include "Simulation.h"
 #include "SyntheticScene.h"
@@ -34,70 +35,6 @@ namespace hs::app {
 namespace {
 
 constexpr std::uint32_t kRenderWidth = 1280, kRenderHeight = 720;
-
-BenchStat statOf(std::vector<double> values) {
-  BenchStat s;
-  if (values.empty()) return s;
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  s.median = n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-  s.min = values.front();
-  s.max = values.back();
-  return s;
-}
-
-double medianOf(std::vector<double> values) { return statOf(std::move(values)).median; }
-
-// Per-pass sums over batches, pass order as first recorded.
-void accumulate(const std::vector<engine::PassTime>& times, std::vector<std::string>& order,
-                std::map<std::string, std::vector<double>>& samples) {
-  std::map<std::string, double> frame;
-  for (const engine::PassTime& t : times) {
-    if (!frame.contains(t.name) && std::find(order.begin(), order.end(), t.name) == order.end()) order.push_back(t.name);
-    frame[t.name] += t.milliseconds;
-  }
-  for (const auto& [name, ms] : frame) samples[name].push_back(ms);
-}
-
-// Compulsory bytes of each pass over every batch (the table in Passes.h).
-std::map<std::string, std::uint64_t> passBytes(const compute::Frame& frame, const compute::PreparedScene& prepared) {
-  std::map<std::string, std::uint64_t> bytes;
-  for (const compute::PassInfo& pass : compute::kPasses)
-    for (const compute::Frame::Batch& b : frame.batches())
-      bytes[std::string(pass.name)] += compute::passBytes(pass.pass, b.scene->layout, prepared);
-  return bytes;
-}
-
-// The names of a measured frame's passes, each once in the order of their first timestamp (batches
-// repeat them), with the render after them when the frame draws a picture.
-std::vector<std::string> passNames(const std::vector<compute::Pass>& passes, bool render) {
-  std::vector<std::string> names;
-  for (compute::Pass p : passes)
-    if (std::find(names.begin(), names.end(), compute::passName(p)) == names.end()) names.emplace_back(compute::passName(p));
-  if (render) names.emplace_back(compute::passName(compute::Pass::Render));
-  return names;
-}
-
-// Largest |segment / rest length - 1| over every simulated segment, in percent.
-double stretchPercent(const engine::Context& context, const compute::Frame& frame) {
-  double worst = 0.0;
-  for (const compute::Frame::Batch& b : frame.batches()) {
-    if (!b.simulation) continue;
-    const auto masses = engine::readBufferAs<gpu::MassGpu>(context, b.simulation->buffers().masses);
-    const auto& rest = b.simulation->model().rest;
-    for (const gpu::WispGpu& w : b.scene->layout.wisps)
-      for (std::uint32_t j = 1; j < w.controlPointCount; ++j) {
-        const std::uint32_t i = w.firstControlPoint + j;
-        const double restLength = rest[i].target.w;
-        if (restLength <= 0.0) continue;
-        const double length = glm::length(glm::vec3(masses[i].position) - glm::vec3(masses[i - 1].position));
-        worst = std::max(worst, std::abs(length / restLength - 1.0));
-      }
-  }
-  return 100.0 * worst;
-}
-
-float renderMargin(const compute::PreparedScene& prepared) { return 0.005f * prepared.head->skull().radius; }
 
 std::uint64_t heapBytes(const engine::Context& context) {
   VkPhysicalDeviceMemoryProperties memory{};
@@ -215,21 +152,21 @@ public:
       // Render rows: the physics frame and the picture at 1280x720.
       std::optional<PictureOptions> picture;
       if (config.render) picture = PictureOptions{glm::uvec2(kRenderWidth, kRenderHeight)};
-      OfflineFrame offline(mContext, prepared, scene, picture, true, mRun.maxBindingBytes);
-      row.batches = static_cast<std::uint32_t>(offline.frame().batches().size());
-      row.gpuBytes = offline.frame().deviceBytes();
-      row.masses = offline.frame().massCount();
+      RenderedFrame rendered(mContext, prepared, scene, picture, true, mRun.maxBindingBytes);
+      row.batches = static_cast<std::uint32_t>(rendered.frame().batches().size());
+      row.gpuBytes = rendered.frame().deviceBytes();
+      row.masses = rendered.frame().massCount();
       const RenderStyle style = styleOf(scene);
-      for (std::uint32_t f = 0; f <= warmup + frames; ++f) record(offline.runAnimationFrame(f, scene.render.camera, style), f);
-      fillPasses(row, order, samples, passBytes(offline.frame(), prepared));
-      row.framePasses = passNames(offline.frame().passes(warmup + frames), config.render);
+      for (std::uint32_t f = 0; f <= warmup + frames; ++f) record(rendered.runAnimationFrame(f, scene.render.camera, style), f);
+      fillPasses(row, order, samples, passBytes(rendered.frame(), prepared));
+      row.framePasses = passNames(rendered.frame().passes(warmup + frames), config.render);
       if (config.keyFrames && !mOptions.noCpu) {
-        BenchCpuFrame cpu(prepared, scene, renderMargin(prepared), mRun.cpuThreads);
+        BenchCpuFrame cpu(prepared, scene, RenderedFrame::renderCollisionMargin(prepared), mRun.cpuThreads);
         cpuFrames(row, cpu);
       }
     } else {
       compute::HeadDistanceBuffers head(mContext, *prepared.distance);
-      const float margin = renderMargin(prepared);
+      const float margin = RenderedFrame::renderCollisionMargin(prepared);
       const compute::Frame frame(mContext, prepared, scene,
                                  scene.physics.enabled ? compute::Frame::Motion::Physics : compute::Frame::Motion::Rest,
                                  head, margin, mRun.maxBindingBytes);

@@ -18,7 +18,7 @@ struct BenchConfig {
   std::string group;
   compute::SyntheticSpec spec;
   bool fullStrands = false;
-  bool render = false;            // the whole frame drawn at 1280x720 (OfflineFrame)
+  bool render = false;            // the whole frame drawn at 1280x720 (RenderedFrame)
   std::optional<double> paperFps; // Table 1 of the paper
   std::string target;
   bool keyFrames = false;         // the hairstyle swings right, then left, over three key frames

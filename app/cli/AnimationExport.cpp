@@ -5,7 +5,7 @@
 
 #include "Context.h"
 #include "CyHairFile.h"
-#include "OfflineFrame.h"
+#include "RenderedFrame.h"
 #include "PreparedScene.h"
 #include "Scene.h"
 #include "SceneFile.h"
@@ -22,7 +22,7 @@ int runUsdAnimationExport(const ExportOptions& options, const DeviceOptions& dev
   engine::Context context = makeContext(device);
   compute::PreparedScene prepared = prepareForAnimation(scene, options.scene.string());
   printSummary(context, prepared);
-  OfflineFrame frame(context, prepared, scene, std::nullopt, true, device.maxBindingBytes());
+  RenderedFrame frame(context, prepared, scene, std::nullopt, true, device.maxBindingBytes());
   RenderStyle style; // nothing is drawn
   std::vector<compute::StrandSet> frames;
   frames.reserve(frameCount);

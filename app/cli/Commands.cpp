@@ -13,7 +13,7 @@
 #include "AnimationExport.h"
 #include "Context.h"
 #include "CyHairFile.h"
-#include "OfflineFrame.h"
+#include "RenderedFrame.h"
 #include "PngFile.h"
 #include "PreparedScene.h"
 #include "Scene.h"
@@ -57,7 +57,7 @@ void printProgress(std::uint32_t done, std::uint32_t total) {
 }
 
 // Hair past one storage binding is drawn in batches; say how many.
-void printBatches(const OfflineFrame& frame) {
+void printBatches(const RenderedFrame& frame) {
   const std::size_t batches = frame.frame().batches().size();
   if (batches > 1) std::cout << "batches: " << batches << " (the hair is split to fit the storage binding limit)\n";
 }
@@ -100,7 +100,7 @@ int renderViews(const engine::Context& context, compute::PreparedScene& prepared
   const glm::uvec2 pictureSize =
       size.value_or(glm::uvec2(static_cast<unsigned>(scene.render.camera.width),
                                static_cast<unsigned>(scene.render.camera.height)));
-  OfflineFrame frame(context, prepared, scene, PictureOptions{pictureSize}, false, maxBindingBytes);
+  RenderedFrame frame(context, prepared, scene, PictureOptions{pictureSize}, false, maxBindingBytes);
   printBatches(frame);
   for (const RenderView& view : views) {
     const auto times = frame.run(view.camera, styleOf(scene));
@@ -130,7 +130,7 @@ int runExport(const ExportOptions& options, const DeviceOptions& device) {
   compute::PreparedScene prepared = animate ? prepareForAnimation(scene, options.scene.string())
                                             : compute::prepareScene(scene, options.scene.string());
   printSummary(context, prepared);
-  OfflineFrame frame(context, prepared, scene, std::nullopt, animate, device.maxBindingBytes());
+  RenderedFrame frame(context, prepared, scene, std::nullopt, animate, device.maxBindingBytes());
   printBatches(frame);
   std::vector<engine::PassTime> times;
   if (!animate) {
@@ -188,7 +188,7 @@ int playScene(const engine::Context& context, compute::PreparedScene& prepared, 
   std::filesystem::create_directories(options.outDir, error);
   if (error) throw std::runtime_error(options.outDir.string() + ": cannot create folder: " + error.message());
 
-  OfflineFrame frame(context, prepared, scene, PictureOptions{pictureSize, VK_SAMPLE_COUNT_8_BIT, options.showField},
+  RenderedFrame frame(context, prepared, scene, PictureOptions{pictureSize, VK_SAMPLE_COUNT_8_BIT, options.showField},
                      true, maxBindingBytes);
   printBatches(frame);
   if (const compute::KeyFrameTimeline* keys = frame.frame().timeline()) {

@@ -4,7 +4,7 @@
 #include "Commands.h"
 #include "Context.h"
 #include "DemoScene.h"
-#include "OfflineFrame.h"
+#include "RenderedFrame.h"
 #include "PreparedScene.h"
 #include "PngFile.h"
 #include "Scene.h"

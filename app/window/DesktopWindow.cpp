@@ -190,7 +190,7 @@ void DesktopWindow::rebuildIfChanged() {
     mPrepared = std::make_unique<compute::PreparedScene>(compute::prepareScene(mViewScene, "scene"));
     const bool animate = mMode == Mode::Physics || (mMode == Mode::KeyFrames && mPrepared->keyFrames);
     // At rest the picture of the hairstyle is kept, and a stroke being drawn is drawn over it.
-    mFrame3d = std::make_unique<OfflineFrame>(mContext, *mPrepared, mViewScene,
+    mFrame3d = std::make_unique<RenderedFrame>(mContext, *mPrepared, mViewScene,
                                               PictureOptions{mFrameSize, mSamples, false, !animate}, animate,
                                               mMaxBindingBytes);
   } catch (const std::exception& e) {

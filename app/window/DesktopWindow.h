@@ -23,7 +23,7 @@
 #include "DesktopApp.h"
 #include "InputScript.h"
 #include "LiveWisp.h"
-#include "OfflineFrame.h"
+#include "RenderedFrame.h"
 #include "OrbitView.h"
 #include "Panels.h"
 #include "Presenter.h"
@@ -177,7 +177,7 @@ private:
   Panels mPanels;
   compute::Scene mViewScene; // what mPrepared was made from: the document's scene, or in sketch mode its edited key
   std::unique_ptr<compute::PreparedScene> mPrepared;
-  std::unique_ptr<OfflineFrame> mFrame3d;
+  std::unique_ptr<RenderedFrame> mFrame3d;
   std::vector<engine::PassTime> mTimes;
   std::vector<engine::PassTime> mFormationTimes; // of the last frame that formed the hairstyle at rest
   bool mFormed = false;                          // the render points hold the current hairstyle at rest

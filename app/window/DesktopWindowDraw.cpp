@@ -43,7 +43,7 @@ void DesktopWindow::drawFrame() {
   const compute::Scene& scene = mDocument.scene();
   const bool animating = mFrame3d->frame().motion() != compute::Frame::Motion::Rest;
   const bool forming = !animating && !mFormed;
-  const OfflineFrame::ExtraPasses live = [this](VkCommandBuffer cmd, engine::GpuTimer* timer) {
+  const RenderedFrame::ExtraPasses live = [this](VkCommandBuffer cmd, engine::GpuTimer* timer) {
     if (mLiveShown) mLive->record(cmd, timer);
   };
   const compute::Camera view = camera();

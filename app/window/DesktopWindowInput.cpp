@@ -281,7 +281,7 @@ void DesktopWindow::showLiveWisp(const compute::CapturedWisp& captured) {
     renderer.setLiveHair(nullptr, nullptr); // before the buffers it draws go
     mLive.reset();
     mLive = std::make_unique<LiveWisp>(mContext, mPatch, *mPrepared->distance,
-                                       OfflineFrame::renderCollisionMargin(*mPrepared),
+                                       RenderedFrame::renderCollisionMargin(*mPrepared),
                                        compute::formationSettings(scene), captured, style);
   } else {
     mLive->update(captured, style);

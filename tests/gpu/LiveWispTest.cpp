@@ -10,7 +10,7 @@
 #include "GpuTest.h"
 #include "HeadDistanceField.h"
 #include "LiveWisp.h"
-#include "OfflineFrame.h"
+#include "RenderedFrame.h"
 #include "PreparedScene.h"
 #include "CollisionReference.h"
 #include "FormationReference.h"
@@ -34,7 +34,7 @@ protected:
     return compute::StrokeCapture(*mHead, mPatch, mScene.style, mScene.capture).capture(stroke);
   }
 
-  float margin() const { return 0.005f * mHead->skull().radius; } // OfflineFrame::renderCollisionMargin
+  float margin() const { return 0.005f * mHead->skull().radius; } // RenderedFrame::renderCollisionMargin
 
   // The reference formation of `layout`, render points pushed out of the head.
   std::vector<glm::vec4> referenceRenderPoints(const compute::HairLayout& layout) const {

@@ -20,7 +20,7 @@
 
 namespace hs::app {
 
-// The picture an OfflineFrame draws.
+// The picture an RenderedFrame draws.
 struct PictureOptions {
   glm::uvec2 size{0};
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_8_BIT; // per pixel
@@ -31,7 +31,7 @@ struct PictureOptions {
   bool keepBackground = false;
 };
 
-class OfflineFrame {
+class RenderedFrame {
 public:
   // Without a picture, no renderer is created (export needs only the strands). With `animate`, a
   // scene with key frames plays them (key frames, or the hybrid with physics), any other simulates
@@ -39,7 +39,7 @@ public:
   // `maxBindingBytes` per storage binding (0: the device's limit). `prepared` must outlive the
   // frame (its head is lent to the batches while they are built). Throws std::invalid_argument
   // for `showField` without animated physics.
-  OfflineFrame(const engine::Context& context, compute::PreparedScene& prepared, const compute::Scene& scene,
+  RenderedFrame(const engine::Context& context, compute::PreparedScene& prepared, const compute::Scene& scene,
                std::optional<PictureOptions> picture, bool animate, std::uint64_t maxBindingBytes = 0);
 
   // More compute passes of the same frame, recorded after the hair's and before the render (the

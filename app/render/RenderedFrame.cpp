@@ -1,4 +1,4 @@
-#include "OfflineFrame.h"
+#include "RenderedFrame.h"
 
 #include <algorithm>
 #include <stdexcept>
@@ -32,11 +32,11 @@ std::vector<HairSource> sourcesOf(const compute::Frame& frame) {
 
 // Rendered strands rest on the skin, not in it: half a percent of the skull radius (0.44 mm on the
 // built-in head), thinner than the physical masses' margin, which keeps whole segments clear.
-float OfflineFrame::renderCollisionMargin(const compute::PreparedScene& prepared) {
+float RenderedFrame::renderCollisionMargin(const compute::PreparedScene& prepared) {
   return 0.005f * prepared.head->skull().radius;
 }
 
-OfflineFrame::OfflineFrame(const engine::Context& context, compute::PreparedScene& prepared,
+RenderedFrame::RenderedFrame(const engine::Context& context, compute::PreparedScene& prepared,
                            const compute::Scene& scene, std::optional<PictureOptions> picture, bool animate,
                            std::uint64_t maxBindingBytes)
     : mContext(context), mHeadDistance(context, *prepared.distance),
@@ -55,7 +55,7 @@ OfflineFrame::OfflineFrame(const engine::Context& context, compute::PreparedScen
                          FieldArrowRenderer::maxStrength(prepared.forceSegments));
 }
 
-void OfflineFrame::record(VkCommandBuffer cmd, std::optional<std::uint64_t> frame, const ExtraPasses& extra,
+void RenderedFrame::record(VkCommandBuffer cmd, std::optional<std::uint64_t> frame, const ExtraPasses& extra,
                           const compute::Camera& camera, const RenderStyle& style) {
   mTimer.begin(cmd);
   if (frame) mFrame.record(cmd, &mTimer, *frame);
@@ -70,8 +70,8 @@ void OfflineFrame::record(VkCommandBuffer cmd, std::optional<std::uint64_t> fram
   }
 }
 
-void OfflineFrame::recordLiveOver(VkCommandBuffer cmd, const ExtraPasses& extra) {
-  if (!mRenderer) throw std::logic_error("OfflineFrame has no renderer");
+void RenderedFrame::recordLiveOver(VkCommandBuffer cmd, const ExtraPasses& extra) {
+  if (!mRenderer) throw std::logic_error("RenderedFrame has no renderer");
   mTimer.begin(cmd);
   if (extra) extra(cmd, &mTimer);
   engine::computeToVertex(cmd);
@@ -79,48 +79,48 @@ void OfflineFrame::recordLiveOver(VkCommandBuffer cmd, const ExtraPasses& extra)
   mTimer.mark(cmd, std::string(compute::passName(compute::Pass::Render)));
 }
 
-void OfflineFrame::recordRun(VkCommandBuffer cmd, const compute::Camera& camera, const RenderStyle& style,
+void RenderedFrame::recordRun(VkCommandBuffer cmd, const compute::Camera& camera, const RenderStyle& style,
                              const ExtraPasses& extra) {
   if (mFrame.motion() != compute::Frame::Motion::Rest)
-    throw std::logic_error("OfflineFrame::recordRun: the frame was made to animate");
+    throw std::logic_error("RenderedFrame::recordRun: the frame was made to animate");
   record(cmd, 0, extra, camera, style);
 }
 
-void OfflineFrame::recordRedraw(VkCommandBuffer cmd, const compute::Camera& camera, const RenderStyle& style,
+void RenderedFrame::recordRedraw(VkCommandBuffer cmd, const compute::Camera& camera, const RenderStyle& style,
                                 const ExtraPasses& extra) {
   record(cmd, std::nullopt, extra, camera, style);
 }
 
-void OfflineFrame::recordAnimationFrame(VkCommandBuffer cmd, std::uint32_t frame, const compute::Camera& camera,
+void RenderedFrame::recordAnimationFrame(VkCommandBuffer cmd, std::uint32_t frame, const compute::Camera& camera,
                                         const RenderStyle& style, const ExtraPasses& extra) {
-  if (mFrame.motion() == compute::Frame::Motion::Rest) throw std::logic_error("OfflineFrame was made without animation");
+  if (mFrame.motion() == compute::Frame::Motion::Rest) throw std::logic_error("RenderedFrame was made without animation");
   record(cmd, frame, extra, camera, style);
 }
 
-std::vector<engine::PassTime> OfflineFrame::run(const compute::Camera& camera, const RenderStyle& style) {
+std::vector<engine::PassTime> RenderedFrame::run(const compute::Camera& camera, const RenderStyle& style) {
   mContext.submitAndWait([&](VkCommandBuffer cmd) { recordRun(cmd, camera, style); });
   return mTimer.passTimes();
 }
 
-std::vector<engine::PassTime> OfflineFrame::runAnimationFrame(std::uint32_t frame, const compute::Camera& camera,
+std::vector<engine::PassTime> RenderedFrame::runAnimationFrame(std::uint32_t frame, const compute::Camera& camera,
                                                               const RenderStyle& style) {
   if (mFrame.motion() == compute::Frame::Motion::Rest) // before anything is submitted
-    throw std::logic_error("OfflineFrame was made without animation");
+    throw std::logic_error("RenderedFrame was made without animation");
   mContext.submitAndWait([&](VkCommandBuffer cmd) { record(cmd, frame, {}, camera, style); });
   return mTimer.passTimes();
 }
 
-float OfflineFrame::frameSeconds() const {
-  if (mFrame.motion() == compute::Frame::Motion::Rest) throw std::logic_error("OfflineFrame was made without animation");
+float RenderedFrame::frameSeconds() const {
+  if (mFrame.motion() == compute::Frame::Motion::Rest) throw std::logic_error("RenderedFrame was made without animation");
   return mFrame.frameSeconds();
 }
 
-std::vector<std::uint8_t> OfflineFrame::readPixels() const {
-  if (!mRenderer) throw std::logic_error("OfflineFrame has no renderer");
+std::vector<std::uint8_t> RenderedFrame::readPixels() const {
+  if (!mRenderer) throw std::logic_error("RenderedFrame has no renderer");
   return mRenderer->readPixels();
 }
 
-compute::StrandSet OfflineFrame::readPoints(bool render) const {
+compute::StrandSet RenderedFrame::readPoints(bool render) const {
   compute::StrandSet set;
   for (const compute::Frame::Batch& b : mFrame.batches()) {
     const compute::HairBuffers& buffers = b.formation->buffers();
@@ -139,8 +139,8 @@ compute::StrandSet OfflineFrame::readPoints(bool render) const {
   return set;
 }
 
-compute::StrandSet OfflineFrame::readStrands() const { return readPoints(true); }
+compute::StrandSet RenderedFrame::readStrands() const { return readPoints(true); }
 
-compute::StrandSet OfflineFrame::readControlPoints() const { return readPoints(false); }
+compute::StrandSet RenderedFrame::readControlPoints() const { return readPoints(false); }
 
 } // namespace hs::app

@@ -1,0 +1,71 @@
+#include "BenchMeasure.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "Buffer.h"
+#include "Context.h"
+#include "Passes.h"
+#include "Simulation.h"
+#include "hair_shared.h"
+
+namespace hs::app {
+
+BenchStat statOf(std::vector<double> values) {
+  BenchStat s;
+  if (values.empty()) return s;
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  s.median = n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+  s.min = values.front();
+  s.max = values.back();
+  return s;
+}
+
+double medianOf(std::vector<double> values) { return statOf(std::move(values)).median; }
+
+void accumulate(const std::vector<engine::PassTime>& times, std::vector<std::string>& order,
+                std::map<std::string, std::vector<double>>& samples) {
+  std::map<std::string, double> frame;
+  for (const engine::PassTime& t : times) {
+    if (!frame.contains(t.name) && std::find(order.begin(), order.end(), t.name) == order.end()) order.push_back(t.name);
+    frame[t.name] += t.milliseconds;
+  }
+  for (const auto& [name, ms] : frame) samples[name].push_back(ms);
+}
+
+std::map<std::string, std::uint64_t> passBytes(const compute::Frame& frame, const compute::PreparedScene& prepared) {
+  std::map<std::string, std::uint64_t> bytes;
+  for (const compute::PassInfo& pass : compute::kPasses)
+    for (const compute::Frame::Batch& b : frame.batches())
+      bytes[std::string(pass.name)] += compute::passBytes(pass.pass, b.scene->layout, prepared);
+  return bytes;
+}
+
+std::vector<std::string> passNames(const std::vector<compute::Pass>& passes, bool render) {
+  std::vector<std::string> names;
+  for (compute::Pass p : passes)
+    if (std::find(names.begin(), names.end(), compute::passName(p)) == names.end()) names.emplace_back(compute::passName(p));
+  if (render) names.emplace_back(compute::passName(compute::Pass::Render));
+  return names;
+}
+
+double stretchPercent(const engine::Context& context, const compute::Frame& frame) {
+  double worst = 0.0;
+  for (const compute::Frame::Batch& b : frame.batches()) {
+    if (!b.simulation) continue;
+    const auto masses = engine::readBufferAs<gpu::MassGpu>(context, b.simulation->buffers().masses);
+    const auto& rest = b.simulation->model().rest;
+    for (const gpu::WispGpu& w : b.scene->layout.wisps)
+      for (std::uint32_t j = 1; j < w.controlPointCount; ++j) {
+        const std::uint32_t i = w.firstControlPoint + j;
+        const double restLength = rest[i].target.w;
+        if (restLength <= 0.0) continue;
+        const double length = glm::length(glm::vec3(masses[i].position) - glm::vec3(masses[i - 1].position));
+        worst = std::max(worst, std::abs(length / restLength - 1.0));
+      }
+  }
+  return 100.0 * worst;
+}
+
+} // namespace hs::app

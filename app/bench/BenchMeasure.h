@@ -1,0 +1,35 @@
+// What a bench row measures from the frames of a run: statistics of the samples, per-pass times
+// summed over batches, the bytes each pass must move (Passes.h), the pass list the frame recorder
+// says it records, and the stretch of the simulated segments.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "Bench.h"
+#include "Frame.h"
+#include "GpuTimer.h"
+
+namespace hs::engine {
+class Context;
+}
+
+namespace hs::app {
+
+BenchStat statOf(std::vector<double> values);
+double medianOf(std::vector<double> values);
+// Adds one frame's pass times (summed over batches) to `samples`; `order` keeps the pass order as
+// first recorded.
+void accumulate(const std::vector<engine::PassTime>& times, std::vector<std::string>& order,
+                std::map<std::string, std::vector<double>>& samples);
+// Compulsory bytes of each pass over every batch of `frame`.
+std::map<std::string, std::uint64_t> passBytes(const compute::Frame& frame, const compute::PreparedScene& prepared);
+// The names of a measured frame's passes, each once in the order of their first timestamp (batches
+// repeat them), with the render after them when the frame draws a picture.
+std::vector<std::string> passNames(const std::vector<compute::Pass>& passes, bool render);
+// Largest |segment / rest length - 1| over every simulated segment, in percent (reads the masses).
+double stretchPercent(const engine::Context& context, const compute::Frame& frame);
+
+} // namespace hs::app
