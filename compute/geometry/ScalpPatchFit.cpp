@@ -14,11 +14,6 @@
 namespace hs::compute {
 namespace {
 
-using patch::catmullRomWeights;
-using patch::evaluate;
-using patch::Evaluation;
-using patch::Weights1D;
-
 // ---- Fitting -----------------------------------------------------------------------------------
 
 struct FitFrame {
@@ -160,8 +155,8 @@ ScalpPatch ScalpPatch::fit(const Head& head, const ScalpFitOptions& options) {
       if (glm::dot(n, dir) < 0.2f) {
         n = dir; // a crease or a noisy sampled field: lift along the ray instead
       }
-      const Weights1D wu = catmullRomWeights(uv.x);
-      const Weights1D wv = catmullRomWeights(uv.y);
+      const patch::Weights1D wu = patch::catmullRomWeights(uv.x);
+      const patch::Weights1D wv = patch::catmullRomWeights(uv.y);
       std::array<float, 36> w{};
       for (int iv = 0; iv < kGrid; ++iv) {
         for (int iu = 0; iu < kGrid; ++iu) {
@@ -203,7 +198,7 @@ ScalpPatch ScalpPatch::fit(const Head& head, const ScalpFitOptions& options) {
     // Raise the targets where the fitted patch sits lower than half the lift.
     bool low = false;
     for (std::size_t s = 0; s < uvs.size(); ++s) {
-      const float d = head.signedDistance(evaluate(points, uvs[s]).position);
+      const float d = head.signedDistance(patch::evaluate(points, uvs[s]).position);
       if (d < 0.25f * options.lift) {
         extraLift[s] += 0.5f * options.lift - d;
         low = true;
