@@ -11,6 +11,7 @@
 #include "AtomicFile.h"
 #include "Passes.h"
 #include "SvgPlot.h"
+#include "Thousands.h"
 
 namespace hs::app {
 
@@ -21,16 +22,6 @@ std::string format(const char* pattern, Args... args) {
   char buffer[512];
   std::snprintf(buffer, sizeof(buffer), pattern, args...);
   return buffer;
-}
-
-std::string withThousands(std::uint64_t n) {
-  const std::string digits = std::to_string(n);
-  std::string out;
-  for (std::size_t i = 0; i < digits.size(); ++i) {
-    if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
-    out += digits[i];
-  }
-  return out;
 }
 
 double mib(std::uint64_t bytes) { return static_cast<double>(bytes) / (1024.0 * 1024.0); }

@@ -18,24 +18,11 @@
 #include "PreparedScene.h"
 #include "Scene.h"
 #include "SceneFile.h"
+#include "Thousands.h"
 #include "UsdExport.h"
 #include "VideoEncoder.h"
 
 namespace hs::app {
-
-namespace {
-
-std::string withThousands(std::uint64_t n) {
-  const std::string digits = std::to_string(n);
-  std::string out;
-  for (std::size_t i = 0; i < digits.size(); ++i) {
-    if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
-    out += digits[i];
-  }
-  return out;
-}
-
-} // namespace
 
 void printSummary(const engine::Context& context, const compute::PreparedScene& scene) {
   std::cout << "device: " << context.deviceName() << " (" << context.driverName() << ")\n";
