@@ -36,13 +36,14 @@ Frame::Frame(const engine::Context& context, PreparedScene& prepared, const Scen
   if (motion == Motion::KeyFrames) mTimeline = &*prepared.keyFrames;
   if (maxBindingBytes == 0) maxBindingBytes = context.limits().maxStorageBufferRange;
   const bool full = motion == Motion::Physics && scene.physics.fullStrands;
-  const std::vector<WispRange> ranges = partitionWisps(prepared.layout, maxBindingBytes, full);
+  std::vector<WispRange> ranges = partitionWisps(prepared.layout, maxBindingBytes, full);
+  if (ranges.empty()) ranges.push_back({0, 0}); // a bare head: one batch of no hair
   mBatches.reserve(ranges.size());
   for (const WispRange& range : ranges) {
     Batch& batch = mBatches.emplace_back();
     batch.wisps = range;
     batch.scene = &prepared;
-    if (ranges.size() > 1 || full) {
+    if (ranges.size() > 1 || (full && range.count > 0)) {
       batch.slice = sliceOf(prepared, range);
       batch.scene = batch.slice.get();
     }
@@ -55,7 +56,7 @@ Frame::Frame(const engine::Context& context, PreparedScene& prepared, const Scen
       }
     } giveBack{prepared.head, batch.slice.get()};
     if (batch.slice) batch.slice->head = std::move(prepared.head);
-    if (full) {
+    if (batch.slice && full) {
       PreparedScene expanded = expandToFullStrands(context, std::move(*batch.slice), scene);
       *batch.slice = std::move(expanded);
     }

@@ -118,5 +118,22 @@ TEST_F(FrameBatchesTest, WorkgroupSizeVariantsAnimateBitForBitAsTheDefault) {
   EXPECT_EQ(compute::ComputePass::workgroupSize(), gpu::kWorkgroupSize);
 }
 
+// A bare head (no wisps yet, as the window starts with --blank) is one batch of no hair, whatever
+// the motion: its frames record and submit cleanly.
+TEST_F(FrameBatchesTest, ABareHeadIsOneBatchOfNoHair) {
+  const auto head = compute::makeProceduralHead();
+  compute::Scene scene = windyScene(*head, false);
+  scene.wisps.clear();
+  compute::PreparedScene prepared = compute::prepareScene(scene, "bare head");
+  compute::HeadDistanceBuffers distance(context(), *prepared.distance);
+  for (const auto motion : {compute::Frame::Motion::Rest, compute::Frame::Motion::Physics}) {
+    const compute::Frame frame(context(), prepared, scene, motion, distance, 0.001f);
+    ASSERT_EQ(frame.batches().size(), 1u);
+    EXPECT_EQ(frame.strandCount(), 0u);
+    for (std::uint32_t f = 0; f < 2; ++f)
+      context().submitAndWait([&](VkCommandBuffer cmd) { frame.record(cmd, nullptr, f); });
+  }
+}
+
 } // namespace
 } // namespace hs::test
