@@ -32,6 +32,13 @@ file(GLOB HS_GPU_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gpu/
 add_executable(hs_gpu_tests ${HS_GPU_TEST_SOURCES})
 target_link_libraries(hs_gpu_tests PRIVATE hs_gpu hs_reference hs_render hs_bench hs_window hs_warnings GTest::gtest)
 target_compile_definitions(hs_gpu_tests PRIVATE HS_SHARED_DATA_DIR="${HS_SHARED_DATA_DIR}")
+if(HAIRSKETCH_SANITIZE)
+  # The Vulkan driver leaves allocations behind when the instance is destroyed and the driver is
+  # unloaded; LeakSanitizer reports them from an unknown module and cannot suppress them. So the
+  # GPU binary, listed at build time and run by ctest, runs without leak checks (AddressSanitizer
+  # and UBSan stay on), as .ci/run runs every GPU and CLI test.
+  set_target_properties(hs_gpu_tests PROPERTIES CROSSCOMPILING_EMULATOR "env;ASAN_OPTIONS=detect_leaks=0")
+endif()
 gtest_discover_tests(hs_gpu_tests PROPERTIES LABELS gpu DISCOVERY_TIMEOUT 60)
 
 # The program end to end: subcommands on real files and bad input.
