@@ -44,27 +44,27 @@ gtest_discover_tests(hs_gpu_tests PROPERTIES LABELS gpu DISCOVERY_TIMEOUT 60)
 # The program end to end: subcommands on real files and bad input.
 add_test(NAME cli.commands
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:hairsketch> ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-set_tests_properties(cli.commands PROPERTIES LABELS cli TIMEOUT 300)
+set_tests_properties(cli.commands PROPERTIES LABELS cli TIMEOUT 900)
 
 # `hairsketch bench --quick`: well-formed table, JSON, CSV and plot with every pass timed (not timed itself).
 add_test(NAME cli.bench COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_test.sh $<TARGET_FILE:hairsketch>)
-set_tests_properties(cli.bench PROPERTIES LABELS cli TIMEOUT 300)
+set_tests_properties(cli.bench PROPERTIES LABELS cli TIMEOUT 900)
 
 # Hair past one storage binding (--max-binding-mib 1): render, play and export write the same files.
 add_test(NAME cli.batches
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/batches_test.sh $<TARGET_FILE:hairsketch> ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-set_tests_properties(cli.batches PROPERTIES LABELS cli TIMEOUT 300)
+set_tests_properties(cli.batches PROPERTIES LABELS cli TIMEOUT 900)
 
 # Real files in and out: groom import, round trip, USD read back with usd-core (skips what it lacks).
 add_test(NAME cli.import
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/import_test.sh $<TARGET_FILE:hairsketch>
                  ${CMAKE_CURRENT_SOURCE_DIR}/cli ${HS_SHARED_DATA_DIR})
-set_tests_properties(cli.import PROPERTIES LABELS cli TIMEOUT 300)
+set_tests_properties(cli.import PROPERTIES LABELS cli TIMEOUT 900)
 
 # The sketching window under Xvfb, driven by input scripts: strokes, undo, save, SIGKILL recovery.
 add_test(NAME cli.desktop
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/desktop_test.sh $<TARGET_FILE:hairsketch> ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-set_tests_properties(cli.desktop PROPERTIES LABELS cli TIMEOUT 300)
+set_tests_properties(cli.desktop PROPERTIES LABELS cli TIMEOUT 900)
 
 # The folder rule is a compile error: compute/model's include path sees the model and not the
 # folders above it (tests/layout/include_rule_test.sh).

@@ -166,17 +166,18 @@ assert dark > 300, dark  # the remaining wisp is drawn
 EOF
 grep -q "window: 800x450" grow.log && pass || fail "the window reported its new size"
 
-# More hair than one storage binding holds (lavapipe: 128 MiB of render points): the window draws
-# it in batches, as render, play and bench do, and the stroke that passes the limit is kept.
+# More hair than one storage binding holds (here 14.6 MB of render points against a 4 MiB limit;
+# lavapipe's own is 128 MiB): the window draws it in batches, as render, play and bench do, and the
+# stroke that passes the limit is kept.
 python3 - saved.json <<'EOF'
 import json, sys
 scene = json.load(open(sys.argv[1]))  # the first session's: one wisp drawn in this window
 wisp = scene["wisps"][0]
 scene["wisps"] = []
 scene["forceStrokes"] = []
-for k in range(7):  # 6 x 20,000 + 9,000 strands of 65 render points: 134.2 of 134.2 MB
+for k in range(7):  # 7 x 2,000 strands of 65 render points: 14.6 MB
     w = json.loads(json.dumps(wisp))
-    w["strands"] = 20000 if k < 6 else 9000
+    w["strands"] = 2000
     w["seed"] = k + 1
     scene["wisps"].append(w)
 json.dump(scene, open("heavy.json", "w"))
@@ -195,13 +196,11 @@ json.dump(small, open("oversized-recovery.json", "w"))
 json.dump({"events": [{"frame": 3, "type": "key", "key": "r"}, {"frame": 8, "type": "save", "path": "oversized-saved.json"},
                       {"frame": 9, "type": "quit"}]}, open("oversized-script.json", "w"))
 EOF
-if "$hairsketch" sketch heavy.json --size 640x360 --script heavy-script.json --recovery "$work/heavy.recovery.json" \
-    > heavy.log 2>&1; then pass; else fail "session over the binding limit (exit $?)"; tail -5 heavy.log; fi
+if "$hairsketch" sketch heavy.json --size 640x360 --max-binding-mib 4 --script heavy-script.json \
+    --recovery "$work/heavy.recovery.json" > heavy.log 2>&1; then pass; else fail "session over the binding limit (exit $?)"; tail -5 heavy.log; fi
 python3 -c 'import json,sys; sys.exit(len(json.load(open("heavy-saved.json"))["wisps"]) != 8)' &&
   pass || fail "the stroke past one binding is kept and saved"
-if grep -q "batches: " heavy.log; then pass; else
-  echo "this device holds the hairstyle in one binding: no batches"
-fi
+grep -qE "batches: [4-9]" heavy.log && pass || { fail "the hair past the limit was drawn in batches"; grep batches heavy.log; }
 
 # An edit the GPU cannot take (here: a wisp larger than the binding limit given, opened from the
 # recovery file with R) is taken back with the reason; the session goes on and nothing is lost.
