@@ -29,10 +29,14 @@ constexpr FormationKernel kKernels[] = {
     {Pass::SplineExpand, spline_expand_comp_spv, false},
 };
 
+[[noreturn]] void notAFormationKernel(Pass pass) {
+  throw std::invalid_argument("FormationPass: \"" + std::string(passName(pass)) + "\" is not a formation kernel");
+}
+
 const FormationKernel& kernelOf(Pass pass) {
   for (const FormationKernel& k : kKernels)
     if (k.pass == pass) return k;
-  throw std::invalid_argument("FormationPass: \"" + std::string(passName(pass)) + "\" is not a formation kernel");
+  notAFormationKernel(pass);
 }
 
 // The kernel's buffers, from the list its GLSL declares them from (kernel_bindings.h).
@@ -46,9 +50,8 @@ std::vector<engine::BoundBuffer> boundBuffers(Pass pass, const HairBuffers& b) {
   case Pass::ImitatorOffsets: return {HS_IMITATOR_OFFSETS_BUFFERS};
   case Pass::Fuzziness: return {HS_FUZZINESS_BUFFERS};
   case Pass::SplineExpand: return {HS_SPLINE_EXPAND_BUFFERS};
-  default: break;
+  default: notAFormationKernel(pass);
   }
-  throw std::invalid_argument("FormationPass: \"" + std::string(passName(pass)) + "\" is not a formation kernel");
 }
 
 } // namespace

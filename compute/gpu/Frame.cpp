@@ -125,18 +125,17 @@ void Frame::record(VkCommandBuffer cmd, engine::GpuTimer* timer, std::uint64_t f
 std::vector<Pass> Frame::passes(std::uint64_t frame) const {
   std::vector<Pass> out;
   for (const Batch& b : mBatches) {
-    bool roots = true;
     if (b.player) {
       out.push_back(Pass::KeyFrames);
       if (b.player->hybrid())
         out.insert(out.end(), {Pass::KeyTargets, Pass::ForceField, Pass::Dynamics, Pass::Reconstruct});
+      out.push_back(Pass::SpiralRoots);
     } else if (b.simulation) {
-      roots = frame == 0;
-      if (roots) out.push_back(Pass::SpiralRoots);
+      if (frame == 0) out.push_back(Pass::SpiralRoots);
       out.insert(out.end(), {Pass::ForceField, Pass::Dynamics, Pass::Reconstruct});
-      roots = false;
+    } else {
+      out.push_back(Pass::SpiralRoots);
     }
-    if (roots) out.push_back(Pass::SpiralRoots);
     out.insert(out.end(), {Pass::SkeletonFrames, Pass::ImitatorOffsets, Pass::Fuzziness, Pass::SplineExpand});
     if (b.formation->collides()) out.push_back(Pass::HeadCollision);
   }
