@@ -1,6 +1,7 @@
 // CPU twin of head_collision.comp and head_sdf.glsl; see CollisionReference.h.
 #include "CollisionReference.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -9,8 +10,9 @@
 namespace hs::compute::reference {
 namespace {
 
-// head_sdf.glsl's kHeadPushIterations.
-constexpr int kPushIterations = 24;
+// head_sdf.glsl's kHeadPushIterations and kHeadMinSlope.
+constexpr int kPushIterations = 16;
+constexpr float kMinSlope = 0.25f;
 
 // The sampled field as the kernel sees it: the grid block and the corner values.
 class GridSampler {
@@ -21,8 +23,9 @@ public:
     return mValues[(std::size_t{z} * (mGrid.cellsY + 1u) + y) * (mGrid.cellsX + 1u) + x];
   }
 
-  // Trilinear inside the grid; outside, the sample at the clamped point plus the distance to the box.
-  float distance(glm::vec3 p) const {
+  // Trilinear inside the grid, with the gradient of that interpolant; outside, the sample at the
+  // clamped point plus the distance to the box (and that distance's gradient).
+  float distance(glm::vec3 p, glm::vec3& gradient) const {
     const glm::vec3 origin(mGrid.origin);
     const glm::vec3 cellSize(mGrid.cellSize);
     const glm::vec3 cells(glm::uvec3(mGrid.cellsX, mGrid.cellsY, mGrid.cellsZ));
@@ -35,42 +38,45 @@ public:
     const glm::vec3 f = local - base;
     const glm::uvec3 i(base);
 
-    const float v000 = corner(i.x, i.y, i.z);
-    const float v100 = corner(i.x + 1u, i.y, i.z);
-    const float v010 = corner(i.x, i.y + 1u, i.z);
-    const float v110 = corner(i.x + 1u, i.y + 1u, i.z);
-    const float v001 = corner(i.x, i.y, i.z + 1u);
-    const float v101 = corner(i.x + 1u, i.y, i.z + 1u);
-    const float v011 = corner(i.x, i.y + 1u, i.z + 1u);
-    const float v111 = corner(i.x + 1u, i.y + 1u, i.z + 1u);
-    const float v00 = v000 + (v100 - v000) * f.x;
-    const float v10 = v010 + (v110 - v010) * f.x;
-    const float v01 = v001 + (v101 - v001) * f.x;
-    const float v11 = v011 + (v111 - v011) * f.x;
-    const float v0 = v00 + (v10 - v00) * f.y;
-    const float v1 = v01 + (v11 - v01) * f.y;
-    const float v = v0 + (v1 - v0) * f.z;
-    return v + outside;
+    // c[z][y][x]: the cell's corners; the value is the sum of each corner times its weight, and
+    // each partial derivative the sum of each corner times the derivative of its weight.
+    float c[2][2][2];
+    for (std::uint32_t z = 0; z < 2; ++z)
+      for (std::uint32_t y = 0; y < 2; ++y)
+        for (std::uint32_t x = 0; x < 2; ++x) c[z][y][x] = corner(i.x + x, i.y + y, i.z + z);
+    float value = 0.0f;
+    glm::vec3 slope(0.0f);
+    for (int z = 0; z < 2; ++z)
+      for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 2; ++x) {
+          const float wx = x ? f.x : 1.0f - f.x;
+          const float wy = y ? f.y : 1.0f - f.y;
+          const float wz = z ? f.z : 1.0f - f.z;
+          const float sx = x ? 1.0f : -1.0f;
+          const float sy = y ? 1.0f : -1.0f;
+          const float sz = z ? 1.0f : -1.0f;
+          value += c[z][y][x] * wx * wy * wz;
+          slope += c[z][y][x] * glm::vec3(sx * wy * wz, wx * sy * wz, wx * wy * sz);
+        }
+    gradient = slope / cellSize;
+    if (outside > 0.0f) gradient += (p - q) / outside;
+    return value + outside;
   }
 
-  // Central differences half a cell apart; straight up where the field is flat.
-  glm::vec3 gradient(glm::vec3 p) const {
-    const float h = 0.5f * mGrid.cellSize.x;
-    const glm::vec3 g(distance(p + glm::vec3(h, 0.0f, 0.0f)) - distance(p - glm::vec3(h, 0.0f, 0.0f)),
-                      distance(p + glm::vec3(0.0f, h, 0.0f)) - distance(p - glm::vec3(0.0f, h, 0.0f)),
-                      distance(p + glm::vec3(0.0f, 0.0f, h)) - distance(p - glm::vec3(0.0f, 0.0f, h)));
-    const float len = glm::length(g);
-    if (!(len > 0.0f)) return glm::vec3(0.0f, 1.0f, 0.0f);
-    return g / len;
-  }
-
-  // The sampled field under-estimates distance where the head's shapes blend, so one step may
-  // fall short: repeat until the point is out or the iterations run out.
+  // Newton steps to the margin along the interpolant's gradient, the slope taken as at least 1/4,
+  // each overshooting by 1e-4 of a cell; straight up where the gradient vanishes, and on along the
+  // last step where the gradient turns back against it.
   glm::vec3 pushOutside(glm::vec3 p, float margin) const {
+    glm::vec3 last(0.0f);
     for (int iteration = 0; iteration < kPushIterations; ++iteration) {
-      const float d = distance(p);
+      glm::vec3 g;
+      const float d = distance(p, g);
       if (d >= margin) break;
-      p += (margin - d) * gradient(p);
+      const float slope = glm::length(g);
+      glm::vec3 up = slope > 0.0f ? g / slope : glm::vec3(0.0f, 1.0f, 0.0f);
+      if (glm::dot(up, last) < 0.0f) up = last;
+      last = up;
+      p += ((margin - d) / std::max(slope, kMinSlope) + 1e-4f * mGrid.cellSize.x) * up;
     }
     return p;
   }

@@ -1,7 +1,9 @@
 // Plain C++ of head_collision.comp: the same loop over strands and points, with the sampling of
 // head_sdf.glsl restated here on the field's grid data rather than taken from HeadDistanceField's
-// own distance()/pushOutside() (the code the GLSL was transcribed from), in the same order of
-// operations, so a lockstep test checks the kernel independently and only rounding differs.
+// own sample()/pushOutside() (the code the GLSL was transcribed from): the trilinear value and its
+// gradient are written here as sums over the cell's corners weighted by the interpolation weights
+// and their derivatives, so a lockstep test checks the kernel's nested interpolation independently
+// and only rounding differs.
 #pragma once
 
 #include <span>
@@ -16,8 +18,8 @@ class HeadDistanceField;
 
 namespace hs::compute::reference {
 
-// head_sdf.glsl's pushOutOfHead(): while the sampled distance at p is below `margin` (at most 24
-// times), p moves by the shortfall along the sampled gradient. For the dynamics reference's
+// head_sdf.glsl's pushOutOfHead(): while the sampled distance at p is below `margin` (at most 16
+// times), a Newton step to the margin along the interpolant's gradient. For the dynamics reference's
 // collision callback, so that it too can leave HeadDistanceField::pushOutside() out.
 glm::vec3 headPushOutside(const HeadDistanceField& field, glm::vec3 p, float margin);
 

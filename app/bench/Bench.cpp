@@ -21,6 +21,7 @@
 #include "GpuTimer.h"
 #include "Frame.h"
 #include "Passes.h"
+#include "HeadCollisionPass.h"
 #include "HeadDistanceBuffers.h"
 #include "RenderedFrame.h"
 #include "PreparedScene.h"
@@ -300,6 +301,8 @@ void validateBenchOptions(const BenchOptions& o) {
   if (o.samplesPerSegment) range("--samples", *o.samplesPerSegment, 1, gpu::kMaxSamplesPerSegment);
   if (o.maxBindingMiB) range("--max-binding-mib", *o.maxBindingMiB, 1, 4096);
   if (o.workgroupSize) range("--workgroup-size", *o.workgroupSize, 1, 1024);
+  if (o.collision != "sample" && o.collision != "bound")
+    throw std::invalid_argument("--collision: expected sample or bound, got \"" + o.collision + "\"");
 }
 
 int runBench(const BenchOptions& options, const DeviceOptions& device) {
@@ -309,8 +312,11 @@ int runBench(const BenchOptions& options, const DeviceOptions& device) {
   engine::Context context = makeContext(device);
   // Every pass is built after this, so all of them take the variant's workgroup size.
   compute::ComputePass::setWorkgroupSize(options.workgroupSize.value_or(0));
+  compute::HeadCollisionPass::setMethod(options.collision == "sample" ? compute::CollisionMethod::Sample
+                                                                      : compute::CollisionMethod::Bound);
   BenchRun run;
   run.workgroupSize = compute::ComputePass::workgroupSize();
+  run.collision = options.collision;
   run.quick = options.quick;
   run.device = context.deviceName();
   run.driver = context.driverName();

@@ -32,6 +32,7 @@ struct BenchOptions {
   std::optional<std::uint32_t> samplesPerSegment; // render.samplesPerSegment
   std::optional<std::uint32_t> maxBindingMiB;     // split hair into batches below the device limit
   std::optional<std::uint32_t> workgroupSize;     // compute workgroup size (ComputePass::setWorkgroupSize)
+  std::string collision = "bound";                // render-point collision: "sample" or "bound" (HeadCollisionPass)
 };
 
 // Throws std::invalid_argument naming the option for a value out of range.
@@ -84,6 +85,7 @@ struct BenchRun {
   std::uint64_t maxStorageBufferRange = 0, heapBytes = 0, maxBindingBytes = 0;
   unsigned cpuThreads = 0;
   std::uint32_t workgroupSize = 0, subSteps = 0, iterations = 0, samplesPerSegment = 0; // the variant run
+  std::string collision;
   std::uint32_t frames = 0, warmup = 0, cpuFrames = 0;
   bool quick = false;
   std::uint64_t floorBytes = 0;

@@ -49,7 +49,8 @@ void printBenchTable(std::ostream& out, const BenchRun& run) {
       << " (CPU reference, " << run.cpuThreads << " threads); batches split at "
       << format("%.0f", mib(run.maxBindingBytes)) << " MiB per binding\n";
   out << "variant: workgroup size " << run.workgroupSize << ", " << run.subSteps << " sub-steps, " << run.iterations
-      << " length iterations, " << run.samplesPerSegment << " render points per segment\n";
+      << " length iterations, " << run.samplesPerSegment << " render points per segment, collision "
+      << run.collision << "\n";
   out << format("bandwidth floor (copy kernel, %.0f MiB moved): %.3f ms median (%.3f-%.3f), %.1f GB/s\n\n",
                 mib(run.floorBytes), run.floorMs.median, run.floorMs.min, run.floorMs.max, run.floorGBps);
   for (const BenchRow& r : run.rows) {
@@ -109,7 +110,8 @@ void writeBenchJson(const std::filesystem::path& path, const BenchRun& run) {
   j["variant"] = {{"workgroupSize", run.workgroupSize},
                   {"subSteps", run.subSteps},
                   {"lengthIterations", run.iterations},
-                  {"samplesPerSegment", run.samplesPerSegment}};
+                  {"samplesPerSegment", run.samplesPerSegment},
+                  {"collision", run.collision}};
   j["frames"] = run.frames;
   j["warmupFrames"] = run.warmup;
   j["cpuFrames"] = run.cpuFrames;

@@ -49,13 +49,32 @@ HeadDistanceField::HeadDistanceField(const Head& head, int resolution) {
     for (std::uint32_t y = 0; y < ny; ++y)
       for (std::uint32_t x = 0; x < nx; ++x)
         mValues[index++] = head.signedDistance(origin + glm::vec3(glm::uvec3(x, y, z)) * cell);
+
+  // The interpolant's gradient is multilinear in a cell, so its length is largest at a corner,
+  // where it is the corner's three edge differences over the cell size. Outside the box the
+  // distance to the box adds a slope of 1 at right angles to the clamped part: sqrt(L^2 + 1) bounds
+  // the slope everywhere.
+  float largestSlope = 0.0f;
+  for (std::uint32_t z = 0; z < cells.z; ++z)
+    for (std::uint32_t y = 0; y < cells.y; ++y)
+      for (std::uint32_t x = 0; x < cells.x; ++x)
+        for (std::uint32_t c = 0; c < 8u; ++c) {
+          const std::uint32_t cx = x + (c & 1u), cy = y + ((c >> 1) & 1u), cz = z + ((c >> 2) & 1u);
+          const float here = corner(cx, cy, cz);
+          const glm::vec3 edges(corner(2u * x + 1u - cx, cy, cz) - here, corner(cx, 2u * y + 1u - cy, cz) - here,
+                                corner(cx, cy, 2u * z + 1u - cz) - here);
+          largestSlope = std::max(largestSlope, glm::length(edges) / cell);
+        }
+  mGrid.cellSize.w = std::sqrt(largestSlope * largestSlope + 1.0f);
 }
 
 float HeadDistanceField::corner(std::uint32_t x, std::uint32_t y, std::uint32_t z) const {
   return mValues[(std::size_t{z} * (mGrid.cellsY + 1u) + y) * (mGrid.cellsX + 1u) + x];
 }
 
-float HeadDistanceField::distance(glm::vec3 p) const {
+float HeadDistanceField::distance(glm::vec3 p) const { return sample(p).distance; }
+
+HeadDistanceField::Sample HeadDistanceField::sample(glm::vec3 p) const {
   const glm::vec3 origin(mGrid.origin);
   const glm::vec3 cellSize(mGrid.cellSize);
   const glm::vec3 cells(glm::uvec3(mGrid.cellsX, mGrid.cellsY, mGrid.cellsZ));
@@ -82,24 +101,36 @@ float HeadDistanceField::distance(glm::vec3 p) const {
   const float v0 = v00 + (v10 - v00) * f.y;
   const float v1 = v01 + (v11 - v01) * f.y;
   const float v = v0 + (v1 - v0) * f.z;
-  return v + outside;
+
+  // d/dx: the x differences of the four cell edges, interpolated in y then z; likewise y and z.
+  const float dx0 = (v100 - v000) + ((v110 - v010) - (v100 - v000)) * f.y;
+  const float dx1 = (v101 - v001) + ((v111 - v011) - (v101 - v001)) * f.y;
+  const float dx = dx0 + (dx1 - dx0) * f.z;
+  const float dy = (v10 - v00) + ((v11 - v01) - (v10 - v00)) * f.z;
+  const float dz = v1 - v0;
+  glm::vec3 gradient = glm::vec3(dx, dy, dz) / cellSize;
+  if (outside > 0.0f) gradient += (p - q) / outside;
+  return {v + outside, gradient};
 }
 
 glm::vec3 HeadDistanceField::gradient(glm::vec3 p) const {
-  const float h = 0.5f * mGrid.cellSize.x;
-  const glm::vec3 g(distance(p + glm::vec3(h, 0.0f, 0.0f)) - distance(p - glm::vec3(h, 0.0f, 0.0f)),
-                    distance(p + glm::vec3(0.0f, h, 0.0f)) - distance(p - glm::vec3(0.0f, h, 0.0f)),
-                    distance(p + glm::vec3(0.0f, 0.0f, h)) - distance(p - glm::vec3(0.0f, 0.0f, h)));
+  const glm::vec3 g = sample(p).gradient;
   const float len = glm::length(g);
   if (!(len > 0.0f)) return glm::vec3(0.0f, 1.0f, 0.0f);
   return g / len;
 }
 
 glm::vec3 HeadDistanceField::pushOutside(glm::vec3 p, float margin) const {
+  const float overshoot = 1e-4f * mGrid.cellSize.x;
+  glm::vec3 previous(0.0f);
   for (int iteration = 0; iteration < kPushIterations; ++iteration) {
-    const float d = distance(p);
-    if (d >= margin) break;
-    p += (margin - d) * gradient(p);
+    const Sample s = sample(p);
+    if (s.distance >= margin) break;
+    const float slope = glm::length(s.gradient);
+    glm::vec3 direction = slope > 0.0f ? s.gradient / slope : glm::vec3(0.0f, 1.0f, 0.0f);
+    if (glm::dot(direction, previous) < 0.0f) direction = previous;
+    previous = direction;
+    p += ((margin - s.distance) / std::max(slope, kMinSlope) + overshoot) * direction;
   }
   return p;
 }

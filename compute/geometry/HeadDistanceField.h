@@ -1,7 +1,7 @@
 // The head's signed distance sampled once on a regular grid of cubic cells (values at cell corners),
 // in the layout the GPU reads (GridGpu + float[]). Collision and dynamics kernels sample this grid
 // instead of the head's own SDF, so any head (procedural or OBJ) costs the GPU eight loads a query.
-// distance()/gradient()/pushOutside() are the C++ statement of shaders/include/head_sdf.glsl, in the
+// distance()/sample()/pushOutside() are the C++ statement of shaders/include/head_sdf.glsl, in the
 // same order of operations, and are what the lockstep tests compare the kernels with.
 #pragma once
 
@@ -23,28 +23,44 @@ public:
   // Padding of the head mesh's bounds on every side, as a fraction of its largest extent: room for
   // the hair's first centimetres, where collisions happen, to be inside the grid.
   static constexpr float kPadding = 0.15f;
-  // Steps of pushOutside(). The sampled fields under-estimate distance (|gradient| < 1 where the
-  // built-in head's smooth unions blend), so each step closes only part of the gap: measured on 8,760
-  // random points inside the built-in head (margin 0.02 skull radii, resolution 64), 4 steps left
-  // 24% short of 0.99 margin (2.6% still inside), 8 left 4.6%, 16 left 0.02%, 24 none. Points outside
-  // stop after one sample, so the extra steps cost only where a point is inside.
-  static constexpr int kPushIterations = 24;
+  // Steps of pushOutside(): each is a Newton step to the margin along the trilinear gradient, with
+  // the slope taken as at least kMinSlope, and a gradient that turns back against the previous step
+  // (a flat cell inside a thin part of the head) replaced by that step's direction. Measured on
+  // random points inside the heads of HeadDistanceFieldTest (margin 0.02 skull radii, resolution
+  // 64): on the built-in head every one of 8,760 points was out after at most 9 steps (99.2 % after
+  // 4); on the scanned head every one of 5,701 after at most 12 (99.4 % after 3). Without the
+  // turn-back rule 2 of the 8,760 never left. Points outside stop after one sample, so the extra
+  // steps cost only where a point is inside.
+  static constexpr int kPushIterations = 16;
+  static constexpr float kMinSlope = 0.25f;
 
   // `resolution`: cells along the longest side of the padded box, in [8, 256]; otherwise throws
   // std::invalid_argument naming the value.
   HeadDistanceField(const Head& head, int resolution);
 
+  // grid().cellSize.w is slopeBound().
   const gpu::GridGpu& grid() const { return mGrid; }
+  // A bound on the sampled distance's slope: |distance(p) - distance(q)| <= slopeBound() |p - q|
+  // for any p and q, inside the grid or not. So a point within (distance(q) - margin) /
+  // slopeBound() of a point q already sampled is outside the margin without a sample of its own.
+  float slopeBound() const { return mGrid.cellSize.w; }
   // One value per cell corner, index = (z * (cellsY + 1) + y) * (cellsX + 1) + x.
   const std::vector<float>& values() const { return mValues; }
 
   // Trilinear sample; outside the grid, the sample at p clamped into the grid plus the distance from
   // p to the grid box (so it keeps growing away from the head).
   float distance(glm::vec3 p) const;
-  // Unit direction of increasing distance (central differences, step half a cell); (0,1,0) where
-  // the field is flat.
+  struct Sample {
+    float distance;
+    glm::vec3 gradient; // of the trilinear interpolant in the point's cell (not normalised)
+  };
+  // distance() and its gradient from the same eight corners.
+  Sample sample(glm::vec3 p) const;
+  // Unit direction of increasing distance; (0,1,0) where the field is flat.
   glm::vec3 gradient(glm::vec3 p) const;
-  // While distance < margin (at most kPushIterations times): p += (margin - distance) * gradient.
+  // While distance < margin (at most kPushIterations times): a Newton step to the margin along the
+  // gradient (slope at least kMinSlope, never turning back against the last step) plus 1e-4 of a
+  // cell.
   glm::vec3 pushOutside(glm::vec3 p, float margin) const;
 
 private:

@@ -1,5 +1,6 @@
 #include "HeadCollisionPass.h"
 
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -13,6 +14,8 @@
 namespace hs::compute {
 
 namespace {
+std::atomic<CollisionMethod> gMethod{CollisionMethod::Bound};
+
 // The kernel's buffers, from the list its GLSL declares them from (kernel_bindings.h).
 std::vector<engine::BoundBuffer> boundBuffers(const engine::Buffer* strands, const engine::Buffer* points,
                                               const HeadDistanceBuffers& head) {
@@ -39,9 +42,11 @@ HeadCollisionPass::HeadCollisionPass(const engine::Context& context, const HairB
                                      const HeadDistanceBuffers& head, float margin)
     : HeadCollisionPass(context, hair.strands, hair.renderPoints, hair.strandCount, head, margin) {}
 
+void HeadCollisionPass::setMethod(CollisionMethod method) { gMethod.store(method); }
+CollisionMethod HeadCollisionPass::method() { return gMethod.load(); }
 
 void HeadCollisionPass::record(VkCommandBuffer cmd) const {
-  mPass.dispatch(cmd, mCount, gpu::CollisionPush{mCount, mMargin, 0u, 0u});
+  mPass.dispatch(cmd, mCount, gpu::CollisionPush{mCount, mMargin, static_cast<std::uint32_t>(method()), 0u});
 }
 
 } // namespace hs::compute

@@ -20,8 +20,18 @@ namespace hs::compute {
 struct HairBuffers;
 struct HeadDistanceBuffers;
 
+// How the render points of a span between two sampled points are cleared (head_collision.comp).
+enum class CollisionMethod : std::uint32_t {
+  Sample = 0, // every point takes its own sample
+  Bound = 1,  // a point the slope bound clears from the span's ends takes none (the default)
+};
+
 class HeadCollisionPass {
 public:
+  // The method every pass records from then on (a bench variant; the results are the same).
+  static void setMethod(CollisionMethod method);
+  static CollisionMethod method();
+
   // `strands`: StrandGpu[strandCount]; `renderPoints`: vec4[] addressed by the strands'
   // firstRenderPoint/renderPointCount. `margin` (scene units, finite, >= 0) or std::invalid_argument.
   // The buffers must outlive the pass.

@@ -172,7 +172,7 @@ HS_SIZE_CHECK(HairDrawPush, 16);
 // corners) and the GSFS force field (one force per cell).
 struct GridGpu {
   vec4 origin;       // xyz: world position of corner (0,0,0)
-  vec4 cellSize;     // xyz: size of one cell
+  vec4 cellSize;     // xyz: size of one cell; w: the head distance grid's slope bound (HeadDistanceField::slopeBound()), 0 in the force grid
   uint cellsX;
   uint cellsY;
   uint cellsZ;
@@ -210,8 +210,8 @@ HS_CONST uint kBindingFieldForces = 2u;    // vec4[] one acceleration per cell (
 struct CollisionPush {
   uint count;        // strands
   float margin;      // points end at least this far outside the head (scene units)
+  uint spanBound;    // 1: points the slope bound clears take no sample; 0: every point is sampled
   uint pad0;
-  uint pad1;
 };
 HS_SIZE_CHECK(CollisionPush, 16);
 

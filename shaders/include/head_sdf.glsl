@@ -13,15 +13,17 @@
 
 #include "hair_shared.h"
 
-const int kHeadPushIterations = 24; // HeadDistanceField::kPushIterations (why 24: see there)
+const int kHeadPushIterations = 16;   // HeadDistanceField::kPushIterations (why 16: see there)
+const float kHeadMinSlope = 0.25;     // HeadDistanceField::kMinSlope
 
 float headSdfCorner(uint x, uint y, uint z) {
   return sdfValues[(z * (sdfGrid.cellsY + 1u) + y) * (sdfGrid.cellsX + 1u) + x];
 }
 
-// Trilinear sample; outside the grid, the sample at p clamped into the grid plus the distance from
-// p to the grid box.
-float headDistance(vec3 p) {
+// Trilinear sample and its gradient, both from the same 8 corners; outside the grid, the sample at
+// p clamped into the grid plus the distance from p to the grid box (whose gradient points away from
+// the box).
+float headDistanceAndGradient(vec3 p, out vec3 gradient) {
   vec3 origin = sdfGrid.origin.xyz;
   vec3 cellSize = sdfGrid.cellSize.xyz;
   vec3 cells = vec3(uvec3(sdfGrid.cellsX, sdfGrid.cellsY, sdfGrid.cellsZ));
@@ -48,27 +50,43 @@ float headDistance(vec3 p) {
   float v0 = v00 + (v10 - v00) * f.y;
   float v1 = v01 + (v11 - v01) * f.y;
   float v = v0 + (v1 - v0) * f.z;
+
+  // d/dx: the x differences of the four cell edges, interpolated in y then z; likewise y and z.
+  float dx0 = (v100 - v000) + ((v110 - v010) - (v100 - v000)) * f.y;
+  float dx1 = (v101 - v001) + ((v111 - v011) - (v101 - v001)) * f.y;
+  float dx = dx0 + (dx1 - dx0) * f.z;
+  float dy = (v10 - v00) + ((v11 - v01) - (v10 - v00)) * f.z;
+  float dz = v1 - v0;
+  gradient = vec3(dx, dy, dz) / cellSize;
+  if (outside > 0.0) gradient += (p - q) / outside;
   return v + outside;
 }
 
-// Unit direction of increasing distance: central differences with a step of half a cell; (0,1,0)
-// where the field is flat.
-vec3 headGradient(vec3 p) {
-  float h = 0.5 * sdfGrid.cellSize.x;
-  vec3 g = vec3(headDistance(p + vec3(h, 0.0, 0.0)) - headDistance(p - vec3(h, 0.0, 0.0)),
-                headDistance(p + vec3(0.0, h, 0.0)) - headDistance(p - vec3(0.0, h, 0.0)),
-                headDistance(p + vec3(0.0, 0.0, h)) - headDistance(p - vec3(0.0, 0.0, h)));
-  float len = length(g);
-  if (!(len > 0.0)) return vec3(0.0, 1.0, 0.0);
-  return g / len;
+float headDistance(vec3 p) {
+  vec3 unused;
+  return headDistanceAndGradient(p, unused);
 }
 
-// While headDistance(p) < margin, at most kHeadPushIterations times: p += (margin - d) * gradient.
+// While the distance at p is below `margin`, at most kHeadPushIterations times: a Newton step along
+// the gradient to the margin, plus 1e-4 of a cell so that a step that lands exactly ends the loop.
+// The slope is taken as at least kHeadMinSlope, so a flat spot cannot throw a point far; where the
+// gradient vanishes the point moves straight up. A gradient that turns back against the previous
+// step (a flat cell inside a thin part of the head, where the interpolant's gradient points back
+// across it) is replaced by that step's direction, so the point goes on out instead of swinging
+// between the two sides. One sample per iteration: a point already outside costs one sample and
+// is returned unchanged.
 vec3 pushOutOfHead(vec3 p, float margin) {
+  float overshoot = 1e-4 * sdfGrid.cellSize.x;
+  vec3 previous = vec3(0.0);
   for (int iteration = 0; iteration < kHeadPushIterations; ++iteration) {
-    float d = headDistance(p);
+    vec3 g;
+    float d = headDistanceAndGradient(p, g);
     if (d >= margin) break;
-    p += (margin - d) * headGradient(p);
+    float slope = length(g);
+    vec3 direction = slope > 0.0 ? g / slope : vec3(0.0, 1.0, 0.0);
+    if (dot(direction, previous) < 0.0) direction = previous;
+    previous = direction;
+    p += ((margin - d) / max(slope, kHeadMinSlope) + overshoot) * direction;
   }
   return p;
 }

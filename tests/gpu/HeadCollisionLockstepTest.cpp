@@ -123,8 +123,18 @@ TEST_P(HeadCollisionLockstep, MatchesTheReferenceAndLeavesEveryPointOutside) {
   engine::Buffer points = engine::createDeviceBuffer(context(), std::span<const glm::vec4>(seeded.points),
                                                      VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "render points");
   const compute::HeadCollisionPass pass(context(), strands, points, c.strandCount, sdf, margin);
+  // Both methods give the same points: the slope bound only skips samples of points it proves
+  // outside.
+  compute::HeadCollisionPass::setMethod(compute::CollisionMethod::Sample);
+  context().submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd); });
+  const auto sampledPoints = engine::readBufferAs<glm::vec4>(context(), points);
+  engine::uploadBuffer(context(), points, seeded.points.data(), seeded.points.size() * sizeof(glm::vec4));
+  compute::HeadCollisionPass::setMethod(compute::CollisionMethod::Bound);
   context().submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd); });
   const auto gpuPoints = engine::readBufferAs<glm::vec4>(context(), points);
+  ASSERT_EQ(sampledPoints.size(), gpuPoints.size());
+  for (std::size_t i = 0; i < gpuPoints.size(); ++i)
+    ASSERT_TRUE(sameBits(sampledPoints[i], gpuPoints[i])) << "render point " << i << " differs between the methods";
 
   std::vector<glm::vec4> cpuPoints = seeded.points;
   compute::reference::headCollision(seeded.strands, cpuPoints, field, margin);
@@ -140,8 +150,12 @@ TEST_P(HeadCollisionLockstep, MatchesTheReferenceAndLeavesEveryPointOutside) {
   std::printf("%s: %zu of %zu render points started inside the margin; largest |gpu - cpu| %.3g skull radii\n",
               head->description().c_str(), startedInside, cpuPoints.size(), largestDiff / head->skull().radius);
 
-  // Scene-unit tolerance scaled by the head: divisions and fused multiply-adds may round differently.
-  EXPECT_TRUE(closePoints(seeded.strands, gpuPoints, cpuPoints, 2e-5f * head->skull().radius, 1e-5f));
+  // Scene-unit tolerance scaled by the head: the reference sums the corners with their weights where
+  // the kernel nests interpolations, and a Newton step divides the shortfall by a slope as small as
+  // 1/4 over several steps, so rounding differs by up to 1e-4 skull radii (measured 9.2e-5); the
+  // tolerance, 3e-4, is 1/240 of a cell, and a wrong axis or corner moves a point by a good part of
+  // a cell.
+  EXPECT_TRUE(closePoints(seeded.strands, gpuPoints, cpuPoints, 3e-4f * head->skull().radius, 1e-5f));
 
   for (std::size_t s = 0; s < seeded.strands.size(); ++s) {
     const gpu::StrandGpu& strand = seeded.strands[s];
