@@ -41,17 +41,23 @@ ComputePass::ComputePass(const engine::Context& context, std::span<const std::ui
                          std::span<const engine::BoundBuffer> buffers, std::uint32_t pushConstantBytes)
     : mWorkgroupSize(sizeFor(context, spirv)),
       mPipeline(context, spirv, slots(buffers), pushConstantBytes, std::span<const std::uint32_t>(&mWorkgroupSize, 1)),
-      mSet(context, mPipeline.setLayout(), buffers), mPushBytes(pushConstantBytes) {}
+      mSet(context, mPipeline.setLayout(), buffers), mPushBytes(pushConstantBytes),
+      mMaxGroups(context.limits().maxComputeWorkGroupCount[0]) {}
 
 void ComputePass::dispatch(VkCommandBuffer cmd, std::uint32_t invocations, const void* push,
                            std::uint32_t bytes) const {
   if (bytes != mPushBytes) throw std::logic_error("compute pass dispatched with push constants of the wrong size");
   if (invocations == 0) return;
+  const std::uint32_t groups = engine::divideRoundUp(invocations, mWorkgroupSize);
+  if (groups > mMaxGroups)
+    throw std::length_error("compute dispatch of " + std::to_string(invocations) + " invocations needs " +
+                            std::to_string(groups) + " workgroups of " + std::to_string(mWorkgroupSize) +
+                            "; this device allows " + std::to_string(mMaxGroups));
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, mPipeline.pipeline());
   const VkDescriptorSet set = mSet.handle();
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, mPipeline.layout(), 0, 1, &set, 0, nullptr);
   if (bytes > 0) vkCmdPushConstants(cmd, mPipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, bytes, push);
-  vkCmdDispatch(cmd, engine::divideRoundUp(invocations, mWorkgroupSize), 1, 1);
+  vkCmdDispatch(cmd, groups, 1, 1);
 }
 
 } // namespace hs::compute

@@ -27,7 +27,8 @@ public:
   std::uint32_t passWorkgroupSize() const { return mWorkgroupSize; }
 
   // Binds and dispatches enough workgroups for `invocations` (none for 0), with `push` as the push
-  // constants (its size must be the one given to the constructor).
+  // constants (its size must be the one given to the constructor). More workgroups than the
+  // device's maxComputeWorkGroupCount[0] throw std::length_error naming both.
   template <typename Push>
   void dispatch(VkCommandBuffer cmd, std::uint32_t invocations, const Push& push) const {
     dispatch(cmd, invocations, &push, sizeof(Push));
@@ -42,6 +43,7 @@ private:
   engine::ComputePipeline mPipeline;
   engine::DescriptorSet mSet;
   std::uint32_t mPushBytes;
+  std::uint32_t mMaxGroups; // maxComputeWorkGroupCount[0]
 };
 
 } // namespace hs::compute

@@ -2,6 +2,7 @@
 // before anything is allocated.
 #include "ForceFieldBuffers.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -35,20 +36,41 @@ engine::Buffer segmentBuffer(const engine::Context& context, std::span<const gpu
   return engine::createDeviceBuffer(context, data, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "force segments");
 }
 
-engine::Buffer forceBuffer(const engine::Context& context, std::uint32_t cells) {
-  const std::uint64_t bytes = std::uint64_t{cells} * sizeof(glm::vec4);
-  engine::checkStorageRange(context, bytes, "force field cells");
-  return engine::Buffer(context, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, engine::MemoryIntent::Device,
-                        "force field cells");
+engine::Buffer groupBuffer(const engine::Context& context, std::span<const gpu::ForceSegmentGpu> segments) {
+  const std::vector<gpu::ForceGroupGpu> groups = forceGroups(segments);
+  const gpu::ForceGroupGpu none{};
+  const std::span<const gpu::ForceGroupGpu> data = groups.empty() ? std::span(&none, 1) : std::span(groups);
+  engine::checkStorageRange(context, data.size_bytes(), "force stroke groups");
+  return engine::createDeviceBuffer(context, data, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "force stroke groups");
+}
+
+engine::Buffer forceBuffer(const engine::Context& context, std::uint64_t elements, const char* name) {
+  const std::uint64_t bytes = elements * sizeof(glm::vec4);
+  engine::checkStorageRange(context, bytes, name);
+  return engine::Buffer(context, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, engine::MemoryIntent::Device, name);
 }
 
 } // namespace
 
+std::vector<gpu::ForceGroupGpu> forceGroups(std::span<const gpu::ForceSegmentGpu> segments) {
+  std::vector<gpu::ForceGroupGpu> groups;
+  for (std::uint32_t i = 0; i < segments.size(); ++i) {
+    const gpu::ForceSegmentGpu& s = segments[i];
+    if (groups.empty() || groups.back().startTime != s.startTime || groups.back().duration != s.duration)
+      groups.push_back({i, 0u, s.startTime, s.duration});
+    ++groups.back().segmentCount;
+  }
+  return groups;
+}
+
 ForceFieldBuffers::ForceFieldBuffers(const engine::Context& context, const gpu::GridGpu& gridIn,
                                      std::span<const gpu::ForceSegmentGpu> segmentsIn)
     : gridDesc(gridIn), cellCount(cellsOf(gridIn)), segmentCount(countOf(segmentsIn)),
+      groupCount(static_cast<std::uint32_t>(forceGroups(segmentsIn).size())),
       grid(engine::createDeviceBuffer(context, &gridIn, sizeof(gridIn), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                       "force field grid")),
-      segments(segmentBuffer(context, segmentsIn)), forces(forceBuffer(context, cellCount)) {}
+      segments(segmentBuffer(context, segmentsIn)), groups(groupBuffer(context, segmentsIn)),
+      groupForces(forceBuffer(context, std::uint64_t{cellCount} * std::max(groupCount, 1u), "force stroke fields")),
+      forces(forceBuffer(context, cellCount, "force field cells")) {}
 
 } // namespace hs::compute

@@ -1,5 +1,7 @@
-// Splats the GSFS segments into one force per grid cell (force_field.comp, §4.1.2). Owns the
-// field's buffers, its pipeline and descriptor set; record() only records, so the caller (the
+// The GSFS force field (§4.1.2). At construction each stroke group's segments are splatted into
+// its own field at full strength (force_splat.comp, submitted once); every frame, record() weighs
+// those fields by the groups' time factors into one force per cell (force_field.comp). Owns the
+// field's buffers, its pipelines and descriptor sets; record() only records, so the caller (the
 // simulation step) places the barrier before the dynamics kernel reads buffers().forces.
 #pragma once
 
@@ -31,6 +33,7 @@ public:
 private:
   std::uint32_t mFalloffCells;
   ForceFieldBuffers mBuffers;
+  ComputePass mSplat;
   ComputePass mPass;
 };
 

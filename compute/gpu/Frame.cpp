@@ -172,7 +172,7 @@ std::uint64_t Frame::deviceBytes() const {
   const auto physicsBytes = [](const DynamicsBuffers& d, const ForceFieldPass& field) {
     const ForceFieldBuffers& f = field.buffers();
     return d.masses.size() + d.rest.size() + d.rootFrames.size() + d.params.size() + f.grid.size() +
-           f.segments.size() + f.forces.size();
+           f.segments.size() + f.groups.size() + f.groupForces.size() + f.forces.size();
   };
   for (const Batch& b : mBatches) {
     n += b.formation->buffers().deviceBytes();

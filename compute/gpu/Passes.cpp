@@ -1,5 +1,6 @@
 #include "Passes.h"
 
+#include "ForceFieldBuffers.h"
 #include "HairLayout.h"
 #include "PreparedScene.h"
 #include "hair_shared.h"
@@ -39,10 +40,11 @@ std::uint64_t passBytes(Pass pass, const HairLayout& l, const PreparedScene& pre
   case Pass::KeyTargets:
     return CP * (sizeof(gpu::ControlPointGpu) + sizeof(gpu::MassRestGpu)) +
            W * (sizeof(gpu::WispGpu) + sizeof(gpu::FrameGpu) + sizeof(gpu::MassGpu));
-  case Pass::ForceField: {
+  case Pass::ForceField: { // each stroke group's field read, the frame's field written
     const gpu::GridGpu& g = prepared.forceGrid;
     const std::uint64_t cells = std::uint64_t{g.cellsX} * g.cellsY * g.cellsZ;
-    return cells * 16 + prepared.forceSegments.size() * sizeof(gpu::ForceSegmentGpu);
+    const std::uint64_t groups = forceGroups(prepared.forceSegments).size();
+    return cells * 16 * (groups + 1) + groups * sizeof(gpu::ForceGroupGpu);
   }
   case Pass::Dynamics:
     return CP * (2 * sizeof(gpu::MassGpu) + sizeof(gpu::MassRestGpu)) + W * (sizeof(gpu::FrameGpu) + sizeof(gpu::WispGpu));

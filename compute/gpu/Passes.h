@@ -16,7 +16,7 @@ struct PreparedScene;
 enum class Pass : std::uint8_t {
   KeyFrames,       // skeletons and roots between the frame's two keys
   KeyTargets,      // the hybrid: the key-frame path becomes the masses' rest state
-  ForceField,      // the GSFS strokes splatted into the grid at the frame's time
+  ForceField,      // the GSFS field at the frame's time: each stroke group's splatted field by its time factor
   Dynamics,        // every sub-step of the skeletons' masses
   Reconstruct,     // skeleton control points from masses and detail vectors
   SpiralRoots,     // strand roots on the scalp patch

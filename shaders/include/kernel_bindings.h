@@ -58,9 +58,16 @@
   HS_BUFFER(kBindingCollisionSdfValues, HS_READ, float, sdfValues)
 
 // ---- Physics
-#define HS_FORCE_FIELD_BUFFERS                                                                     \
+#define HS_FORCE_SPLAT_BUFFERS                                                                     \
   HS_UNIFORM(kBindingFieldGrid, GridGpu, fieldGrid)                                                \
   HS_BUFFER(kBindingFieldSegments, HS_READ, ForceSegmentGpu, segments)                             \
+  HS_BUFFER(kBindingFieldGroups, HS_READ, ForceGroupGpu, groups)                                   \
+  HS_BUFFER(kBindingFieldGroupForces, HS_WRITE, vec4, groupForces)
+
+#define HS_FORCE_FIELD_BUFFERS                                                                     \
+  HS_UNIFORM(kBindingFieldGrid, GridGpu, fieldGrid)                                                \
+  HS_BUFFER(kBindingFieldGroups, HS_READ, ForceGroupGpu, groups)                                   \
+  HS_BUFFER(kBindingFieldGroupForces, HS_READ, vec4, groupForces)                                  \
   HS_BUFFER(kBindingFieldForces, HS_READ_WRITE, vec4, fieldForces)
 
 #define HS_DYNAMICS_BUFFERS                                                                        \

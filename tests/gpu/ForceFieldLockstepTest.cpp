@@ -126,6 +126,28 @@ TEST_F(ForceFieldPassTest, ReRecordingAtAnotherTimeRewritesTheField) {
   }
 }
 
+TEST(ForceGroups, EachRunOfOneTimingIsOneGroup) {
+  const auto segment = [](float startTime, float duration) {
+    gpu::ForceSegmentGpu s{};
+    s.startTime = startTime;
+    s.duration = duration;
+    return s;
+  };
+  // Two strokes of the same timing drawn apart stay two groups; a group is a run, not a timing.
+  const std::vector<gpu::ForceSegmentGpu> segments = {segment(1, 2), segment(1, 2), segment(0, 0),
+                                                      segment(1, 0.5f), segment(1, 2)};
+  const std::vector<gpu::ForceGroupGpu> groups = compute::forceGroups(segments);
+  ASSERT_EQ(groups.size(), 4u);
+  const std::uint32_t first[] = {0, 2, 3, 4}, count[] = {2, 1, 1, 1};
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    EXPECT_EQ(groups[g].firstSegment, first[g]) << "group " << g;
+    EXPECT_EQ(groups[g].segmentCount, count[g]) << "group " << g;
+    EXPECT_EQ(groups[g].startTime, segments[first[g]].startTime) << "group " << g;
+    EXPECT_EQ(groups[g].duration, segments[first[g]].duration) << "group " << g;
+  }
+  EXPECT_TRUE(compute::forceGroups({}).empty());
+}
+
 TEST_F(ForceFieldPassTest, FalloffBeyondTheLimitIsRefused) {
   EXPECT_THROW(compute::ForceFieldPass(context(), oddGrid(), {}, compute::kMaxForceFalloffCells + 1),
                std::invalid_argument);
