@@ -13,9 +13,9 @@ namespace hs::compute {
 namespace {
 std::atomic<std::uint32_t> gWorkgroupSize{0};
 
-std::uint32_t sizeFor(const engine::Context& context, std::span<const std::uint32_t> spirv) {
-  const std::uint32_t size = gWorkgroupSize.load();
-  if (size == 0 || !engine::declaresSpecConstant(spirv, 0)) return gpu::kWorkgroupSize;
+std::uint32_t sizeFor(const engine::Context& context, std::span<const std::uint32_t> spirv, std::uint32_t own) {
+  if (!engine::declaresSpecConstant(spirv, 0)) return gpu::kWorkgroupSize;
+  const std::uint32_t size = gWorkgroupSize.load() ? gWorkgroupSize.load() : own;
   const std::uint32_t limit =
       std::min(context.limits().maxComputeWorkGroupSize[0], context.limits().maxComputeWorkGroupInvocations);
   if (size > limit)
@@ -38,8 +38,9 @@ std::vector<engine::BufferBinding> ComputePass::slots(std::span<const engine::Bo
 }
 
 ComputePass::ComputePass(const engine::Context& context, std::span<const std::uint32_t> spirv,
-                         std::span<const engine::BoundBuffer> buffers, std::uint32_t pushConstantBytes)
-    : mWorkgroupSize(sizeFor(context, spirv)),
+                         std::span<const engine::BoundBuffer> buffers, std::uint32_t pushConstantBytes,
+                         std::uint32_t workgroupSize)
+    : mWorkgroupSize(sizeFor(context, spirv, workgroupSize)),
       mPipeline(context, spirv, slots(buffers), pushConstantBytes, std::span<const std::uint32_t>(&mWorkgroupSize, 1)),
       mSet(context, mPipeline.setLayout(), buffers), mPushBytes(pushConstantBytes),
       mMaxGroups(context.limits().maxComputeWorkGroupCount[0]) {}

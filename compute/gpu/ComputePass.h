@@ -9,17 +9,20 @@
 
 #include "ComputePipeline.h"
 #include "DescriptorSet.h"
+#include "hair_shared.h"
 
 namespace hs::compute {
 
 class ComputePass {
 public:
+  // `workgroupSize`: the pass's own size when no variant is set (below).
   ComputePass(const engine::Context& context, std::span<const std::uint32_t> spirv,
-              std::span<const engine::BoundBuffer> buffers, std::uint32_t pushConstantBytes);
+              std::span<const engine::BoundBuffer> buffers, std::uint32_t pushConstantBytes,
+              std::uint32_t workgroupSize = gpu::kWorkgroupSize);
 
   // A kernel variant for studies (`hairsketch bench --workgroup-size`): the workgroup size of every
   // pass built after the call whose shader declares it as specialization constant 0
-  // (local_size_x_id = 0); other shaders keep their own. 0 restores gpu::kWorkgroupSize. Results
+  // (local_size_x_id = 0); other shaders keep their own. 0 restores each pass's own size. Results
   // do not depend on it: every kernel works on one strand (or wisp, or cell) per invocation.
   static void setWorkgroupSize(std::uint32_t size);
   static std::uint32_t workgroupSize();

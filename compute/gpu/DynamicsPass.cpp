@@ -24,7 +24,8 @@ std::vector<engine::BoundBuffer> boundBuffers(const HairBuffers& hair, const Dyn
 
 DynamicsPass::DynamicsPass(const engine::Context& context, const HairBuffers& hair, const DynamicsBuffers& d,
                            const HeadDistanceBuffers& head, const ForceFieldBuffers& field, std::uint32_t sweeps)
-    : mPass(context, dynamics_comp_spv, boundBuffers(hair, d, head, field), sizeof(gpu::DynamicsPush)),
+    : mPass(context, dynamics_comp_spv, boundBuffers(hair, d, head, field), sizeof(gpu::DynamicsPush),
+            gpu::kWispWorkgroupSize),
       mWispCount(hair.wispCount), mSweeps(sweeps) {}
 
 void DynamicsPass::record(VkCommandBuffer cmd) const { mPass.dispatch(cmd, mWispCount, gpu::DynamicsPush{mSweeps, 0, 0, 0}); }

@@ -58,7 +58,8 @@ std::vector<engine::BoundBuffer> boundBuffers(Pass pass, const HairBuffers& b) {
 
 FormationPass::FormationPass(const engine::Context& context, const HairBuffers& buffers, Pass pass)
     : mKernel(pass),
-      mPass(context, kernelOf(pass).spirv, boundBuffers(pass, buffers), sizeof(gpu::FormationPush)),
+      mPass(context, kernelOf(pass).spirv, boundBuffers(pass, buffers), sizeof(gpu::FormationPush),
+            kernelOf(pass).perWisp ? gpu::kWispWorkgroupSize : gpu::kWorkgroupSize),
       mCount(kernelOf(pass).perWisp ? buffers.wispCount : buffers.strandCount) {}
 
 void FormationPass::record(VkCommandBuffer cmd) const {

@@ -47,7 +47,7 @@ KeyFrameInterpolatePass::KeyFrameInterpolatePass(const engine::Context& context,
       mNodesPerKey(nodesPerKey),
       mFirstTrack(firstTrack),
       mPass(context, keyframe_interpolate_comp_spv, boundBuffers(checked(buffers, trackCount, transitionCount, nodesPerKey)),
-            sizeof(gpu::KeyFramePush)) {}
+            sizeof(gpu::KeyFramePush), gpu::kWispWorkgroupSize) {}
 
 void KeyFrameInterpolatePass::record(VkCommandBuffer cmd, std::uint32_t transition, float t, float seconds) const {
   if (transition >= mTransitionCount)

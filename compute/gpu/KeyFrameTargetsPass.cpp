@@ -19,7 +19,8 @@ std::vector<engine::BoundBuffer> boundBuffers(const HairBuffers& hair, const Dyn
 
 KeyFrameTargetsPass::KeyFrameTargetsPass(const engine::Context& context, const HairBuffers& hair,
                                          const DynamicsBuffers& d)
-    : mPass(context, keyframe_targets_comp_spv, boundBuffers(hair, d), sizeof(gpu::KeyTargetsPush)),
+    : mPass(context, keyframe_targets_comp_spv, boundBuffers(hair, d), sizeof(gpu::KeyTargetsPush),
+            gpu::kWispWorkgroupSize),
       mWispCount(hair.wispCount) {}
 
 void KeyFrameTargetsPass::record(VkCommandBuffer cmd) const {

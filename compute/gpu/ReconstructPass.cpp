@@ -19,7 +19,7 @@ std::vector<engine::BoundBuffer> boundBuffers(const HairBuffers& hair, const Dyn
 } // namespace
 
 ReconstructPass::ReconstructPass(const engine::Context& context, const HairBuffers& hair, const DynamicsBuffers& d)
-    : mPass(context, reconstruct_comp_spv, boundBuffers(hair, d), 0),
+    : mPass(context, reconstruct_comp_spv, boundBuffers(hair, d), 0, gpu::kWispWorkgroupSize),
       mWispCount(hair.wispCount) {}
 
 void ReconstructPass::record(VkCommandBuffer cmd) const { mPass.dispatch(cmd, mWispCount); }

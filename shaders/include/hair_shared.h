@@ -22,7 +22,11 @@ using uint = std::uint32_t;
 
 // ---------------------------------------------------------------------------------------------
 // Sizes
-HS_CONST uint kWorkgroupSize = 64u;        // 1D compute kernels: one strand (or wisp) per invocation
+HS_CONST uint kWorkgroupSize = 64u;        // 1D compute kernels: one strand (or cell) per invocation
+// The per-wisp kernels (dynamics, reconstruct, key frames, key targets, skeleton frames): a hairstyle has tens to
+// hundreds of wisps, and a workgroup runs on one of lavapipe's threads, so small groups spread them
+// over every core (measured in docs/performance.md); a GPU packs several such groups per unit.
+HS_CONST uint kWispWorkgroupSize = 8u;
 HS_CONST uint kPatchGridSize = 6u;         // the 6x6 Catmull-Rom scalp patch of the paper (§4.2.1)
 HS_CONST uint kMaxControlPoints = 64u;     // control points of one strand, after loop-to-helix
 HS_CONST uint kMaxSamplesPerSegment = 16u; // render points per control-point segment
