@@ -1,6 +1,7 @@
 #include "Bench.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -278,6 +279,36 @@ void measureFloor(const engine::Context& context, BenchRun& run) {
   run.floorGBps = static_cast<double>(run.floorBytes) / (run.floorMs.median * 1e6);
 }
 
+// A STREAM-style triad on the host's threads: three float arrays of `bytes / 3` each, a = b + s c,
+// split in contiguous blocks per thread; counted as the bytes of the three arrays (writes
+// allocate, so the real traffic is higher, as it is for the copy kernel's writes).
+void measureTriad(BenchRun& run) {
+  const std::uint64_t bytes = run.floorBytes;
+  const std::size_t n = static_cast<std::size_t>(bytes / (3 * sizeof(float)));
+  std::vector<float> a(n, 0.0f), b(n, 1.0f), c(n, 2.0f);
+  const unsigned threads = std::max(1u, run.cpuThreads);
+  const auto triad = [&](std::size_t begin, std::size_t end) {
+    float* __restrict out = a.data();
+    const float* __restrict x = b.data();
+    const float* __restrict y = c.data();
+    for (std::size_t i = begin; i < end; ++i) out[i] = x[i] + 3.0f * y[i];
+  };
+  std::vector<double> ms;
+  const std::uint32_t repeats = run.quick ? 3 : 8;
+  for (std::uint32_t r = 0; r <= repeats; ++r) {
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<std::thread> workers;
+    for (unsigned t = 0; t < threads; ++t) workers.emplace_back(triad, n * t / threads, n * (t + 1) / threads);
+    for (std::thread& w : workers) w.join();
+    const double elapsed = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (r > 0) ms.push_back(elapsed);
+  }
+  run.triadBytes = std::uint64_t{n} * 3 * sizeof(float);
+  run.triadMs = statOf(ms);
+  run.triadGBps = static_cast<double>(run.triadBytes) / (run.triadMs.median * 1e6);
+  if (a[n / 2] != 7.0f) throw std::logic_error("bench: the host triad computed a wrong value");
+}
+
 std::string apiVersion(std::uint32_t v) {
   return std::to_string(VK_API_VERSION_MAJOR(v)) + "." + std::to_string(VK_API_VERSION_MINOR(v)) + "." +
          std::to_string(VK_API_VERSION_PATCH(v));
@@ -316,6 +347,7 @@ int runBench(const BenchOptions& options, const DeviceOptions& device) {
                                                                       : compute::CollisionMethod::Bound);
   BenchRun run;
   run.workgroupSize = compute::ComputePass::workgroupSize();
+  run.wispWorkgroupSize = options.workgroupSize.value_or(gpu::kWispWorkgroupSize);
   run.collision = options.collision;
   run.quick = options.quick;
   run.device = context.deviceName();
@@ -340,6 +372,7 @@ int runBench(const BenchOptions& options, const DeviceOptions& device) {
   }
 
   measureFloor(context, run);
+  measureTriad(run);
   BenchRunner runner(context, options, run);
   const Progress progress(configs.size());
   for (std::size_t i = 0; i < configs.size(); ++i) run.rows.push_back(runner.measure(configs[i], i, progress));

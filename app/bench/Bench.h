@@ -85,12 +85,18 @@ struct BenchRun {
   std::uint64_t maxStorageBufferRange = 0, heapBytes = 0, maxBindingBytes = 0;
   unsigned cpuThreads = 0;
   std::uint32_t workgroupSize = 0, subSteps = 0, iterations = 0, samplesPerSegment = 0; // the variant run
+  std::uint32_t wispWorkgroupSize = 0; // of the per-wisp kernels
   std::string collision;
   std::uint32_t frames = 0, warmup = 0, cpuFrames = 0;
   bool quick = false;
   std::uint64_t floorBytes = 0;
   BenchStat floorMs;
   double floorGBps = 0.0;
+  // The host's own memory bandwidth: a C++ triad a[i] = b[i] + s c[i] on cpuThreads threads over
+  // the same bytes as the copy kernel moves, so "x floor" can be read against both.
+  std::uint64_t triadBytes = 0;
+  BenchStat triadMs;
+  double triadGBps = 0.0;
   std::vector<BenchRow> rows;
 };
 

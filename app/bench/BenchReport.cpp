@@ -48,11 +48,15 @@ void printBenchTable(std::ostream& out, const BenchRun& run) {
   out << "frames: " << run.warmup << " warm-up + " << run.frames << " measured per row (GPU), " << run.cpuFrames
       << " (CPU reference, " << run.cpuThreads << " threads); batches split at "
       << format("%.0f", mib(run.maxBindingBytes)) << " MiB per binding\n";
-  out << "variant: workgroup size " << run.workgroupSize << ", " << run.subSteps << " sub-steps, " << run.iterations
+  out << "variant: workgroup size " << run.workgroupSize << " (per-wisp kernels " << run.wispWorkgroupSize << "), " << run.subSteps << " sub-steps, " << run.iterations
       << " length iterations, " << run.samplesPerSegment << " render points per segment, collision "
       << run.collision << "\n";
-  out << format("bandwidth floor (copy kernel, %.0f MiB moved): %.3f ms median (%.3f-%.3f), %.1f GB/s\n\n",
+  out << format("bandwidth floor (copy kernel, %.0f MiB moved): %.3f ms median (%.3f-%.3f), %.1f GB/s\n",
                 mib(run.floorBytes), run.floorMs.median, run.floorMs.min, run.floorMs.max, run.floorGBps);
+  out << format("host memory (C++ triad, %u threads, %.0f MiB): %.3f ms median (%.3f-%.3f), %.1f GB/s; the copy "
+                "floor is %.2fx of it\n\n",
+                run.cpuThreads, mib(run.triadBytes), run.triadMs.median, run.triadMs.min, run.triadMs.max,
+                run.triadGBps, run.triadGBps > 0.0 ? run.floorGBps / run.triadGBps : 0.0);
   for (const BenchRow& r : run.rows) {
     out << format("%-16s %s wisps, %s strands x %u pts, %s render pts, %s masses, %u sub-steps x %u iterations%s\n",
                   r.name.c_str(), withThousands(r.wisps).c_str(), withThousands(r.strands).c_str(), r.pointsPerStrand,
@@ -108,6 +112,7 @@ void writeBenchJson(const std::filesystem::path& path, const BenchRun& run) {
   j["cpuThreads"] = run.cpuThreads;
   j["quick"] = run.quick;
   j["variant"] = {{"workgroupSize", run.workgroupSize},
+                  {"wispWorkgroupSize", run.wispWorkgroupSize},
                   {"subSteps", run.subSteps},
                   {"lengthIterations", run.iterations},
                   {"samplesPerSegment", run.samplesPerSegment},
@@ -117,6 +122,8 @@ void writeBenchJson(const std::filesystem::path& path, const BenchRun& run) {
   j["cpuFrames"] = run.cpuFrames;
   j["bandwidthFloor"] = {{"kernel", "bandwidth_copy"}, {"bytes", run.floorBytes}, {"time", statJson(run.floorMs)},
                          {"gbPerSecond", run.floorGBps}};
+  j["hostTriad"] = {{"threads", run.cpuThreads}, {"bytes", run.triadBytes}, {"time", statJson(run.triadMs)},
+                    {"gbPerSecond", run.triadGBps}};
   j["rows"] = nlohmann::json::array();
   for (const BenchRow& r : run.rows) {
     nlohmann::json row = {{"name", r.name},

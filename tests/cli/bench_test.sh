@@ -27,6 +27,8 @@ if len(table) < 12 or len(set(table)) != len(table): errors.append(f"pass table:
 if run.get("format") != "hairsketch-bench": errors.append("format")
 if not run.get("device") or not run.get("driver"): errors.append("device or driver missing")
 if not run["bandwidthFloor"]["gbPerSecond"] > 0: errors.append("bandwidth floor not positive")
+if not run["hostTriad"]["gbPerSecond"] > 0 or run["hostTriad"]["threads"] < 1: errors.append("host triad missing")
+if run["variant"]["collision"] != "bound": errors.append("collision variant not recorded")
 if not run["rows"]: errors.append("no rows")
 for row in run["rows"]:
     name = row["name"]
@@ -84,6 +86,7 @@ expect_error "iterations 1000" "--iterations" "$hairsketch" bench --quick --iter
 expect_error "samples 99" "--samples" "$hairsketch" bench --quick --samples 99
 expect_error "frames 0" "--frames" "$hairsketch" bench --quick --frames 0
 expect_error "workgroup size 5000" "--workgroup-size" "$hairsketch" bench --quick --workgroup-size 5000
+expect_error "unknown collision method" "--collision" "$hairsketch" bench --quick --collision fast
 expect_error "unknown row" "no row" "$hairsketch" bench --quick --only no-such-row
 expect_error "unknown variant" "--variant" "$hairsketch" bench --quick --variant fast
 [ ! -e "$work/none.json" ] && pass || fail "a refused run writes no JSON"
