@@ -160,6 +160,8 @@ public:
       row.masses = rendered.frame().massCount();
       const RenderStyle style = styleOf(scene);
       for (std::uint32_t f = 0; f <= warmup + frames; ++f) record(rendered.runAnimationFrame(f, scene.render.camera, style), f);
+      row.renderMargin = RenderedFrame::renderCollisionMargin(prepared);
+      row.headDistance = smallestHeadDistance(mContext, rendered.frame(), *prepared.distance);
       fillPasses(row, order, samples, passBytes(rendered.frame(), prepared));
       row.framePasses = passNames(rendered.frame().passes(warmup + frames), config.render);
       if (config.keyFrames && !mOptions.noCpu) {
@@ -184,6 +186,8 @@ public:
         record(timer.passTimes(), f);
       }
       row.stretchPercent = stretchPercent(mContext, frame);
+      row.renderMargin = margin;
+      row.headDistance = smallestHeadDistance(mContext, frame, *prepared.distance);
       fillPasses(row, order, samples, passBytes(frame, prepared));
       row.framePasses = passNames(frame.passes(warmup + frames), false);
       if (!mOptions.noCpu) cpuBaseline(row, frame, prepared, scene, margin);

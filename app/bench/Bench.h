@@ -74,6 +74,8 @@ struct BenchRow {
   std::optional<double> cpuFrameMs;
   std::optional<double> nsPerPointStep; // dynamics / (masses x sub-steps)
   std::optional<double> stretchPercent; // largest |segment / rest length - 1| after the frames
+  std::optional<double> headDistance;   // smallest head distance of a render point (not a root) after the frames
+  double renderMargin = 0.0;            // the render points' collision margin
   std::string target;                   // what this row is held to ("" for none)
   std::optional<bool> met;
   std::string skipped;                  // why the row did not run ("" when it ran)

@@ -2,9 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "Buffer.h"
 #include "Context.h"
+#include "HairBuffers.h"
+#include "HeadDistanceField.h"
+#include "WispFormation.h"
 #include "Passes.h"
 #include "Simulation.h"
 #include "hair_shared.h"
@@ -66,6 +70,18 @@ double stretchPercent(const engine::Context& context, const compute::Frame& fram
       }
   }
   return 100.0 * worst;
+}
+
+double smallestHeadDistance(const engine::Context& context, const compute::Frame& frame,
+                            const compute::HeadDistanceField& field) {
+  double smallest = std::numeric_limits<double>::infinity();
+  for (const compute::Frame::Batch& b : frame.batches()) {
+    const auto points = engine::readBufferAs<glm::vec4>(context, b.formation->buffers().renderPoints);
+    for (const gpu::StrandGpu& s : b.scene->layout.strands)
+      for (std::uint32_t k = 1; k < s.renderPointCount; ++k)
+        smallest = std::min(smallest, static_cast<double>(field.distance(glm::vec3(points[s.firstRenderPoint + k]))));
+  }
+  return smallest;
 }
 
 } // namespace hs::app

@@ -12,6 +12,10 @@
 #include "Frame.h"
 #include "GpuTimer.h"
 
+namespace hs::compute {
+class HeadDistanceField;
+}
+
 namespace hs::engine {
 class Context;
 }
@@ -31,5 +35,9 @@ std::map<std::string, std::uint64_t> passBytes(const compute::Frame& frame, cons
 std::vector<std::string> passNames(const std::vector<compute::Pass>& passes, bool render);
 // Largest |segment / rest length - 1| over every simulated segment, in percent (reads the masses).
 double stretchPercent(const engine::Context& context, const compute::Frame& frame);
+// The smallest head distance (sampled field, scene units) of any render point but a root after the
+// frame's last recorded frame, read back once.
+double smallestHeadDistance(const engine::Context& context, const compute::Frame& frame,
+                            const compute::HeadDistanceField& field);
 
 } // namespace hs::app

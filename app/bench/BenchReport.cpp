@@ -72,10 +72,13 @@ void printBenchTable(std::ostream& out, const BenchRun& run) {
                   r.batches == 1 ? "" : "es", mib(r.gpuBytes));
     if (r.cpuFrameMs) out << format("; CPU %.2f ms (%.1fx the GPU)", *r.cpuFrameMs, *r.cpuFrameMs / r.frame.median);
     out << "\n";
-    if (r.nsPerPointStep || r.stretchPercent) {
+    if (r.nsPerPointStep || r.stretchPercent || r.headDistance) {
       out << " ";
       if (r.nsPerPointStep) out << format(" dynamics %.2f ns per point per step;", *r.nsPerPointStep);
-      if (r.stretchPercent) out << format(" largest stretch %.3f %%", *r.stretchPercent);
+      if (r.stretchPercent) out << format(" largest stretch %.3f %%;", *r.stretchPercent);
+      if (r.headDistance)
+        out << format(" closest render point %.3f mm from the head (render margin %.3f mm)", *r.headDistance * 1e3,
+                      r.renderMargin * 1e3);
       out << "\n";
     }
     if (!r.target.empty())
@@ -147,6 +150,8 @@ void writeBenchJson(const std::filesystem::path& path, const BenchRun& run) {
                           {"cpuFrameMs", optional(r.cpuFrameMs)},
                           {"nsPerPointStep", optional(r.nsPerPointStep)},
                           {"stretchPercent", optional(r.stretchPercent)},
+                          {"headDistance", optional(r.headDistance)},
+                          {"renderMargin", r.renderMargin},
                           {"target", r.target},
                           {"met", optional(r.met)}};
     row["framePasses"] = r.framePasses;

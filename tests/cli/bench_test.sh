@@ -37,6 +37,9 @@ for row in run["rows"]:
         if not row[key] > 0: errors.append(f"{name}: {key} = {row[key]}")
     if row["batches"] < min_batches: errors.append(f"{name}: {row['batches']} batches, expected >= {min_batches}")
     if not row["frame"]["medianMs"] > 0: errors.append(f"{name}: frame time {row['frame']['medianMs']}")
+    # The render-point collision's quality bound: no render point closer than the margin - 0.1 mm.
+    if row.get("headDistance") is None or not row["headDistance"] >= row["renderMargin"] - 1e-4:
+        errors.append(f"{name}: closest render point {row.get('headDistance')}, margin {row['renderMargin']}")
     # What the frame recorder says the measured frames record, as timed; physics rows without the
     # spiral roots (they run on frame 0 only), key-frame rows with them, render rows with the picture.
     expected = row.get("framePasses", [])
