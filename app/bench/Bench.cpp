@@ -233,11 +233,16 @@ private:
     std::map<std::string, std::vector<double>> samples;
     std::vector<double> totals;
     for (std::uint32_t f = 1; f <= mRun.cpuFrames; ++f) {
-      double total = 0.0;
+      double total = 0.0, fused = 0.0;
       for (const engine::PassTime& t : cpu.run(f)) {
         samples[t.name].push_back(t.milliseconds);
         total += t.milliseconds;
+        for (compute::Pass p : {compute::Pass::ImitatorOffsets, compute::Pass::Fuzziness, compute::Pass::SplineExpand,
+                                compute::Pass::HeadCollision})
+          if (t.name == compute::passName(p)) fused += t.milliseconds;
       }
+      // The references of the passes the strand formation fuses, beside it.
+      samples[std::string(compute::passName(compute::Pass::StrandFormation))].push_back(fused);
       totals.push_back(total);
       if (total > 2000.0) break; // one frame of seconds is figure enough beside the GPU's
     }
@@ -338,6 +343,8 @@ void validateBenchOptions(const BenchOptions& o) {
   if (o.workgroupSize) range("--workgroup-size", *o.workgroupSize, 1, 1024);
   if (o.collision != "sample" && o.collision != "bound")
     throw std::invalid_argument("--collision: expected sample or bound, got \"" + o.collision + "\"");
+  if (o.formation != "separate" && o.formation != "fused")
+    throw std::invalid_argument("--formation: expected separate or fused, got \"" + o.formation + "\"");
 }
 
 int runBench(const BenchOptions& options, const DeviceOptions& device) {
@@ -349,7 +356,10 @@ int runBench(const BenchOptions& options, const DeviceOptions& device) {
   compute::ComputePass::setWorkgroupSize(options.workgroupSize.value_or(0));
   compute::HeadCollisionPass::setMethod(options.collision == "sample" ? compute::CollisionMethod::Sample
                                                                       : compute::CollisionMethod::Bound);
+  compute::WispFormation::setMethod(options.formation == "separate" ? compute::FormationMethod::Separate
+                                                                    : compute::FormationMethod::Fused);
   BenchRun run;
+  run.formation = options.formation;
   run.workgroupSize = compute::ComputePass::workgroupSize();
   run.wispWorkgroupSize = options.workgroupSize.value_or(gpu::kWispWorkgroupSize);
   run.collision = options.collision;

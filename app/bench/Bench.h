@@ -33,6 +33,7 @@ struct BenchOptions {
   std::optional<std::uint32_t> maxBindingMiB;     // split hair into batches below the device limit
   std::optional<std::uint32_t> workgroupSize;     // compute workgroup size (ComputePass::setWorkgroupSize)
   std::string collision = "bound";                // render-point collision: "sample" or "bound" (HeadCollisionPass)
+  std::string formation = "fused";                // strand formation: "separate" or "fused" (WispFormation)
 };
 
 // Throws std::invalid_argument naming the option for a value out of range.
@@ -88,7 +89,7 @@ struct BenchRun {
   unsigned cpuThreads = 0;
   std::uint32_t workgroupSize = 0, subSteps = 0, iterations = 0, samplesPerSegment = 0; // the variant run
   std::uint32_t wispWorkgroupSize = 0; // of the per-wisp kernels
-  std::string collision;
+  std::string collision, formation;
   std::uint32_t frames = 0, warmup = 0, cpuFrames = 0;
   bool quick = false;
   std::uint64_t floorBytes = 0;

@@ -122,6 +122,8 @@ int main(int argc, char** argv) {
   benchCmd->add_option("--workgroup-size", benchWorkgroup, "Variant: invocations per workgroup of every hair kernel (default 64)");
   benchCmd->add_option("--collision", bench.collision,
                        "Variant: render-point collision, sample (every point) or bound (points the slope bound clears skip; default)");
+  benchCmd->add_option("--formation", bench.formation,
+                       "Variant: strand formation, separate (four passes) or fused (one pass; default)");
   benchCmd->add_option("--max-binding-mib", benchMaxBinding,
                        "Variant: split hair into batches of at most this many MiB per binding (default: the device limit)");
 

@@ -5,13 +5,16 @@
 #include <string>
 #include <vector>
 
+#include "Buffer.h"
 #include "HairBuffers.h"
+#include "HeadDistanceBuffers.h"
 #include "KernelBindings.h"
 #include "spirv/fuzziness_comp.h"
 #include "spirv/imitator_offsets_comp.h"
 #include "spirv/skeleton_frames_comp.h"
 #include "spirv/spiral_roots_comp.h"
 #include "spirv/spline_expand_comp.h"
+#include "spirv/strand_formation_comp.h"
 
 namespace hs::compute {
 
@@ -63,7 +66,43 @@ FormationPass::FormationPass(const engine::Context& context, const HairBuffers& 
       mCount(kernelOf(pass).perWisp ? buffers.wispCount : buffers.strandCount) {}
 
 void FormationPass::record(VkCommandBuffer cmd) const {
-  mPass.dispatch(cmd, mCount, gpu::FormationPush{mCount, 0, 0, 0});
+  mPass.dispatch(cmd, mCount, gpu::FormationPush{mCount, 0.0f, 0u, 0u});
+}
+
+// A one-cell grid of distance 1 everywhere, for a formation with no head (never sampled: the kernel
+// is told not to collide).
+struct StrandFormationPass::StandIn {
+  explicit StandIn(const engine::Context& context)
+      : grid(engine::createDeviceBuffer(context, &kGrid, sizeof(kGrid), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                        "stand-in head grid")),
+        values(engine::createStorageBuffer(context, std::vector<float>(8, 1.0f), "stand-in head distances")) {}
+  static constexpr gpu::GridGpu kGrid{glm::vec4(0.0f), glm::vec4(1.0f, 1.0f, 1.0f, 1.0f), 1u, 1u, 1u, 0u};
+  engine::Buffer grid;
+  engine::Buffer values;
+};
+
+namespace {
+std::vector<engine::BoundBuffer> strandFormationBuffers(const HairBuffers& b, const engine::Buffer& sdfGridBuffer,
+                                                        const engine::Buffer& sdfValuesBuffer) {
+  const engine::Buffer *wisps = &b.wisps, *controlPoints = &b.controlPoints, *strands = &b.strands, *roots = &b.roots,
+                       *frames = &b.frames, *strandPoints = &b.strandPoints, *renderPoints = &b.renderPoints,
+                       *sdfGrid = &sdfGridBuffer, *sdfValues = &sdfValuesBuffer;
+  return {HS_STRAND_FORMATION_BUFFERS};
+}
+} // namespace
+
+StrandFormationPass::StrandFormationPass(const engine::Context& context, const HairBuffers& buffers,
+                                         const HeadDistanceBuffers* head, float margin)
+    : mStandIn(head ? nullptr : std::make_unique<StandIn>(context)),
+      mPass(context, strand_formation_comp_spv,
+            strandFormationBuffers(buffers, head ? head->grid : mStandIn->grid, head ? head->values : mStandIn->values),
+            sizeof(gpu::FormationPush)),
+      mCount(buffers.strandCount), mMargin(margin), mCollide(head != nullptr) {}
+
+StrandFormationPass::~StrandFormationPass() = default;
+
+void StrandFormationPass::record(VkCommandBuffer cmd) const {
+  mPass.dispatch(cmd, mCount, gpu::FormationPush{mCount, mMargin, mCollide ? 1u : 0u, 0u});
 }
 
 } // namespace hs::compute

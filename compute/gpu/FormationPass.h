@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 
 #include <vulkan/vulkan.h>
 
@@ -19,6 +20,29 @@
 namespace hs::compute {
 
 struct HairBuffers;
+struct HeadDistanceBuffers;
+
+// The fused strand formation (strand_formation.comp): imitator offsets, fuzziness, spline
+// expansion and, with a head, the render points' head collision, one invocation per strand, each
+// render point written once. For layouts with no explicit strand. Without a head it binds a
+// one-cell stand-in grid and does not collide.
+class StrandFormationPass {
+public:
+  StrandFormationPass(const engine::Context& context, const HairBuffers& buffers, const HeadDistanceBuffers* head,
+                      float margin);
+  StrandFormationPass(const StrandFormationPass&) = delete;
+  StrandFormationPass& operator=(const StrandFormationPass&) = delete;
+  ~StrandFormationPass();
+  void record(VkCommandBuffer cmd) const;
+
+private:
+  struct StandIn;
+  std::unique_ptr<StandIn> mStandIn; // before mPass: bound by it when there is no head
+  ComputePass mPass;
+  std::uint32_t mCount;
+  float mMargin;
+  bool mCollide;
+};
 
 class FormationPass {
 public:

@@ -136,8 +136,12 @@ std::vector<Pass> Frame::passes(std::uint64_t frame) const {
     } else {
       out.push_back(Pass::SpiralRoots);
     }
-    out.insert(out.end(), {Pass::SkeletonFrames, Pass::ImitatorOffsets, Pass::Fuzziness, Pass::SplineExpand});
-    if (b.formation->collides()) out.push_back(Pass::HeadCollision);
+    if (b.formation->fused()) {
+      out.insert(out.end(), {Pass::SkeletonFrames, Pass::StrandFormation});
+    } else {
+      out.insert(out.end(), {Pass::SkeletonFrames, Pass::ImitatorOffsets, Pass::Fuzziness, Pass::SplineExpand});
+      if (b.formation->collides()) out.push_back(Pass::HeadCollision);
+    }
   }
   return out;
 }

@@ -59,6 +59,9 @@ std::uint64_t passBytes(Pass pass, const HairLayout& l, const PreparedScene& pre
   case Pass::Fuzziness: return S * sizeof(gpu::StrandGpu) + fuzzyPoints(l) * 32;
   case Pass::SplineExpand: return S * sizeof(gpu::StrandGpu) + SP * 16 + RP * 16;
   case Pass::HeadCollision: return S * sizeof(gpu::StrandGpu) + RP * 32;
+  case Pass::StrandFormation: // the strands' roots and the skeletons read; strand and render points written once
+    return S * (sizeof(gpu::StrandGpu) + sizeof(gpu::StrandRootGpu)) +
+           CP * (sizeof(gpu::ControlPointGpu) + sizeof(gpu::FrameGpu)) + SP * 16 + RP * 16;
   case Pass::Render: return 0;
   }
   return 0;

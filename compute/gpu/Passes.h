@@ -25,6 +25,7 @@ enum class Pass : std::uint8_t {
   Fuzziness,       // imitator points perturbed inside their spheres
   SplineExpand,    // render points
   HeadCollision,   // render points pushed out of the head
+  StrandFormation, // imitator offsets, fuzziness, spline expansion and head collision in one pass
   Render,          // the picture (app/render)
 };
 
@@ -46,6 +47,7 @@ inline constexpr std::array kPasses{
     PassInfo{Pass::Fuzziness, "fuzziness", "fuzziness.comp"},
     PassInfo{Pass::SplineExpand, "spline expand", "spline_expand.comp"},
     PassInfo{Pass::HeadCollision, "head collision", "head_collision.comp"},
+    PassInfo{Pass::StrandFormation, "strand formation", "strand_formation.comp"},
     PassInfo{Pass::Render, "render", "hair.vert, hair.frag, head.vert, head.frag"},
 };
 

@@ -1,18 +1,32 @@
 #include "WispFormation.h"
 
+#include <atomic>
+
 #include "Barriers.h"
 #include "Context.h"
 #include "Passes.h"
 
 namespace hs::compute {
 
+namespace {
+std::atomic<FormationMethod> gMethod{FormationMethod::Fused};
+} // namespace
+
+void WispFormation::setMethod(FormationMethod method) { gMethod.store(method); }
+FormationMethod WispFormation::method() { return gMethod.load(); }
+
 WispFormation::WispFormation(const engine::Context& context, const HairLayout& layout, const ScalpPatch& patch,
                              const HeadDistanceBuffers* head, float collisionMargin, const HairCapacity& capacity)
     : mContext(context), mBuffers(context, layout, patch, capacity),
       mSpiralRoots(context, mBuffers, Pass::SpiralRoots), mSkeletonFrames(context, mBuffers, Pass::SkeletonFrames),
       mImitatorOffsets(context, mBuffers, Pass::ImitatorOffsets), mFuzziness(context, mBuffers, Pass::Fuzziness),
-      mSplineExpand(context, mBuffers, Pass::SplineExpand), mTimer(context, static_cast<std::uint32_t>(kPasses.size())) {
-  if (head) mCollision.emplace(context, mBuffers, *head, collisionMargin);
+      mSplineExpand(context, mBuffers, Pass::SplineExpand), mCollides(head != nullptr),
+      mTimer(context, static_cast<std::uint32_t>(kPasses.size())) {
+  if (method() == FormationMethod::Fused && layout.explicitOffsets.empty()) {
+    mFused = std::make_unique<StrandFormationPass>(context, mBuffers, head, collisionMargin);
+  } else if (head) {
+    mCollision.emplace(context, mBuffers, *head, collisionMargin);
+  }
 }
 
 void WispFormation::record(VkCommandBuffer cmd, engine::GpuTimer* timer) const {
@@ -33,6 +47,11 @@ void WispFormation::recordFollowers(VkCommandBuffer cmd, engine::GpuTimer* timer
   mSkeletonFrames.record(cmd);  // frames along skeletons, from the skeleton roots' normals
   mark(Pass::SkeletonFrames);
   engine::computeToCompute(cmd);
+  if (mFused) {
+    mFused->record(cmd);        // strand points and render points, out of the head
+    mark(Pass::StrandFormation);
+    return;
+  }
   mImitatorOffsets.record(cmd); // strand control points from skeleton + carried offsets
   mark(Pass::ImitatorOffsets);
   engine::computeToCompute(cmd);

@@ -3,6 +3,7 @@
 // barriers between them.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -15,8 +16,19 @@
 
 namespace hs::compute {
 
+// How the strands are formed after the skeleton frames.
+enum class FormationMethod {
+  Separate, // imitator offsets -> fuzziness -> spline expand -> head collision, four passes
+  Fused,    // one strand formation pass (the default; layouts with explicit strands stay separate)
+};
+
 class WispFormation {
 public:
+  // The method every formation built from then on uses (a bench variant; the results agree to
+  // rounding, FormationLockstepTest).
+  static void setMethod(FormationMethod method);
+  static FormationMethod method();
+
   // With `head`, render points are finally pushed out of the head by `collisionMargin`
   // (HeadCollisionPass), so no rendered point ends inside it; `head` must outlive this object.
   // `capacity` leaves room in the point buffers for skeletons that grow later (the layout's wisp and
@@ -37,7 +49,9 @@ public:
   std::vector<engine::PassTime> run();
 
   const HairBuffers& buffers() const { return mBuffers; }
-  bool collides() const { return mCollision.has_value(); }
+  bool collides() const { return mCollides; }
+  // One strand formation pass instead of four.
+  bool fused() const { return mFused != nullptr; }
 
 private:
   const engine::Context& mContext;
@@ -48,6 +62,8 @@ private:
   FormationPass mFuzziness;
   FormationPass mSplineExpand;
   std::optional<HeadCollisionPass> mCollision;
+  std::unique_ptr<StrandFormationPass> mFused;
+  bool mCollides;
   engine::GpuTimer mTimer;
 };
 

@@ -111,10 +111,10 @@ HS_SIZE_CHECK(FrameGpu, 48);
 // ---------------------------------------------------------------------------------------------
 // Push constants of the formation kernels.
 struct FormationPush {
-  uint count; // wisps or strands, whichever the kernel iterates over
+  uint count;   // wisps or strands, whichever the kernel iterates over
+  float margin; // strand formation: render points end at least this far outside the head
+  uint collide; // strand formation: 1 to push render points out of the head
   uint pad0;
-  uint pad1;
-  uint pad2;
 };
 HS_SIZE_CHECK(FormationPush, 16);
 
@@ -128,6 +128,8 @@ HS_CONST uint kBindingFrames = 5u;       // FrameGpu[] (one per skeleton control
 HS_CONST uint kBindingStrandPoints = 6u; // vec4[] (one per strand control point)
 HS_CONST uint kBindingRenderPoints = 7u; // vec4[] (one per render point)
 HS_CONST uint kBindingExplicitOffsets = 8u; // vec4[] (one per strand control point; one element when no strand is explicit)
+HS_CONST uint kBindingFormationSdfGrid = 9u;   // uniform GridGpu (strand formation: the head distance grid)
+HS_CONST uint kBindingFormationSdfValues = 10u; // float[] (strand formation)
 
 // ---------------------------------------------------------------------------------------------
 // Rendering

@@ -50,6 +50,18 @@
   HS_BUFFER(kBindingStrandPoints, HS_READ_WRITE, vec4, strandPoints)                              \
   HS_BUFFER(kBindingRenderPoints, HS_WRITE, vec4, renderPoints)
 
+// The fused strand formation (imitator offsets, fuzziness, spline expansion and head collision).
+#define HS_STRAND_FORMATION_BUFFERS                                                                \
+  HS_BUFFER(kBindingWisps, HS_READ, WispGpu, wisps)                                                \
+  HS_BUFFER(kBindingControlPoints, HS_READ, ControlPointGpu, controlPoints)                       \
+  HS_BUFFER(kBindingStrands, HS_READ, StrandGpu, strands)                                          \
+  HS_BUFFER(kBindingStrandRoots, HS_READ, StrandRootGpu, roots)                                    \
+  HS_BUFFER(kBindingFrames, HS_READ, FrameGpu, frames)                                             \
+  HS_BUFFER(kBindingStrandPoints, HS_WRITE, vec4, strandPoints)                                    \
+  HS_BUFFER(kBindingRenderPoints, HS_WRITE, vec4, renderPoints)                                    \
+  HS_UNIFORM(kBindingFormationSdfGrid, GridGpu, sdfGrid)                                           \
+  HS_BUFFER(kBindingFormationSdfValues, HS_READ, float, sdfValues)
+
 // ---- Head collision of the render points
 #define HS_HEAD_COLLISION_BUFFERS                                                                  \
   HS_BUFFER(kBindingCollisionStrands, HS_READ, StrandGpu, strands)                                 \

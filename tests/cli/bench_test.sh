@@ -29,6 +29,7 @@ if not run.get("device") or not run.get("driver"): errors.append("device or driv
 if not run["bandwidthFloor"]["gbPerSecond"] > 0: errors.append("bandwidth floor not positive")
 if not run["hostTriad"]["gbPerSecond"] > 0 or run["hostTriad"]["threads"] < 1: errors.append("host triad missing")
 if run["variant"]["collision"] != "bound": errors.append("collision variant not recorded")
+if run["variant"]["formation"] != "fused": errors.append("formation variant not recorded")
 if not run["rows"]: errors.append("no rows")
 for row in run["rows"]:
     name = row["name"]
@@ -90,6 +91,7 @@ expect_error "samples 99" "--samples" "$hairsketch" bench --quick --samples 99
 expect_error "frames 0" "--frames" "$hairsketch" bench --quick --frames 0
 expect_error "workgroup size 5000" "--workgroup-size" "$hairsketch" bench --quick --workgroup-size 5000
 expect_error "unknown collision method" "--collision" "$hairsketch" bench --quick --collision fast
+expect_error "unknown formation method" "--formation" "$hairsketch" bench --quick --formation fast
 expect_error "unknown row" "no row" "$hairsketch" bench --quick --only no-such-row
 expect_error "unknown variant" "--variant" "$hairsketch" bench --quick --variant fast
 [ ! -e "$work/none.json" ] && pass || fail "a refused run writes no JSON"

@@ -18,7 +18,7 @@ for view in front left back right; do
   [ -s "$work/demo/demo-$view.png" ] && pass || fail "demo wrote demo-$view.png"
 done
 grep -q "GPU time per pass" "$work/out.txt" && pass || fail "demo prints pass times"
-grep -q "spline expand" "$work/out.txt" && pass || fail "demo prints the spline pass"
+grep -q "strand formation" "$work/out.txt" && pass || fail "demo prints the strand formation pass"
 [ -s "$work/demo/animation/frame-00001.png" ] && pass || fail "demo wrote its animation"
 grep -q "dynamics" "$work/out.txt" && pass || fail "demo prints the dynamics pass"
 [ -s "$work/demo/keyframes/frame-00001.png" ] && pass || fail "demo wrote its key-frame animation"

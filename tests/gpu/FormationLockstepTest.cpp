@@ -1,12 +1,20 @@
 // Lockstep tests: each formation pass runs alone on the GPU from inputs computed by the CPU
-// reference, and its output is compared element by element with the reference step.
+// reference, and its output is compared element by element with the reference step; the fused
+// strand formation is compared with the reference chain of the steps it fuses.
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include "Buffer.h"
+#include "CollisionReference.h"
 #include "FormationFixtures.h"
+#include "FormationPass.h"
+#include "FormationReference.h"
 #include "GpuTest.h"
 #include "HairBuffers.h"
-#include "FormationReference.h"
+#include "Head.h"
+#include "HeadDistanceBuffers.h"
+#include "HeadDistanceField.h"
 
 namespace hs::test {
 namespace {
@@ -62,6 +70,47 @@ TEST_P(FormationLockstep, EveryPassMatchesItsReference) {
   const auto renderPoints = reference::splineExpand(layout, fuzzyPoints);
   EXPECT_TRUE(kernelMatches(context(), buffers, compute::Pass::SplineExpand, buffers.renderPoints, renderPoints,
                             "render point", 5e-6f));
+}
+
+// The fused strand formation against the reference chain (imitator offsets -> fuzziness -> spline
+// expansion -> head collision), from the same reference roots and frames. The margin is wide (2 cm
+// around a head whose skull lies 1.2 cm inside the cap) so that many render points start inside it.
+TEST_P(FormationLockstep, FusedStrandFormationMatchesTheChain) {
+  const compute::ScalpPatch patch = capPatch();
+  const Case& c = GetParam();
+  TestHair hair = makeTestHair(patch, c.strands, c.points, c.seed);
+  const compute::HairLayout& layout = hair.layout;
+  HairBuffers buffers(context(), layout, patch);
+  static const std::unique_ptr<compute::Head> head = compute::makeProceduralHead();
+  const compute::HeadDistanceField field(*head, 64);
+  const compute::HeadDistanceBuffers sdf(context(), field);
+  const float margin = 0.02f;
+
+  const auto roots = reference::spiralRoots(layout, patch);
+  const auto frames = reference::skeletonFrames(layout, roots);
+  upload(context(), buffers.roots, roots);
+  upload(context(), buffers.frames, frames);
+  auto strandPoints = reference::imitatorOffsets(layout, roots, frames);
+  reference::fuzziness(layout, strandPoints);
+  auto renderPoints = reference::splineExpand(layout, strandPoints);
+  const auto expanded = renderPoints;
+  reference::headCollision(layout.strands, renderPoints, field, margin);
+
+  for (const bool collide : {false, true}) {
+    SCOPED_TRACE(collide ? "with the head" : "without a head");
+    const compute::StrandFormationPass pass(context(), buffers, collide ? &sdf : nullptr, margin);
+    context().submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd); });
+    EXPECT_TRUE(closeElements(engine::readBufferAs<glm::vec4>(context(), buffers.strandPoints), strandPoints,
+                              "strand point", 2e-6f));
+    // Collision divides by slopes as small as 1/4 (HeadCollisionLockstepTest): a wider tolerance.
+    EXPECT_TRUE(closeElements(engine::readBufferAs<glm::vec4>(context(), buffers.renderPoints),
+                              collide ? renderPoints : expanded, "render point", collide ? 3e-5f : 5e-6f));
+  }
+  std::size_t startedInside = 0, points = 0;
+  for (const gpu::StrandGpu& s : layout.strands)
+    for (std::uint32_t k = 1; k < s.renderPointCount; ++k, ++points)
+      startedInside += field.distance(glm::vec3(expanded[s.firstRenderPoint + k])) < margin ? 1u : 0u;
+  EXPECT_GT(startedInside * 10, points) << "the case must put render points inside the margin";
 }
 
 INSTANTIATE_TEST_SUITE_P(

@@ -1,0 +1,138 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// One strand formed in one pass (§3.5): its control points (imitator offsets, then fuzziness), the
+// centripetal Catmull-Rom expansion into render points and the head collision of those points,
+// with each render point written once. The same arithmetic, in the same order, as the separate
+// kernels imitator_offsets.comp -> fuzziness.comp -> spline_expand.comp -> head_collision.comp
+// (read them for the why of each step); only the round trips through memory are gone. The strand
+// walks its control points with a window of four (p0..p3) in scalars: no local array indexed in a
+// loop (../shared/LAVAPIPE.md). Formed strands only: a layout with explicit (imported) strands
+// keeps the separate kernels (WispFormation).
+//
+// Head collision (push.collide != 0) uses the slope bound of head_collision.comp over each
+// control-point segment: the two control points are sampled, and an interior point the bound
+// clears gets no Newton steps.
+#define HS_KERNEL_BUFFERS HS_STRAND_FORMATION_BUFFERS
+#include "formation_bindings.glsl"
+#include "hash.glsl"
+#include "head_sdf.glsl"
+
+float knotInterval(vec3 a, vec3 b) { return max(sqrt(length(b - a)), 1e-6); }
+
+// What every control point of the strand shares: the wisp's skeleton, the strand's offset from the
+// skeleton root in the root frame, its width taper and its fuzziness stream.
+struct StrandFrame {
+  uint first;        // the wisp's first control point
+  uint count;        // control points
+  vec3 rootPosition;
+  float alongNormal;
+  float alongBinormal;
+  float alongTangent;
+  float rootCloseness;
+  float invLast;
+  float thicknessRoot;
+  float thicknessTip;
+  float thicknessScale;
+  float fuzzinessRadius;
+  bool fuzzy;        // an imitator: perturbed inside its fuzziness spheres
+  uint strandKey;
+};
+
+// Control point j of the strand: imitator_offsets.comp, then fuzziness.comp.
+vec4 strandPoint(StrandFrame s, uint j) {
+  ControlPointGpu cp = controlPoints[s.first + j];
+  FrameGpu frame = frames[s.first + j];
+  float spread = s.rootCloseness > 0.0 ? cp.closeness / s.rootCloseness : 1.0;
+  vec3 carried = s.alongNormal * frame.normal.xyz + s.alongBinormal * frame.binormal.xyz + s.alongTangent * frame.tangent.xyz;
+  vec3 position = j == 0u ? s.rootPosition : cp.position.xyz + spread * carried;
+  float width = mix(s.thicknessRoot, s.thicknessTip, float(j) * s.invLast) * s.thicknessScale;
+  if (s.fuzzy && j > 0u && cp.fuzziness > 0.0) {
+    uint h1 = pcgHash(s.strandKey ^ (j * 0x9E3779B9u));
+    uint h2 = pcgHash(h1);
+    uint h3 = pcgHash(h2);
+    float z = 1.0 - 2.0 * unitFloat(h1);
+    float phi = 6.28318530718 * unitFloat(h2);
+    float ring = sqrt(max(0.0, 1.0 - z * z));
+    vec3 direction = vec3(ring * cos(phi), ring * sin(phi), z);
+    float radius = cp.fuzziness * s.fuzzinessRadius * pow(unitFloat(h3), 1.0 / 3.0);
+    position += radius * direction;
+  }
+  return vec4(position, width);
+}
+
+// Writes render point `index`, pushed out of the head first when the bound says it may be inside.
+void emit(uint index, vec4 point, bool mayBeInside) {
+  if (mayBeInside) point.xyz = pushOutOfHead(point.xyz, push.margin);
+  renderPoints[index] = point;
+}
+
+void main() {
+  uint index = gl_GlobalInvocationID.x;
+  if (index >= push.count) return;
+  StrandGpu strand = strands[index];
+  WispGpu wisp = wisps[strand.wisp];
+
+  StrandFrame s;
+  s.first = wisp.firstControlPoint;
+  s.count = wisp.controlPointCount;
+  s.rootPosition = roots[index].position.xyz;
+  vec3 offset = s.rootPosition - roots[wisp.firstStrand].position.xyz;
+  FrameGpu rootFrame = frames[s.first];
+  s.alongNormal = dot(offset, rootFrame.normal.xyz);
+  s.alongBinormal = dot(offset, rootFrame.binormal.xyz);
+  s.alongTangent = dot(offset, rootFrame.tangent.xyz);
+  s.rootCloseness = controlPoints[s.first].closeness;
+  s.invLast = s.count > 1u ? 1.0 / float(s.count - 1u) : 0.0;
+  s.thicknessRoot = wisp.thicknessRoot;
+  s.thicknessTip = wisp.thicknessTip;
+  s.thicknessScale = strand.thicknessScale;
+  s.fuzzinessRadius = wisp.fuzzinessRadius;
+  s.fuzzy = strand.imitatorIndex != 0u;
+  s.strandKey = pcgHash(wisp.seed ^ pcgHash(strand.imitatorIndex));
+
+  uint samples = wisp.samplesPerSegment;
+  uint out0 = strand.firstRenderPoint;
+  bool collide = push.collide != 0u;
+  float slope = sdfGrid.cellSize.w;
+
+  // The window: q1 = point k, q2 = point k + 1, p0 and p3 their outer neighbours (reflected at
+  // the ends, P[-1] = 2 P[0] - P[1]); d1, d2 the head distances of q1 and q2.
+  vec4 q1 = strandPoint(s, 0u);
+  strandPoints[strand.firstPoint] = q1;
+  vec4 q2 = s.count > 1u ? strandPoint(s, 1u) : q1;
+  vec3 p0 = 2.0 * q1.xyz - q2.xyz;
+  float d1 = collide ? headDistance(q1.xyz) : 0.0;
+  for (uint k = 0u; k + 1u < s.count; ++k) {
+    strandPoints[strand.firstPoint + k + 1u] = q2;
+    vec4 q3 = k + 2u < s.count ? strandPoint(s, k + 2u) : vec4(2.0 * q2.xyz - q1.xyz, 0.0);
+    vec3 p1 = q1.xyz;
+    vec3 p2 = q2.xyz;
+    vec3 p3 = q3.xyz;
+    float d2 = collide ? headDistance(p2) : 0.0;
+    float t1 = knotInterval(p0, p1);
+    float t2 = t1 + knotInterval(p1, p2);
+    float t3 = t2 + knotInterval(p2, p3);
+
+    // The segment's first render point is control point k; the root (k = 0) never moves.
+    emit(out0 + k * samples, q1, collide && k > 0u && d1 < push.margin);
+    for (uint m = 1u; m < samples; ++m) {
+      float f = float(m) / float(samples);
+      float t = t1 + (t2 - t1) * f;
+      // Barry-Goldman pyramid with t0 = 0.
+      vec3 a1 = ((t1 - t) / t1) * p0 + (t / t1) * p1;
+      vec3 a2 = ((t2 - t) / (t2 - t1)) * p1 + ((t - t1) / (t2 - t1)) * p2;
+      vec3 a3 = ((t3 - t) / (t3 - t2)) * p2 + ((t - t2) / (t3 - t2)) * p3;
+      vec3 b1 = ((t2 - t) / t2) * a1 + (t / t2) * a2;
+      vec3 b2 = ((t3 - t) / (t3 - t1)) * a2 + ((t - t1) / (t3 - t1)) * a3;
+      vec3 c = ((t2 - t) / (t2 - t1)) * b1 + ((t - t1) / (t2 - t1)) * b2;
+      float bound = max(d1 - slope * distance(c, p1), d2 - slope * distance(c, p2));
+      emit(out0 + k * samples + m, vec4(c, mix(q1.w, q2.w, f)), collide && bound < push.margin);
+    }
+    p0 = p1;
+    q1 = q2;
+    q2 = q3;
+    d1 = d2;
+  }
+  // The strand ends on its last control point (q1 after the loop).
+  emit(out0 + (s.count - 1u) * samples, q1, collide && s.count > 1u && d1 < push.margin);
+}
