@@ -1,12 +1,23 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_control_flow_attributes : require
 // Mass-spring dynamics of the physical masses (§4.1): Verlet integration under gravity and the
 // GSFS field, then sweeps from the pinned root that pull each segment toward its sketched direction
-// in the wisp's root frame, fixed to the head (root and bend stiffness) and each mass toward its target (shape), restore
-// every rest length exactly (follow the leader) and push masses out of the head with friction.
-// All sub-steps of a frame run in one dispatch. One wisp per invocation.
+// in the wisp's root frame, fixed to the head (root and bend stiffness) and each mass toward its
+// target (shape), restore every rest length exactly (follow the leader) and push masses out of the
+// head with friction. All sub-steps of a frame run in one dispatch. One wisp per invocation.
+//
+// The chain lives in registers for the whole frame: its masses and rest data are loaded once, the
+// rest directions turned into world space once (the root frame is fixed to the head), and the
+// masses stored once at the end. Loops over the chain are unrolled over kChainMasses, a
+// specialization constant the pass sets to the longest chain it runs (DynamicsPass), so every
+// array index is a constant (no local array indexed in a loop: ../shared/LAVAPIPE.md). The first
+// sweep of a sub-step, which also takes the Verlet step, is written apart from the others, so
+// later sweeps do not carry it.
 #define HS_KERNEL_BUFFERS HS_DYNAMICS_BUFFERS
 #include "dynamics_bindings.glsl"
+
+layout(constant_id = 1) const uint kChainMasses = 64u;
 
 layout(push_constant) uniform Push { DynamicsPush push; };
 
@@ -17,52 +28,94 @@ void main() {
   uint wisp = gl_GlobalInvocationID.x;
   if (wisp >= params.wispCount) return;
   uint first = wisps[wisp].firstControlPoint;
-  uint count = wisps[wisp].controlPointCount;
+  uint count = min(wisps[wisp].controlPointCount, kChainMasses);
   float dt2 = params.stepSeconds * params.stepSeconds;
   ChainFrame root = rootFrameOf(wisp); // fixed to the head
+  bool collide = params.useCollision != 0u;
+  bool field = params.useForceField != 0u;
+  float keep = 1.0 - params.damping;
+  float slide = 1.0 - params.friction;
 
-  for (uint step = 0u; step < params.subSteps; ++step) {
-    for (uint sweep = 0u; sweep < push.sweeps; ++sweep) {
-      // The parent of each mass is the one just placed: carried in registers, not read back.
-      vec3 parent = masses[first].position.xyz;
-      for (uint j = 1u; j < count; ++j) {
-        MassRestGpu r = rest[first + j];
-        float restLength = r.target.w;
-        vec3 p;
-        bool movedPrevious = sweep == 0u;
-        vec3 previous;
-        if (sweep == 0u) {
-          // Verlet under gravity and the field, fused into the first sweep: a mass's step needs only
-          // its own state, and the sweep reaches it after its parent, as when run as a loop before.
-          vec3 x = masses[first + j].position.xyz;
-          vec3 v = (x - masses[first + j].previous.xyz) * (1.0 - params.damping);
-          vec3 a = params.gravity.xyz;
-          if (params.useForceField != 0u) a += fieldForce(x);
-          previous = x;
-          p = x + v + a * dt2;
-          vec3 direction = fromFrame(root, r.restDirection.xyz);
-          float k = j == 1u ? params.rootStiffness : params.bendStiffness;
-          p = p + k * (parent + restLength * direction - p);
-          p = p + params.shapeStiffness * (r.target.xyz - p);
-        } else {
-          p = masses[first + j].position.xyz;
-        }
+  // Per mass: position, previous position, rest direction in world space, target, rest length.
+  float px[kChainMasses], py[kChainMasses], pz[kChainMasses];
+  float qx[kChainMasses], qy[kChainMasses], qz[kChainMasses];
+  float dx[kChainMasses], dy[kChainMasses], dz[kChainMasses];
+  float tx[kChainMasses], ty[kChainMasses], tz[kChainMasses], rl[kChainMasses];
+  [[unroll]] for (uint j = 0u; j < kChainMasses; ++j) {
+    vec3 p = vec3(0.0), q = vec3(0.0), d = vec3(0.0), t = vec3(0.0);
+    float l = 0.0;
+    if (j < count) {
+      MassGpu m = masses[first + j];
+      MassRestGpu r = rest[first + j];
+      p = m.position.xyz;
+      q = m.previous.xyz;
+      d = fromFrame(root, r.restDirection.xyz);
+      t = r.target.xyz;
+      l = r.target.w;
+    }
+    px[j] = p.x, py[j] = p.y, pz[j] = p.z;
+    qx[j] = q.x, qy[j] = q.y, qz[j] = q.z;
+    dx[j] = d.x, dy[j] = d.y, dz[j] = d.z;
+    tx[j] = t.x, ty[j] = t.y, tz[j] = t.z, rl[j] = l;
+  }
+
+  uint steps = push.sweeps > 0u ? params.subSteps : 0u; // no sweep: no step, as the reference
+  for (uint step = 0u; step < steps; ++step) {
+    // Sweep 0: Verlet under gravity and the field, fused into the sweep (a mass's step needs only
+    // its own state, and the sweep reaches it after its parent), the stiffness pulls, the length
+    // and the head.
+    [[unroll]] for (uint j = 1u; j < kChainMasses; ++j) {
+      if (j < count) {
+        vec3 parent = vec3(px[j - 1u], py[j - 1u], pz[j - 1u]);
+        vec3 x = vec3(px[j], py[j], pz[j]);
+        vec3 direction = vec3(dx[j], dy[j], dz[j]);
+        vec3 v = (x - vec3(qx[j], qy[j], qz[j])) * keep;
+        vec3 a = params.gravity.xyz;
+        if (field) a += fieldForce(x);
+        vec3 previous = x;
+        vec3 p = x + v + a * dt2;
+        float k = j == 1u ? params.rootStiffness : params.bendStiffness;
+        p = p + k * (parent + rl[j] * direction - p);
+        p = p + params.shapeStiffness * (vec3(tx[j], ty[j], tz[j]) - p);
         vec3 d = p - parent;
         float len = length(d);
-        p = len > 1e-12 ? parent + (restLength / len) * d : parent + restLength * fromFrame(root, r.restDirection.xyz);
-        if (params.useCollision != 0u) {
+        p = len > 1e-12 ? parent + (rl[j] / len) * d : parent + rl[j] * direction;
+        if (collide) {
           vec3 q = pushOutOfHead(p, params.collisionMargin);
           if (q != p) {
-            if (sweep != 0u) previous = masses[first + j].previous.xyz;
-            previous = q - (1.0 - params.friction) * (p - previous);
-            movedPrevious = true;
+            previous = q - slide * (p - previous);
             p = q;
           }
         }
-        if (movedPrevious) masses[first + j].previous = vec4(previous, 0.0);
-        masses[first + j].position = vec4(p, 0.0);
-        parent = p;
+        px[j] = p.x, py[j] = p.y, pz[j] = p.z;
+        qx[j] = previous.x, qy[j] = previous.y, qz[j] = previous.z;
       }
     }
+    // The other sweeps: the length and the head.
+    for (uint sweep = 1u; sweep < push.sweeps; ++sweep) {
+      [[unroll]] for (uint j = 1u; j < kChainMasses; ++j) {
+        if (j < count) {
+          vec3 parent = vec3(px[j - 1u], py[j - 1u], pz[j - 1u]);
+          vec3 p = vec3(px[j], py[j], pz[j]);
+          vec3 d = p - parent;
+          float len = length(d);
+          p = len > 1e-12 ? parent + (rl[j] / len) * d : parent + rl[j] * vec3(dx[j], dy[j], dz[j]);
+          if (collide) {
+            vec3 q = pushOutOfHead(p, params.collisionMargin);
+            if (q != p) {
+              vec3 previous = q - slide * (p - vec3(qx[j], qy[j], qz[j]));
+              qx[j] = previous.x, qy[j] = previous.y, qz[j] = previous.z;
+              p = q;
+            }
+          }
+          px[j] = p.x, py[j] = p.y, pz[j] = p.z;
+        }
+      }
+    }
+  }
+
+  // The root mass is pinned: every other mass is stored once.
+  [[unroll]] for (uint j = 1u; j < kChainMasses; ++j) {
+    if (j < count) masses[first + j] = MassGpu(vec4(px[j], py[j], pz[j], 0.0), vec4(qx[j], qy[j], qz[j], 0.0));
   }
 }

@@ -23,6 +23,11 @@ std::uint32_t sizeFor(const engine::Context& context, std::span<const std::uint3
                                 std::to_string(limit) + " (" + context.deviceName() + ")");
   return size;
 }
+std::vector<std::uint32_t> specialization(std::uint32_t workgroupSize, std::span<const std::uint32_t> constants) {
+  std::vector<std::uint32_t> values{workgroupSize};
+  values.insert(values.end(), constants.begin(), constants.end());
+  return values;
+}
 } // namespace
 
 void ComputePass::setWorkgroupSize(std::uint32_t size) { gWorkgroupSize.store(size); }
@@ -39,9 +44,9 @@ std::vector<engine::BufferBinding> ComputePass::slots(std::span<const engine::Bo
 
 ComputePass::ComputePass(const engine::Context& context, std::span<const std::uint32_t> spirv,
                          std::span<const engine::BoundBuffer> buffers, std::uint32_t pushConstantBytes,
-                         std::uint32_t workgroupSize)
-    : mWorkgroupSize(sizeFor(context, spirv, workgroupSize)),
-      mPipeline(context, spirv, slots(buffers), pushConstantBytes, std::span<const std::uint32_t>(&mWorkgroupSize, 1)),
+                         std::uint32_t workgroupSize, std::span<const std::uint32_t> constants)
+    : mWorkgroupSize(sizeFor(context, spirv, workgroupSize)), mSpecialization(specialization(mWorkgroupSize, constants)),
+      mPipeline(context, spirv, slots(buffers), pushConstantBytes, mSpecialization),
       mSet(context, mPipeline.setLayout(), buffers), mPushBytes(pushConstantBytes),
       mMaxGroups(context.limits().maxComputeWorkGroupCount[0]) {}
 

@@ -15,10 +15,11 @@ namespace hs::compute {
 
 class ComputePass {
 public:
-  // `workgroupSize`: the pass's own size when no variant is set (below).
+  // `workgroupSize`: the pass's own size when no variant is set (below). `constants`: the values
+  // of the shader's specialization constants 1, 2, ... (0 is the workgroup size).
   ComputePass(const engine::Context& context, std::span<const std::uint32_t> spirv,
               std::span<const engine::BoundBuffer> buffers, std::uint32_t pushConstantBytes,
-              std::uint32_t workgroupSize = gpu::kWorkgroupSize);
+              std::uint32_t workgroupSize = gpu::kWorkgroupSize, std::span<const std::uint32_t> constants = {});
 
   // A kernel variant for studies (`hairsketch bench --workgroup-size`): the workgroup size of every
   // pass built after the call whose shader declares it as specialization constant 0
@@ -42,7 +43,8 @@ private:
   void dispatch(VkCommandBuffer cmd, std::uint32_t invocations, const void* push, std::uint32_t bytes) const;
   static std::vector<engine::BufferBinding> slots(std::span<const engine::BoundBuffer> buffers);
 
-  std::uint32_t mWorkgroupSize; // before mPipeline: the pipeline is specialized with it
+  std::uint32_t mWorkgroupSize;              // before mPipeline: the pipeline is specialized with it
+  std::vector<std::uint32_t> mSpecialization; // the workgroup size, then the pass's constants
   engine::ComputePipeline mPipeline;
   engine::DescriptorSet mSet;
   std::uint32_t mPushBytes;

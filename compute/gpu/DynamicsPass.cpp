@@ -1,5 +1,8 @@
 #include "DynamicsPass.h"
 
+#include <stdexcept>
+#include <string>
+
 #include "DynamicsBuffers.h"
 #include "ForceFieldBuffers.h"
 #include "HairBuffers.h"
@@ -22,10 +25,19 @@ std::vector<engine::BoundBuffer> boundBuffers(const HairBuffers& hair, const Dyn
 
 } // namespace
 
+std::uint32_t DynamicsPass::chainVariant(std::uint32_t longestChain) {
+  for (std::uint32_t size : {8u, 16u, 32u, 64u})
+    if (longestChain <= size && size <= gpu::kMaxControlPoints) return size;
+  throw std::invalid_argument("dynamics: a chain of " + std::to_string(longestChain) + " masses is longer than " +
+                              std::to_string(gpu::kMaxControlPoints));
+}
+
 DynamicsPass::DynamicsPass(const engine::Context& context, const HairBuffers& hair, const DynamicsBuffers& d,
-                           const HeadDistanceBuffers& head, const ForceFieldBuffers& field, std::uint32_t sweeps)
-    : mPass(context, dynamics_comp_spv, boundBuffers(hair, d, head, field), sizeof(gpu::DynamicsPush),
-            gpu::kWispWorkgroupSize),
+                           const HeadDistanceBuffers& head, const ForceFieldBuffers& field, std::uint32_t sweeps,
+                           std::uint32_t longestChain)
+    : mChainMasses(chainVariant(longestChain)),
+      mPass(context, dynamics_comp_spv, boundBuffers(hair, d, head, field), sizeof(gpu::DynamicsPush),
+            gpu::kWispWorkgroupSize, std::span<const std::uint32_t>(&mChainMasses, 1)),
       mWispCount(hair.wispCount), mSweeps(sweeps) {}
 
 void DynamicsPass::record(VkCommandBuffer cmd) const { mPass.dispatch(cmd, mWispCount, gpu::DynamicsPush{mSweeps, 0, 0, 0}); }

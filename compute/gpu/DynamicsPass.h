@@ -15,11 +15,21 @@ struct HeadDistanceBuffers;
 
 class DynamicsPass {
 public:
+  // `longestChain`: the most masses (control points) of any wisp it runs, in [1,
+  // gpu::kMaxControlPoints]; the kernel is specialized for the smallest of 8, 16, 32 or 64 that
+  // holds it (std::invalid_argument beyond).
   DynamicsPass(const engine::Context& context, const HairBuffers& hair, const DynamicsBuffers& dynamics,
-               const HeadDistanceBuffers& head, const ForceFieldBuffers& field, std::uint32_t sweeps);
+               const HeadDistanceBuffers& head, const ForceFieldBuffers& field, std::uint32_t sweeps,
+               std::uint32_t longestChain);
   void record(VkCommandBuffer cmd) const;
+  // The chain length the kernel was specialized for.
+  std::uint32_t chainMasses() const { return mChainMasses; }
+
+  // The specialization for chains of up to `longestChain` masses (8, 16, 32 or 64).
+  static std::uint32_t chainVariant(std::uint32_t longestChain);
 
 private:
+  std::uint32_t mChainMasses; // before mPass: it is specialized with it
   ComputePass mPass;
   std::uint32_t mWispCount;
   std::uint32_t mSweeps;

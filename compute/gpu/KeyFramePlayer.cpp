@@ -60,7 +60,8 @@ KeyFramePlayer::Hybrid::Hybrid(const engine::Context& context, const PreparedSce
       buffers(context, withField(model, !prepared.forceSegments.empty())),
       field(context, prepared.forceGrid, prepared.forceSegments, scene.physics.fieldFalloffCells),
       targets(context, formation.buffers(), buffers),
-      dynamics(context, formation.buffers(), buffers, head, field.buffers(), model.sweeps),
+      dynamics(context, formation.buffers(), buffers, head, field.buffers(), model.sweeps,
+               prepared.layout.longestSkeleton()),
       reconstruct(context, formation.buffers(), buffers) {}
 
 KeyFramePlayer::KeyFramePlayer(const engine::Context& context, const PreparedScene& prepared, const Scene& scene,

@@ -29,7 +29,8 @@ Simulation::Simulation(const engine::Context& context, const PreparedScene& prep
       mFrameSeconds(1.0f / scene.physics.frameRate),
       mBuffers(context, mModel),
       mField(context, prepared.forceGrid, prepared.forceSegments, scene.physics.fieldFalloffCells),
-      mDynamics(context, formation.buffers(), mBuffers, head, mField.buffers(), mModel.sweeps),
+      mDynamics(context, formation.buffers(), mBuffers, head, mField.buffers(), mModel.sweeps,
+                prepared.layout.longestSkeleton()),
       mReconstruct(context, formation.buffers(), mBuffers) {}
 
 } // namespace hs::compute

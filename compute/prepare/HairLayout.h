@@ -56,6 +56,12 @@ struct HairLayout {
   std::uint32_t maxRenderPointsPerStrand = 0;
 
   std::uint32_t wispCount() const { return static_cast<std::uint32_t>(wisps.size()); }
+  // The most control points of any wisp (0 for none).
+  std::uint32_t longestSkeleton() const {
+    std::uint32_t n = 0;
+    for (const gpu::WispGpu& w : wisps) n = n > w.controlPointCount ? n : w.controlPointCount;
+    return n;
+  }
   std::uint32_t strandCount() const { return static_cast<std::uint32_t>(strands.size()); }
 };
 

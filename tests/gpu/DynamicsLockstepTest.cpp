@@ -82,22 +82,27 @@ TEST_F(DynamicsLockstep, OneFrameOfDynamicsAndReconstructionMatchTheReference) {
   compute::HeadDistanceBuffers headBuffers(context(), *sField);
   compute::ForceFieldBuffers fieldBuffers(context(), grid, segments);
   engine::uploadBuffer(context(), fieldBuffers.forces, forces.data(), forces.size() * sizeof(glm::vec4));
-  compute::DynamicsBuffers dynamics(context(), model);
-
-  compute::DynamicsPass pass(context(), hairBuffers, dynamics, headBuffers, fieldBuffers, model.sweeps);
-  context().submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd); });
   std::vector<gpu::MassGpu> expected = model.masses;
   const reference::DynamicsEnvironment environment{
       pushOut, [&](glm::vec3 p) { return reference::fieldForce(grid, forces, p); }};
   reference::dynamicsStep(layout, model.rest, model.rootFrames, model.params, model.sweeps, environment, expected);
-  const auto gpuMasses = engine::readBufferAs<gpu::MassGpu>(context(), dynamics.masses);
-  EXPECT_TRUE(closeElements(gpuMasses, expected, "mass", 2e-5f));
+
+  // The kernel specialized for the layout's longest chain, and for the longest the kernel takes:
+  // the masses past a chain's end are never touched.
+  for (const std::uint32_t longest : {layout.longestSkeleton(), gpu::kMaxControlPoints}) {
+    compute::DynamicsBuffers dynamics(context(), model);
+    const compute::DynamicsPass pass(context(), hairBuffers, dynamics, headBuffers, fieldBuffers, model.sweeps, longest);
+    SCOPED_TRACE("chains of up to " + std::to_string(pass.chainMasses()) + " masses");
+    context().submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd); });
+    EXPECT_TRUE(closeElements(engine::readBufferAs<gpu::MassGpu>(context(), dynamics.masses), expected, "mass", 2e-5f));
+  }
   std::size_t moved = 0;
   for (std::size_t i = 0; i < expected.size(); ++i)
     moved += glm::length(glm::vec3(expected[i].position - model.masses[i].position)) > 1e-4f ? 1 : 0;
   EXPECT_GT(moved, expected.size() / 2) << "the case must move the masses";
 
   // Reconstruction from the reference masses.
+  compute::DynamicsBuffers dynamics(context(), model);
   engine::uploadBuffer(context(), dynamics.masses, expected.data(), expected.size() * sizeof(gpu::MassGpu));
   compute::ReconstructPass reconstruct(context(), hairBuffers, dynamics);
   context().submitAndWait([&](VkCommandBuffer cmd) { reconstruct.record(cmd); });
