@@ -1,4 +1,4 @@
-// CPU twin of dynamics.comp and reconstruct.comp; see DynamicsReference.h.
+// CPU twin of dynamics.comp (the step and the control points rebuilt); see DynamicsReference.h.
 #include "DynamicsReference.h"
 
 #include <cmath>

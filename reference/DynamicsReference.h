@@ -1,4 +1,5 @@
-// Plain C++ of the dynamics kernels (dynamics.comp, reconstruct.comp), written independently of
+// Plain C++ of the dynamics kernel (dynamics.comp: the step, then the control points rebuilt),
+// written independently of
 // the GLSL in the same order of operations. Also the load-time solver that pre-stresses the rest
 // shape, since it runs the same step.
 #pragma once
@@ -24,7 +25,7 @@ void dynamicsStep(const HairLayout& layout, std::span<const gpu::MassRestGpu> re
                   std::span<const gpu::FrameGpu> rootFrames, const gpu::DynamicsParamsGpu& params,
                   std::uint32_t sweeps, const DynamicsEnvironment& environment, std::vector<gpu::MassGpu>& masses);
 
-// One dispatch of reconstruct.comp: control point positions from masses and detail vectors.
+// The end of dynamics.comp: control point positions from masses and detail vectors.
 void reconstruct(const HairLayout& layout, std::span<const gpu::MassRestGpu> rest,
                  std::span<const gpu::FrameGpu> rootFrames, std::span<const gpu::MassGpu> masses,
                  std::vector<gpu::ControlPointGpu>& controlPoints);

@@ -5,7 +5,10 @@
 // GSFS field, then sweeps from the pinned root that pull each segment toward its sketched direction
 // in the wisp's root frame, fixed to the head (root and bend stiffness) and each mass toward its
 // target (shape), restore every rest length exactly (follow the leader) and push masses out of the
-// head with friction. All sub-steps of a frame run in one dispatch. One wisp per invocation.
+// head with friction. All sub-steps of a frame run in one dispatch; then the skeleton's control
+// points are rebuilt from the masses (§4.1.1): mass + frame * detail vector, with the frames carried
+// along the current mass chain, so waves and curls ride on the swinging chain. One wisp per
+// invocation.
 //
 // The chain lives in registers for the whole frame: its masses and rest data are loaded once, the
 // rest directions turned into world space once (the root frame is fixed to the head), and the
@@ -114,8 +117,17 @@ void main() {
     }
   }
 
-  // The root mass is pinned: every other mass is stored once.
-  [[unroll]] for (uint j = 1u; j < kChainMasses; ++j) {
-    if (j < count) masses[first + j] = MassGpu(vec4(px[j], py[j], pz[j], 0.0), vec4(qx[j], qy[j], qz[j], 0.0));
+  // The root mass is pinned: every other mass is stored once. Each control point is its mass plus
+  // its detail vector in the frame carried to it.
+  ChainFrame frame = root;
+  [[unroll]] for (uint j = 0u; j < kChainMasses; ++j) {
+    if (j < count) {
+      vec3 p = vec3(px[j], py[j], pz[j]);
+      if (j > 0u) {
+        masses[first + j] = MassGpu(vec4(p, 0.0), vec4(qx[j], qy[j], qz[j], 0.0));
+        frame = advance(frame, vec3(px[j - 1u], py[j - 1u], pz[j - 1u]), p);
+      }
+      controlPoints[first + j].position = vec4(p + fromFrame(frame, rest[first + j].detail.xyz), 1.0);
+    }
   }
 }

@@ -138,8 +138,6 @@ std::vector<engine::PassTime> BenchCpuFrame::run(std::uint32_t frame) {
     environment.field = [&](glm::vec3 q) { return compute::reference::fieldForce(mGrid, mForces, q); };
     compute::reference::dynamicsStep(p.layout, p.model.rest, p.model.rootFrames, p.model.params, p.model.sweeps,
                                      environment, p.model.masses);
-  });
-  if (mPhysics) timed("reconstruct", [](Part& p) {
     compute::reference::reconstruct(p.layout, p.model.rest, p.model.rootFrames, p.model.masses, p.layout.controlPoints);
   });
   // Roots move in (u,v) between keys: placed again every key-frame frame.

@@ -1,6 +1,6 @@
 // The CPU baseline of `hairsketch bench`: the same physics frame as the GPU passes (force field,
-// dynamics, reconstruction, skeleton frames, imitator offsets, fuzziness, spline expansion, head
-// collision), computed by the plain C++ references of reference/, with the wisps split
+// dynamics with its reconstruction of the control points, skeleton frames, imitator offsets,
+// fuzziness, spline expansion, head collision), computed by the plain C++ references of reference/, with the wisps split
 // over std::threads. Each pass is timed on the wall clock from the first thread's start to the
 // last thread's end, so every GPU figure can be set beside the CPU's.
 #pragma once

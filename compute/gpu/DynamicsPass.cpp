@@ -19,7 +19,7 @@ std::vector<engine::BoundBuffer> boundBuffers(const HairBuffers& hair, const Dyn
                                               const HeadDistanceBuffers& head, const ForceFieldBuffers& field) {
   const engine::Buffer *wisps = &hair.wisps, *masses = &d.masses, *rest = &d.rest, *rootFrames = &d.rootFrames,
                        *params = &d.params, *sdfGrid = &head.grid, *sdfValues = &head.values,
-                       *fieldGrid = &field.grid, *fieldForces = &field.forces;
+                       *fieldGrid = &field.grid, *fieldForces = &field.forces, *controlPoints = &hair.controlPoints;
   return {HS_DYNAMICS_BUFFERS};
 }
 

@@ -1,5 +1,6 @@
 // Mass-spring dynamics of every skeleton's physical masses, all sub-steps of a frame in one
-// dispatch (dynamics.comp): gravity, the GSFS field, rest directions, lengths, head collision.
+// dispatch (dynamics.comp): gravity, the GSFS field, rest directions, lengths, head collision; then
+// the skeleton control points rebuilt from the masses and their detail vectors.
 #pragma once
 
 #include <vulkan/vulkan.h>

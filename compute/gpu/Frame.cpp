@@ -93,11 +93,8 @@ void Frame::record(VkCommandBuffer cmd, engine::GpuTimer* timer, std::uint64_t f
         hybrid->field.record(cmd, seconds);
         mark(Pass::ForceField);
         engine::computeToCompute(cmd);
-        hybrid->dynamics.record(cmd);
+        hybrid->dynamics.record(cmd); // masses, then the skeletons' control points
         mark(Pass::Dynamics);
-        engine::computeToCompute(cmd);
-        hybrid->reconstruct.record(cmd);
-        mark(Pass::Reconstruct);
         engine::computeToCompute(cmd);
       }
       formation.record(cmd, timer); // roots move in (u,v) between keys: every formation pass
@@ -109,11 +106,8 @@ void Frame::record(VkCommandBuffer cmd, engine::GpuTimer* timer, std::uint64_t f
       simulation->field().record(cmd, seconds); // the GSFS field at this time
       mark(Pass::ForceField);
       engine::computeToCompute(cmd);
-      simulation->dynamics().record(cmd); // masses: every sub-step of the frame
+      simulation->dynamics().record(cmd); // masses, every sub-step; then control points from masses + details
       mark(Pass::Dynamics);
-      engine::computeToCompute(cmd);
-      simulation->reconstruct().record(cmd); // skeleton control points from masses + details
-      mark(Pass::Reconstruct);
       engine::computeToCompute(cmd);
       formation.recordFollowers(cmd, timer); // imitators, fuzziness, render points, collision
     } else {
@@ -128,11 +122,11 @@ std::vector<Pass> Frame::passes(std::uint64_t frame) const {
     if (b.player) {
       out.push_back(Pass::KeyFrames);
       if (b.player->hybrid())
-        out.insert(out.end(), {Pass::KeyTargets, Pass::ForceField, Pass::Dynamics, Pass::Reconstruct});
+        out.insert(out.end(), {Pass::KeyTargets, Pass::ForceField, Pass::Dynamics});
       out.push_back(Pass::SpiralRoots);
     } else if (b.simulation) {
       if (frame == 0) out.push_back(Pass::SpiralRoots);
-      out.insert(out.end(), {Pass::ForceField, Pass::Dynamics, Pass::Reconstruct});
+      out.insert(out.end(), {Pass::ForceField, Pass::Dynamics});
     } else {
       out.push_back(Pass::SpiralRoots);
     }

@@ -1,7 +1,7 @@
 // Full-strand mode (beyond the paper, for high-strand-count studies): every strand is simulated,
 // not only the skeletons. The hairstyle is formed once on the GPU at rest; every formed strand
 // then becomes a wisp of its own (one strand, its formed control points, its own width), so the
-// same dynamics, reconstruction and formation passes animate all of them.
+// same dynamics (with its reconstruction of control points) and formation passes animate all of them.
 #pragma once
 
 #include "PreparedScene.h"

@@ -9,7 +9,6 @@
 #include "ForceFieldPass.h"
 #include "KeyFrameTargetsPass.h"
 #include "PreparedScene.h"
-#include "ReconstructPass.h"
 #include "WispFormation.h"
 
 namespace hs::compute {
@@ -61,8 +60,7 @@ KeyFramePlayer::Hybrid::Hybrid(const engine::Context& context, const PreparedSce
       field(context, prepared.forceGrid, prepared.forceSegments, scene.physics.fieldFalloffCells),
       targets(context, formation.buffers(), buffers),
       dynamics(context, formation.buffers(), buffers, head, field.buffers(), model.sweeps,
-               prepared.layout.longestSkeleton()),
-      reconstruct(context, formation.buffers(), buffers) {}
+               prepared.layout.longestSkeleton()) {}
 
 KeyFramePlayer::KeyFramePlayer(const engine::Context& context, const PreparedScene& prepared, const Scene& scene,
                                const WispFormation& formation, const HeadDistanceBuffers& head,

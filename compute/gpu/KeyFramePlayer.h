@@ -19,7 +19,6 @@
 #include "KeyFrameTargetsPass.h"
 #include "KeyFrameTimeline.h"
 #include "PhysicsModel.h"
-#include "ReconstructPass.h"
 
 namespace hs::compute {
 
@@ -49,7 +48,7 @@ public:
 
   // The hybrid's passes over the same buffers, in the order Frame::record() records them after the
   // interpolation: the path becomes the masses' rest state (targets) and the GSFS field is
-  // splatted, then dynamics and reconstruct as in a physics frame.
+  // splatted, then dynamics (with the control points rebuilt) as in a physics frame.
   struct Hybrid {
     Hybrid(const engine::Context& context, const PreparedScene& prepared, const Scene& scene,
            const WispFormation& formation, const HeadDistanceBuffers& head);
@@ -58,7 +57,6 @@ public:
     ForceFieldPass field;
     KeyFrameTargetsPass targets;
     DynamicsPass dynamics;
-    ReconstructPass reconstruct;
   };
 
   // Skeletons and roots on the key-frame path (record with timeline().at(frame)).

@@ -46,10 +46,9 @@ std::uint64_t passBytes(Pass pass, const HairLayout& l, const PreparedScene& pre
     const std::uint64_t groups = forceGroups(prepared.forceSegments).size();
     return cells * 16 * (groups + 1) + groups * sizeof(gpu::ForceGroupGpu);
   }
-  case Pass::Dynamics:
-    return CP * (2 * sizeof(gpu::MassGpu) + sizeof(gpu::MassRestGpu)) + W * (sizeof(gpu::FrameGpu) + sizeof(gpu::WispGpu));
-  case Pass::Reconstruct:
-    return CP * (sizeof(gpu::MassGpu) + sizeof(gpu::MassRestGpu) + 16) + W * (sizeof(gpu::FrameGpu) + sizeof(gpu::WispGpu));
+  case Pass::Dynamics: // masses and rest data read and written once, control points written
+    return CP * (2 * sizeof(gpu::MassGpu) + sizeof(gpu::MassRestGpu) + 16) +
+           W * (sizeof(gpu::FrameGpu) + sizeof(gpu::WispGpu));
   case Pass::SpiralRoots: return S * (sizeof(gpu::StrandGpu) + sizeof(gpu::StrandRootGpu));
   case Pass::SkeletonFrames:
     return CP * (sizeof(gpu::ControlPointGpu) + sizeof(gpu::FrameGpu)) + W * (sizeof(gpu::WispGpu) + sizeof(gpu::StrandRootGpu));

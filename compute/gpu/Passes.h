@@ -17,8 +17,7 @@ enum class Pass : std::uint8_t {
   KeyFrames,       // skeletons and roots between the frame's two keys
   KeyTargets,      // the hybrid: the key-frame path becomes the masses' rest state
   ForceField,      // the GSFS field at the frame's time: each stroke group's splatted field by its time factor
-  Dynamics,        // every sub-step of the skeletons' masses
-  Reconstruct,     // skeleton control points from masses and detail vectors
+  Dynamics,        // every sub-step of the skeletons' masses, then their control points from masses and details
   SpiralRoots,     // strand roots on the scalp patch
   SkeletonFrames,  // frames carried along the skeletons
   ImitatorOffsets, // imitator control points from the skeleton and their offsets
@@ -40,7 +39,6 @@ inline constexpr std::array kPasses{
     PassInfo{Pass::KeyTargets, "key targets", "keyframe_targets.comp"},
     PassInfo{Pass::ForceField, "force field", "force_field.comp"},
     PassInfo{Pass::Dynamics, "dynamics", "dynamics.comp"},
-    PassInfo{Pass::Reconstruct, "reconstruct", "reconstruct.comp"},
     PassInfo{Pass::SpiralRoots, "spiral roots", "spiral_roots.comp"},
     PassInfo{Pass::SkeletonFrames, "skeleton frames", "skeleton_frames.comp"},
     PassInfo{Pass::ImitatorOffsets, "imitator offsets", "imitator_offsets.comp"},

@@ -30,7 +30,6 @@ Simulation::Simulation(const engine::Context& context, const PreparedScene& prep
       mBuffers(context, mModel),
       mField(context, prepared.forceGrid, prepared.forceSegments, scene.physics.fieldFalloffCells),
       mDynamics(context, formation.buffers(), mBuffers, head, mField.buffers(), mModel.sweeps,
-                prepared.layout.longestSkeleton()),
-      mReconstruct(context, formation.buffers(), mBuffers) {}
+                prepared.layout.longestSkeleton()) {}
 
 } // namespace hs::compute

@@ -13,7 +13,6 @@
 #include "DynamicsPass.h"
 #include "ForceFieldPass.h"
 #include "PhysicsModel.h"
-#include "ReconstructPass.h"
 
 namespace hs::compute {
 
@@ -32,7 +31,6 @@ public:
   // frame's time, every sub-step of the masses, the skeletons from masses and detail vectors.
   const ForceFieldPass& field() const { return mField; }
   const DynamicsPass& dynamics() const { return mDynamics; }
-  const ReconstructPass& reconstruct() const { return mReconstruct; }
 
   const PhysicsModel& model() const { return mModel; }
   // The simulation state on the device (masses, rest data), for tests and tools to read back.
@@ -46,7 +44,6 @@ private:
   DynamicsBuffers mBuffers;
   ForceFieldPass mField;
   DynamicsPass mDynamics;
-  ReconstructPass mReconstruct;
 };
 
 } // namespace hs::compute

@@ -6,7 +6,7 @@
 #include "hair_shared.h"
 
 layout(local_size_x = kWorkgroupSize, local_size_x_id = 0) in; // size: ComputePass::setWorkgroupSize
-#include "kernel_buffers.glsl" // the kernel's HS_KERNEL_BUFFERS: HS_DYNAMICS_BUFFERS or HS_RECONSTRUCT_BUFFERS
+#include "kernel_buffers.glsl" // the kernel's HS_KERNEL_BUFFERS: HS_DYNAMICS_BUFFERS
 
 
 struct ChainFrame {

@@ -91,14 +91,7 @@
   HS_UNIFORM(kBindingDynamicsSdfGrid, GridGpu, sdfGrid)                                            \
   HS_BUFFER(kBindingDynamicsSdfValues, HS_READ, float, sdfValues)                                  \
   HS_UNIFORM(kBindingDynamicsFieldGrid, GridGpu, fieldGrid)                                        \
-  HS_BUFFER(kBindingDynamicsFieldForces, HS_READ, vec4, fieldForces)
-
-#define HS_RECONSTRUCT_BUFFERS                                                                     \
-  HS_BUFFER(kBindingDynamicsWisps, HS_READ, WispGpu, wisps)                                        \
-  HS_BUFFER(kBindingDynamicsMasses, HS_READ_WRITE, MassGpu, masses)                                \
-  HS_BUFFER(kBindingDynamicsRest, HS_READ, MassRestGpu, rest)                                      \
-  HS_BUFFER(kBindingDynamicsRootFrames, HS_READ, FrameGpu, rootFrames)                             \
-  HS_UNIFORM(kBindingDynamicsParams, DynamicsParamsGpu, params)                                    \
+  HS_BUFFER(kBindingDynamicsFieldForces, HS_READ, vec4, fieldForces)                               \
   HS_BUFFER(kBindingDynamicsControlPoints, HS_READ_WRITE, ControlPointGpu, controlPoints)
 
 // ---- Key frames

@@ -49,7 +49,7 @@ for row in run["rows"]:
     for p in expected:
         if p not in table: errors.append(f"{name}: pass '{p}' is not in the pass table")
     if name.endswith("-keyframes") and expected[:2] != ["key frames", "spiral roots"]: errors.append(f"{name}: {expected}")
-    if name.endswith("-hybrid") and expected[:5] != ["key frames", "key targets", "force field", "dynamics", "reconstruct"]:
+    if name.endswith("-hybrid") and expected[:4] != ["key frames", "key targets", "force field", "dynamics"]:
         errors.append(f"{name}: {expected}")
     if row["group"] == "render" and expected[-1:] != ["render"]: errors.append(f"{name}: no render pass")
     for p in row["passes"]:

@@ -1,6 +1,6 @@
-// Lockstep tests of the dynamics kernels: one dispatch of dynamics.comp (all sub-steps of a frame,
-// with gravity, a force field, rest directions, lengths and head collision) and one of
-// reconstruct.comp, each from the same state as the CPU reference, compared element by element.
+// Lockstep tests of the dynamics kernel: one dispatch of dynamics.comp (all sub-steps of a frame,
+// with gravity, a force field, rest directions, lengths and head collision, then the control points
+// rebuilt from the masses), from the same state as the CPU reference, compared element by element.
 #include <gtest/gtest.h>
 
 #include "Buffer.h"
@@ -15,7 +15,6 @@
 #include "HeadDistanceBuffers.h"
 #include "HeadDistanceField.h"
 #include "PhysicsModel.h"
-#include "ReconstructPass.h"
 #include "DynamicsReference.h"
 #include "ForceFieldReference.h"
 
@@ -86,6 +85,8 @@ TEST_F(DynamicsLockstep, OneFrameOfDynamicsAndReconstructionMatchTheReference) {
   const reference::DynamicsEnvironment environment{
       pushOut, [&](glm::vec3 p) { return reference::fieldForce(grid, forces, p); }};
   reference::dynamicsStep(layout, model.rest, model.rootFrames, model.params, model.sweeps, environment, expected);
+  std::vector<gpu::ControlPointGpu> points = layout.controlPoints;
+  reference::reconstruct(layout, model.rest, model.rootFrames, expected, points);
 
   // The kernel specialized for the layout's longest chain, and for the longest the kernel takes:
   // the masses past a chain's end are never touched.
@@ -95,21 +96,13 @@ TEST_F(DynamicsLockstep, OneFrameOfDynamicsAndReconstructionMatchTheReference) {
     SCOPED_TRACE("chains of up to " + std::to_string(pass.chainMasses()) + " masses");
     context().submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd); });
     EXPECT_TRUE(closeElements(engine::readBufferAs<gpu::MassGpu>(context(), dynamics.masses), expected, "mass", 2e-5f));
+    EXPECT_TRUE(closeElements(engine::readBufferAs<gpu::ControlPointGpu>(context(), hairBuffers.controlPoints), points,
+                              "control point", 2e-5f));
   }
   std::size_t moved = 0;
   for (std::size_t i = 0; i < expected.size(); ++i)
     moved += glm::length(glm::vec3(expected[i].position - model.masses[i].position)) > 1e-4f ? 1 : 0;
   EXPECT_GT(moved, expected.size() / 2) << "the case must move the masses";
-
-  // Reconstruction from the reference masses.
-  compute::DynamicsBuffers dynamics(context(), model);
-  engine::uploadBuffer(context(), dynamics.masses, expected.data(), expected.size() * sizeof(gpu::MassGpu));
-  compute::ReconstructPass reconstruct(context(), hairBuffers, dynamics);
-  context().submitAndWait([&](VkCommandBuffer cmd) { reconstruct.record(cmd); });
-  std::vector<gpu::ControlPointGpu> points = layout.controlPoints;
-  reference::reconstruct(layout, model.rest, model.rootFrames, expected, points);
-  EXPECT_TRUE(closeElements(engine::readBufferAs<gpu::ControlPointGpu>(context(), hairBuffers.controlPoints), points,
-                            "control point", 2e-5f));
 }
 
 TEST_F(DynamicsLockstep, ReconstructionAtRestGivesBackTheSketch) {
@@ -118,8 +111,11 @@ TEST_F(DynamicsLockstep, ReconstructionAtRestGivesBackTheSketch) {
       compute::buildPhysicsModel(hair.layout, hair.wisps, *sPatch, *sHead, compute::PhysicsDesc{}, {});
   compute::HairBuffers hairBuffers(context(), hair.layout, *sPatch);
   compute::DynamicsBuffers dynamics(context(), model);
-  compute::ReconstructPass reconstruct(context(), hairBuffers, dynamics);
-  context().submitAndWait([&](VkCommandBuffer cmd) { reconstruct.record(cmd); });
+  // No sweep: no step, only the control points rebuilt from the masses at rest.
+  const compute::HeadDistanceBuffers head(context(), *sField);
+  const compute::ForceFieldBuffers forces(context(), compute::forceGrid(*sHead, 4), {});
+  const compute::DynamicsPass pass(context(), hairBuffers, dynamics, head, forces, 0, hair.layout.longestSkeleton());
+  context().submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd); });
   const auto points = engine::readBufferAs<gpu::ControlPointGpu>(context(), hairBuffers.controlPoints);
   for (std::size_t i = 0; i < points.size(); ++i)
     EXPECT_LT(glm::length(glm::vec3(points[i].position - hair.layout.controlPoints[i].position)), 2e-6f) << i;
