@@ -14,6 +14,8 @@ class Context;
 
 struct BufferBinding {
   std::uint32_t binding = 0;
+  // Storage, uniform, or a uniform texel buffer: a buffer of 32-bit floats read with texelFetch
+  // (DescriptorSet makes its R32_SFLOAT view).
   VkDescriptorType type = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 };
 

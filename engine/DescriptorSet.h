@@ -1,9 +1,11 @@
 // One descriptor set of buffers, from a pool of its own: a pass builds it once in its constructor
-// from the buffers it reads and writes.
+// from the buffers it reads and writes. A uniform texel buffer gets an R32_SFLOAT view over the
+// whole buffer, owned by the set.
 #pragma once
 
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include <vulkan/vulkan.h>
 
@@ -34,6 +36,7 @@ private:
   const Context* mContext = nullptr;
   VkDescriptorPool mPool = VK_NULL_HANDLE;
   VkDescriptorSet mSet = VK_NULL_HANDLE;
+  std::vector<VkBufferView> mViews;
 };
 
 } // namespace hs::engine

@@ -75,7 +75,9 @@ struct StrandFormationPass::StandIn {
   explicit StandIn(const engine::Context& context)
       : grid(engine::createDeviceBuffer(context, &kGrid, sizeof(kGrid), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                         "stand-in head grid")),
-        values(engine::createStorageBuffer(context, std::vector<float>(8, 1.0f), "stand-in head distances")) {}
+        values(engine::createDeviceBuffer(context, std::span<const float>(kValues), VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
+                                          "stand-in head distances")) {}
+  static constexpr float kValues[8] = {1, 1, 1, 1, 1, 1, 1, 1};
   static constexpr gpu::GridGpu kGrid{glm::vec4(0.0f), glm::vec4(1.0f, 1.0f, 1.0f, 1.0f), 1u, 1u, 1u, 0u};
   engine::Buffer grid;
   engine::Buffer values;

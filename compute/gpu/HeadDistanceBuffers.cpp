@@ -15,7 +15,7 @@ HeadDistanceBuffers::HeadDistanceBuffers(const engine::Context& context, const H
         const std::uint64_t bytes = field.values().size() * sizeof(float);
         engine::checkStorageRange(context, bytes, "head distance values");
         return engine::createDeviceBuffer(context, std::span<const float>(field.values()),
-                                          VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "head distance values");
+                                          VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, "head distance values");
       }()) {}
 
 } // namespace hs::compute

@@ -15,3 +15,4 @@
 
 #define HS_UNIFORM(slot, Type, name) engine::BoundBuffer{{gpu::slot, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER}, name},
 #define HS_BUFFER(slot, access, Type, name) engine::BoundBuffer{{gpu::slot, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}, name},
+#define HS_FLOATS(slot, name) engine::BoundBuffer{{gpu::slot, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER}, name},

@@ -4,10 +4,11 @@
 //
 // The INCLUDING shader declares, before including this file, with binding indices of its own set:
 //   layout(std140, set = 0, binding = ...) uniform SdfGridBlock { GridGpu sdfGrid; };
-//   layout(std430, set = 0, binding = ...) readonly buffer SdfValueBuffer { float sdfValues[]; };
+//   layout(set = 0, binding = ...) uniform samplerBuffer sdfValues; (a texel buffer of floats)
 // (head_collision.comp uses kBindingCollisionSdfGrid / kBindingCollisionSdfValues.) Corner
-// (x, y, z) is sdfValues[(z * (cellsY + 1) + y) * (cellsX + 1) + x]. No local arrays here: corners
-// are read straight from the buffer (see ../shared/LAVAPIPE.md).
+// (x, y, z) is texel (z * (cellsY + 1) + y) * (cellsX + 1) + x. No local arrays here: corners
+// are fetched straight from the buffer (see ../shared/LAVAPIPE.md); a texel fetch at a
+// per-invocation index is one vector gather on lavapipe, a storage-buffer read a loop over lanes.
 #ifndef HAIRSKETCH_HEAD_SDF_GLSL
 #define HAIRSKETCH_HEAD_SDF_GLSL
 
@@ -17,7 +18,7 @@ const int kHeadPushIterations = 16;   // HeadDistanceField::kPushIterations (why
 const float kHeadMinSlope = 0.25;     // HeadDistanceField::kMinSlope
 
 float headSdfCorner(uint x, uint y, uint z) {
-  return sdfValues[(z * (sdfGrid.cellsY + 1u) + y) * (sdfGrid.cellsX + 1u) + x];
+  return texelFetch(sdfValues, int((z * (sdfGrid.cellsY + 1u) + y) * (sdfGrid.cellsX + 1u) + x)).r;
 }
 
 // Trilinear sample and its gradient, both from the same 8 corners; outside the grid, the sample at

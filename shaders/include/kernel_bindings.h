@@ -5,6 +5,10 @@
 //   HS_UNIFORM(slot, Type, name)         a uniform block holding `Type name` at binding `slot`
 //   HS_BUFFER(slot, access, Type, name)  a storage buffer `Type name[]` at binding `slot`; access is
 //                                        HS_READ, HS_WRITE or HS_READ_WRITE
+//   HS_FLOATS(slot, name)                a buffer of floats read with texelFetch (a uniform texel
+//                                        buffer, `samplerBuffer name`): lavapipe fetches texels
+//                                        for 8 invocations with one vector gather, where a storage
+//                                        buffer read at a per-invocation index is a loop over them
 // `name` is the name the GLSL uses, and the name the host gives the buffer it binds there.
 #ifndef HAIRSKETCH_KERNEL_BINDINGS_H
 #define HAIRSKETCH_KERNEL_BINDINGS_H
@@ -60,14 +64,14 @@
   HS_BUFFER(kBindingStrandPoints, HS_WRITE, vec4, strandPoints)                                    \
   HS_BUFFER(kBindingRenderPoints, HS_WRITE, vec4, renderPoints)                                    \
   HS_UNIFORM(kBindingFormationSdfGrid, GridGpu, sdfGrid)                                           \
-  HS_BUFFER(kBindingFormationSdfValues, HS_READ, float, sdfValues)
+  HS_FLOATS(kBindingFormationSdfValues, sdfValues)        
 
 // ---- Head collision of the render points
 #define HS_HEAD_COLLISION_BUFFERS                                                                  \
   HS_BUFFER(kBindingCollisionStrands, HS_READ, StrandGpu, strands)                                 \
   HS_BUFFER(kBindingCollisionPoints, HS_READ_WRITE, vec4, points)                                  \
   HS_UNIFORM(kBindingCollisionSdfGrid, GridGpu, sdfGrid)                                           \
-  HS_BUFFER(kBindingCollisionSdfValues, HS_READ, float, sdfValues)
+  HS_FLOATS(kBindingCollisionSdfValues, sdfValues)        
 
 // ---- Physics
 #define HS_FORCE_SPLAT_BUFFERS                                                                     \
@@ -89,7 +93,7 @@
   HS_BUFFER(kBindingDynamicsRootFrames, HS_READ, FrameGpu, rootFrames)                             \
   HS_UNIFORM(kBindingDynamicsParams, DynamicsParamsGpu, params)                                    \
   HS_UNIFORM(kBindingDynamicsSdfGrid, GridGpu, sdfGrid)                                            \
-  HS_BUFFER(kBindingDynamicsSdfValues, HS_READ, float, sdfValues)                                  \
+  HS_FLOATS(kBindingDynamicsSdfValues, sdfValues)                                          \
   HS_UNIFORM(kBindingDynamicsFieldGrid, GridGpu, fieldGrid)                                        \
   HS_BUFFER(kBindingDynamicsFieldForces, HS_READ, vec4, fieldForces)                               \
   HS_BUFFER(kBindingDynamicsControlPoints, HS_READ_WRITE, ControlPointGpu, controlPoints)
