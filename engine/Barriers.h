@@ -19,10 +19,13 @@ inline void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, V
   vkCmdPipelineBarrier2(cmd, &dep);
 }
 
+// Storage writes of one dispatch made visible to the next one's storage reads and writes and its
+// texel-buffer fetches (VK_ACCESS_2_SHADER_SAMPLED_READ_BIT covers uniform texel buffers).
 inline void computeToCompute(VkCommandBuffer cmd) {
   memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                 VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+                VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT |
+                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
 }
 
 inline void computeToVertex(VkCommandBuffer cmd) {

@@ -60,6 +60,10 @@ Buffer createDeviceBuffer(const Context& context, std::span<const T> data, VkBuf
   return createDeviceBuffer(context, data.data(), data.size_bytes(), usage, std::move(name));
 }
 
+// What a storage buffer may be bound as: storage, and a uniform texel buffer (texelFetch).
+inline constexpr VkBufferUsageFlags kStorageUsage =
+    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT;
+
 // A storage buffer holding `data`, refused (naming it and the limit) if it cannot be bound whole.
 // An empty `data` gets one zeroed element, so a pass over nothing still has a buffer to bind.
 template <typename T>
@@ -85,9 +89,9 @@ Buffer createStorageBuffer(const Context& context, const std::vector<T>& data, s
   checkStorageRange(context, data.size() * sizeof(T), name);
   if (data.empty()) {
     const T none{};
-    return createDeviceBuffer(context, std::span<const T>(&none, 1), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, std::move(name));
+    return createDeviceBuffer(context, std::span<const T>(&none, 1), kStorageUsage, std::move(name));
   }
-  return createDeviceBuffer(context, std::span<const T>(data), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, std::move(name));
+  return createDeviceBuffer(context, std::span<const T>(data), kStorageUsage, std::move(name));
 }
 
 } // namespace hs::engine

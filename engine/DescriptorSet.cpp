@@ -11,6 +11,16 @@
 
 namespace hs::engine {
 
+namespace {
+std::uint64_t texelBytes(VkFormat format) {
+  switch (format) {
+  case VK_FORMAT_R32_SFLOAT: return 4;
+  case VK_FORMAT_R32G32B32A32_SFLOAT: return 16;
+  default: throw std::invalid_argument("texel buffer binding with an unsupported format " + std::to_string(format));
+  }
+}
+} // namespace
+
 DescriptorSet::DescriptorSet(const Context& context, VkDescriptorSetLayout layout,
                              std::span<const BoundBuffer> buffers)
     : mContext(&context) {
@@ -23,10 +33,10 @@ DescriptorSet::DescriptorSet(const Context& context, VkDescriptorSetLayout layou
     case VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER: ++uniform; break;
     case VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER: {
       ++texels;
-      const std::uint64_t elements = b.buffer->size() / sizeof(float);
+      const std::uint64_t elements = b.buffer->size() / texelBytes(b.slot.texelFormat);
       if (elements > context.limits().maxTexelBufferElements)
         throw std::length_error("buffer \"" + b.buffer->name() + "\" holds " + std::to_string(elements) +
-                                " floats; this device reads at most " +
+                                " texels; this device reads at most " +
                                 std::to_string(context.limits().maxTexelBufferElements) + " through one texel buffer");
       break;
     }
@@ -64,7 +74,7 @@ DescriptorSet::DescriptorSet(const Context& context, VkDescriptorSetLayout layou
     if (buffers[i].slot.type == VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER) {
       VkBufferViewCreateInfo view{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
       view.buffer = buffers[i].buffer->handle();
-      view.format = VK_FORMAT_R32_SFLOAT;
+      view.format = buffers[i].slot.texelFormat;
       view.offset = 0;
       view.range = VK_WHOLE_SIZE;
       mViews.push_back(VK_NULL_HANDLE);

@@ -1,6 +1,6 @@
 // One descriptor set of buffers, from a pool of its own: a pass builds it once in its constructor
-// from the buffers it reads and writes. A uniform texel buffer gets an R32_SFLOAT view over the
-// whole buffer, owned by the set.
+// from the buffers it reads and writes. A uniform texel buffer gets a view of its binding's texel
+// format over the whole buffer, owned by the set.
 #pragma once
 
 #include <cstdint>

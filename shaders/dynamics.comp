@@ -10,7 +10,8 @@
 // along the current mass chain, so waves and curls ride on the swinging chain. One wisp per
 // invocation.
 //
-// The chain lives in registers for the whole frame: its masses and rest data are loaded once, the
+// The chain lives in registers for the whole frame: its masses and rest data are fetched once (as
+// vec4 texels: one vector gather for 8 invocations on lavapipe), the
 // rest directions turned into world space once (the root frame is fixed to the head), and the
 // masses stored once at the end. Loops over the chain are unrolled over kChainMasses, a
 // specialization constant the pass sets to the longest chain it runs (DynamicsPass), so every
@@ -48,13 +49,13 @@ void main() {
     vec3 p = vec3(0.0), q = vec3(0.0), d = vec3(0.0), t = vec3(0.0);
     float l = 0.0;
     if (j < count) {
-      MassGpu m = masses[first + j];
-      MassRestGpu r = rest[first + j];
-      p = m.position.xyz;
-      q = m.previous.xyz;
-      d = fromFrame(root, r.restDirection.xyz);
-      t = r.target.xyz;
-      l = r.target.w;
+      int mass = int(2u * (first + j)), record = int(3u * (first + j)); // MassGpu, MassRestGpu in vec4s
+      vec4 target = texelFetch(rest, record);
+      p = texelFetch(massTexels, mass).xyz;
+      q = texelFetch(massTexels, mass + 1).xyz;
+      d = fromFrame(root, texelFetch(rest, record + 1).xyz);
+      t = target.xyz;
+      l = target.w;
     }
     px[j] = p.x, py[j] = p.y, pz[j] = p.z;
     qx[j] = q.x, qy[j] = q.y, qz[j] = q.z;
@@ -127,7 +128,8 @@ void main() {
         masses[first + j] = MassGpu(vec4(p, 0.0), vec4(qx[j], qy[j], qz[j], 0.0));
         frame = advance(frame, vec3(px[j - 1u], py[j - 1u], pz[j - 1u]), p);
       }
-      controlPoints[first + j].position = vec4(p + fromFrame(frame, rest[first + j].detail.xyz), 1.0);
+      vec3 detail = texelFetch(rest, int(3u * (first + j)) + 2).xyz;
+      controlPoints[first + j].position = vec4(p + fromFrame(frame, detail), 1.0);
     }
   }
 }

@@ -15,10 +15,6 @@ layout(push_constant) uniform Push { ForceFieldPush push; };
 #define HS_KERNEL_BUFFERS HS_FORCE_FIELD_BUFFERS
 #include "kernel_buffers.glsl"
 
-// fieldForces is not writeonly: force_field.glsl below reads it, and is included so the compiler
-// checks fieldForce() against the same declarations the dynamics kernel uses.
-#include "force_field.glsl"
-
 float timeFactor(ForceGroupGpu g, float time) {
   if (time < g.startTime) return 0.0;
   if (g.duration > 0.0) return max(0.0, 1.0 - (time - g.startTime) / g.duration);

@@ -17,7 +17,8 @@ namespace {
 // The kernel's buffers, from the list its GLSL declares them from (kernel_bindings.h).
 std::vector<engine::BoundBuffer> boundBuffers(const HairBuffers& hair, const DynamicsBuffers& d,
                                               const HeadDistanceBuffers& head, const ForceFieldBuffers& field) {
-  const engine::Buffer *wisps = &hair.wisps, *masses = &d.masses, *rest = &d.rest, *rootFrames = &d.rootFrames,
+  const engine::Buffer *wisps = &hair.wisps, *masses = &d.masses, *massTexels = &d.masses, *rest = &d.rest,
+                       *rootFrames = &d.rootFrames,
                        *params = &d.params, *sdfGrid = &head.grid, *sdfValues = &head.values,
                        *fieldGrid = &field.grid, *fieldForces = &field.forces, *controlPoints = &hair.controlPoints;
   return {HS_DYNAMICS_BUFFERS};

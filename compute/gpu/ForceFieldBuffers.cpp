@@ -47,7 +47,7 @@ engine::Buffer groupBuffer(const engine::Context& context, std::span<const gpu::
 engine::Buffer forceBuffer(const engine::Context& context, std::uint64_t elements, const char* name) {
   const std::uint64_t bytes = elements * sizeof(glm::vec4);
   engine::checkStorageRange(context, bytes, name);
-  return engine::Buffer(context, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, engine::MemoryIntent::Device, name);
+  return engine::Buffer(context, bytes, engine::kStorageUsage, engine::MemoryIntent::Device, name);
 }
 
 } // namespace

@@ -8,7 +8,7 @@
 namespace hs::compute {
 
 namespace {
-constexpr VkBufferUsageFlags kStorage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+constexpr VkBufferUsageFlags kStorage = engine::kStorageUsage;
 
 
 engine::Buffer working(const engine::Context& context, std::uint64_t bytes, const char* name) {

@@ -4,7 +4,7 @@
 //
 // The INCLUDING shader declares, at bindings of its own set:
 //   a uniform block with a member `GridGpu fieldGrid;` (e.g. binding kBindingFieldGrid), and
-//   a buffer with `vec4 fieldForces[];` (one acceleration per cell, xyz; readable).
+//   a texel buffer `samplerBuffer fieldForces` of vec4 texels (one acceleration per cell, xyz).
 // The CPU twin is reference/ForceFieldReference.cpp, fieldForce().
 #ifndef HAIRSKETCH_FORCE_FIELD_GLSL
 #define HAIRSKETCH_FORCE_FIELD_GLSL
@@ -16,7 +16,7 @@ vec3 fieldForce(vec3 p) {
         cell.y < float(fieldGrid.cellsY) && cell.z < float(fieldGrid.cellsZ)))
     return vec3(0.0);
   uvec3 c = min(uvec3(cell), uvec3(fieldGrid.cellsX, fieldGrid.cellsY, fieldGrid.cellsZ) - uvec3(1u));
-  return fieldForces[(c.z * fieldGrid.cellsY + c.y) * fieldGrid.cellsX + c.x].xyz;
+  return texelFetch(fieldForces, int((c.z * fieldGrid.cellsY + c.y) * fieldGrid.cellsX + c.x)).xyz;
 }
 
 #endif

@@ -274,13 +274,13 @@ HS_SIZE_CHECK(DynamicsParamsGpu, 64);
 
 HS_CONST uint kBindingDynamicsWisps = 0u;       // WispGpu[]
 HS_CONST uint kBindingDynamicsMasses = 1u;      // MassGpu[]
-HS_CONST uint kBindingDynamicsRest = 2u;        // MassRestGpu[]
+HS_CONST uint kBindingDynamicsRest = 2u;        // MassRestGpu[], read as vec4 texels (3 per record)
 HS_CONST uint kBindingDynamicsRootFrames = 3u;  // FrameGpu[] per wisp, fixed to the head
 HS_CONST uint kBindingDynamicsParams = 4u;      // uniform DynamicsParamsGpu
 HS_CONST uint kBindingDynamicsSdfGrid = 5u;     // uniform GridGpu (head distance)
 HS_CONST uint kBindingDynamicsSdfValues = 6u;   // float[]
 HS_CONST uint kBindingDynamicsFieldGrid = 7u;   // uniform GridGpu (force field)
-HS_CONST uint kBindingDynamicsFieldForces = 8u; // vec4[]
+HS_CONST uint kBindingDynamicsFieldForces = 8u; // vec4[], read as texels
 
 // Push constants of the dynamics kernel: length-constraint sweeps per sub-step.
 struct DynamicsPush {
@@ -291,6 +291,7 @@ struct DynamicsPush {
 };
 HS_SIZE_CHECK(DynamicsPush, 16);
 HS_CONST uint kBindingDynamicsControlPoints = 9u; // ControlPointGpu[], written by the dynamics' reconstruction
+HS_CONST uint kBindingDynamicsMassTexels = 10u;   // the masses again, read as vec4 texels (2 per MassGpu)
 
 #ifdef __cplusplus
 } // namespace hs::gpu

@@ -9,6 +9,8 @@
 //                                        buffer, `samplerBuffer name`): lavapipe fetches texels
 //                                        for 8 invocations with one vector gather, where a storage
 //                                        buffer read at a per-invocation index is a loop over them
+//   HS_VEC4S(slot, name)                 the same with vec4 texels: a buffer of structs of vec4s
+//                                        (or of vec4-sized runs of floats) read a vec4 at a time
 // `name` is the name the GLSL uses, and the name the host gives the buffer it binds there.
 #ifndef HAIRSKETCH_KERNEL_BINDINGS_H
 #define HAIRSKETCH_KERNEL_BINDINGS_H
@@ -84,19 +86,20 @@
   HS_UNIFORM(kBindingFieldGrid, GridGpu, fieldGrid)                                                \
   HS_BUFFER(kBindingFieldGroups, HS_READ, ForceGroupGpu, groups)                                   \
   HS_BUFFER(kBindingFieldGroupForces, HS_READ, vec4, groupForces)                                  \
-  HS_BUFFER(kBindingFieldForces, HS_READ_WRITE, vec4, fieldForces)
+  HS_BUFFER(kBindingFieldForces, HS_WRITE, vec4, fieldForces)
 
 #define HS_DYNAMICS_BUFFERS                                                                        \
   HS_BUFFER(kBindingDynamicsWisps, HS_READ, WispGpu, wisps)                                        \
-  HS_BUFFER(kBindingDynamicsMasses, HS_READ_WRITE, MassGpu, masses)                                \
-  HS_BUFFER(kBindingDynamicsRest, HS_READ, MassRestGpu, rest)                                      \
+  HS_BUFFER(kBindingDynamicsMasses, HS_WRITE, MassGpu, masses)                                     \
+  HS_VEC4S(kBindingDynamicsMassTexels, massTexels)                                                 \
+  HS_VEC4S(kBindingDynamicsRest, rest)                                                             \
   HS_BUFFER(kBindingDynamicsRootFrames, HS_READ, FrameGpu, rootFrames)                             \
   HS_UNIFORM(kBindingDynamicsParams, DynamicsParamsGpu, params)                                    \
   HS_UNIFORM(kBindingDynamicsSdfGrid, GridGpu, sdfGrid)                                            \
   HS_FLOATS(kBindingDynamicsSdfValues, sdfValues)                                          \
   HS_UNIFORM(kBindingDynamicsFieldGrid, GridGpu, fieldGrid)                                        \
-  HS_BUFFER(kBindingDynamicsFieldForces, HS_READ, vec4, fieldForces)                               \
-  HS_BUFFER(kBindingDynamicsControlPoints, HS_READ_WRITE, ControlPointGpu, controlPoints)
+  HS_VEC4S(kBindingDynamicsFieldForces, fieldForces)                                               \
+  HS_BUFFER(kBindingDynamicsControlPoints, HS_WRITE, ControlPointGpu, controlPoints)
 
 // ---- Key frames
 #define HS_KEYFRAME_INTERPOLATE_BUFFERS                                                            \
