@@ -38,15 +38,26 @@ struct StrandFrame {
   uint strandKey;
 };
 
+// The skeleton, the frames and the roots are read as vec4 texels (one vector gather for 8
+// invocations on lavapipe): a ControlPointGpu is 2 (position; closeness, fuzziness), a FrameGpu 3
+// (tangent, normal, binormal), a StrandRootGpu 3 (position first).
+vec3 rootPosition(uint strand) { return texelFetch(roots, int(3u * strand)).xyz; }
+float closenessAt(uint point) { return texelFetch(controlPoints, int(2u * point) + 1).x; }
+
 // Control point j of the strand: imitator_offsets.comp, then fuzziness.comp.
 vec4 strandPoint(StrandFrame s, uint j) {
-  ControlPointGpu cp = controlPoints[s.first + j];
-  FrameGpu frame = frames[s.first + j];
-  float spread = s.rootCloseness > 0.0 ? cp.closeness / s.rootCloseness : 1.0;
-  vec3 carried = s.alongNormal * frame.normal.xyz + s.alongBinormal * frame.binormal.xyz + s.alongTangent * frame.tangent.xyz;
-  vec3 position = j == 0u ? s.rootPosition : cp.position.xyz + spread * carried;
+  int cp = int(2u * (s.first + j)), frame = int(3u * (s.first + j));
+  vec3 skeleton = texelFetch(controlPoints, cp).xyz;
+  vec2 style = texelFetch(controlPoints, cp + 1).xy; // closeness, fuzziness
+  vec3 tangent = texelFetch(frames, frame).xyz;
+  vec3 normal = texelFetch(frames, frame + 1).xyz;
+  vec3 binormal = texelFetch(frames, frame + 2).xyz;
+  float spread = s.rootCloseness > 0.0 ? style.x / s.rootCloseness : 1.0;
+  vec3 carried = s.alongNormal * normal + s.alongBinormal * binormal + s.alongTangent * tangent;
+  vec3 position = j == 0u ? s.rootPosition : skeleton + spread * carried;
   float width = mix(s.thicknessRoot, s.thicknessTip, float(j) * s.invLast) * s.thicknessScale;
-  if (s.fuzzy && j > 0u && cp.fuzziness > 0.0) {
+  float fuzziness = style.y;
+  if (s.fuzzy && j > 0u && fuzziness > 0.0) {
     uint h1 = pcgHash(s.strandKey ^ (j * 0x9E3779B9u));
     uint h2 = pcgHash(h1);
     uint h3 = pcgHash(h2);
@@ -54,7 +65,7 @@ vec4 strandPoint(StrandFrame s, uint j) {
     float phi = 6.28318530718 * unitFloat(h2);
     float ring = sqrt(max(0.0, 1.0 - z * z));
     vec3 direction = vec3(ring * cos(phi), ring * sin(phi), z);
-    float radius = cp.fuzziness * s.fuzzinessRadius * pow(unitFloat(h3), 1.0 / 3.0);
+    float radius = fuzziness * s.fuzzinessRadius * pow(unitFloat(h3), 1.0 / 3.0);
     position += radius * direction;
   }
   return vec4(position, width);
@@ -75,13 +86,13 @@ void main() {
   StrandFrame s;
   s.first = wisp.firstControlPoint;
   s.count = wisp.controlPointCount;
-  s.rootPosition = roots[index].position.xyz;
-  vec3 offset = s.rootPosition - roots[wisp.firstStrand].position.xyz;
-  FrameGpu rootFrame = frames[s.first];
-  s.alongNormal = dot(offset, rootFrame.normal.xyz);
-  s.alongBinormal = dot(offset, rootFrame.binormal.xyz);
-  s.alongTangent = dot(offset, rootFrame.tangent.xyz);
-  s.rootCloseness = controlPoints[s.first].closeness;
+  s.rootPosition = rootPosition(index);
+  vec3 offset = s.rootPosition - rootPosition(wisp.firstStrand);
+  int rootFrame = int(3u * s.first);
+  s.alongNormal = dot(offset, texelFetch(frames, rootFrame + 1).xyz);
+  s.alongBinormal = dot(offset, texelFetch(frames, rootFrame + 2).xyz);
+  s.alongTangent = dot(offset, texelFetch(frames, rootFrame).xyz);
+  s.rootCloseness = closenessAt(s.first);
   s.invLast = s.count > 1u ? 1.0 / float(s.count - 1u) : 0.0;
   s.thicknessRoot = wisp.thicknessRoot;
   s.thicknessTip = wisp.thicknessTip;

@@ -59,10 +59,10 @@
 // The fused strand formation (imitator offsets, fuzziness, spline expansion and head collision).
 #define HS_STRAND_FORMATION_BUFFERS                                                                \
   HS_BUFFER(kBindingWisps, HS_READ, WispGpu, wisps)                                                \
-  HS_BUFFER(kBindingControlPoints, HS_READ, ControlPointGpu, controlPoints)                       \
+  HS_VEC4S(kBindingControlPoints, controlPoints)                                                   \
   HS_BUFFER(kBindingStrands, HS_READ, StrandGpu, strands)                                          \
-  HS_BUFFER(kBindingStrandRoots, HS_READ, StrandRootGpu, roots)                                    \
-  HS_BUFFER(kBindingFrames, HS_READ, FrameGpu, frames)                                             \
+  HS_VEC4S(kBindingStrandRoots, roots)                                                             \
+  HS_VEC4S(kBindingFrames, frames)                                                                 \
   HS_BUFFER(kBindingStrandPoints, HS_WRITE, vec4, strandPoints)                                    \
   HS_BUFFER(kBindingRenderPoints, HS_WRITE, vec4, renderPoints)                                    \
   HS_UNIFORM(kBindingFormationSdfGrid, GridGpu, sdfGrid)                                           \
