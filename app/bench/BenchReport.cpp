@@ -39,6 +39,19 @@ nlohmann::json optional(const std::optional<T>& v) {
   return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
 }
 
+// The real-time budget: how many full strands the largest full-strand row that ran would simulate
+// (collision and GSFS on) at 60 Hz, its frame time scaled linearly to 1/60 s.
+const BenchRow* budgetRow(const BenchRun& run) {
+  const BenchRow* largest = nullptr;
+  for (const BenchRow& r : run.rows)
+    if (r.fullStrands && r.skipped.empty() && r.frame.median > 0.0 && (!largest || r.strands > largest->strands)) largest = &r;
+  return largest;
+}
+
+std::uint64_t strandsAt60Hz(const BenchRow& row) {
+  return static_cast<std::uint64_t>(static_cast<double>(row.strands) * (1000.0 / 60.0) / row.frame.median);
+}
+
 } // namespace
 
 void printBenchTable(std::ostream& out, const BenchRun& run) {
@@ -96,6 +109,10 @@ void printBenchTable(std::ostream& out, const BenchRun& run) {
     }
     out << "\n";
   }
+  if (const BenchRow* largest = budgetRow(run))
+    out << format("real-time budget: %s full strands of %u points at 60 Hz (from %s: %.1f ms a frame for %s)\n",
+                  withThousands(strandsAt60Hz(*largest)).c_str(), largest->pointsPerStrand, largest->name.c_str(),
+                  largest->frame.median, withThousands(largest->strands).c_str());
 }
 
 void writeBenchJson(const std::filesystem::path& path, const BenchRun& run) {
@@ -126,6 +143,8 @@ void writeBenchJson(const std::filesystem::path& path, const BenchRun& run) {
   j["cpuFrames"] = run.cpuFrames;
   j["bandwidthFloor"] = {{"kernel", "bandwidth_copy"}, {"bytes", run.floorBytes}, {"time", statJson(run.floorMs)},
                          {"gbPerSecond", run.floorGBps}};
+  if (const BenchRow* largest = budgetRow(run))
+    j["realTimeBudget"] = {{"fullStrandsAt60Hz", strandsAt60Hz(*largest)}, {"fromRow", largest->name}};
   j["hostTriad"] = {{"threads", run.cpuThreads}, {"bytes", run.triadBytes}, {"time", statJson(run.triadMs)},
                     {"gbPerSecond", run.triadGBps}};
   j["rows"] = nlohmann::json::array();
