@@ -6,7 +6,9 @@
 #define HS_KERNEL_BUFFERS HS_SKELETON_FRAMES_BUFFERS
 #include "formation_bindings.glsl"
 
-vec3 pointAt(uint i) { return controlPoints[i].position.xyz; }
+// Control points and roots are read as vec4 texels (one vector gather for 8 invocations on
+// lavapipe): a ControlPointGpu is 2, its position first; a StrandRootGpu 3, its normal second.
+vec3 pointAt(uint i) { return texelFetch(controlPoints, int(2u * i)).xyz; }
 
 vec3 tangentAt(uint first, uint j, uint count) {
   uint prev = j == 0u ? 0u : j - 1u;
@@ -24,7 +26,7 @@ void main() {
   uint count = wisp.controlPointCount;
 
   vec3 tangent = tangentAt(first, 0u, count);
-  vec3 surfaceNormal = roots[wisp.firstStrand].normal.xyz;
+  vec3 surfaceNormal = texelFetch(roots, int(3u * wisp.firstStrand) + 1).xyz;
   vec3 normal = surfaceNormal - dot(surfaceNormal, tangent) * tangent;
   if (dot(normal, normal) < 1e-8) {
     // Strand leaves along the surface normal's line: any perpendicular will do.

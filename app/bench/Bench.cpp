@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "BandwidthPass.h"
+#include "Barriers.h"
 #include "BenchConfigs.h"
 #include "BenchCpuFrame.h"
 #include "BenchMeasure.h"
@@ -288,6 +289,35 @@ void measureFloor(const engine::Context& context, BenchRun& run) {
   run.floorGBps = static_cast<double>(run.floorBytes) / (run.floorMs.median * 1e6);
 }
 
+// Near-empty dispatches, alone, with a barrier after each, and with a barrier and a timestamp.
+void measureDispatches(const engine::Context& context, BenchRun& run) {
+  const compute::BandwidthPass tiny(context, 1024); // 64 vec4: one workgroup
+  const std::uint32_t n = run.quick ? 50 : 200;
+  engine::GpuTimer timer(context, n + 1);
+  const auto perDispatch = [&](bool barriers, bool timestamps) {
+    std::vector<double> ms;
+    for (std::uint32_t repeat = 0; repeat <= (run.quick ? 2u : 5u); ++repeat) {
+      context.submitAndWait([&](VkCommandBuffer cmd) {
+        timer.begin(cmd);
+        for (std::uint32_t i = 0; i < n; ++i) {
+          tiny.record(cmd);
+          if (barriers) engine::computeToCompute(cmd);
+          if (timestamps) timer.mark(cmd, "dispatch");
+        }
+        if (!timestamps) timer.mark(cmd, "dispatches");
+      });
+      double total = 0.0;
+      for (const engine::PassTime& t : timer.passTimes()) total += t.milliseconds;
+      if (repeat > 0) ms.push_back(total / n);
+    }
+    return statOf(ms).median;
+  };
+  run.dispatchCount = n;
+  run.dispatchMs = perDispatch(false, false);
+  run.dispatchBarrierMs = perDispatch(true, false);
+  run.dispatchTimestampMs = perDispatch(true, true);
+}
+
 // A STREAM-style triad on the host's threads: three float arrays of `bytes / 3` each, a = b + s c,
 // split in contiguous blocks per thread; counted as the bytes of the three arrays (writes
 // allocate, so the real traffic is higher, as it is for the copy kernel's writes).
@@ -387,6 +417,7 @@ int runBench(const BenchOptions& options, const DeviceOptions& device) {
 
   measureFloor(context, run);
   measureTriad(run);
+  measureDispatches(context, run);
   BenchRunner runner(context, options, run);
   const Progress progress(configs.size());
   for (std::size_t i = 0; i < configs.size(); ++i) run.rows.push_back(runner.measure(configs[i], i, progress));

@@ -100,6 +100,11 @@ struct BenchRun {
   std::uint64_t triadBytes = 0;
   BenchStat triadMs;
   double triadGBps = 0.0;
+  // What a dispatch costs by itself: `dispatchCount` dispatches of one workgroup (a 1 KiB copy) in
+  // one command buffer, back to back, each followed by a compute-to-compute barrier, and each
+  // followed by a barrier and a timestamp; milliseconds per dispatch, median over the repeats.
+  std::uint32_t dispatchCount = 0;
+  double dispatchMs = 0.0, dispatchBarrierMs = 0.0, dispatchTimestampMs = 0.0;
   std::vector<BenchRow> rows;
 };
 

@@ -67,9 +67,12 @@ void printBenchTable(std::ostream& out, const BenchRun& run) {
   out << format("bandwidth floor (copy kernel, %.0f MiB moved): %.3f ms median (%.3f-%.3f), %.1f GB/s\n",
                 mib(run.floorBytes), run.floorMs.median, run.floorMs.min, run.floorMs.max, run.floorGBps);
   out << format("host memory (C++ triad, %u threads, %.0f MiB): %.3f ms median (%.3f-%.3f), %.1f GB/s; the copy "
-                "floor is %.2fx of it\n\n",
+                "floor is %.2fx of it\n",
                 run.cpuThreads, mib(run.triadBytes), run.triadMs.median, run.triadMs.min, run.triadMs.max,
                 run.triadGBps, run.triadGBps > 0.0 ? run.floorGBps / run.triadGBps : 0.0);
+  out << format("dispatch overhead (%u one-workgroup dispatches in one command buffer): %.4f ms each alone, "
+                "%.4f with a barrier after each, %.4f with a barrier and a timestamp\n\n",
+                run.dispatchCount, run.dispatchMs, run.dispatchBarrierMs, run.dispatchTimestampMs);
   for (const BenchRow& r : run.rows) {
     out << format("%-16s %s wisps, %s strands x %u pts, %s render pts, %s masses, %u sub-steps x %u iterations%s\n",
                   r.name.c_str(), withThousands(r.wisps).c_str(), withThousands(r.strands).c_str(), r.pointsPerStrand,
@@ -145,6 +148,10 @@ void writeBenchJson(const std::filesystem::path& path, const BenchRun& run) {
                          {"gbPerSecond", run.floorGBps}};
   if (const BenchRow* largest = budgetRow(run))
     j["realTimeBudget"] = {{"fullStrandsAt60Hz", strandsAt60Hz(*largest)}, {"fromRow", largest->name}};
+  j["dispatchOverhead"] = {{"dispatches", run.dispatchCount},
+                           {"msPerDispatch", run.dispatchMs},
+                           {"msPerDispatchWithBarrier", run.dispatchBarrierMs},
+                           {"msPerDispatchWithBarrierAndTimestamp", run.dispatchTimestampMs}};
   j["hostTriad"] = {{"threads", run.cpuThreads}, {"bytes", run.triadBytes}, {"time", statJson(run.triadMs)},
                     {"gbPerSecond", run.triadGBps}};
   j["rows"] = nlohmann::json::array();

@@ -27,9 +27,9 @@
 
 #define HS_SKELETON_FRAMES_BUFFERS                                                                 \
   HS_BUFFER(kBindingWisps, HS_READ, WispGpu, wisps)                                                \
-  HS_BUFFER(kBindingControlPoints, HS_READ, ControlPointGpu, controlPoints)                       \
+  HS_VEC4S(kBindingControlPoints, controlPoints)                                                   \
   HS_BUFFER(kBindingStrands, HS_READ, StrandGpu, strands)                                          \
-  HS_BUFFER(kBindingStrandRoots, HS_READ, StrandRootGpu, roots)                                    \
+  HS_VEC4S(kBindingStrandRoots, roots)                                                             \
   HS_BUFFER(kBindingFrames, HS_WRITE, FrameGpu, frames)
 
 #define HS_IMITATOR_OFFSETS_BUFFERS                                                                \

@@ -10,7 +10,7 @@ source "$(dirname "$0")/common.sh"
 
 if "$hairsketch" bench --quick --json "$work/bench.json" --csv "$work/bench.csv" --plot "$work/bench.svg" \
     > "$work/table.txt" 2> "$work/progress.txt"; then pass; else fail "bench --quick (exit $?)"; cat "$work/progress.txt"; fi
-for text in "device: " "bandwidth floor" "table1-50x1250" "render-50x1250" "strands-1k" "full-1k" "GPU ms"; do
+for text in "device: " "bandwidth floor" "host memory" "dispatch overhead" "real-time budget" "table1-50x1250" "render-50x1250" "strands-1k" "full-1k" "GPU ms"; do
   grep -qF -- "$text" "$work/table.txt" && pass || fail "table shows \"$text\""
 done
 
@@ -28,6 +28,9 @@ if run.get("format") != "hairsketch-bench": errors.append("format")
 if not run.get("device") or not run.get("driver"): errors.append("device or driver missing")
 if not run["bandwidthFloor"]["gbPerSecond"] > 0: errors.append("bandwidth floor not positive")
 if not run["hostTriad"]["gbPerSecond"] > 0 or run["hostTriad"]["threads"] < 1: errors.append("host triad missing")
+d = run["dispatchOverhead"]
+if not (d["dispatches"] > 0 and 0 < d["msPerDispatch"] and 0 < d["msPerDispatchWithBarrier"] and 0 < d["msPerDispatchWithBarrierAndTimestamp"]):
+    errors.append(f"dispatch overhead: {d}")
 if run["variant"]["collision"] != "bound": errors.append("collision variant not recorded")
 if run["variant"]["formation"] != "fused": errors.append("formation variant not recorded")
 if not run["rows"]: errors.append("no rows")
