@@ -19,7 +19,7 @@ std::vector<engine::BoundBuffer> boundBuffers(const HairBuffers& hair, const Dyn
                                               const HeadDistanceBuffers& head, const ForceFieldBuffers& field) {
   const engine::Buffer *wisps = &hair.wisps, *masses = &d.masses, *massTexels = &d.masses, *rest = &d.rest,
                        *rootFrames = &d.rootFrames,
-                       *params = &d.params, *sdfGrid = &head.grid, *sdfValues = &head.values,
+                       *params = &d.params, *sdfGrid = &head.grid, *sdfCells = &head.cells,
                        *fieldGrid = &field.grid, *fieldForces = &field.forces, *controlPoints = &hair.controlPoints;
   return {HS_DYNAMICS_BUFFERS};
 }

@@ -75,20 +75,20 @@ struct StrandFormationPass::StandIn {
   explicit StandIn(const engine::Context& context)
       : grid(engine::createDeviceBuffer(context, &kGrid, sizeof(kGrid), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                         "stand-in head grid")),
-        values(engine::createDeviceBuffer(context, std::span<const float>(kValues), VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
-                                          "stand-in head distances")) {}
-  static constexpr float kValues[8] = {1, 1, 1, 1, 1, 1, 1, 1};
+        cells(engine::createDeviceBuffer(context, std::span<const glm::vec4>(kCells), VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
+                                         "stand-in head distance cells")) {}
   static constexpr gpu::GridGpu kGrid{glm::vec4(0.0f), glm::vec4(1.0f, 1.0f, 1.0f, 1.0f), 1u, 1u, 1u, 0u};
+  static constexpr glm::vec4 kCells[2] = {glm::vec4(1.0f), glm::vec4(1.0f)};
   engine::Buffer grid;
-  engine::Buffer values;
+  engine::Buffer cells;
 };
 
 namespace {
 std::vector<engine::BoundBuffer> strandFormationBuffers(const HairBuffers& b, const engine::Buffer& sdfGridBuffer,
-                                                        const engine::Buffer& sdfValuesBuffer) {
+                                                        const engine::Buffer& sdfCellsBuffer) {
   const engine::Buffer *wisps = &b.wisps, *controlPoints = &b.controlPoints, *strands = &b.strands, *roots = &b.roots,
                        *frames = &b.frames, *strandPoints = &b.strandPoints, *renderPoints = &b.renderPoints,
-                       *sdfGrid = &sdfGridBuffer, *sdfValues = &sdfValuesBuffer;
+                       *sdfGrid = &sdfGridBuffer, *sdfCells = &sdfCellsBuffer;
   return {HS_STRAND_FORMATION_BUFFERS};
 }
 } // namespace
@@ -97,7 +97,7 @@ StrandFormationPass::StrandFormationPass(const engine::Context& context, const H
                                          const HeadDistanceBuffers* head, float margin)
     : mStandIn(head ? nullptr : std::make_unique<StandIn>(context)),
       mPass(context, strand_formation_comp_spv,
-            strandFormationBuffers(buffers, head ? head->grid : mStandIn->grid, head ? head->values : mStandIn->values),
+            strandFormationBuffers(buffers, head ? head->grid : mStandIn->grid, head ? head->cells : mStandIn->cells),
             sizeof(gpu::FormationPush)),
       mCount(buffers.strandCount), mMargin(margin), mCollide(head != nullptr) {}
 

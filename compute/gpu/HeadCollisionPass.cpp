@@ -19,7 +19,7 @@ std::atomic<CollisionMethod> gMethod{CollisionMethod::Bound};
 // The kernel's buffers, from the list its GLSL declares them from (kernel_bindings.h).
 std::vector<engine::BoundBuffer> boundBuffers(const engine::Buffer* strands, const engine::Buffer* points,
                                               const HeadDistanceBuffers& head) {
-  const engine::Buffer *sdfGrid = &head.grid, *sdfValues = &head.values;
+  const engine::Buffer *sdfGrid = &head.grid, *sdfCells = &head.cells;
   return {HS_HEAD_COLLISION_BUFFERS};
 }
 

@@ -1,9 +1,13 @@
-// The device copy of a HeadDistanceField: its GridGpu as a uniform buffer and its corner values as a
-// storage buffer, uploaded once. Separate from any pass so that every kernel that samples the head
-// (collision now, the dynamics later) binds the same two buffers at its own binding indices.
+// The device copy of a HeadDistanceField: its GridGpu as a uniform buffer and its corner values
+// regrouped per cell, uploaded once. Separate from any pass so that every kernel that samples the
+// head (render-point collision, strand formation, dynamics) binds the same two buffers at its own
+// binding indices.
 #pragma once
 
 #include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
 
 #include "Buffer.h"
 #include "hair_shared.h"
@@ -16,14 +20,19 @@ namespace hs::compute {
 
 class HeadDistanceField;
 
+// Each cell's eight corner values as two vec4: (v000, v100, v010, v110) and (v001, v101, v011,
+// v111), cell (x, y, z) at 2 ((z * cellsY + y) * cellsX + x). A trilinear sample is then two texel
+// fetches instead of eight (head_sdf.glsl), for 8x the bytes of the corner values.
+std::vector<glm::vec4> headDistanceCells(const HeadDistanceField& field);
+
 struct HeadDistanceBuffers {
   HeadDistanceBuffers(const engine::Context& context, const HeadDistanceField& field);
 
   gpu::GridGpu gridInfo{}; // what `grid` holds, for host-side bookkeeping
   engine::Buffer grid;     // uniform GridGpu (bind as VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER)
-  engine::Buffer values;   // float[] corner values (bind as VK_DESCRIPTOR_TYPE_STORAGE_BUFFER)
+  engine::Buffer cells;    // headDistanceCells(), read as vec4 texels (VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER)
 
-  std::uint64_t deviceBytes() const { return grid.size() + values.size(); }
+  std::uint64_t deviceBytes() const { return grid.size() + cells.size(); }
 };
 
 } // namespace hs::compute

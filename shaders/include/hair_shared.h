@@ -129,7 +129,7 @@ HS_CONST uint kBindingStrandPoints = 6u; // vec4[] (one per strand control point
 HS_CONST uint kBindingRenderPoints = 7u; // vec4[] (one per render point)
 HS_CONST uint kBindingExplicitOffsets = 8u; // vec4[] (one per strand control point; one element when no strand is explicit)
 HS_CONST uint kBindingFormationSdfGrid = 9u;   // uniform GridGpu (strand formation: the head distance grid)
-HS_CONST uint kBindingFormationSdfValues = 10u; // float[] (strand formation)
+HS_CONST uint kBindingFormationSdfCells = 10u; // vec4 texels, 2 per cell (strand formation)
 
 // ---------------------------------------------------------------------------------------------
 // Rendering
@@ -225,7 +225,8 @@ HS_CONST uint kBindingFieldGroupForces = 4u; // vec4[] per group, per cell: the 
 
 // Head collision against the signed distance field sampled on a GridGpu (values at cell corners,
 // index = (z * (cellsY + 1) + y) * (cellsX + 1) + x). A shader that includes head_sdf.glsl declares
-// `sdfGrid` (GridGpu) and `sdfValues` (float[]) at these bindings of its own set.
+// `sdfGrid` (GridGpu) and `sdfCells` (the cells' corners: vec4 texels, HeadDistanceBuffers::cells)
+// at these bindings of its own set.
 struct CollisionPush {
   uint count;        // strands
   float margin;      // points end at least this far outside the head (scene units)
@@ -237,7 +238,7 @@ HS_SIZE_CHECK(CollisionPush, 16);
 HS_CONST uint kBindingCollisionStrands = 0u;      // StrandGpu[]
 HS_CONST uint kBindingCollisionPoints = 1u;       // vec4[] render points, pushed out in place
 HS_CONST uint kBindingCollisionSdfGrid = 2u;      // uniform GridGpu
-HS_CONST uint kBindingCollisionSdfValues = 3u;    // float[]
+HS_CONST uint kBindingCollisionSdfCells = 3u;    // vec4 texels, 2 per cell
 
 // Dynamics of the physical masses (§4.1.1). One mass per skeleton control point, indexed like
 // controlPoints (WispGpu.firstControlPoint). Each mass carries a frame along the mass chain
@@ -278,7 +279,7 @@ HS_CONST uint kBindingDynamicsRest = 2u;        // MassRestGpu[], read as vec4 t
 HS_CONST uint kBindingDynamicsRootFrames = 3u;  // FrameGpu[] per wisp, fixed to the head
 HS_CONST uint kBindingDynamicsParams = 4u;      // uniform DynamicsParamsGpu
 HS_CONST uint kBindingDynamicsSdfGrid = 5u;     // uniform GridGpu (head distance)
-HS_CONST uint kBindingDynamicsSdfValues = 6u;   // float[]
+HS_CONST uint kBindingDynamicsSdfCells = 6u;   // vec4 texels, 2 per cell
 HS_CONST uint kBindingDynamicsFieldGrid = 7u;   // uniform GridGpu (force field)
 HS_CONST uint kBindingDynamicsFieldForces = 8u; // vec4[], read as texels
 

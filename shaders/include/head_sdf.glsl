@@ -4,11 +4,12 @@
 //
 // The INCLUDING shader declares, before including this file, with binding indices of its own set:
 //   layout(std140, set = 0, binding = ...) uniform SdfGridBlock { GridGpu sdfGrid; };
-//   layout(set = 0, binding = ...) uniform samplerBuffer sdfValues; (a texel buffer of floats)
-// (head_collision.comp uses kBindingCollisionSdfGrid / kBindingCollisionSdfValues.) Corner
-// (x, y, z) is texel (z * (cellsY + 1) + y) * (cellsX + 1) + x. No local arrays here: corners
-// are fetched straight from the buffer (see ../shared/LAVAPIPE.md); a texel fetch at a
-// per-invocation index is one vector gather on lavapipe, a storage-buffer read a loop over lanes.
+//   layout(set = 0, binding = ...) uniform samplerBuffer sdfCells; (vec4 texels)
+// (head_collision.comp uses kBindingCollisionSdfGrid / kBindingCollisionSdfCells.) Cell (x, y, z),
+// index (z * cellsY + y) * cellsX + x, is texels 2 index (its corners v000, v100, v010, v110) and
+// 2 index + 1 (v001, v101, v011, v111): a sample is two fetches (HeadDistanceBuffers). No local
+// arrays here (see ../shared/LAVAPIPE.md); a texel fetch at a per-invocation index is a vector
+// gather on lavapipe, where a storage-buffer read is a loop over the lanes.
 #ifndef HAIRSKETCH_HEAD_SDF_GLSL
 #define HAIRSKETCH_HEAD_SDF_GLSL
 
@@ -17,9 +18,6 @@
 const int kHeadPushIterations = 16;   // HeadDistanceField::kPushIterations (why 16: see there)
 const float kHeadMinSlope = 0.25;     // HeadDistanceField::kMinSlope
 
-float headSdfCorner(uint x, uint y, uint z) {
-  return texelFetch(sdfValues, int((z * (sdfGrid.cellsY + 1u) + y) * (sdfGrid.cellsX + 1u) + x)).r;
-}
 
 // Trilinear sample and its gradient, both from the same 8 corners; outside the grid, the sample at
 // p clamped into the grid plus the distance from p to the grid box (whose gradient points away from
@@ -36,14 +34,11 @@ float headDistanceAndGradient(vec3 p, out vec3 gradient) {
   vec3 f = local - base;
   uvec3 i = uvec3(base);
 
-  float v000 = headSdfCorner(i.x, i.y, i.z);
-  float v100 = headSdfCorner(i.x + 1u, i.y, i.z);
-  float v010 = headSdfCorner(i.x, i.y + 1u, i.z);
-  float v110 = headSdfCorner(i.x + 1u, i.y + 1u, i.z);
-  float v001 = headSdfCorner(i.x, i.y, i.z + 1u);
-  float v101 = headSdfCorner(i.x + 1u, i.y, i.z + 1u);
-  float v011 = headSdfCorner(i.x, i.y + 1u, i.z + 1u);
-  float v111 = headSdfCorner(i.x + 1u, i.y + 1u, i.z + 1u);
+  int cell = int(2u * ((i.z * sdfGrid.cellsY + i.y) * sdfGrid.cellsX + i.x));
+  vec4 low = texelFetch(sdfCells, cell);      // z = 0: v000, v100, v010, v110
+  vec4 high = texelFetch(sdfCells, cell + 1); // z = 1: v001, v101, v011, v111
+  float v000 = low.x, v100 = low.y, v010 = low.z, v110 = low.w;
+  float v001 = high.x, v101 = high.y, v011 = high.z, v111 = high.w;
   float v00 = v000 + (v100 - v000) * f.x;
   float v10 = v010 + (v110 - v010) * f.x;
   float v01 = v001 + (v101 - v001) * f.x;

@@ -66,14 +66,14 @@
   HS_BUFFER(kBindingStrandPoints, HS_WRITE, vec4, strandPoints)                                    \
   HS_BUFFER(kBindingRenderPoints, HS_WRITE, vec4, renderPoints)                                    \
   HS_UNIFORM(kBindingFormationSdfGrid, GridGpu, sdfGrid)                                           \
-  HS_FLOATS(kBindingFormationSdfValues, sdfValues)        
+  HS_VEC4S(kBindingFormationSdfCells, sdfCells)         
 
 // ---- Head collision of the render points
 #define HS_HEAD_COLLISION_BUFFERS                                                                  \
   HS_BUFFER(kBindingCollisionStrands, HS_READ, StrandGpu, strands)                                 \
   HS_BUFFER(kBindingCollisionPoints, HS_READ_WRITE, vec4, points)                                  \
   HS_UNIFORM(kBindingCollisionSdfGrid, GridGpu, sdfGrid)                                           \
-  HS_FLOATS(kBindingCollisionSdfValues, sdfValues)        
+  HS_VEC4S(kBindingCollisionSdfCells, sdfCells)         
 
 // ---- Physics
 #define HS_FORCE_SPLAT_BUFFERS                                                                     \
@@ -96,7 +96,7 @@
   HS_BUFFER(kBindingDynamicsRootFrames, HS_READ, FrameGpu, rootFrames)                             \
   HS_UNIFORM(kBindingDynamicsParams, DynamicsParamsGpu, params)                                    \
   HS_UNIFORM(kBindingDynamicsSdfGrid, GridGpu, sdfGrid)                                            \
-  HS_FLOATS(kBindingDynamicsSdfValues, sdfValues)                                          \
+  HS_VEC4S(kBindingDynamicsSdfCells, sdfCells)                                           \
   HS_UNIFORM(kBindingDynamicsFieldGrid, GridGpu, fieldGrid)                                        \
   HS_VEC4S(kBindingDynamicsFieldForces, fieldForces)                                               \
   HS_BUFFER(kBindingDynamicsControlPoints, HS_WRITE, ControlPointGpu, controlPoints)
