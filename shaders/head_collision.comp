@@ -8,9 +8,10 @@
 // points at the ends of a span are sampled; a point inside the span is outside the margin, with no
 // Newton steps of its own, when the slope bound (GridGpu.cellSize.w) says so from either end:
 //   d(p) >= d(end) - slopeBound * |p - end| >= margin.
-// So the result is the same as pushing every point (reference/CollisionReference.cpp does). On
-// lavapipe 22.3 a branch's body runs masked for the whole SIMD group of 8 strands, so the bound
-// saves work only as far as whole groups are cleared (docs/performance.md has the measurement).
+// So the result is the same as pushing every point (reference/CollisionReference.cpp does). This
+// is the `bound` method (push.spanBound); the default samples every point: on lavapipe 22.3 a
+// branch's body runs masked for the whole SIMD group of 8 strands, and with the grid fetched as
+// texels the bound costs more than the samples it saves (docs/performance.md).
 #include "hair_shared.h"
 
 layout(local_size_x = kWorkgroupSize, local_size_x_id = 0) in; // size: ComputePass::setWorkgroupSize

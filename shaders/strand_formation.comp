@@ -9,9 +9,9 @@
 // loop (../shared/LAVAPIPE.md). Formed strands only: a layout with explicit (imported) strands
 // keeps the separate kernels (WispFormation).
 //
-// Head collision (push.collide != 0) uses the slope bound of head_collision.comp over each
-// control-point segment: the two control points are sampled, and an interior point the bound
-// clears gets no Newton steps.
+// Head collision (push.collide != 0) pushes every render point but the root, each from its own
+// sample: with the grid fetched as texels, the slope bound of head_collision.comp cost more than
+// the samples it saved (docs/performance.md).
 #define HS_KERNEL_BUFFERS HS_STRAND_FORMATION_BUFFERS
 #include "formation_bindings.glsl"
 #include "hash.glsl"
@@ -71,9 +71,9 @@ vec4 strandPoint(StrandFrame s, uint j) {
   return vec4(position, width);
 }
 
-// Writes render point `index`, pushed out of the head first when the bound says it may be inside.
-void emit(uint index, vec4 point, bool mayBeInside) {
-  if (mayBeInside) point.xyz = pushOutOfHead(point.xyz, push.margin);
+// Writes render point `index`, pushed out of the head first when `collide`.
+void emit(uint index, vec4 point, bool collide) {
+  if (collide) point.xyz = pushOutOfHead(point.xyz, push.margin);
   renderPoints[index] = point;
 }
 
@@ -104,28 +104,25 @@ void main() {
   uint samples = wisp.samplesPerSegment;
   uint out0 = strand.firstRenderPoint;
   bool collide = push.collide != 0u;
-  float slope = sdfGrid.cellSize.w;
 
   // The window: q1 = point k, q2 = point k + 1, p0 and p3 their outer neighbours (reflected at
-  // the ends, P[-1] = 2 P[0] - P[1]); d1, d2 the head distances of q1 and q2.
+  // the ends, P[-1] = 2 P[0] - P[1]).
   vec4 q1 = strandPoint(s, 0u);
   strandPoints[strand.firstPoint] = q1;
   vec4 q2 = s.count > 1u ? strandPoint(s, 1u) : q1;
   vec3 p0 = 2.0 * q1.xyz - q2.xyz;
-  float d1 = collide ? headDistance(q1.xyz) : 0.0;
   for (uint k = 0u; k + 1u < s.count; ++k) {
     strandPoints[strand.firstPoint + k + 1u] = q2;
     vec4 q3 = k + 2u < s.count ? strandPoint(s, k + 2u) : vec4(2.0 * q2.xyz - q1.xyz, 0.0);
     vec3 p1 = q1.xyz;
     vec3 p2 = q2.xyz;
     vec3 p3 = q3.xyz;
-    float d2 = collide ? headDistance(p2) : 0.0;
     float t1 = knotInterval(p0, p1);
     float t2 = t1 + knotInterval(p1, p2);
     float t3 = t2 + knotInterval(p2, p3);
 
     // The segment's first render point is control point k; the root (k = 0) never moves.
-    emit(out0 + k * samples, q1, collide && k > 0u && d1 < push.margin);
+    emit(out0 + k * samples, q1, collide && k > 0u);
     for (uint m = 1u; m < samples; ++m) {
       float f = float(m) / float(samples);
       float t = t1 + (t2 - t1) * f;
@@ -136,14 +133,12 @@ void main() {
       vec3 b1 = ((t2 - t) / t2) * a1 + (t / t2) * a2;
       vec3 b2 = ((t3 - t) / (t3 - t1)) * a2 + ((t - t1) / (t3 - t1)) * a3;
       vec3 c = ((t2 - t) / (t2 - t1)) * b1 + ((t - t1) / (t2 - t1)) * b2;
-      float bound = max(d1 - slope * distance(c, p1), d2 - slope * distance(c, p2));
-      emit(out0 + k * samples + m, vec4(c, mix(q1.w, q2.w, f)), collide && bound < push.margin);
+      emit(out0 + k * samples + m, vec4(c, mix(q1.w, q2.w, f)), collide);
     }
     p0 = p1;
     q1 = q2;
     q2 = q3;
-    d1 = d2;
   }
   // The strand ends on its last control point (q1 after the loop).
-  emit(out0 + (s.count - 1u) * samples, q1, collide && s.count > 1u && d1 < push.margin);
+  emit(out0 + (s.count - 1u) * samples, q1, collide && s.count > 1u);
 }

@@ -32,7 +32,7 @@ struct BenchOptions {
   std::optional<std::uint32_t> samplesPerSegment; // render.samplesPerSegment
   std::optional<std::uint32_t> maxBindingMiB;     // split hair into batches below the device limit
   std::optional<std::uint32_t> workgroupSize;     // compute workgroup size (ComputePass::setWorkgroupSize)
-  std::string collision = "bound";                // render-point collision: "sample" or "bound" (HeadCollisionPass)
+  std::string collision = "sample";               // render-point collision: "sample" or "bound" (HeadCollisionPass)
   std::string formation = "fused";                // strand formation: "separate" or "fused" (WispFormation)
 };
 

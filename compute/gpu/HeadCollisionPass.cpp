@@ -14,7 +14,7 @@
 namespace hs::compute {
 
 namespace {
-std::atomic<CollisionMethod> gMethod{CollisionMethod::Bound};
+std::atomic<CollisionMethod> gMethod{CollisionMethod::Sample};
 
 // The kernel's buffers, from the list its GLSL declares them from (kernel_bindings.h).
 std::vector<engine::BoundBuffer> boundBuffers(const engine::Buffer* strands, const engine::Buffer* points,

@@ -31,7 +31,7 @@ if not run["hostTriad"]["gbPerSecond"] > 0 or run["hostTriad"]["threads"] < 1: e
 d = run["dispatchOverhead"]
 if not (d["dispatches"] > 0 and 0 < d["msPerDispatch"] and 0 < d["msPerDispatchWithBarrier"] and 0 < d["msPerDispatchWithBarrierAndTimestamp"]):
     errors.append(f"dispatch overhead: {d}")
-if run["variant"]["collision"] != "bound": errors.append("collision variant not recorded")
+if run["variant"]["collision"] != "sample": errors.append("collision variant not recorded")
 if run["variant"]["formation"] != "fused": errors.append("formation variant not recorded")
 if not run["rows"]: errors.append("no rows")
 for row in run["rows"]:

@@ -125,16 +125,16 @@ TEST_P(HeadCollisionLockstep, MatchesTheReferenceAndLeavesEveryPointOutside) {
   const compute::HeadCollisionPass pass(context(), strands, points, c.strandCount, sdf, margin);
   // Both methods give the same points: the slope bound only skips samples of points it proves
   // outside.
-  compute::HeadCollisionPass::setMethod(compute::CollisionMethod::Sample);
-  context().submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd); });
-  const auto sampledPoints = engine::readBufferAs<glm::vec4>(context(), points);
-  engine::uploadBuffer(context(), points, seeded.points.data(), seeded.points.size() * sizeof(glm::vec4));
   compute::HeadCollisionPass::setMethod(compute::CollisionMethod::Bound);
   context().submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd); });
+  const auto boundPoints = engine::readBufferAs<glm::vec4>(context(), points);
+  engine::uploadBuffer(context(), points, seeded.points.data(), seeded.points.size() * sizeof(glm::vec4));
+  compute::HeadCollisionPass::setMethod(compute::CollisionMethod::Sample); // the default, left set
+  context().submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd); });
   const auto gpuPoints = engine::readBufferAs<glm::vec4>(context(), points);
-  ASSERT_EQ(sampledPoints.size(), gpuPoints.size());
+  ASSERT_EQ(boundPoints.size(), gpuPoints.size());
   for (std::size_t i = 0; i < gpuPoints.size(); ++i)
-    ASSERT_TRUE(sameBits(sampledPoints[i], gpuPoints[i])) << "render point " << i << " differs between the methods";
+    ASSERT_TRUE(sameBits(boundPoints[i], gpuPoints[i])) << "render point " << i << " differs between the methods";
 
   std::vector<glm::vec4> cpuPoints = seeded.points;
   compute::reference::headCollision(seeded.strands, cpuPoints, field, margin);
