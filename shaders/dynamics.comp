@@ -11,7 +11,7 @@
 // invocation.
 //
 // The chain lives in registers for the whole frame: its masses and rest data are fetched once (as
-// vec4 texels: one vector gather for 8 invocations on lavapipe), the
+// vec4 texels: gathered for 8 invocations at once on lavapipe), the
 // rest directions turned into world space once (the root frame is fixed to the head), and the
 // masses stored once at the end. Loops over the chain are unrolled over kChainMasses, a
 // specialization constant the pass sets to the longest chain it runs (DynamicsPass), so every

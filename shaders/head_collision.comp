@@ -11,7 +11,7 @@
 // So the result is the same as pushing every point (reference/CollisionReference.cpp does). This
 // is the `bound` method (push.spanBound); the default samples every point: on lavapipe 22.3 a
 // branch's body runs masked for the whole SIMD group of 8 strands, and with the grid fetched as
-// texels the bound costs more than the samples it saves (docs/performance.md).
+// texels the bound saves nothing measurable (docs/performance.md).
 #include "hair_shared.h"
 
 layout(local_size_x = kWorkgroupSize, local_size_x_id = 0) in; // size: ComputePass::setWorkgroupSize

@@ -6,7 +6,7 @@
 #define HS_KERNEL_BUFFERS HS_SKELETON_FRAMES_BUFFERS
 #include "formation_bindings.glsl"
 
-// Control points and roots are read as vec4 texels (one vector gather for 8 invocations on
+// Control points and roots are read as vec4 texels (gathered for 8 invocations at once on
 // lavapipe): a ControlPointGpu is 2, its position first; a StrandRootGpu 3, its normal second.
 vec3 pointAt(uint i) { return texelFetch(controlPoints, int(2u * i)).xyz; }
 

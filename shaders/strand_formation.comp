@@ -10,8 +10,8 @@
 // keeps the separate kernels (WispFormation).
 //
 // Head collision (push.collide != 0) pushes every render point but the root, each from its own
-// sample: with the grid fetched as texels, the slope bound of head_collision.comp cost more than
-// the samples it saved (docs/performance.md).
+// sample: with the grid fetched as texels, the slope bound of head_collision.comp saved nothing
+// measurable here (docs/performance.md), so the kernel does without it.
 #define HS_KERNEL_BUFFERS HS_STRAND_FORMATION_BUFFERS
 #include "formation_bindings.glsl"
 #include "hash.glsl"
@@ -38,8 +38,8 @@ struct StrandFrame {
   uint strandKey;
 };
 
-// The skeleton, the frames and the roots are read as vec4 texels (one vector gather for 8
-// invocations on lavapipe): a ControlPointGpu is 2 (position; closeness, fuzziness), a FrameGpu 3
+// The skeleton, the frames and the roots are read as vec4 texels (gathered for 8
+// invocations at once on lavapipe): a ControlPointGpu is 2 (position; closeness, fuzziness), a FrameGpu 3
 // (tangent, normal, binormal), a StrandRootGpu 3 (position first).
 vec3 rootPosition(uint strand) { return texelFetch(roots, int(3u * strand)).xyz; }
 float closenessAt(uint point) { return texelFetch(controlPoints, int(2u * point) + 1).x; }

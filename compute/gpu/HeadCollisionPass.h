@@ -22,7 +22,7 @@ struct HeadDistanceBuffers;
 
 // How the render points of a span between two sampled points are cleared (head_collision.comp).
 enum class CollisionMethod : std::uint32_t {
-  Sample = 0, // every point takes its own sample (the default: measured faster, docs/performance.md)
+  Sample = 0, // every point takes its own sample (the default: the bound saves nothing measurable, docs/performance.md)
   Bound = 1,  // a point the slope bound clears from the span's ends takes none
 };
 

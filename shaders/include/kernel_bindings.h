@@ -7,7 +7,7 @@
 //                                        HS_READ, HS_WRITE or HS_READ_WRITE
 //   HS_FLOATS(slot, name)                a buffer of floats read with texelFetch (a uniform texel
 //                                        buffer, `samplerBuffer name`): lavapipe fetches texels
-//                                        for 8 invocations with one vector gather, where a storage
+//                                        for 8 invocations at once (its texture path), where a storage
 //                                        buffer read at a per-invocation index is a loop over them
 //   HS_VEC4S(slot, name)                 the same with vec4 texels: a buffer of structs of vec4s
 //                                        (or of vec4-sized runs of floats) read a vec4 at a time
