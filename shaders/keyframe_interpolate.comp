@@ -13,7 +13,7 @@
 #include "keyframe_easing.glsl"
 #include "drag_noise.glsl"
 
-layout(local_size_x = kWorkgroupSize) in;
+layout(local_size_x = kWorkgroupSize, local_size_x_id = 0) in; // size: ComputePass (per-wisp: kWispWorkgroupSize)
 layout(push_constant) uniform Push { KeyFramePush push; };
 
 #define HS_KERNEL_BUFFERS HS_KEYFRAME_INTERPOLATE_BUFFERS

@@ -10,7 +10,7 @@
 // CPU twin: reference/KeyFrameReference.cpp, keyFrameTargets().
 #include "keyframe_shared.h"
 
-layout(local_size_x = kWorkgroupSize) in;
+layout(local_size_x = kWorkgroupSize, local_size_x_id = 0) in; // size: ComputePass (per-wisp: kWispWorkgroupSize)
 layout(push_constant) uniform Push { KeyTargetsPush push; };
 
 #define HS_KERNEL_BUFFERS HS_KEYFRAME_TARGETS_BUFFERS
@@ -24,13 +24,17 @@ void main() {
   vec3 tangent = rootFrames[wisp].tangent.xyz;
   vec3 normal = rootFrames[wisp].normal.xyz;
   vec3 binormal = rootFrames[wisp].binormal.xyz;
-  vec3 root = controlPoints[first].position.xyz;
+  // The path's nodes are read as vec4 texels (a ControlPointGpu is 2, its position first), gathered
+  // for 8 invocations at once on lavapipe; each node's parent is carried from the step before.
+  vec3 root = texelFetch(controlPoints, int(2u * first)).xyz;
   masses[first].position = vec4(root, 0.0);
   masses[first].previous = vec4(root, 0.0);
   rest[first] = MassRestGpu(vec4(root, 0.0), vec4(0.0), vec4(0.0));
+  vec3 parent = root;
   for (uint j = 1u; j < count; ++j) {
-    vec3 p = controlPoints[first + j].position.xyz;
-    vec3 d = p - controlPoints[first + j - 1u].position.xyz;
+    vec3 p = texelFetch(controlPoints, int(2u * (first + j))).xyz;
+    vec3 d = p - parent;
+    parent = p;
     float len = length(d);
     vec3 u = len > 1e-12 ? d / len : vec3(0.0);
     rest[first + j] = MassRestGpu(vec4(p, len), vec4(dot(u, tangent), dot(u, normal), dot(u, binormal), 0.0), vec4(0.0));

@@ -111,8 +111,8 @@
 
 #define HS_KEYFRAME_TARGETS_BUFFERS                                                                \
   HS_BUFFER(kBindingTargetWisps, HS_READ, WispGpu, wisps)                                          \
-  HS_BUFFER(kBindingTargetControlPoints, HS_READ, ControlPointGpu, controlPoints)                  \
-  HS_BUFFER(kBindingTargetMasses, HS_READ_WRITE, MassGpu, masses)                                  \
+  HS_VEC4S(kBindingTargetControlPoints, controlPoints)                                             \
+  HS_BUFFER(kBindingTargetMasses, HS_WRITE, MassGpu, masses)                                       \
   HS_BUFFER(kBindingTargetRest, HS_WRITE, MassRestGpu, rest)                                       \
   HS_BUFFER(kBindingTargetRootFrames, HS_READ, FrameGpu, rootFrames)
 
