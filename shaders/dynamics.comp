@@ -11,9 +11,8 @@
 // invocation.
 //
 // The chain lives in registers for the whole frame: its masses and rest data are fetched once (as
-// vec4 texels: gathered for 8 invocations at once on lavapipe), the
-// rest directions turned into world space once (the root frame is fixed to the head), and the
-// masses stored once at the end. Loops over the chain are unrolled over kChainMasses, a
+// vec4 texels, gathered for 8 invocations at once on lavapipe), the rest directions turned into
+// world space once (the root frame is fixed to the head), and the masses stored once at the end. Loops over the chain are unrolled over kChainMasses, a
 // specialization constant the pass sets to the longest chain it runs (DynamicsPass), so every
 // array index is a constant (no local array indexed in a loop: ../shared/LAVAPIPE.md). The first
 // sweep of a sub-step, which also takes the Verlet step, is written apart from the others, so
