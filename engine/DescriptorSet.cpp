@@ -14,7 +14,6 @@ namespace hs::engine {
 namespace {
 std::uint64_t texelBytes(VkFormat format) {
   switch (format) {
-  case VK_FORMAT_R32_SFLOAT: return 4;
   case VK_FORMAT_R32G32B32A32_SFLOAT: return 16;
   default: throw std::invalid_argument("texel buffer binding with an unsupported format " + std::to_string(format));
   }

@@ -230,12 +230,10 @@ int runInfo(const InfoOptions& options) {
   const compute::Scene scene = compute::loadScene(options.scene);
   const compute::PreparedScene prepared = compute::prepareScene(scene, options.scene.string());
   const auto& layout = prepared.layout;
-  std::uint32_t minPoints = UINT32_MAX, maxPoints = 0;
+  std::uint32_t minPoints = UINT32_MAX;
+  const std::uint32_t maxPoints = layout.longestSkeleton();
   std::size_t loops = 0;
-  for (const auto& w : layout.wisps) {
-    minPoints = std::min(minPoints, w.controlPointCount);
-    maxPoints = std::max(maxPoints, w.controlPointCount);
-  }
+  for (const auto& w : layout.wisps) minPoints = std::min(minPoints, w.controlPointCount);
   for (const auto& w : prepared.wisps) loops += w.loopCount;
   std::size_t strokes = 0;
   for (const auto& w : scene.wisps) strokes += w.stroke ? 1 : 0;

@@ -28,22 +28,6 @@ std::uint32_t countOf(std::span<const gpu::ForceSegmentGpu> segments) {
   return static_cast<std::uint32_t>(segments.size());
 }
 
-engine::Buffer segmentBuffer(const engine::Context& context, std::span<const gpu::ForceSegmentGpu> segments) {
-  // A binding needs at least one element even when no stroke has been drawn.
-  const gpu::ForceSegmentGpu none{};
-  const std::span<const gpu::ForceSegmentGpu> data = segments.empty() ? std::span(&none, 1) : segments;
-  engine::checkStorageRange(context, data.size_bytes(), "force segments");
-  return engine::createDeviceBuffer(context, data, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "force segments");
-}
-
-engine::Buffer groupBuffer(const engine::Context& context, std::span<const gpu::ForceSegmentGpu> segments) {
-  const std::vector<gpu::ForceGroupGpu> groups = forceGroups(segments);
-  const gpu::ForceGroupGpu none{};
-  const std::span<const gpu::ForceGroupGpu> data = groups.empty() ? std::span(&none, 1) : std::span(groups);
-  engine::checkStorageRange(context, data.size_bytes(), "force stroke groups");
-  return engine::createDeviceBuffer(context, data, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "force stroke groups");
-}
-
 engine::Buffer forceBuffer(const engine::Context& context, std::uint64_t elements, const char* name) {
   const std::uint64_t bytes = elements * sizeof(glm::vec4);
   engine::checkStorageRange(context, bytes, name);
@@ -65,11 +49,20 @@ std::vector<gpu::ForceGroupGpu> forceGroups(std::span<const gpu::ForceSegmentGpu
 
 ForceFieldBuffers::ForceFieldBuffers(const engine::Context& context, const gpu::GridGpu& gridIn,
                                      std::span<const gpu::ForceSegmentGpu> segmentsIn)
+    : ForceFieldBuffers(context, gridIn, segmentsIn, forceGroups(segmentsIn)) {}
+
+// An empty list of segments or groups (no stroke drawn) still gets one element to bind
+// (createStorageBuffer).
+ForceFieldBuffers::ForceFieldBuffers(const engine::Context& context, const gpu::GridGpu& gridIn,
+                                     std::span<const gpu::ForceSegmentGpu> segmentsIn,
+                                     const std::vector<gpu::ForceGroupGpu>& groupList)
     : gridDesc(gridIn), cellCount(cellsOf(gridIn)), segmentCount(countOf(segmentsIn)),
-      groupCount(static_cast<std::uint32_t>(forceGroups(segmentsIn).size())),
+      groupCount(static_cast<std::uint32_t>(groupList.size())),
       grid(engine::createDeviceBuffer(context, &gridIn, sizeof(gridIn), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                       "force field grid")),
-      segments(segmentBuffer(context, segmentsIn)), groups(groupBuffer(context, segmentsIn)),
+      segments(engine::createStorageBuffer(
+          context, std::vector<gpu::ForceSegmentGpu>(segmentsIn.begin(), segmentsIn.end()), "force segments")),
+      groups(engine::createStorageBuffer(context, groupList, "force stroke groups")),
       groupForces(forceBuffer(context, std::uint64_t{cellCount} * std::max(groupCount, 1u), "force stroke fields")),
       forces(forceBuffer(context, cellCount, "force field cells")) {}
 

@@ -36,6 +36,10 @@ struct ForceFieldBuffers {
   engine::Buffer groups;   // ForceGroupGpu[max(groupCount, 1)]
   engine::Buffer groupForces; // vec4[cellCount * max(groupCount, 1)]: group g's field at cell c is [g * cellCount + c]
   engine::Buffer forces;   // vec4[cellCount], xyz acceleration
+
+private:
+  ForceFieldBuffers(const engine::Context& context, const gpu::GridGpu& grid,
+                    std::span<const gpu::ForceSegmentGpu> segments, const std::vector<gpu::ForceGroupGpu>& groupList);
 };
 
 } // namespace hs::compute

@@ -15,7 +15,5 @@
 
 #define HS_UNIFORM(slot, Type, name) engine::BoundBuffer{{gpu::slot, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER}, name},
 #define HS_BUFFER(slot, access, Type, name) engine::BoundBuffer{{gpu::slot, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}, name},
-#define HS_FLOATS(slot, name)                                                                      \
-  engine::BoundBuffer{{gpu::slot, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, VK_FORMAT_R32_SFLOAT}, name},
 #define HS_VEC4S(slot, name)                                                                       \
   engine::BoundBuffer{{gpu::slot, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, VK_FORMAT_R32G32B32A32_SFLOAT}, name},

@@ -4,6 +4,7 @@
 // allocated on the device.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <stdexcept>
@@ -59,7 +60,7 @@ struct HairLayout {
   // The most control points of any wisp (0 for none).
   std::uint32_t longestSkeleton() const {
     std::uint32_t n = 0;
-    for (const gpu::WispGpu& w : wisps) n = n > w.controlPointCount ? n : w.controlPointCount;
+    for (const gpu::WispGpu& w : wisps) n = std::max(n, w.controlPointCount);
     return n;
   }
   std::uint32_t strandCount() const { return static_cast<std::uint32_t>(strands.size()); }

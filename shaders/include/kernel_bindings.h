@@ -5,12 +5,11 @@
 //   HS_UNIFORM(slot, Type, name)         a uniform block holding `Type name` at binding `slot`
 //   HS_BUFFER(slot, access, Type, name)  a storage buffer `Type name[]` at binding `slot`; access is
 //                                        HS_READ, HS_WRITE or HS_READ_WRITE
-//   HS_FLOATS(slot, name)                a buffer of floats read with texelFetch (a uniform texel
-//                                        buffer, `samplerBuffer name`): lavapipe fetches texels
-//                                        for 8 invocations at once (its texture path), where a storage
+//   HS_VEC4S(slot, name)                 a buffer of vec4s (or of structs of them) read a vec4 at
+//                                        a time with texelFetch (a uniform texel buffer,
+//                                        `samplerBuffer name`): lavapipe fetches texels for 8
+//                                        invocations at once (its texture path), where a storage
 //                                        buffer read at a per-invocation index is a loop over them
-//   HS_VEC4S(slot, name)                 the same with vec4 texels: a buffer of structs of vec4s
-//                                        (or of vec4-sized runs of floats) read a vec4 at a time
 // `name` is the name the GLSL uses, and the name the host gives the buffer it binds there.
 #ifndef HAIRSKETCH_KERNEL_BINDINGS_H
 #define HAIRSKETCH_KERNEL_BINDINGS_H

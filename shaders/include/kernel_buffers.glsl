@@ -9,7 +9,6 @@
 #define HS_WRITE writeonly
 #define HS_READ_WRITE
 #define HS_UNIFORM(slot, Type, name) layout(std140, set = 0, binding = slot) uniform name##Block { Type name; };
-#define HS_FLOATS(slot, name) layout(set = 0, binding = slot) uniform samplerBuffer name;
 #define HS_VEC4S(slot, name) layout(set = 0, binding = slot) uniform samplerBuffer name;
 #define HS_BUFFER(slot, access, Type, name) \
   layout(std430, set = 0, binding = slot) access buffer name##Block { Type name[]; };
