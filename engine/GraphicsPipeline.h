@@ -21,6 +21,7 @@ struct GraphicsPipelineDesc {
   std::uint32_t pushConstantBytes = 0;
   VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
   VkCullModeFlags cullMode = VK_CULL_MODE_NONE;
+  VkFrontFace frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE; // in framebuffer coordinates
   bool blend = false;       // premultiplied-free "over" blending with source alpha
   bool depthWrite = true;
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;

@@ -60,7 +60,9 @@ engine::GraphicsPipelineDesc pipelineDesc(std::span<const std::uint32_t> vert, s
 
 engine::GraphicsPipelineDesc headDesc(VkSampleCountFlagBits samples) {
   auto desc = pipelineDesc(head_vert_spv, head_frag_spv, kHeadBindings, samples);
-  desc.cullMode = VK_CULL_MODE_NONE;
+  // Heads are wound counter-clockwise seen from outside (Head.h), and so they are in the
+  // framebuffer: Camera::projection()'s y flip undoes Vulkan's downward framebuffer y.
+  desc.cullMode = VK_CULL_MODE_BACK_BIT;
   return desc;
 }
 
@@ -74,19 +76,26 @@ engine::GraphicsPipelineDesc hairDesc(VkSampleCountFlagBits samples) {
 
 } // namespace
 
-HairRenderer::HairRenderer(const engine::Context& context, const compute::Mesh& head, std::span<const HairSource> hair,
+HairRenderer::HairRenderer(const engine::Context& context, const compute::Mesh& headMesh,
+                           std::span<const HairSource> hair, std::uint32_t width, std::uint32_t height,
+                           VkSampleCountFlagBits samples, bool keepBackground)
+    : HairRenderer(context, DrawnHead{headMesh.simplified(kMaxHeadTriangles)}, hair, width, height, samples,
+                   keepBackground) {}
+
+HairRenderer::HairRenderer(const engine::Context& context, const DrawnHead& drawn, std::span<const HairSource> hair,
                            std::uint32_t width, std::uint32_t height, VkSampleCountFlagBits samples,
                            bool keepBackground)
-    : mContext(context), mTarget(context, width, height, samples, keepBackground), mHeadIndexCount(static_cast<std::uint32_t>(head.indices.size())),
+    : mContext(context), mTarget(context, width, height, samples, keepBackground),
+      mHeadIndexCount(static_cast<std::uint32_t>(drawn.mesh.indices.size())),
       mCamera(context, sizeof(gpu::CameraGpu), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, engine::MemoryIntent::Upload,
               "camera"),
       mShading(context, sizeof(gpu::HairShadingGpu), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                engine::MemoryIntent::Upload, "shading"),
-      mHeadPositions(engine::createDeviceBuffer(context, std::span<const glm::vec4>(toVec4(head.positions, 1.0f)),
+      mHeadPositions(engine::createDeviceBuffer(context, std::span<const glm::vec4>(toVec4(drawn.mesh.positions, 1.0f)),
                                                 VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "head positions")),
-      mHeadNormals(engine::createDeviceBuffer(context, std::span<const glm::vec4>(toVec4(head.normals, 0.0f)),
+      mHeadNormals(engine::createDeviceBuffer(context, std::span<const glm::vec4>(toVec4(drawn.mesh.normals, 0.0f)),
                                               VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "head normals")),
-      mHeadIndices(engine::createDeviceBuffer(context, std::span<const std::uint32_t>(head.indices),
+      mHeadIndices(engine::createDeviceBuffer(context, std::span<const std::uint32_t>(drawn.mesh.indices),
                                               VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "head indices")),
       mHeadPipeline(context, headDesc(mTarget.samples())), mHairPipeline(context, hairDesc(mTarget.samples())),
       mHeadSet(context, mHeadPipeline.setLayout(),
@@ -94,7 +103,8 @@ HairRenderer::HairRenderer(const engine::Context& context, const compute::Mesh& 
                                                           {kHeadBindings[1], &mShading},
                                                           {kHeadBindings[2], &mHeadPositions},
                                                           {kHeadBindings[3], &mHeadNormals}}) {
-  if (head.normals.size() != head.positions.size()) throw std::invalid_argument("head mesh has no normals");
+  if (drawn.mesh.normals.size() != drawn.mesh.positions.size())
+    throw std::invalid_argument("head mesh has no normals");
   mHair.reserve(hair.size());
   for (const HairSource& source : hair) mHair.push_back(hairSet(source));
 }

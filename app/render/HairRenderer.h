@@ -18,11 +18,11 @@
 #include "DescriptorSet.h"
 #include "GraphicsPipeline.h"
 #include "Image.h"
+#include "Mesh.h"
 
 namespace hs::compute {
 struct HairBuffers;
 struct HairLayout;
-struct Mesh;
 struct Scene;
 } // namespace hs::compute
 
@@ -50,6 +50,11 @@ struct HairSource {
 
 class HairRenderer {
 public:
+  // The head is drawn from its mesh simplified to this many triangles (Mesh::simplified), with
+  // back faces culled: on a CPU device its triangles cost as much as the hair's, and the distance
+  // grid, not the drawn mesh, keeps the hair out of the head.
+  static constexpr std::size_t kMaxHeadTriangles = 10000;
+
   // Draws every batch of `hair` (one descriptor set each; they must outlive the renderer).
   // `samples` per pixel (the device's largest supported count up to it). With `keepBackground`,
   // every record() keeps the head and the hairstyle as the background recordLiveOver() draws on.
@@ -89,6 +94,12 @@ public:
   const engine::Buffer& cameraBuffer() const { return mCamera; }
 
 private:
+  struct DrawnHead {
+    compute::Mesh mesh;
+  };
+  HairRenderer(const engine::Context& context, const DrawnHead& drawn, std::span<const HairSource> hair,
+               std::uint32_t width, std::uint32_t height, VkSampleCountFlagBits samples, bool keepBackground);
+
   const engine::Context& mContext;
   engine::OffscreenTarget mTarget;
   // One instanced draw per wisp: its strands all have the same number of render points.

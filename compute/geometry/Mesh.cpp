@@ -2,7 +2,11 @@
 // handful of rays per stroke, so a acceleration structure would buy nothing measurable.
 #include "Mesh.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <set>
+#include <unordered_map>
 #include <limits>
 
 namespace hs::compute {
@@ -92,6 +96,73 @@ std::optional<RayHit> Mesh::raycast(glm::vec3 origin, glm::vec3 direction) const
   hit.position = origin + bestT * dir;
   hit.normal = n;
   return hit;
+}
+
+} // namespace hs::compute
+
+namespace hs::compute {
+
+namespace {
+
+// One vertex-clustering pass at `cells` cells along the longest side of the bounds.
+Mesh clustered(const Mesh& mesh, int cells) {
+  const Bounds b = mesh.bounds();
+  const glm::vec3 extent = glm::max(b.extent(), glm::vec3(1e-12f));
+  const float cell = std::max({extent.x, extent.y, extent.z}) / static_cast<float>(cells);
+  const glm::ivec3 dims = glm::max(glm::ivec3(glm::ceil(extent / cell)), glm::ivec3(1));
+  const auto cellOf = [&](glm::vec3 p) {
+    const glm::ivec3 c = glm::clamp(glm::ivec3((p - b.min) / cell), glm::ivec3(0), dims - 1);
+    return (static_cast<std::uint64_t>(c.z) * dims.y + c.y) * dims.x + c.x;
+  };
+
+  Mesh out;
+  std::unordered_map<std::uint64_t, std::uint32_t> vertexOfCell;
+  std::vector<std::uint32_t> remap(mesh.positions.size());
+  std::vector<float> members;
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    const auto [it, added] = vertexOfCell.try_emplace(cellOf(mesh.positions[i]),
+                                                      static_cast<std::uint32_t>(out.positions.size()));
+    if (added) {
+      out.positions.emplace_back(0.0f);
+      out.normals.emplace_back(0.0f);
+      members.push_back(0.0f);
+    }
+    remap[i] = it->second;
+    out.positions[it->second] += mesh.positions[i];
+    if (i < mesh.normals.size()) out.normals[it->second] += mesh.normals[i];
+    members[it->second] += 1.0f;
+  }
+  for (std::size_t v = 0; v < out.positions.size(); ++v) {
+    out.positions[v] /= members[v];
+    const float len = glm::length(out.normals[v]);
+    out.normals[v] = len > 0.0f ? out.normals[v] / len : glm::vec3(0.0f, 1.0f, 0.0f);
+  }
+
+  std::set<std::array<std::uint32_t, 3>> seen;
+  for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
+    const std::uint32_t a = remap[mesh.indices[i]], c = remap[mesh.indices[i + 1]], e = remap[mesh.indices[i + 2]];
+    if (a == c || c == e || e == a) continue;
+    // The same triangle in any rotation of its corners (the winding is kept) counts once.
+    std::array<std::uint32_t, 3> key{a, c, e};
+    std::rotate(key.begin(), std::min_element(key.begin(), key.end()), key.end());
+    if (!seen.insert(key).second) continue;
+    out.indices.insert(out.indices.end(), {a, c, e});
+  }
+  if (mesh.normals.size() != mesh.positions.size()) out.computeNormals();
+  return out;
+}
+
+} // namespace
+
+Mesh Mesh::simplified(std::size_t maxTriangles) const {
+  if (triangleCount() <= maxTriangles) return *this;
+  // A closed surface on an n-cell grid has a few times n^2 triangles: start at n^2 = maxTriangles,
+  // which is too fine, and coarsen until the result fits.
+  int cells = std::max(2, static_cast<int>(std::sqrt(static_cast<double>(maxTriangles))));
+  for (;; cells = std::max(1, static_cast<int>(cells * 0.9))) {
+    Mesh out = clustered(*this, cells);
+    if (out.triangleCount() <= maxTriangles || cells == 1) return out;
+  }
 }
 
 } // namespace hs::compute

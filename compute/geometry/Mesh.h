@@ -34,6 +34,12 @@ struct Mesh {
   void computeNormals();
   // Nearest hit of a ray with the triangles (brute force; capture-time only).
   std::optional<RayHit> raycast(glm::vec3 origin, glm::vec3 direction) const;
+  // The same surface in at most `maxTriangles` triangles, for drawing: vertex clustering on the
+  // finest cubic grid over the bounds that gets under the count. Each cell's vertices merge into
+  // their mean, with the mean of their normals; triangles keep their winding, and those whose
+  // corners merged into fewer than three cells, or that repeat another, are dropped. Every output
+  // vertex is the mean of input vertices in one cell, so it lies within a cell diagonal of them.
+  Mesh simplified(std::size_t maxTriangles) const;
 };
 
 } // namespace hs::compute

@@ -100,6 +100,33 @@ TEST(ProceduralHead, MeshLiesOnTheFieldAndFacesOut) {
   EXPECT_LT(volume, 0.008);
 }
 
+// The drawn head: the same surface in at most 10k triangles, still closed enough to enclose the
+// same volume, still wound outward (so back faces can be culled), its vertices near the field's
+// zero set and their normals still pointing out.
+TEST(ProceduralHead, SimplifiedMeshKeepsTheSurface) {
+  const Mesh& full = head().mesh();
+  const Mesh m = full.simplified(10000);
+  ASSERT_LE(m.triangleCount(), 10000u);
+  ASSERT_GT(m.triangleCount(), 5000u); // not coarser than it needs to be
+  ASSERT_EQ(m.normals.size(), m.positions.size());
+  const float cell = glm::length(full.bounds().extent()) / std::sqrt(static_cast<float>(m.triangleCount()));
+  for (std::size_t i = 0; i < m.positions.size(); ++i) {
+    ASSERT_LT(std::abs(head().signedDistance(m.positions[i])), cell) << "vertex " << i;
+    ASSERT_NEAR(glm::length(m.normals[i]), 1.0f, 1e-4f);
+    ASSERT_GT(glm::dot(m.normals[i], head().gradient(m.positions[i])), 0.0f) << "vertex " << i;
+  }
+  const auto volumeOf = [](const Mesh& mesh) {
+    double volume = 0.0;
+    for (std::size_t t = 0; t < mesh.indices.size(); t += 3)
+      volume += glm::dot(mesh.positions[mesh.indices[t]],
+                         glm::cross(mesh.positions[mesh.indices[t + 1]], mesh.positions[mesh.indices[t + 2]]));
+    return volume / 6.0;
+  };
+  EXPECT_NEAR(volumeOf(m), volumeOf(full), 0.03 * volumeOf(full));
+  // Already small enough: returned as it is.
+  EXPECT_EQ(m.simplified(10000).indices, m.indices);
+}
+
 TEST(ProceduralHead, GradientPointsOut) {
   const glm::vec3 top = surfaceFrom({0.0f, 0.5f, 0.0f}, {0.0f, 0.0f, 0.0f});
   EXPECT_GT(head().gradient(top).y, 0.99f);
