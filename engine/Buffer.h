@@ -60,9 +60,10 @@ Buffer createDeviceBuffer(const Context& context, std::span<const T> data, VkBuf
   return createDeviceBuffer(context, data.data(), data.size_bytes(), usage, std::move(name));
 }
 
-// What a storage buffer may be bound as: storage, and a uniform texel buffer (texelFetch).
+// What a storage buffer may be bound as: storage, a uniform texel buffer (texelFetch), and a vertex
+// buffer (the render points drawn as lines).
 inline constexpr VkBufferUsageFlags kStorageUsage =
-    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT;
+    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT;
 
 // A storage buffer holding `data`, refused (naming it and the limit) if it cannot be bound whole.
 // An empty `data` gets one zeroed element, so a pass over nothing still has a buffer to bind.

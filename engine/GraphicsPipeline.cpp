@@ -29,8 +29,13 @@ GraphicsPipeline::GraphicsPipeline(const Context& context, const GraphicsPipelin
   shaderStages[1].pName = "main";
 
   VkPipelineVertexInputStateCreateInfo vertexInput{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+  vertexInput.vertexBindingDescriptionCount = static_cast<std::uint32_t>(desc.vertexBindings.size());
+  vertexInput.pVertexBindingDescriptions = desc.vertexBindings.data();
+  vertexInput.vertexAttributeDescriptionCount = static_cast<std::uint32_t>(desc.vertexAttributes.size());
+  vertexInput.pVertexAttributeDescriptions = desc.vertexAttributes.data();
   VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
   assembly.topology = desc.topology;
+  assembly.primitiveRestartEnable = desc.primitiveRestart ? VK_TRUE : VK_FALSE;
   VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
   viewport.viewportCount = 1;
   viewport.scissorCount = 1;

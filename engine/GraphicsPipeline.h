@@ -1,5 +1,6 @@
 // A graphics pipeline for dynamic rendering, from embedded vertex and fragment SPIR-V. Geometry is
-// pulled from storage buffers in the vertex shader, so there is no vertex input state.
+// pulled from storage buffers in the vertex shader, or read as vertex attributes where the
+// description has vertex bindings.
 #pragma once
 
 #include <cstdint>
@@ -20,6 +21,9 @@ struct GraphicsPipelineDesc {
   std::span<const BufferBinding> bindings;
   std::uint32_t pushConstantBytes = 0;
   VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  bool primitiveRestart = false; // an index of all ones starts a new strip
+  std::span<const VkVertexInputBindingDescription> vertexBindings;
+  std::span<const VkVertexInputAttributeDescription> vertexAttributes;
   VkCullModeFlags cullMode = VK_CULL_MODE_NONE;
   VkFrontFace frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE; // in framebuffer coordinates
   bool blend = false;       // premultiplied-free "over" blending with source alpha

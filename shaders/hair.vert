@@ -36,7 +36,7 @@ void main() {
   direction = dot(direction, direction) > 1e-12 ? normalize(direction) : vec2(1.0, 0.0);
   vec2 across = vec2(-direction.y, direction.x);
 
-  float widthPixels = point.w * camera.focalPixels / max(clip.w, 1e-6);
+  float widthPixels = point.w * push.widthScale * camera.focalPixels / max(clip.w, 1e-6);
   float drawnPixels = max(widthPixels, 1.0);
   clip.xy += across * (side * 0.5 * drawnPixels) * (2.0 / camera.viewport) * clip.w;
 

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "HairRenderer.h"
+
 namespace hs::app {
 
 struct DeviceOptions;
@@ -34,6 +36,8 @@ struct BenchOptions {
   std::optional<std::uint32_t> workgroupSize;     // compute workgroup size (ComputePass::setWorkgroupSize)
   std::string collision = "sample";               // render-point collision: "sample" or "bound" (HeadCollisionPass)
   std::string formation = "fused";                // strand formation: "separate" or "fused" (WispFormation)
+  // Render rows of this primitive only (none: a row for each, so they compare in one run).
+  std::optional<StrandPrimitive> primitive;
 };
 
 // Throws std::invalid_argument naming the option for a value out of range.

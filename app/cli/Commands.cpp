@@ -75,25 +75,27 @@ glm::uvec2 parseSize(const std::string& text) {
 }
 
 int renderViews(const compute::Scene& scene, const std::string& sourceName, const std::vector<RenderView>& views,
-                std::optional<glm::uvec2> size, const DeviceOptions& device) {
+                const PictureChoice& picture, const DeviceOptions& device) {
   compute::PreparedScene prepared = compute::prepareScene(scene, sourceName);
   engine::Context context = makeContext(device);
   printSummary(context, prepared);
-  return renderViews(context, prepared, scene, views, size, device.maxBindingBytes());
+  return renderViews(context, prepared, scene, views, picture, device.maxBindingBytes());
 }
 
 int renderViews(const engine::Context& context, compute::PreparedScene& prepared, const compute::Scene& scene,
-                const std::vector<RenderView>& views, std::optional<glm::uvec2> size, std::uint64_t maxBindingBytes) {
+                const std::vector<RenderView>& views, const PictureChoice& picture, std::uint64_t maxBindingBytes) {
   const glm::uvec2 pictureSize =
-      size.value_or(glm::uvec2(static_cast<unsigned>(scene.render.camera.width),
-                               static_cast<unsigned>(scene.render.camera.height)));
-  RenderedFrame frame(context, prepared, scene, PictureOptions{pictureSize}, false, maxBindingBytes);
+      picture.size.value_or(glm::uvec2(static_cast<unsigned>(scene.render.camera.width),
+                                       static_cast<unsigned>(scene.render.camera.height)));
+  PictureOptions options{pictureSize};
+  options.primitive = picture.primitive;
+  RenderedFrame frame(context, prepared, scene, options, false, maxBindingBytes);
   printBatches(frame);
   for (const RenderView& view : views) {
     const auto times = frame.run(view.camera, styleOf(scene));
     writePng(view.out, frame.readPixels(), pictureSize.x, pictureSize.y);
     std::cout << "picture: " << view.out.string() << " (" << pictureSize.x << "x" << pictureSize.y << ", "
-              << frame.renderer()->samples() << "x MSAA)\n";
+              << pictureDescription(*frame.renderer()) << ")\n";
     printPassTimes(times);
   }
   return 0;
@@ -102,7 +104,7 @@ int renderViews(const engine::Context& context, compute::PreparedScene& prepared
 int runRender(const RenderOptions& options, const DeviceOptions& device) {
   const compute::Scene scene = compute::loadScene(options.scene);
   return renderViews(scene, options.scene.string(), std::vector<RenderView>{{scene.render.camera, options.out}},
-                     options.size, device);
+                     options.picture, device);
 }
 
 int runExport(const ExportOptions& options, const DeviceOptions& device) {
@@ -169,15 +171,19 @@ int playScene(const compute::Scene& scene, const std::string& sourceName, const 
 int playScene(const engine::Context& context, compute::PreparedScene& prepared, const compute::Scene& scene,
               const PlayOptions& options, std::uint64_t maxBindingBytes) {
   const glm::uvec2 pictureSize =
-      options.size.value_or(glm::uvec2(static_cast<unsigned>(scene.render.camera.width),
-                                       static_cast<unsigned>(scene.render.camera.height)));
+      options.picture.size.value_or(glm::uvec2(static_cast<unsigned>(scene.render.camera.width),
+                                               static_cast<unsigned>(scene.render.camera.height)));
   std::error_code error;
   std::filesystem::create_directories(options.outDir, error);
   if (error) throw std::runtime_error(options.outDir.string() + ": cannot create folder: " + error.message());
 
-  RenderedFrame frame(context, prepared, scene, PictureOptions{pictureSize, VK_SAMPLE_COUNT_8_BIT, options.showField},
-                     true, maxBindingBytes);
+  PictureOptions picture{pictureSize};
+  picture.primitive = options.picture.primitive;
+  picture.showField = options.showField;
+  RenderedFrame frame(context, prepared, scene, picture, true, maxBindingBytes);
   printBatches(frame);
+  std::cout << "pictures: " << pictureSize.x << "x" << pictureSize.y << ", " << pictureDescription(*frame.renderer())
+            << "\n";
   if (const compute::KeyFrameTimeline* keys = frame.frame().timeline()) {
     const compute::KeyFrameTimeline& timeline = *keys;
     std::cout << "key frames: " << timeline.keyCount() << " keys, " << timeline.trackCount() << " tracks, "

@@ -13,6 +13,7 @@
 
 #include "Camera.h"
 #include "DeviceChoice.h"
+#include "HairRenderer.h"
 
 namespace hs::compute {
 struct PreparedScene;
@@ -25,10 +26,16 @@ class Context;
 
 namespace hs::app {
 
+// What every command that draws pictures lets the user choose (none: the scene's or device's).
+struct PictureChoice {
+  std::optional<glm::uvec2> size;
+  std::optional<StrandPrimitive> primitive;
+};
+
 struct RenderOptions {
   std::filesystem::path scene;
   std::filesystem::path out;
-  std::optional<glm::uvec2> size;
+  PictureChoice picture;
 };
 
 struct ExportOptions {
@@ -44,7 +51,7 @@ struct PlayOptions {
   std::filesystem::path scene;
   std::filesystem::path outDir;
   std::optional<std::uint32_t> frames; // none: the whole key-frame timeline, else 120
-  std::optional<glm::uvec2> size;
+  PictureChoice picture;
   std::optional<std::filesystem::path> video; // MP4 through ffmpeg
   bool showField = false; // draw the GSFS force field as arrows over every frame
 };
@@ -52,7 +59,7 @@ struct PlayOptions {
 struct DemoOptions {
   std::filesystem::path outDir = "hairsketch-demo";
   std::optional<std::filesystem::path> sceneOut;
-  std::optional<glm::uvec2> size;
+  PictureChoice picture;
   std::uint32_t frames = 48; // animation frames written to OUT/animation (0: stills only)
   // Frames of the key-frame animation written to OUT/keyframes; none: the whole timeline, 0: skip.
   std::optional<std::uint32_t> keyFrameFrames;
@@ -70,10 +77,11 @@ struct RenderView {
 
 // Prepares the scene once and renders it from each view to its PNG file.
 int renderViews(const compute::Scene& scene, const std::string& sourceName, const std::vector<RenderView>& views,
-                std::optional<glm::uvec2> size, const DeviceOptions& device);
+                const PictureChoice& picture, const DeviceOptions& device);
 
 int renderViews(const engine::Context& context, compute::PreparedScene& prepared, const compute::Scene& scene,
-                const std::vector<RenderView>& views, std::optional<glm::uvec2> size, std::uint64_t maxBindingBytes = 0);
+                const std::vector<RenderView>& views, const PictureChoice& picture,
+                std::uint64_t maxBindingBytes = 0);
 
 int runRender(const RenderOptions& options, const DeviceOptions& device);
 int runExport(const ExportOptions& options, const DeviceOptions& device);

@@ -20,8 +20,9 @@ PlayOptions animationOptions(const DemoOptions& options, const char* folder, std
   PlayOptions play;
   play.outDir = options.outDir / folder;
   play.frames = frames;
-  play.size = options.size.value_or(glm::uvec2(static_cast<unsigned>(scene.render.camera.width / 2),
-                                               static_cast<unsigned>(scene.render.camera.height / 2)));
+  play.picture = options.picture;
+  play.picture.size = options.picture.size.value_or(glm::uvec2(static_cast<unsigned>(scene.render.camera.width / 2),
+                                                               static_cast<unsigned>(scene.render.camera.height / 2)));
   return play;
 }
 
@@ -56,7 +57,7 @@ int runDemo(const DemoOptions& options, const DeviceOptions& device) {
   compute::PreparedScene prepared = compute::prepareScene(scene, "built-in demo");
   engine::Context context = makeContext(device);
   printSummary(context, prepared);
-  renderViews(context, prepared, scene, shots, options.size, device.maxBindingBytes());
+  renderViews(context, prepared, scene, shots, options.picture, device.maxBindingBytes());
   if (options.frames > 0) {
     // The animation: at rest, a gust blows through, the hair settles (half size by default).
     playScene(context, prepared, scene, animationOptions(options, "animation", options.frames, scene),

@@ -127,6 +127,13 @@ int main(int argc, char** argv) {
   benchCmd->add_option("--max-binding-mib", benchMaxBinding,
                        "Variant: split hair into batches of at most this many MiB per binding (default: the device limit)");
 
+  // How strands are drawn, in every command that draws them.
+  const std::array pictureCommands{renderCmd, playCmd, demoCmd, sketchCmd, benchCmd};
+  std::string primitiveName;
+  for (CLI::App* cmd : pictureCommands)
+    cmd->add_option("--strand-primitive", primitiveName,
+                    "Strands drawn as ribbon or line (default: line on a CPU device, ribbon on a GPU)");
+
   // Hair past one storage binding is split into batches; a smaller limit forces batches (tests).
   const std::array batchedCommands{renderCmd, exportCmd, playCmd, sketchCmd};
   std::int64_t maxBindingMiB = 0;
@@ -143,8 +150,16 @@ int main(int argc, char** argv) {
                                     std::to_string(maxBindingMiB));
       device.maxBindingMiB = static_cast<std::uint32_t>(maxBindingMiB);
     }
+    std::optional<StrandPrimitive> primitive;
+    if (!primitiveName.empty()) {
+      primitive = parseStrandPrimitive(primitiveName);
+      if (!primitive)
+        throw std::invalid_argument("--strand-primitive: expected ribbon or line, got \"" + primitiveName + "\"");
+    }
+    render.picture.primitive = play.picture.primitive = demo.picture.primitive = desktop.primitive =
+        bench.primitive = primitive;
     if (*renderCmd) {
-      if (!size.empty()) render.size = parseSize(size);
+      if (!size.empty()) render.picture.size = parseSize(size);
       return runRender(render, device);
     }
     if (*exportCmd) {
@@ -157,7 +172,7 @@ int main(int argc, char** argv) {
       return runExport(exportOptions, device);
     }
     if (*playCmd) {
-      if (!size.empty()) play.size = parseSize(size);
+      if (!size.empty()) play.picture.size = parseSize(size);
       if (!video.empty()) play.video = video;
       if (playFrames != -1) {
         if (playFrames < 1 || playFrames > 100000)
@@ -199,7 +214,7 @@ int main(int argc, char** argv) {
         throw std::invalid_argument("--key-frames: expected an integer in [0, 100000], got " + std::to_string(demoKeyFrames));
       demo.keyFrameFrames = static_cast<std::uint32_t>(demoKeyFrames);
     }
-    if (!size.empty()) demo.size = parseSize(size);
+    if (!size.empty()) demo.picture.size = parseSize(size);
     if (*sketchCmd || (!demoHeadless && displayAvailable())) {
       // The window: `sketch`, or the demo (and no subcommand) when there is a display.
       if (!*sketchCmd) desktop.scene.reset();

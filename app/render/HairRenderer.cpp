@@ -1,5 +1,7 @@
 #include "HairRenderer.h"
 
+#include <algorithm>
+#include <cstddef>
 #include <stdexcept>
 
 #include "Context.h"
@@ -9,11 +11,45 @@
 #include "Scene.h"
 #include "hair_shared.h"
 #include "spirv/hair_frag.h"
+#include "spirv/hair_line_frag.h"
+#include "spirv/hair_line_vert.h"
 #include "spirv/hair_vert.h"
 #include "spirv/head_frag.h"
 #include "spirv/head_vert.h"
 
 namespace hs::app {
+
+std::string_view primitiveName(StrandPrimitive primitive) {
+  switch (primitive) {
+  case StrandPrimitive::Ribbon: return "ribbon";
+  case StrandPrimitive::Line: return "line";
+  }
+  return "?";
+}
+
+std::optional<StrandPrimitive> parseStrandPrimitive(std::string_view name) {
+  for (StrandPrimitive p : kStrandPrimitives)
+    if (primitiveName(p) == name) return p;
+  return std::nullopt;
+}
+
+StrandPrimitive defaultStrandPrimitive(const engine::Context& context) {
+  // On a CPU device, vertex work and primitive setup dominate; lines halve the primitives and read
+  // their vertices as attributes (docs/performance.md). A GPU draws ribbons at full quality.
+  return context.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU ? StrandPrimitive::Line
+                                                                          : StrandPrimitive::Ribbon;
+}
+
+std::string pictureDescription(const HairRenderer& renderer) {
+  const auto samples = static_cast<unsigned>(renderer.samples());
+  return std::string(primitiveName(renderer.primitive())) + " strands, " + std::to_string(samples) + " sample" +
+         (samples > 1 ? "s" : "") + " per pixel";
+}
+
+VkSampleCountFlagBits defaultSamples(const engine::Context& context) {
+  return context.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU ? VK_SAMPLE_COUNT_1_BIT
+                                                                          : VK_SAMPLE_COUNT_8_BIT;
+}
 
 RenderStyle styleOf(const compute::Scene& scene) {
   RenderStyle style;
@@ -37,6 +73,25 @@ const engine::BufferBinding kHairBindings[] = {{gpu::kBindingRenderCamera, kUnif
                                                {gpu::kBindingRenderShading, kUniform},
                                                {gpu::kBindingRenderPointsIn, kStorage},
                                                {gpu::kBindingRenderStrands, kStorage}};
+const engine::BufferBinding kLineBindings[] = {{gpu::kBindingRenderCamera, kUniform},
+                                               {gpu::kBindingRenderShading, kUniform}};
+
+// Line vertices: the render point, its successor in the same buffer (binding 1 starts one point
+// later), and the point's place along its strand with the strand's index.
+struct LineAttributes {
+  float along;
+  std::uint32_t strand;
+};
+const VkVertexInputBindingDescription kLineVertexBindings[] = {
+    {0, sizeof(glm::vec4), VK_VERTEX_INPUT_RATE_VERTEX},
+    {1, sizeof(glm::vec4), VK_VERTEX_INPUT_RATE_VERTEX},
+    {2, sizeof(LineAttributes), VK_VERTEX_INPUT_RATE_VERTEX}};
+const VkVertexInputAttributeDescription kLineVertexAttributes[] = {
+    {0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
+    {1, 1, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
+    {2, 2, VK_FORMAT_R32_SFLOAT, offsetof(LineAttributes, along)},
+    {3, 2, VK_FORMAT_R32_UINT, offsetof(LineAttributes, strand)}};
+constexpr std::uint32_t kRestartIndex = 0xFFFFFFFFu;
 
 std::vector<glm::vec4> toVec4(const std::vector<glm::vec3>& v, float w) {
   std::vector<glm::vec4> out;
@@ -66,10 +121,19 @@ engine::GraphicsPipelineDesc headDesc(VkSampleCountFlagBits samples) {
   return desc;
 }
 
-engine::GraphicsPipelineDesc hairDesc(VkSampleCountFlagBits samples) {
-  auto desc = pipelineDesc(hair_vert_spv, hair_frag_spv, kHairBindings, samples);
+engine::GraphicsPipelineDesc hairDesc(VkSampleCountFlagBits samples, StrandPrimitive primitive) {
+  engine::GraphicsPipelineDesc desc;
+  if (primitive == StrandPrimitive::Line) {
+    desc = pipelineDesc(hair_line_vert_spv, hair_line_frag_spv, kLineBindings, samples);
+    desc.topology = VK_PRIMITIVE_TOPOLOGY_LINE_STRIP;
+    desc.primitiveRestart = true;
+    desc.vertexBindings = kLineVertexBindings;
+    desc.vertexAttributes = kLineVertexAttributes;
+  } else {
+    desc = pipelineDesc(hair_vert_spv, hair_frag_spv, kHairBindings, samples);
+    desc.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP;
+  }
   desc.pushConstantBytes = sizeof(gpu::HairDrawPush);
-  desc.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP;
   desc.blend = true;
   return desc;
 }
@@ -78,13 +142,13 @@ engine::GraphicsPipelineDesc hairDesc(VkSampleCountFlagBits samples) {
 
 HairRenderer::HairRenderer(const engine::Context& context, const compute::Mesh& headMesh,
                            std::span<const HairSource> hair, std::uint32_t width, std::uint32_t height,
-                           VkSampleCountFlagBits samples, bool keepBackground)
+                           VkSampleCountFlagBits samples, bool keepBackground, StrandPrimitive primitive)
     : HairRenderer(context, DrawnHead{headMesh.simplified(kMaxHeadTriangles)}, hair, width, height, samples,
-                   keepBackground) {}
+                   keepBackground, primitive) {}
 
 HairRenderer::HairRenderer(const engine::Context& context, const DrawnHead& drawn, std::span<const HairSource> hair,
                            std::uint32_t width, std::uint32_t height, VkSampleCountFlagBits samples,
-                           bool keepBackground)
+                           bool keepBackground, StrandPrimitive primitive)
     : mContext(context), mTarget(context, width, height, samples, keepBackground),
       mHeadIndexCount(static_cast<std::uint32_t>(drawn.mesh.indices.size())),
       mCamera(context, sizeof(gpu::CameraGpu), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, engine::MemoryIntent::Upload,
@@ -97,7 +161,8 @@ HairRenderer::HairRenderer(const engine::Context& context, const DrawnHead& draw
                                               VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "head normals")),
       mHeadIndices(engine::createDeviceBuffer(context, std::span<const std::uint32_t>(drawn.mesh.indices),
                                               VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "head indices")),
-      mHeadPipeline(context, headDesc(mTarget.samples())), mHairPipeline(context, hairDesc(mTarget.samples())),
+      mHeadPipeline(context, headDesc(mTarget.samples())), mPrimitive(primitive),
+      mHairPipeline(context, hairDesc(mTarget.samples(), primitive)),
       mHeadSet(context, mHeadPipeline.setLayout(),
                std::initializer_list<engine::BoundBuffer>{{kHeadBindings[0], &mCamera},
                                                           {kHeadBindings[1], &mShading},
@@ -110,6 +175,36 @@ HairRenderer::HairRenderer(const engine::Context& context, const DrawnHead& draw
 }
 
 HairRenderer::HairSet HairRenderer::hairSet(const HairSource& source) const {
+  const compute::HairLayout& layout = *source.layout;
+  if (mPrimitive == StrandPrimitive::Line) {
+    HairSet hair{engine::DescriptorSet(mContext, mHairPipeline.setLayout(),
+                                       std::initializer_list<engine::BoundBuffer>{{kLineBindings[0], &mCamera},
+                                                                                  {kLineBindings[1], &mShading}}),
+                 {},
+                 source.firstStrand,
+                 &source.buffers->renderPoints};
+    // A strip per strand, restarted between strands; the attributes are indexed by render point.
+    std::vector<std::uint32_t> indices;
+    indices.reserve(layout.renderPointCount + layout.strands.size());
+    std::vector<LineAttributes> attributes(std::max<std::size_t>(layout.renderPointCount, 1));
+    for (std::size_t s = 0; s < layout.strands.size(); ++s) {
+      const gpu::StrandGpu& strand = layout.strands[s];
+      for (std::uint32_t i = 0; i < strand.renderPointCount; ++i) {
+        const float along = strand.renderPointCount > 1 ? static_cast<float>(i) / (strand.renderPointCount - 1) : 0.0f;
+        attributes[strand.firstRenderPoint + i] = {along, source.firstStrand + static_cast<std::uint32_t>(s)};
+        indices.push_back(strand.firstRenderPoint + i);
+      }
+      indices.push_back(kRestartIndex);
+    }
+    hair.lineIndexCount = static_cast<std::uint32_t>(indices.size());
+    if (indices.empty()) indices.push_back(kRestartIndex); // a bare head still binds a buffer
+    hair.lineIndices.emplace(engine::createDeviceBuffer(mContext, std::span<const std::uint32_t>(indices),
+                                                        VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "hair line indices"));
+    hair.lineAttributes.emplace(engine::createDeviceBuffer(mContext, std::span<const LineAttributes>(attributes),
+                                                           VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
+                                                           "hair line attributes"));
+    return hair;
+  }
   HairSet hair{engine::DescriptorSet(mContext, mHairPipeline.setLayout(),
                                      std::initializer_list<engine::BoundBuffer>{
                                          {kHairBindings[0], &mCamera},
@@ -117,8 +212,8 @@ HairRenderer::HairSet HairRenderer::hairSet(const HairSource& source) const {
                                          {kHairBindings[2], &source.buffers->renderPoints},
                                          {kHairBindings[3], &source.buffers->strands}}),
                {},
-               source.firstStrand};
-  const compute::HairLayout& layout = *source.layout;
+               source.firstStrand,
+               &source.buffers->renderPoints};
   hair.draws.reserve(layout.wisps.size());
   for (const gpu::WispGpu& w : layout.wisps) {
     const std::uint32_t renderPoints = layout.strands[w.firstStrand].renderPointCount;
@@ -183,9 +278,18 @@ void HairRenderer::recordHair(VkCommandBuffer cmd, const HairSet& hair) const {
   const VkDescriptorSet set = hair.set.handle();
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mHairPipeline.pipeline());
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mHairPipeline.layout(), 0, 1, &set, 0, nullptr);
-  const gpu::HairDrawPush push{hair.firstStrand, 0, 0, 0};
+  const gpu::HairDrawPush push{hair.firstStrand, 1.0f, 0, 0};
   vkCmdPushConstants(cmd, mHairPipeline.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                      sizeof(push), &push);
+  if (mPrimitive == StrandPrimitive::Line) {
+    if (hair.lineIndexCount == 0) return;
+    const VkBuffer buffers[] = {hair.renderPoints->handle(), hair.renderPoints->handle(), hair.lineAttributes->handle()};
+    const VkDeviceSize offsets[] = {0, sizeof(glm::vec4), 0};
+    vkCmdBindVertexBuffers(cmd, 0, 3, buffers, offsets);
+    vkCmdBindIndexBuffer(cmd, hair.lineIndices->handle(), 0, VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexed(cmd, hair.lineIndexCount, 1, 0, 0, 0);
+    return;
+  }
   for (const WispDraw& draw : hair.draws) vkCmdDraw(cmd, draw.vertexCount, draw.strandCount, 0, draw.firstStrand);
 }
 

@@ -8,6 +8,7 @@
 #include <functional>
 #include <optional>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -40,6 +41,25 @@ struct RenderStyle {
 // The renderer's colours from the scene's render settings.
 RenderStyle styleOf(const compute::Scene& scene);
 
+class HairRenderer;
+
+// How strands are drawn (`--strand-primitive`). Ribbon: two triangles per render segment, a
+// camera-facing strip of the strand's width (at least a pixel), pulled from storage buffers.
+// Line: one-pixel lines, an indexed line strip per batch, the render points read as vertex
+// attributes; a strand narrower than a pixel keeps its coverage as alpha in both.
+enum class StrandPrimitive { Ribbon, Line };
+inline constexpr StrandPrimitive kStrandPrimitives[] = {StrandPrimitive::Ribbon, StrandPrimitive::Line};
+std::string_view primitiveName(StrandPrimitive primitive);
+// nullopt for a name that is none of them.
+std::optional<StrandPrimitive> parseStrandPrimitive(std::string_view name);
+// The fastest primitive on this kind of device at equal picture quality (docs/performance.md).
+StrandPrimitive defaultStrandPrimitive(const engine::Context& context);
+// "line strands, 1 sample per pixel": how a renderer draws.
+std::string pictureDescription(const HairRenderer& renderer);
+// Samples per pixel when none is asked for: 1 on a CPU device (the hair's coverage alpha smooths
+// it; more samples multiply the fragment work there), 8 (or the device's most) on a GPU.
+VkSampleCountFlagBits defaultSamples(const engine::Context& context);
+
 // One batch of hair to draw: its layout, the buffers its render points were formed in, and the
 // index its first strand has in the whole hairstyle.
 struct HairSource {
@@ -60,13 +80,14 @@ public:
   // every record() keeps the head and the hairstyle as the background recordLiveOver() draws on.
   HairRenderer(const engine::Context& context, const compute::Mesh& head, std::span<const HairSource> hair,
                std::uint32_t width, std::uint32_t height, VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_8_BIT,
-               bool keepBackground = false);
+               bool keepBackground = false, StrandPrimitive primitive = StrandPrimitive::Ribbon);
   // One batch.
   HairRenderer(const engine::Context& context, const compute::Mesh& head, const compute::HairLayout& layout,
                const compute::HairBuffers& hair, std::uint32_t width, std::uint32_t height,
-               VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_8_BIT, bool keepBackground = false)
+               VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_8_BIT, bool keepBackground = false,
+               StrandPrimitive primitive = StrandPrimitive::Ribbon)
       : HairRenderer(context, head, std::span<const HairSource>(std::array{HairSource{&layout, &hair}}), width,
-                     height, samples, keepBackground) {}
+                     height, samples, keepBackground, primitive) {}
 
   // Updates the camera and shading uniforms (host writes: call before recording, not while a
   // previous frame using them is in flight) and records the draw. `overlay`, when given, records
@@ -90,6 +111,7 @@ public:
   std::uint32_t width() const { return mTarget.width(); }
   std::uint32_t height() const { return mTarget.height(); }
   VkSampleCountFlagBits samples() const { return mTarget.samples(); }
+  StrandPrimitive primitive() const { return mPrimitive; }
   // The uniform CameraGpu that record() writes, for overlays to bind.
   const engine::Buffer& cameraBuffer() const { return mCamera; }
 
@@ -98,7 +120,8 @@ private:
     compute::Mesh mesh;
   };
   HairRenderer(const engine::Context& context, const DrawnHead& drawn, std::span<const HairSource> hair,
-               std::uint32_t width, std::uint32_t height, VkSampleCountFlagBits samples, bool keepBackground);
+               std::uint32_t width, std::uint32_t height, VkSampleCountFlagBits samples, bool keepBackground,
+               StrandPrimitive primitive);
 
   const engine::Context& mContext;
   engine::OffscreenTarget mTarget;
@@ -108,11 +131,16 @@ private:
     std::uint32_t strandCount;
     std::uint32_t firstStrand;
   };
-  // A batch of hair: its descriptor set and its draws.
+  // A batch of hair: its descriptor set and its draws. Lines: one indexed draw over the render
+  // points, with each point's place along its strand and the strand's index as attributes.
   struct HairSet {
     engine::DescriptorSet set;
     std::vector<WispDraw> draws;
     std::uint32_t firstStrand;
+    const engine::Buffer* renderPoints = nullptr;
+    std::optional<engine::Buffer> lineIndices;
+    std::optional<engine::Buffer> lineAttributes;
+    std::uint32_t lineIndexCount = 0;
   };
   HairSet hairSet(const HairSource& source) const;
   void recordHair(VkCommandBuffer cmd, const HairSet& hair) const;
@@ -123,7 +151,8 @@ private:
   engine::Buffer mHeadNormals;
   engine::Buffer mHeadIndices;
   engine::GraphicsPipeline mHeadPipeline;
-  engine::GraphicsPipeline mHairPipeline;
+  StrandPrimitive mPrimitive;
+  engine::GraphicsPipeline mHairPipeline; // of mPrimitive
   engine::DescriptorSet mHeadSet;
   std::vector<HairSet> mHair;
   std::optional<HairSet> mLive;

@@ -49,7 +49,8 @@ RenderedFrame::RenderedFrame(const engine::Context& context, compute::PreparedSc
     throw std::invalid_argument("showing the force field needs an animated, rendered physics scene");
   if (picture)
     mRenderer.emplace(context, prepared.head->mesh(), sourcesOf(mFrame), picture->size.x, picture->size.y,
-                      picture->samples, picture->keepBackground);
+                      picture->samples.value_or(defaultSamples(context)), picture->keepBackground,
+                      picture->primitive.value_or(defaultStrandPrimitive(context)));
   if (showField) // every batch splats the same strokes into the same grid: the first one's field
     mFieldArrows.emplace(context, *mRenderer, mFrame.batches().front().simulation->field().buffers(),
                          FieldArrowRenderer::maxStrength(prepared.forceSegments));

@@ -23,7 +23,8 @@ namespace hs::app {
 // The picture an RenderedFrame draws.
 struct PictureOptions {
   glm::uvec2 size{0};
-  VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_8_BIT; // per pixel
+  std::optional<VkSampleCountFlagBits> samples;  // per pixel; none: defaultSamples()
+  std::optional<StrandPrimitive> primitive;      // none: defaultStrandPrimitive()
   // The simulation's GSFS field drawn as arrows over every frame (FieldArrowRenderer); needs
   // `animate` and a scene without key frames.
   bool showField = false;

@@ -11,6 +11,7 @@
 #include <glm/glm.hpp>
 
 #include "DeviceChoice.h"
+#include "HairRenderer.h"
 
 namespace hs::app {
 
@@ -29,6 +30,7 @@ struct DesktopOptions {
   // Samples per pixel of the picture (1, 2, 4 or 8); 0: 8 on a GPU, 1 on a CPU device (lavapipe),
   // where multisampling triples the cost of drawing the hair.
   std::uint32_t samples = 0;
+  std::optional<StrandPrimitive> primitive; // none: defaultStrandPrimitive()
 };
 
 // True when a window can be opened: a display is set and GLFW initialises with Vulkan support.

@@ -47,8 +47,7 @@ DesktopWindow::DesktopWindow(const DesktopOptions& options, const DeviceOptions&
   }
   mView = OrbitView::lookingAs(mDocument.scene().render.camera);
   if (options.script) mScript = loadScript(*options.script);
-  const bool cpu = mContext.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
-  mSamples = static_cast<VkSampleCountFlagBits>(options.samples ? options.samples : cpu ? 1u : 8u);
+  mSamples = options.samples ? static_cast<VkSampleCountFlagBits>(options.samples) : defaultSamples(mContext);
   std::cout << "device: " << mContext.properties().deviceName << "\n";
   openTablet();
 }
@@ -190,9 +189,9 @@ void DesktopWindow::rebuildIfChanged() {
     mPrepared = std::make_unique<compute::PreparedScene>(compute::prepareScene(mViewScene, "scene"));
     const bool animate = mMode == Mode::Physics || (mMode == Mode::KeyFrames && mPrepared->keyFrames);
     // At rest the picture of the hairstyle is kept, and a stroke being drawn is drawn over it.
-    mFrame3d = std::make_unique<RenderedFrame>(mContext, *mPrepared, mViewScene,
-                                              PictureOptions{mFrameSize, mSamples, false, !animate}, animate,
-                                              mMaxBindingBytes);
+    mFrame3d = std::make_unique<RenderedFrame>(
+        mContext, *mPrepared, mViewScene, PictureOptions{mFrameSize, mSamples, mOptions.primitive, false, !animate},
+        animate, mMaxBindingBytes);
   } catch (const std::exception& e) {
     mFrame3d.reset();
     mPrepared.reset();
@@ -203,8 +202,7 @@ void DesktopWindow::rebuildIfChanged() {
   if (const std::size_t batches = mFrame3d->frame().batches().size(); batches > 1)
     std::cout << "batches: " << batches << " (the hair is split to fit the storage binding limit)\n";
   if (mGood.revision == UINT64_MAX) {
-    const VkSampleCountFlagBits samples = mFrame3d->renderer()->samples(); // as the device allows
-    std::cout << "picture: " << samples << " sample" << (samples > 1 ? "s" : "") << " per pixel\n";
+    std::cout << "picture: " << pictureDescription(*mFrame3d->renderer()) << "\n"; // as the device allows
   }
   mGood = {mDocument.revision(), mMode};
   mTookBack = false;

@@ -49,7 +49,8 @@ HairBuffers::HairBuffers(const engine::Context& context, const HairLayout& layou
                      "skeleton frames")),
       strandPoints(working(context, std::uint64_t{atLeast(layout.strandPointCount, capacity.strandPoints)} * sizeof(glm::vec4),
                            "strand points")),
-      renderPoints(working(context, std::uint64_t{renderPointCount} * sizeof(glm::vec4), "render points")),
+      // One spare point: the line renderer reads each point's successor as a vertex attribute.
+      renderPoints(working(context, (std::uint64_t{renderPointCount} + 1) * sizeof(glm::vec4), "render points")),
       explicitOffsets(engine::createStorageBuffer(
           context, layout.explicitOffsets.empty() ? std::vector<glm::vec4>(1, glm::vec4(0.0f)) : layout.explicitOffsets,
           "explicit strand offsets")) {}

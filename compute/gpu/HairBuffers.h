@@ -40,7 +40,7 @@ struct HairBuffers {
   engine::Buffer roots;         // StrandRootGpu[], written by SpiralRootsPass
   engine::Buffer frames;        // FrameGpu[] per skeleton control point, written by SkeletonFramesPass
   engine::Buffer strandPoints;  // vec4[] per strand control point, ImitatorOffsetsPass + FuzzinessPass
-  engine::Buffer renderPoints;  // vec4[] per render point, SplineExpandPass
+  engine::Buffer renderPoints;  // vec4[] per render point and one spare, SplineExpandPass
   engine::Buffer explicitOffsets; // vec4[] per strand control point of explicit strands (one element when none)
 
   // Bytes of device memory held.

@@ -82,7 +82,9 @@ std::vector<WispRange> partitionWisps(const HairLayout& layout, std::uint64_t ma
   struct Load {
     std::uint64_t renderPoints = 0, strandPoints = 0, strands = 0, controlPoints = 0;
     bool fits(std::uint64_t limit) const {
-      return renderPoints <= limit && strandPoints <= limit && strands <= limit && controlPoints <= limit;
+      // The render points' buffer holds one spare point (HairBuffers).
+      return renderPoints + sizeof(glm::vec4) <= limit && strandPoints <= limit && strands <= limit &&
+             controlPoints <= limit;
     }
   };
   auto loadOf = [&](const gpu::WispGpu& w) {

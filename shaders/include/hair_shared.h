@@ -162,10 +162,12 @@ HS_CONST uint kBindingHeadPositions = 4u;  // vec4[] head mesh positions (head p
 HS_CONST uint kBindingHeadNormals = 5u;    // vec4[] head mesh normals (head pipeline)
 
 // Push constants of a draw of hair: the index its strand 0 has in the whole hairstyle (a batch's
-// first strand), so the per-strand colour variation is the same whichever batch draws the strand.
+// first strand), so the per-strand colour variation is the same whichever batch draws the strand;
+// and a factor on every strand's width in pixels (1 at full density; above 1 when fewer strands
+// stand for the whole hairstyle).
 struct HairDrawPush {
   uint firstStrand;
-  uint pad0;
+  float widthScale;
   uint pad1;
   uint pad2;
 };
