@@ -28,9 +28,14 @@ inline void computeToCompute(VkCommandBuffer cmd) {
                     VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
 }
 
-inline void computeToVertex(VkCommandBuffer cmd) {
+// Storage writes of the hair's passes made visible to whatever draws them: vertex shaders pulling
+// them from storage buffers, vertex attribute fetch (lines), and the compute strand rasterizer.
+inline void computeToRender(VkCommandBuffer cmd) {
   memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+                VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT |
+                    VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT |
+                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
 }
 
 inline void computeToTransfer(VkCommandBuffer cmd) {

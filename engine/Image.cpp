@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "Barriers.h"
 #include "Buffer.h"
 #include "Context.h"
 #include "VulkanCheck.h"
@@ -115,7 +116,8 @@ OffscreenTarget::OffscreenTarget(const Context& context, std::uint32_t width, st
              VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | (keepable ? kCopies : 0),
              mSamples, VK_IMAGE_ASPECT_COLOR_BIT, "colour"),
       mDepth(context, width, height, kDepthFormat,
-             VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | (keepable ? kCopies : 0), mSamples,
+             VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | (keepable ? kCopies : 0),
+             mSamples,
              VK_IMAGE_ASPECT_DEPTH_BIT, "depth"),
       mResolve(context, width, height, kColorFormat,
                VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_SAMPLE_COUNT_1_BIT,
@@ -153,8 +155,44 @@ void OffscreenTarget::beginRendering(VkCommandBuffer cmd, const float clearColor
   depth.imageView = mDepth.view();
   depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
   depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-  depth.storeOp = keepable() ? VK_ATTACHMENT_STORE_OP_STORE : VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE; // kept, copied out, or drawn on again
   depth.clearValue.depthStencil = {1.0f, 0};
+  beginRenderingWith(cmd, color, depth);
+}
+
+void OffscreenTarget::copyDepthTo(VkCommandBuffer cmd, VkBuffer buffer) const {
+  if (mSamples != VK_SAMPLE_COUNT_1_BIT) throw std::logic_error("copyDepthTo: the target is multisampled");
+  transitionImage(cmd, mDepth.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                  VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, kDepthStages, kDepthAccess, VK_PIPELINE_STAGE_2_COPY_BIT,
+                  VK_ACCESS_2_TRANSFER_READ_BIT);
+  VkBufferImageCopy region{};
+  region.imageSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 0, 1};
+  region.imageExtent = {mWidth, mHeight, 1};
+  vkCmdCopyImageToBuffer(cmd, mDepth.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer, 1, &region);
+  transitionImage(cmd, mDepth.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                  VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
+                  VK_ACCESS_2_TRANSFER_READ_BIT, kDepthStages, kDepthAccess);
+}
+
+void OffscreenTarget::continueRendering(VkCommandBuffer cmd) const {
+  VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  color.imageView = mColor.view();
+  color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  color.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+  color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  if (mSamples != VK_SAMPLE_COUNT_1_BIT) {
+    color.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
+    color.resolveImageView = mResolve.view();
+    color.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  }
+  VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  depth.imageView = mDepth.view();
+  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  depth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+  depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  // The first scope's writes before this one's loads.
+  memoryBarrier(cmd, kColorStage | kDepthStages, kColorAccess | kDepthAccess, kColorStage | kDepthStages,
+                kColorAccess | kDepthAccess);
   beginRenderingWith(cmd, color, depth);
 }
 

@@ -55,6 +55,12 @@ public:
   // Transitions the images and begins dynamic rendering with a clear; endRendering() resolves.
   void beginRendering(VkCommandBuffer cmd, const float clearColor[4]) const;
   void endRendering(VkCommandBuffer cmd) const;
+  // Between endRendering() and continueRendering() of a single-sample target: copies the depth
+  // image into `buffer` (a float per pixel, rows top to bottom) for compute passes to read, and
+  // leaves it as it was.
+  void copyDepthTo(VkCommandBuffer cmd, VkBuffer buffer) const;
+  // Begins rendering again on the colour and depth as the last endRendering() left them.
+  void continueRendering(VkCommandBuffer cmd) const;
 
   // A keepable target can draw more over a picture without drawing it all again (a stroke growing
   // under the pen over a scene at rest). keepBackground(), recorded after endRendering(), copies

@@ -132,7 +132,7 @@ int main(int argc, char** argv) {
   std::string primitiveName;
   for (CLI::App* cmd : pictureCommands)
     cmd->add_option("--strand-primitive", primitiveName,
-                    "Strands drawn as ribbon or line (default: line on a CPU device, ribbon on a GPU)");
+                    "Strands drawn as ribbon, line or compute (default: the fastest for the device, docs/performance.md)");
 
   // Hair past one storage binding is split into batches; a smaller limit forces batches (tests).
   const std::array batchedCommands{renderCmd, exportCmd, playCmd, sketchCmd};
@@ -154,7 +154,7 @@ int main(int argc, char** argv) {
     if (!primitiveName.empty()) {
       primitive = parseStrandPrimitive(primitiveName);
       if (!primitive)
-        throw std::invalid_argument("--strand-primitive: expected ribbon or line, got \"" + primitiveName + "\"");
+        throw std::invalid_argument("--strand-primitive: expected ribbon, line or compute, got \"" + primitiveName + "\"");
     }
     render.picture.primitive = play.picture.primitive = demo.picture.primitive = desktop.primitive =
         bench.primitive = primitive;

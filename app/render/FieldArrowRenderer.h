@@ -2,7 +2,7 @@
 // straight from the field's device buffers (no readback) in one instanced draw, instance = cell
 // (field_arrows.vert). It draws inside a HairRenderer's rendering scope, through the overlay of
 // HairRenderer::record(), after the hair: depth-tested against the head and hair, not writing depth.
-// record() only records; the caller's compute-to-vertex barrier before the render covers the forces.
+// record() only records; the caller's compute-to-render barrier (engine::computeToRender) before the render covers the forces.
 #pragma once
 
 #include <cstdint>

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <stdexcept>
 
+#include "Barriers.h"
 #include "Context.h"
 #include "HairBuffers.h"
 #include "HairLayout.h"
@@ -14,6 +15,9 @@
 #include "spirv/hair_line_frag.h"
 #include "spirv/hair_line_vert.h"
 #include "spirv/hair_vert.h"
+#include "spirv/strand_raster_comp.h"
+#include "spirv/strand_resolve_frag.h"
+#include "spirv/strand_resolve_vert.h"
 #include "spirv/head_frag.h"
 #include "spirv/head_vert.h"
 
@@ -23,6 +27,7 @@ std::string_view primitiveName(StrandPrimitive primitive) {
   switch (primitive) {
   case StrandPrimitive::Ribbon: return "ribbon";
   case StrandPrimitive::Line: return "line";
+  case StrandPrimitive::Compute: return "compute";
   }
   return "?";
 }
@@ -76,22 +81,49 @@ const engine::BufferBinding kHairBindings[] = {{gpu::kBindingRenderCamera, kUnif
 const engine::BufferBinding kLineBindings[] = {{gpu::kBindingRenderCamera, kUniform},
                                                {gpu::kBindingRenderShading, kUniform}};
 
+// The rasterizer reads its inputs as texels: lavapipe fetches those for 8 invocations at once,
+// where a storage buffer read at a per-invocation index is a loop over them.
+constexpr VkDescriptorType kTexels = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
+const engine::BufferBinding kRasterBindings[] = {
+    {gpu::kBindingRenderCamera, kUniform},
+    {gpu::kBindingRenderShading, kUniform},
+    {gpu::kBindingRenderPointsIn, kTexels, VK_FORMAT_R32G32B32A32_SFLOAT},
+    {gpu::kBindingRenderLineAttributes, kTexels, VK_FORMAT_R32G32_UINT},
+    {gpu::kBindingRasterHeadDepth, kTexels, VK_FORMAT_R32_SFLOAT},
+    {gpu::kBindingRasterPixels, kStorage}};
+const engine::BufferBinding kResolveBindings[] = {{gpu::kBindingRenderCamera, kUniform},
+                                                  {gpu::kBindingRasterPixels, kStorage}};
+
 // Line vertices: the render point, its successor in the same buffer (binding 1 starts one point
-// later), and the point's place along its strand with the strand's index.
-struct LineAttributes {
-  float along;
-  std::uint32_t strand;
-};
+// later), and the point's LineAttributesGpu.
 const VkVertexInputBindingDescription kLineVertexBindings[] = {
     {0, sizeof(glm::vec4), VK_VERTEX_INPUT_RATE_VERTEX},
     {1, sizeof(glm::vec4), VK_VERTEX_INPUT_RATE_VERTEX},
-    {2, sizeof(LineAttributes), VK_VERTEX_INPUT_RATE_VERTEX}};
+    {2, sizeof(gpu::LineAttributesGpu), VK_VERTEX_INPUT_RATE_VERTEX}};
 const VkVertexInputAttributeDescription kLineVertexAttributes[] = {
     {0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
     {1, 1, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
-    {2, 2, VK_FORMAT_R32_SFLOAT, offsetof(LineAttributes, along)},
-    {3, 2, VK_FORMAT_R32_UINT, offsetof(LineAttributes, strand)}};
+    {2, 2, VK_FORMAT_R32_SFLOAT, offsetof(gpu::LineAttributesGpu, along)},
+    {3, 2, VK_FORMAT_R32_UINT, offsetof(gpu::LineAttributesGpu, strand)}};
 constexpr std::uint32_t kRestartIndex = 0xFFFFFFFFu;
+
+// Compute strands: how far behind the nearest hair in a pixel the strands' weight falls to 1/e
+// (scene units: 4 mm, a few layers of hair).
+constexpr float kRasterDepthFalloff = 0.004f;
+
+// Every render point's place along its strand and the strand's index in the whole hairstyle.
+std::vector<gpu::LineAttributesGpu> lineAttributes(const compute::HairLayout& layout, std::uint32_t firstStrand) {
+  std::vector<gpu::LineAttributesGpu> attributes(std::max<std::size_t>(layout.renderPointCount, 1));
+  for (std::size_t s = 0; s < layout.strands.size(); ++s) {
+    const gpu::StrandGpu& strand = layout.strands[s];
+    for (std::uint32_t i = 0; i < strand.renderPointCount; ++i) {
+      // The last point is exactly 1: it starts no segment.
+      const float along = strand.renderPointCount > 1 ? static_cast<float>(i) / (strand.renderPointCount - 1) : 1.0f;
+      attributes[strand.firstRenderPoint + i] = {along, firstStrand + static_cast<std::uint32_t>(s)};
+    }
+  }
+  return attributes;
+}
 
 std::vector<glm::vec4> toVec4(const std::vector<glm::vec3>& v, float w) {
   std::vector<glm::vec4> out;
@@ -121,6 +153,7 @@ engine::GraphicsPipelineDesc headDesc(VkSampleCountFlagBits samples) {
   return desc;
 }
 
+// The ribbon or the line pipeline.
 engine::GraphicsPipelineDesc hairDesc(VkSampleCountFlagBits samples, StrandPrimitive primitive) {
   engine::GraphicsPipelineDesc desc;
   if (primitive == StrandPrimitive::Line) {
@@ -138,6 +171,14 @@ engine::GraphicsPipelineDesc hairDesc(VkSampleCountFlagBits samples, StrandPrimi
   return desc;
 }
 
+engine::GraphicsPipelineDesc resolveDesc() {
+  engine::GraphicsPipelineDesc desc =
+      pipelineDesc(strand_resolve_vert_spv, strand_resolve_frag_spv, kResolveBindings, VK_SAMPLE_COUNT_1_BIT);
+  desc.blend = true;
+  desc.depthWrite = false; // at depth 0, over everything: the rasterizer has done the depth test
+  return desc;
+}
+
 } // namespace
 
 HairRenderer::HairRenderer(const engine::Context& context, const compute::Mesh& headMesh,
@@ -149,7 +190,9 @@ HairRenderer::HairRenderer(const engine::Context& context, const compute::Mesh& 
 HairRenderer::HairRenderer(const engine::Context& context, const DrawnHead& drawn, std::span<const HairSource> hair,
                            std::uint32_t width, std::uint32_t height, VkSampleCountFlagBits samples,
                            bool keepBackground, StrandPrimitive primitive)
-    : mContext(context), mTarget(context, width, height, samples, keepBackground),
+    : mContext(context), mPrimitive(primitive),
+      mTarget(context, width, height, primitive == StrandPrimitive::Compute ? VK_SAMPLE_COUNT_1_BIT : samples,
+              keepBackground),
       mHeadIndexCount(static_cast<std::uint32_t>(drawn.mesh.indices.size())),
       mCamera(context, sizeof(gpu::CameraGpu), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, engine::MemoryIntent::Upload,
               "camera"),
@@ -161,8 +204,7 @@ HairRenderer::HairRenderer(const engine::Context& context, const DrawnHead& draw
                                               VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "head normals")),
       mHeadIndices(engine::createDeviceBuffer(context, std::span<const std::uint32_t>(drawn.mesh.indices),
                                               VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "head indices")),
-      mHeadPipeline(context, headDesc(mTarget.samples())), mPrimitive(primitive),
-      mHairPipeline(context, hairDesc(mTarget.samples(), primitive)),
+      mHeadPipeline(context, headDesc(mTarget.samples())),
       mHeadSet(context, mHeadPipeline.setLayout(),
                std::initializer_list<engine::BoundBuffer>{{kHeadBindings[0], &mCamera},
                                                           {kHeadBindings[1], &mShading},
@@ -170,61 +212,83 @@ HairRenderer::HairRenderer(const engine::Context& context, const DrawnHead& draw
                                                           {kHeadBindings[3], &mHeadNormals}}) {
   if (drawn.mesh.normals.size() != drawn.mesh.positions.size())
     throw std::invalid_argument("head mesh has no normals");
+  if (primitive == StrandPrimitive::Ribbon)
+    mRibbonPipeline.emplace(context, hairDesc(mTarget.samples(), StrandPrimitive::Ribbon));
+  else
+    mLinePipeline.emplace(context, hairDesc(mTarget.samples(), StrandPrimitive::Line));
+  if (primitive == StrandPrimitive::Compute) {
+    const std::uint64_t pixels = std::uint64_t{width} * height;
+    mHeadDepth.emplace(context, pixels * sizeof(float),
+                       VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                       engine::MemoryIntent::Device, "head depth");
+    const std::uint64_t pixelBytes = pixels * gpu::kRasterPixelWords * sizeof(std::uint32_t);
+    engine::checkStorageRange(context, pixelBytes, "compute strand pixels");
+    mRasterPixels.emplace(context, pixelBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                          engine::MemoryIntent::Device, "compute strand pixels");
+    for (std::uint32_t phase : {0u, 1u})
+      mRasterPipeline[phase].emplace(context, strand_raster_comp_spv, kRasterBindings,
+                                     static_cast<std::uint32_t>(sizeof(gpu::StrandRasterPush)),
+                                     std::span<const std::uint32_t>(&phase, 1));
+    mResolvePipeline.emplace(context, resolveDesc());
+    mResolveSet.emplace(context, mResolvePipeline->setLayout(),
+                        std::initializer_list<engine::BoundBuffer>{{kResolveBindings[0], &mCamera},
+                                                                   {kResolveBindings[1], &*mRasterPixels}});
+  }
   mHair.reserve(hair.size());
-  for (const HairSource& source : hair) mHair.push_back(hairSet(source));
+  for (const HairSource& source : hair) mHair.push_back(hairSet(source, primitive));
 }
 
-HairRenderer::HairSet HairRenderer::hairSet(const HairSource& source) const {
+HairRenderer::HairSet HairRenderer::hairSet(const HairSource& source, StrandPrimitive drawnAs) const {
   const compute::HairLayout& layout = *source.layout;
-  if (mPrimitive == StrandPrimitive::Line) {
-    HairSet hair{engine::DescriptorSet(mContext, mHairPipeline.setLayout(),
-                                       std::initializer_list<engine::BoundBuffer>{{kLineBindings[0], &mCamera},
-                                                                                  {kLineBindings[1], &mShading}}),
-                 {},
-                 source.firstStrand,
-                 &source.buffers->renderPoints};
-    // A strip per strand, restarted between strands; the attributes are indexed by render point.
-    std::vector<std::uint32_t> indices;
-    indices.reserve(layout.renderPointCount + layout.strands.size());
-    std::vector<LineAttributes> attributes(std::max<std::size_t>(layout.renderPointCount, 1));
-    for (std::size_t s = 0; s < layout.strands.size(); ++s) {
-      const gpu::StrandGpu& strand = layout.strands[s];
-      for (std::uint32_t i = 0; i < strand.renderPointCount; ++i) {
-        const float along = strand.renderPointCount > 1 ? static_cast<float>(i) / (strand.renderPointCount - 1) : 0.0f;
-        attributes[strand.firstRenderPoint + i] = {along, source.firstStrand + static_cast<std::uint32_t>(s)};
-        indices.push_back(strand.firstRenderPoint + i);
-      }
-      indices.push_back(kRestartIndex);
+  HairSet hair{drawnAs, source.firstStrand, layout.renderPointCount, &source.buffers->renderPoints};
+  if (drawnAs == StrandPrimitive::Ribbon) {
+    hair.set.emplace(mContext, mRibbonPipeline->setLayout(),
+                     std::initializer_list<engine::BoundBuffer>{{kHairBindings[0], &mCamera},
+                                                                {kHairBindings[1], &mShading},
+                                                                {kHairBindings[2], &source.buffers->renderPoints},
+                                                                {kHairBindings[3], &source.buffers->strands}});
+    hair.draws.reserve(layout.wisps.size());
+    for (const gpu::WispGpu& w : layout.wisps) {
+      const std::uint32_t renderPoints = layout.strands[w.firstStrand].renderPointCount;
+      hair.draws.push_back({2 * renderPoints, w.strandCount, w.firstStrand});
     }
-    hair.lineIndexCount = static_cast<std::uint32_t>(indices.size());
-    if (indices.empty()) indices.push_back(kRestartIndex); // a bare head still binds a buffer
-    hair.lineIndices.emplace(engine::createDeviceBuffer(mContext, std::span<const std::uint32_t>(indices),
-                                                        VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "hair line indices"));
-    hair.lineAttributes.emplace(engine::createDeviceBuffer(mContext, std::span<const LineAttributes>(attributes),
-                                                           VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
-                                                           "hair line attributes"));
     return hair;
   }
-  HairSet hair{engine::DescriptorSet(mContext, mHairPipeline.setLayout(),
-                                     std::initializer_list<engine::BoundBuffer>{
-                                         {kHairBindings[0], &mCamera},
-                                         {kHairBindings[1], &mShading},
-                                         {kHairBindings[2], &source.buffers->renderPoints},
-                                         {kHairBindings[3], &source.buffers->strands}}),
-               {},
-               source.firstStrand,
-               &source.buffers->renderPoints};
-  hair.draws.reserve(layout.wisps.size());
-  for (const gpu::WispGpu& w : layout.wisps) {
-    const std::uint32_t renderPoints = layout.strands[w.firstStrand].renderPointCount;
-    hair.draws.push_back({2 * renderPoints, w.strandCount, w.firstStrand});
+  hair.lineAttributes.emplace(engine::createDeviceBuffer(
+      mContext, std::span<const gpu::LineAttributesGpu>(lineAttributes(layout, source.firstStrand)),
+      VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, "hair line attributes"));
+  if (drawnAs == StrandPrimitive::Compute) {
+    hair.set.emplace(mContext, mRasterPipeline[0]->setLayout(), // the same layout in both
+                     std::initializer_list<engine::BoundBuffer>{{kRasterBindings[0], &mCamera},
+                                                                {kRasterBindings[1], &mShading},
+                                                                {kRasterBindings[2], &source.buffers->renderPoints},
+                                                                {kRasterBindings[3], &*hair.lineAttributes},
+                                                                {kRasterBindings[4], &*mHeadDepth},
+                                                                {kRasterBindings[5], &*mRasterPixels}});
+    return hair;
   }
+  hair.set.emplace(mContext, mLinePipeline->setLayout(),
+                   std::initializer_list<engine::BoundBuffer>{{kLineBindings[0], &mCamera},
+                                                              {kLineBindings[1], &mShading}});
+  // A strip per strand, restarted between strands.
+  std::vector<std::uint32_t> indices;
+  indices.reserve(layout.renderPointCount + layout.strands.size());
+  for (const gpu::StrandGpu& strand : layout.strands) {
+    for (std::uint32_t i = 0; i < strand.renderPointCount; ++i) indices.push_back(strand.firstRenderPoint + i);
+    indices.push_back(kRestartIndex);
+  }
+  hair.lineIndexCount = static_cast<std::uint32_t>(indices.size());
+  if (indices.empty()) indices.push_back(kRestartIndex); // a bare head still binds a buffer
+  hair.lineIndices.emplace(engine::createDeviceBuffer(mContext, std::span<const std::uint32_t>(indices),
+                                                      VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "hair line indices"));
   return hair;
 }
 
 void HairRenderer::setLiveHair(const compute::HairBuffers* hair, const compute::HairLayout* layout) {
   mLive.reset();
-  if (hair && layout) mLive.emplace(hairSet({layout, hair}));
+  // The live wisp is one wisp drawn in the scope's own pass: lines where the hairstyle is splatted.
+  const StrandPrimitive drawnAs = mPrimitive == StrandPrimitive::Compute ? StrandPrimitive::Line : mPrimitive;
+  if (hair && layout) mLive.emplace(hairSet({layout, hair}, drawnAs));
 }
 
 void HairRenderer::record(VkCommandBuffer cmd, const compute::Camera& camera, const RenderStyle& style,
@@ -260,7 +324,10 @@ void HairRenderer::record(VkCommandBuffer cmd, const compute::Camera& camera, co
   vkCmdBindIndexBuffer(cmd, mHeadIndices.handle(), 0, VK_INDEX_TYPE_UINT32);
   vkCmdDrawIndexed(cmd, mHeadIndexCount, 1, 0, 0, 0);
 
-  for (const HairSet& hair : mHair) recordHair(cmd, hair);
+  if (mPrimitive == StrandPrimitive::Compute)
+    recordComputeStrands(cmd);
+  else
+    for (const HairSet& hair : mHair) recordHair(cmd, hair);
   if (mTarget.keepable()) {
     // The background without the live hair; the live hair drawn over it as recordLiveOver() will.
     if (overlay) overlay(cmd);
@@ -275,13 +342,15 @@ void HairRenderer::record(VkCommandBuffer cmd, const compute::Camera& camera, co
 }
 
 void HairRenderer::recordHair(VkCommandBuffer cmd, const HairSet& hair) const {
-  const VkDescriptorSet set = hair.set.handle();
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mHairPipeline.pipeline());
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mHairPipeline.layout(), 0, 1, &set, 0, nullptr);
+  const engine::GraphicsPipeline& pipeline =
+      hair.drawnAs == StrandPrimitive::Ribbon ? *mRibbonPipeline : *mLinePipeline;
+  const VkDescriptorSet set = hair.set->handle();
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.pipeline());
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.layout(), 0, 1, &set, 0, nullptr);
   const gpu::HairDrawPush push{hair.firstStrand, 1.0f, 0, 0};
-  vkCmdPushConstants(cmd, mHairPipeline.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+  vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                      sizeof(push), &push);
-  if (mPrimitive == StrandPrimitive::Line) {
+  if (hair.drawnAs == StrandPrimitive::Line) {
     if (hair.lineIndexCount == 0) return;
     const VkBuffer buffers[] = {hair.renderPoints->handle(), hair.renderPoints->handle(), hair.lineAttributes->handle()};
     const VkDeviceSize offsets[] = {0, sizeof(glm::vec4), 0};
@@ -291,6 +360,45 @@ void HairRenderer::recordHair(VkCommandBuffer cmd, const HairSet& hair) const {
     return;
   }
   for (const WispDraw& draw : hair.draws) vkCmdDraw(cmd, draw.vertexCount, draw.strandCount, 0, draw.firstStrand);
+}
+
+void HairRenderer::recordComputeStrands(VkCommandBuffer cmd) {
+  mTarget.endRendering(cmd);
+  // The last frame's reads of the head depth and the sums before this frame's writes.
+  engine::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, 0,
+                        VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, 0);
+  mTarget.copyDepthTo(cmd, mHeadDepth->handle());
+  vkCmdFillBuffer(cmd, mRasterPixels->handle(), 0, VK_WHOLE_SIZE, 0);
+  engine::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                        VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                        VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT |
+                            VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+  const std::uint32_t maxGroups = mContext.limits().maxComputeWorkGroupCount[0];
+  constexpr std::uint32_t kGroup = 64; // strand_raster.comp's local_size_x
+  for (std::uint32_t phase : {0u, 1u}) {
+    const engine::ComputePipeline& pipeline = *mRasterPipeline[phase];
+    if (phase == 1) engine::computeToCompute(cmd); // every nearest depth before any weight
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.pipeline());
+    for (const HairSet& hair : mHair) {
+      const VkDescriptorSet set = hair.set->handle();
+      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.layout(), 0, 1, &set, 0, nullptr);
+      // A batch past the workgroup count limit takes several dispatches.
+      for (std::uint32_t first = 0; first < hair.renderPointCount;) {
+        const std::uint32_t groups = std::min(engine::divideRoundUp(hair.renderPointCount - first, kGroup), maxGroups);
+        const gpu::StrandRasterPush push{hair.renderPointCount, 0, 1.0f, kRasterDepthFalloff, first, 0, 0, 0};
+        vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
+        vkCmdDispatch(cmd, groups, 1, 1);
+        first += std::min(groups * kGroup, hair.renderPointCount - first);
+      }
+    }
+  }
+  engine::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                        VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+  mTarget.continueRendering(cmd);
+  const VkDescriptorSet set = mResolveSet->handle();
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mResolvePipeline->pipeline());
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mResolvePipeline->layout(), 0, 1, &set, 0, nullptr);
+  vkCmdDraw(cmd, 3, 1, 0, 0);
 }
 
 void HairRenderer::recordLiveOver(VkCommandBuffer cmd) {

@@ -1,6 +1,6 @@
 // Draws the head and every strand into an offscreen target, straight from the formation's device
 // buffers (no readback of strand data). record() only records; the caller orders it after the
-// formation passes with a compute-to-vertex barrier.
+// formation passes with a compute-to-render barrier (engine::computeToRender).
 #pragma once
 
 #include <cstdint>
@@ -16,6 +16,7 @@
 
 #include "Buffer.h"
 #include "Camera.h"
+#include "ComputePipeline.h"
 #include "DescriptorSet.h"
 #include "GraphicsPipeline.h"
 #include "Image.h"
@@ -46,9 +47,12 @@ class HairRenderer;
 // How strands are drawn (`--strand-primitive`). Ribbon: two triangles per render segment, a
 // camera-facing strip of the strand's width (at least a pixel), pulled from storage buffers.
 // Line: one-pixel lines, an indexed line strip per batch, the render points read as vertex
-// attributes; a strand narrower than a pixel keeps its coverage as alpha in both.
-enum class StrandPrimitive { Ribbon, Line };
-inline constexpr StrandPrimitive kStrandPrimitives[] = {StrandPrimitive::Ribbon, StrandPrimitive::Line};
+// attributes. Compute: a compute shader splats every render segment into per-pixel sums
+// (strand_raster.comp), composited over the head; always one sample per pixel. A strand narrower
+// than a pixel keeps its coverage as alpha in all three.
+enum class StrandPrimitive { Ribbon, Line, Compute };
+inline constexpr StrandPrimitive kStrandPrimitives[] = {StrandPrimitive::Ribbon, StrandPrimitive::Line,
+                                                        StrandPrimitive::Compute};
 std::string_view primitiveName(StrandPrimitive primitive);
 // nullopt for a name that is none of them.
 std::optional<StrandPrimitive> parseStrandPrimitive(std::string_view name);
@@ -124,6 +128,7 @@ private:
                StrandPrimitive primitive);
 
   const engine::Context& mContext;
+  StrandPrimitive mPrimitive;
   engine::OffscreenTarget mTarget;
   // One instanced draw per wisp: its strands all have the same number of render points.
   struct WispDraw {
@@ -131,19 +136,26 @@ private:
     std::uint32_t strandCount;
     std::uint32_t firstStrand;
   };
-  // A batch of hair: its descriptor set and its draws. Lines: one indexed draw over the render
-  // points, with each point's place along its strand and the strand's index as attributes.
+  // A batch of hair and what draws it. Ribbons: a descriptor set and a draw per wisp. Lines: one
+  // indexed draw over the render points, with each point's LineAttributesGpu as attributes.
+  // Compute: the rasterizer's descriptor set over the render points and the same attributes.
   struct HairSet {
-    engine::DescriptorSet set;
-    std::vector<WispDraw> draws;
-    std::uint32_t firstStrand;
+    StrandPrimitive drawnAs;
+    std::uint32_t firstStrand = 0;
+    std::uint32_t renderPointCount = 0;
     const engine::Buffer* renderPoints = nullptr;
+    std::optional<engine::DescriptorSet> set;
+    std::vector<WispDraw> draws;
     std::optional<engine::Buffer> lineIndices;
     std::optional<engine::Buffer> lineAttributes;
     std::uint32_t lineIndexCount = 0;
   };
-  HairSet hairSet(const HairSource& source) const;
+  HairSet hairSet(const HairSource& source, StrandPrimitive drawnAs) const;
+  // Draws a ribbon or line set inside a rendering scope.
   void recordHair(VkCommandBuffer cmd, const HairSet& hair) const;
+  // Compute strands: ends the scope the head was drawn in, splats every batch, and composites the
+  // sums over the head in a scope that goes on with the same attachments.
+  void recordComputeStrands(VkCommandBuffer cmd);
   std::uint32_t mHeadIndexCount;
   engine::Buffer mCamera;
   engine::Buffer mShading;
@@ -151,9 +163,16 @@ private:
   engine::Buffer mHeadNormals;
   engine::Buffer mHeadIndices;
   engine::GraphicsPipeline mHeadPipeline;
-  StrandPrimitive mPrimitive;
-  engine::GraphicsPipeline mHairPipeline; // of mPrimitive
   engine::DescriptorSet mHeadSet;
+  std::optional<engine::GraphicsPipeline> mRibbonPipeline;
+  std::optional<engine::GraphicsPipeline> mLinePipeline; // lines, and the live hair of compute strands
+  // Compute strands: the head's depth and the per-pixel sums (kRasterPixelWords a pixel), the
+  // rasterizer, and the draw that composites the sums.
+  std::optional<engine::Buffer> mHeadDepth;
+  std::optional<engine::Buffer> mRasterPixels;
+  std::optional<engine::ComputePipeline> mRasterPipeline[2]; // the nearest depth, the sums
+  std::optional<engine::GraphicsPipeline> mResolvePipeline;
+  std::optional<engine::DescriptorSet> mResolveSet;
   std::vector<HairSet> mHair;
   std::optional<HairSet> mLive;
 };

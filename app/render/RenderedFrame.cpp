@@ -62,7 +62,7 @@ void RenderedFrame::record(VkCommandBuffer cmd, std::optional<std::uint64_t> fra
   if (frame) mFrame.record(cmd, &mTimer, *frame);
   if (extra) extra(cmd, &mTimer);
   if (mRenderer) {
-    engine::computeToVertex(cmd);
+    engine::computeToRender(cmd);
     if (mFieldArrows)
       mRenderer->record(cmd, camera, style, [this](VkCommandBuffer c) { mFieldArrows->record(c); });
     else
@@ -75,7 +75,7 @@ void RenderedFrame::recordLiveOver(VkCommandBuffer cmd, const ExtraPasses& extra
   if (!mRenderer) throw std::logic_error("RenderedFrame has no renderer");
   mTimer.begin(cmd);
   if (extra) extra(cmd, &mTimer);
-  engine::computeToVertex(cmd);
+  engine::computeToRender(cmd);
   mRenderer->recordLiveOver(cmd);
   mTimer.mark(cmd, std::string(compute::passName(compute::Pass::Render)));
 }

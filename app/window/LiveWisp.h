@@ -39,7 +39,7 @@ public:
   // this one's (make another LiveWisp), compute::LayoutError for a wisp no layout takes.
   void update(const compute::CapturedWisp& wisp, const compute::WispStyle& style);
   // Copies what update() staged, if anything, then forms the wisp; ends with its render points
-  // written (order the draw after it with a compute-to-vertex barrier). With a timer, one
+  // written (order the draw after it with a compute-to-render barrier (engine::computeToRender)). With a timer, one
   // timestamp after it all ("live wisp").
   void record(VkCommandBuffer cmd, engine::GpuTimer* timer);
 

@@ -160,6 +160,36 @@ HS_CONST uint kBindingRenderStrands = 2u;  // StrandGpu[] (hair pipeline)
 HS_CONST uint kBindingRenderShading = 3u;  // uniform HairShadingGpu
 HS_CONST uint kBindingHeadPositions = 4u;  // vec4[] head mesh positions (head pipeline)
 HS_CONST uint kBindingHeadNormals = 5u;    // vec4[] head mesh normals (head pipeline)
+HS_CONST uint kBindingRenderLineAttributes = 6u; // LineAttributesGpu[] per render point (compute strands)
+HS_CONST uint kBindingRasterHeadDepth = 7u;      // float[] per pixel: the head's depth (compute strands)
+HS_CONST uint kBindingRasterPixels = 8u;         // uint[kRasterPixelWords] per pixel (compute strands)
+
+// Per render point, for drawing it: its place along its strand (root 0 .. tip 1) and the strand's
+// index in the whole hairstyle. A point with along = 1 ends its strand and starts no segment.
+struct LineAttributesGpu {
+  float along;
+  uint strand;
+};
+HS_SIZE_CHECK(LineAttributesGpu, 8);
+
+// The compute strand rasterizer's words per pixel: the nearest hair's view depth (bits inverted,
+// so that atomicMax keeps the nearest and 0 is "none"), then fixed-point sums of colour x alpha x
+// weight (r, g, b), of alpha x weight, and of -log(1 - alpha) (the transmittance, whatever the
+// order). The weight falls off with depth behind the nearest hair.
+HS_CONST uint kRasterPixelWords = 6u;
+HS_CONST float kRasterFixedPoint = 4096.0;
+
+struct StrandRasterPush {
+  uint pointCount;    // render points of the batch
+  uint pad3;
+  float widthScale;   // as HairDrawPush
+  float depthFalloff; // scene units behind the nearest hair at which the weight falls to 1/e
+  uint firstPoint;    // of this dispatch (a batch takes several past the workgroup count limit)
+  uint pad0;
+  uint pad1;
+  uint pad2;
+};
+HS_SIZE_CHECK(StrandRasterPush, 32);
 
 // Push constants of a draw of hair: the index its strand 0 has in the whole hairstyle (a batch's
 // first strand), so the per-strand colour variation is the same whichever batch draws the strand;

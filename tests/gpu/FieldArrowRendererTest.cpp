@@ -51,7 +51,7 @@ protected:
       engine::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                             VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
       formation.record(cmd, nullptr);
-      engine::computeToVertex(cmd);
+      engine::computeToRender(cmd);
       renderer.record(cmd, mCamera, app::RenderStyle{}, [&](VkCommandBuffer c) { arrows.record(c); });
     });
     mPixels = renderer.readPixels();

@@ -26,7 +26,7 @@ TEST_F(HairRendererTest, HairAppearsWhereTheStrandsProject) {
   app::RenderStyle style;
   context().submitAndWait([&](VkCommandBuffer cmd) {
     formation.record(cmd, nullptr);
-    engine::computeToVertex(cmd);
+    engine::computeToRender(cmd);
     renderer.record(cmd, camera, style);
   });
   const std::vector<std::uint8_t> pixels = renderer.readPixels();
@@ -74,7 +74,7 @@ TEST_F(HairRendererTest, LiveHairOverTheKeptPictureIsTheWholePicture) {
     formation.record(cmd, nullptr);
     formA.record(cmd, nullptr);
     formB.record(cmd, nullptr);
-    engine::computeToVertex(cmd);
+    engine::computeToRender(cmd);
   });
   const std::uint32_t width = 240, height = 180;
   const compute::Camera camera = compute::orbitCamera(head->skull().center, 0.6f, 20.0f, 25.0f,
