@@ -3,7 +3,7 @@
 // The compute strand rasterizer: one invocation per render segment splats it into per-pixel sums,
 // as production hair renderers do for strands thinner than a pixel. A segment is walked one pixel
 // centre at a time along its major axis; at each step the two pixels across it nearest the line
-// share its coverage (Wu's anti-aliased line). A pixel behind the head (the head's depth, drawn
+// share its coverage (Wu's anti-aliased line, a share under a fifth given to the other pixel). A pixel behind the head (the head's depth, drawn
 // first) gets nothing.
 //   phase 0: the nearest hair's view depth per pixel (atomicMax of inverted bits);
 //   phase 1: sums of colour x alpha x weight, of alpha x weight and of -log(1 - alpha), the weight
@@ -108,7 +108,9 @@ void main() {
     float t = (float(k) + 0.5 - m.x) / span;
     float across = mix(n.x, n.y, t) - 0.5;
     float below = floor(across);
+    // A share under a fifth goes to the other pixel: no faint fringe beside every strand.
     float f = across - below;
+    f = f < 0.2 ? 0.0 : (f > 0.8 ? 1.0 : f);
     float ndcDepth = mix(z.x, z.y, t);
     float viewDepth = 1.0 / mix(q.x, q.y, t);
     int j = int(below);

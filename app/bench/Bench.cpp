@@ -154,7 +154,10 @@ public:
       // Key-frame rows: the key-frame pass (and the hybrid's) and every formation pass, no picture.
       // Render rows: the physics frame and the picture at 1280x720.
       std::optional<PictureOptions> picture;
-      if (config.render) picture = PictureOptions{glm::uvec2(kRenderWidth, kRenderHeight)};
+      if (config.render) {
+        picture = PictureOptions{glm::uvec2(kRenderWidth, kRenderHeight)};
+        picture->primitive = config.primitive;
+      }
       RenderedFrame rendered(mContext, prepared, scene, picture, true, mRun.maxBindingBytes);
       row.batches = static_cast<std::uint32_t>(rendered.frame().batches().size());
       row.gpuBytes = rendered.frame().deviceBytes();
@@ -163,6 +166,7 @@ public:
       for (std::uint32_t f = 0; f <= warmup + frames; ++f) record(rendered.runAnimationFrame(f, scene.render.camera, style), f);
       row.renderMargin = RenderedFrame::renderCollisionMargin(prepared);
       row.headDistance = smallestHeadDistance(mContext, rendered.frame(), *prepared.distance);
+      if (config.render) pictureQuality(row, rendered, prepared, scene);
       fillPasses(row, order, samples, passBytes(rendered.frame(), prepared));
       row.framePasses = passNames(rendered.frame().passes(warmup + frames), config.render);
       if (config.keyFrames && !mOptions.noCpu) {
@@ -194,6 +198,9 @@ public:
       if (!mOptions.noCpu) cpuBaseline(row, frame, prepared, scene, margin);
     }
     row.frame = statOf(totals);
+    for (const BenchPass& p : row.passes)
+      if (p.name == "render" && row.renderPoints > 0)
+        row.renderNsPerPoint = p.gpu.median * 1e6 / static_cast<double>(row.renderPoints);
     for (const BenchPass& p : row.passes)
       if (p.name == "dynamics" && row.masses > 0)
         row.nsPerPointStep = p.gpu.median * 1e6 / (static_cast<double>(row.masses) * row.subSteps);
@@ -250,6 +257,22 @@ private:
     for (BenchPass& p : row.passes)
       if (auto it = samples.find(p.name); it != samples.end()) p.cpuMs = medianOf(it->second);
     row.cpuFrameMs = medianOf(totals);
+  }
+
+  // The last frame's picture against the ribbons' picture of the same hair and the bare head's.
+  void pictureQuality(BenchRow& row, const RenderedFrame& rendered, const compute::PreparedScene& prepared,
+                      const compute::Scene& scene) {
+    const HairRenderer& drawn = *rendered.renderer();
+    row.picture = pictureDescription(drawn);
+    const std::vector<HairSource> sources = rendered.hairSources();
+    HairRenderer reference(mContext, prepared.head->mesh(), sources, drawn.width(), drawn.height(), drawn.samples(),
+                           false, StrandPrimitive::Ribbon);
+    HairRenderer bare(mContext, prepared.head->mesh(), std::span<const HairSource>(), drawn.width(), drawn.height(),
+                      drawn.samples(), false, StrandPrimitive::Ribbon);
+    const RenderStyle style = styleOf(scene);
+    mContext.submitAndWait([&](VkCommandBuffer cmd) { reference.record(cmd, scene.render.camera, style); });
+    mContext.submitAndWait([&](VkCommandBuffer cmd) { bare.record(cmd, scene.render.camera, style); });
+    row.quality = comparePictures(bare.readPixels(), reference.readPixels(), rendered.readPixels());
   }
 
   static void judge(BenchRow& row, const BenchConfig& config) {

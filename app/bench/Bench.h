@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "HairRenderer.h"
+#include "PictureQuality.h"
 
 namespace hs::app {
 
@@ -81,6 +82,11 @@ struct BenchRow {
   std::optional<double> stretchPercent; // largest |segment / rest length - 1| after the frames
   std::optional<double> headDistance;   // smallest head distance of a render point (not a root) after the frames
   double renderMargin = 0.0;            // the render points' collision margin
+  // Render rows: how the strands were drawn, the render pass per render point, and the picture of
+  // the last frame against the ribbons' picture of the same frame (PictureQuality).
+  std::string picture;
+  std::optional<double> renderNsPerPoint;
+  std::optional<PictureQuality> quality;
   std::string target;                   // what this row is held to ("" for none)
   std::optional<bool> met;
   std::string skipped;                  // why the row did not run ("" when it ran)

@@ -75,9 +75,15 @@ std::vector<BenchConfig> configurations(const BenchOptions& options) {
     BenchConfig c{"table1-" + id, "table1", {t.wisps, t.strands, 0}, false, false, t.fps, ""};
     c.target = "compute >= 10x paper fps (" + std::to_string(static_cast<int>(10 * t.fps)) + ")";
     out.push_back(c);
-    BenchConfig r{"render-" + id, "render", {t.wisps, t.strands, 0}, false, true, t.fps, ""};
-    r.target = "rendered 1280x720 frame >= paper fps (" + std::to_string(static_cast<int>(t.fps)) + ")";
-    out.push_back(r);
+    // A render row per strand primitive, ribbons first: every row's picture is compared with theirs.
+    for (StrandPrimitive primitive : kStrandPrimitives) {
+      if (options.primitive && *options.primitive != primitive) continue;
+      BenchConfig r{"render-" + id + "-" + std::string(primitiveName(primitive)), "render", {t.wisps, t.strands, 0},
+                    false, true, t.fps, ""};
+      r.primitive = primitive;
+      r.target = "rendered 1280x720 frame >= paper fps (" + std::to_string(static_cast<int>(t.fps)) + ")";
+      out.push_back(r);
+    }
     if (options.quick) break;
   }
   for (const BenchConfig& k : keyFrameConfigs(options)) out.push_back(k);

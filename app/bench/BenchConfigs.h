@@ -23,6 +23,7 @@ struct BenchConfig {
   std::string target;
   bool keyFrames = false;         // the hairstyle swings right, then left, over three key frames
   float physicsWeight = 0.0f;     // > 0: the physics-key-frame hybrid
+  StrandPrimitive primitive = StrandPrimitive::Ribbon; // of a render row
 };
 
 // Every row of a run, in order, as the options select them.

@@ -97,6 +97,15 @@ void printBenchTable(std::ostream& out, const BenchRun& run) {
                       r.renderMargin * 1e3);
       out << "\n";
     }
+    if (!r.picture.empty()) {
+      out << "  picture: " << r.picture;
+      if (r.renderNsPerPoint) out << format("; render %.1f ns per render point", *r.renderNsPerPoint);
+      if (r.quality)
+        out << format("; hair coverage %.2f%% (ribbons %.2f%%, %+.1f%%), mean colour difference %.3f",
+                      100.0 * r.quality->coverage, 100.0 * r.quality->referenceCoverage,
+                      100.0 * r.quality->coverageError(), r.quality->meanColorDifference);
+      out << "\n";
+    }
     if (!r.target.empty())
       out << "  target: " << r.target << ": " << (r.met ? (*r.met ? "met" : "NOT met") : "n/a") << "\n";
     out << format("    %-17s %9s %7s %9s %8s %9s %8s  %s\n", "pass", "GPU ms", "spread", "MB moved", "x floor",
@@ -179,6 +188,13 @@ void writeBenchJson(const std::filesystem::path& path, const BenchRun& run) {
                           {"stretchPercent", optional(r.stretchPercent)},
                           {"headDistance", optional(r.headDistance)},
                           {"renderMargin", r.renderMargin},
+                          {"picture", r.picture.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.picture)},
+                          {"renderNsPerPoint", optional(r.renderNsPerPoint)},
+                          {"quality", r.quality ? nlohmann::json{{"coverage", r.quality->coverage},
+                                                                 {"ribbonCoverage", r.quality->referenceCoverage},
+                                                                 {"coverageError", r.quality->coverageError()},
+                                                                 {"meanColorDifference", r.quality->meanColorDifference}}
+                                                : nlohmann::json(nullptr)},
                           {"target", r.target},
                           {"met", optional(r.met)}};
     row["framePasses"] = r.framePasses;

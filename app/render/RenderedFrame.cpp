@@ -18,16 +18,6 @@ compute::Frame::Motion motionOf(const compute::PreparedScene& prepared, bool ani
   return prepared.keyFrames ? compute::Frame::Motion::KeyFrames : compute::Frame::Motion::Physics;
 }
 
-std::vector<HairSource> sourcesOf(const compute::Frame& frame) {
-  std::vector<HairSource> sources;
-  std::uint32_t firstStrand = 0;
-  for (const compute::Frame::Batch& b : frame.batches()) {
-    sources.push_back({&b.scene->layout, &b.formation->buffers(), firstStrand});
-    firstStrand += b.scene->layout.strandCount();
-  }
-  return sources;
-}
-
 } // namespace
 
 // Rendered strands rest on the skin, not in it: half a percent of the skull radius (0.44 mm on the
@@ -48,7 +38,7 @@ RenderedFrame::RenderedFrame(const engine::Context& context, compute::PreparedSc
   if (showField && mFrame.motion() != compute::Frame::Motion::Physics)
     throw std::invalid_argument("showing the force field needs an animated, rendered physics scene");
   if (picture)
-    mRenderer.emplace(context, prepared.head->mesh(), sourcesOf(mFrame), picture->size.x, picture->size.y,
+    mRenderer.emplace(context, prepared.head->mesh(), hairSources(), picture->size.x, picture->size.y,
                       picture->samples.value_or(defaultSamples(context)), picture->keepBackground,
                       picture->primitive.value_or(defaultStrandPrimitive(context)));
   if (showField) // every batch splats the same strokes into the same grid: the first one's field
@@ -109,6 +99,16 @@ std::vector<engine::PassTime> RenderedFrame::runAnimationFrame(std::uint32_t fra
     throw std::logic_error("RenderedFrame was made without animation");
   mContext.submitAndWait([&](VkCommandBuffer cmd) { record(cmd, frame, {}, camera, style); });
   return mTimer.passTimes();
+}
+
+std::vector<HairSource> RenderedFrame::hairSources() const {
+  std::vector<HairSource> sources;
+  std::uint32_t firstStrand = 0;
+  for (const compute::Frame::Batch& b : mFrame.batches()) {
+    sources.push_back({&b.scene->layout, &b.formation->buffers(), firstStrand});
+    firstStrand += b.scene->layout.strandCount();
+  }
+  return sources;
 }
 
 float RenderedFrame::frameSeconds() const {

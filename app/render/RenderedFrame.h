@@ -83,6 +83,8 @@ public:
   // Seconds between animation frames (needs `animate`).
   float frameSeconds() const;
   const HairRenderer* renderer() const { return mRenderer ? &*mRenderer : nullptr; }
+  // The batches as a renderer draws them (another renderer may draw the same hair).
+  std::vector<HairSource> hairSources() const;
   HairRenderer* renderer() { return mRenderer ? &*mRenderer : nullptr; }
 
 private:
