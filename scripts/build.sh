@@ -6,7 +6,8 @@ cd "$(dirname "$0")/.."
 
 packages=(cmake ninja-build g++ pkg-config
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools spirv-tools
-  libglm-dev nlohmann-json3-dev libcli11-dev libstb-dev libgtest-dev libusb-1.0-0-dev libglfw3-dev libimgui-dev xvfb)
+  libglm-dev nlohmann-json3-dev libcli11-dev libstb-dev libgtest-dev libusb-1.0-0-dev libglfw3-dev libimgui-dev xvfb
+  ffmpeg) # ffmpeg: the demo's and play --video's MP4s
 
 missing=()
 for p in "${packages[@]}"; do

@@ -9,16 +9,19 @@
 #include "PngFile.h"
 #include "Scene.h"
 #include "SceneFile.h"
+#include "VideoEncoder.h"
 
 namespace hs::app {
 
 namespace {
 
-// One of the demo's animations: OUT/`folder`, at half the scene camera's size unless --size says.
+// One of the demo's animations: OUT/`folder`, at half the scene camera's size unless --size says,
+// and OUT/`folder`.mp4 beside it when ffmpeg is installed.
 PlayOptions animationOptions(const DemoOptions& options, const char* folder, std::optional<std::uint32_t> frames,
                              const compute::Scene& scene) {
   PlayOptions play;
   play.outDir = options.outDir / folder;
+  if (findFfmpeg()) play.video = options.outDir / (std::string(folder) + ".mp4");
   play.frames = frames;
   play.picture = options.picture;
   play.picture.size = options.picture.size.value_or(glm::uvec2(static_cast<unsigned>(scene.render.camera.width / 2),

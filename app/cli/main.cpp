@@ -132,7 +132,7 @@ int main(int argc, char** argv) {
   std::string primitiveName;
   for (CLI::App* cmd : pictureCommands)
     cmd->add_option("--strand-primitive", primitiveName,
-                    "Strands drawn as ribbon, line or compute (default: the fastest for the device, docs/performance.md)");
+                    "Strands drawn as ribbon, line or compute (default: line on a CPU device, ribbon on a GPU)");
 
   // Hair past one storage binding is split into batches; a smaller limit forces batches (tests).
   const std::array batchedCommands{renderCmd, exportCmd, playCmd, sketchCmd};

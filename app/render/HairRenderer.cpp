@@ -39,8 +39,9 @@ std::optional<StrandPrimitive> parseStrandPrimitive(std::string_view name) {
 }
 
 StrandPrimitive defaultStrandPrimitive(const engine::Context& context) {
-  // On a CPU device, vertex work and primitive setup dominate; lines halve the primitives and read
-  // their vertices as attributes (docs/performance.md). A GPU draws ribbons at full quality.
+  // On lavapipe, where vertex work and primitive setup run largely on one thread, lines draw a
+  // render point in 0.4-0.5x the ribbons' time, the fastest of the three, with the picture closest
+  // to the ribbons' in colour (docs/performance.md). A GPU draws ribbons at full quality.
   return context.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU ? StrandPrimitive::Line
                                                                           : StrandPrimitive::Ribbon;
 }

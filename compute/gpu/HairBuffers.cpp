@@ -60,4 +60,10 @@ std::uint64_t HairBuffers::deviceBytes() const {
          strandPoints.size() + renderPoints.size() + explicitOffsets.size();
 }
 
+std::vector<glm::vec4> HairBuffers::readRenderPoints(const engine::Context& context) const {
+  std::vector<glm::vec4> points = engine::readBufferAs<glm::vec4>(context, renderPoints);
+  points.resize(renderPointCount);
+  return points;
+}
+
 } // namespace hs::compute

@@ -45,6 +45,8 @@ struct HairBuffers {
 
   // Bytes of device memory held.
   std::uint64_t deviceBytes() const;
+  // The render points read back (tests and export only), without the spare.
+  std::vector<glm::vec4> readRenderPoints(const engine::Context& context) const;
 };
 
 } // namespace hs::compute

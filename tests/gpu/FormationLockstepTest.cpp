@@ -103,7 +103,7 @@ TEST_P(FormationLockstep, FusedStrandFormationMatchesTheChain) {
     EXPECT_TRUE(closeElements(engine::readBufferAs<glm::vec4>(context(), buffers.strandPoints), strandPoints,
                               "strand point", 2e-6f));
     // Collision divides by slopes as small as 1/4 (HeadCollisionLockstepTest): a wider tolerance.
-    EXPECT_TRUE(closeElements(engine::readBufferAs<glm::vec4>(context(), buffers.renderPoints),
+    EXPECT_TRUE(closeElements(buffers.readRenderPoints(context()),
                               collide ? renderPoints : expanded, "render point", collide ? 3e-5f : 5e-6f));
   }
   std::size_t startedInside = 0, points = 0;

@@ -27,7 +27,7 @@ Formed form(engine::Context& context, const compute::HairLayout& layout, const c
   formation.run();
   return {engine::readBufferAs<gpu::StrandRootGpu>(context, formation.buffers().roots),
           engine::readBufferAs<glm::vec4>(context, formation.buffers().strandPoints),
-          engine::readBufferAs<glm::vec4>(context, formation.buffers().renderPoints)};
+          formation.buffers().readRenderPoints(context)};
 }
 
 class FormationProperties : public GpuTest {};

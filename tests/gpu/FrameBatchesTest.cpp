@@ -40,7 +40,7 @@ std::vector<glm::vec4> animate(engine::Context& context, const compute::Scene& s
     context.submitAndWait([&](VkCommandBuffer cmd) { frame.record(cmd, nullptr, f); });
   std::vector<glm::vec4> points;
   for (const auto& b : frame.batches()) {
-    const auto part = engine::readBufferAs<glm::vec4>(context, b.formation->buffers().renderPoints);
+    const auto part = b.formation->buffers().readRenderPoints(context);
     points.insert(points.end(), part.begin(), part.end());
   }
   return points;

@@ -18,7 +18,7 @@ class FullStrands : public GpuTest {};
 std::vector<glm::vec4> formedRenderPoints(engine::Context& context, const compute::PreparedScene& prepared) {
   compute::WispFormation formation(context, prepared.layout, prepared.patch);
   formation.run();
-  return engine::readBufferAs<glm::vec4>(context, formation.buffers().renderPoints);
+  return formation.buffers().readRenderPoints(context);
 }
 
 TEST_F(FullStrands, EveryStrandBecomesAWispThatFormsTheSameHairAtRest) {

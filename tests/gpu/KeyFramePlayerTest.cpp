@@ -99,7 +99,7 @@ public:
   }
   std::vector<gpu::WispGpu> wisps() const { return engine::readBufferAs<gpu::WispGpu>(mContext, mFormation.buffers().wisps); }
   std::vector<glm::vec4> renderPoints() const {
-    return engine::readBufferAs<glm::vec4>(mContext, mFormation.buffers().renderPoints);
+    return mFormation.buffers().readRenderPoints(mContext);
   }
   const compute::KeyFramePlayer& player() const { return mPlayer; }
 
@@ -283,7 +283,7 @@ TEST_F(KeyFramePlayback, SplitHairPlaysBitForBitAsWhole) {
       for (std::uint64_t f = 0; f < 14; ++f) { // key 0, its in-betweens, key 1, on toward key 2
         context().submitAndWait([&](VkCommandBuffer cmd) { frame.record(cmd, nullptr, f); });
         for (const compute::Frame::Batch& b : frame.batches()) {
-          const auto part = engine::readBufferAs<glm::vec4>(context(), b.formation->buffers().renderPoints);
+          const auto part = b.formation->buffers().readRenderPoints(context());
           points.insert(points.end(), part.begin(), part.end());
         }
       }

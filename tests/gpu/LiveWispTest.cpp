@@ -51,7 +51,7 @@ protected:
     context().submitAndWait([&](VkCommandBuffer cmd) { live.record(cmd, nullptr); });
     const compute::HairLayout& layout = live.layout();
     const auto expected = referenceRenderPoints(layout);
-    const auto all = engine::readBufferAs<glm::vec4>(context(), live.buffers().renderPoints);
+    const auto all = live.buffers().readRenderPoints(context());
     ASSERT_GE(all.size(), expected.size()) << what;
     float worst = 0.0f;
     for (const gpu::StrandGpu& s : layout.strands)

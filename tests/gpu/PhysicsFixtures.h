@@ -141,7 +141,7 @@ public:
     return engine::readBufferAs<gpu::MassGpu>(mContext, mSimulation.buffers().masses);
   }
   std::vector<glm::vec4> renderPoints() const {
-    return engine::readBufferAs<glm::vec4>(mContext, mFormation.buffers().renderPoints);
+    return mFormation.buffers().readRenderPoints(mContext);
   }
   std::vector<gpu::ControlPointGpu> controlPoints() const {
     return engine::readBufferAs<gpu::ControlPointGpu>(mContext, mFormation.buffers().controlPoints);
