@@ -175,6 +175,13 @@ void OffscreenTarget::copyDepthTo(VkCommandBuffer cmd, VkBuffer buffer) const {
 }
 
 void OffscreenTarget::continueRendering(VkCommandBuffer cmd) const {
+  // The first scope's writes before this one's loads.
+  memoryBarrier(cmd, kColorStage | kDepthStages, kColorAccess | kDepthAccess, kColorStage | kDepthStages,
+                kColorAccess | kDepthAccess);
+  beginRenderingLoaded(cmd);
+}
+
+void OffscreenTarget::beginRenderingLoaded(VkCommandBuffer cmd) const {
   VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   color.imageView = mColor.view();
   color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
@@ -190,9 +197,6 @@ void OffscreenTarget::continueRendering(VkCommandBuffer cmd) const {
   depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
   depth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
   depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  // The first scope's writes before this one's loads.
-  memoryBarrier(cmd, kColorStage | kDepthStages, kColorAccess | kDepthAccess, kColorStage | kDepthStages,
-                kColorAccess | kDepthAccess);
   beginRenderingWith(cmd, color, depth);
 }
 
@@ -262,23 +266,7 @@ void OffscreenTarget::beginRenderingOver(VkCommandBuffer cmd) const {
     transitionImage(cmd, mResolve.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kColorStage | kLastReads, 0, kColorStage,
                     kColorAccess);
-
-  VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  color.imageView = mColor.view();
-  color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  color.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
-  color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  if (mSamples != VK_SAMPLE_COUNT_1_BIT) {
-    color.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
-    color.resolveImageView = mResolve.view();
-    color.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  }
-  VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-  depth.imageView = mDepth.view();
-  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-  depth.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
-  depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  beginRenderingWith(cmd, color, depth);
+  beginRenderingLoaded(cmd);
 }
 
 std::vector<std::uint8_t> OffscreenTarget::readPixels() const {

@@ -80,6 +80,8 @@ public:
 private:
   void beginRenderingWith(VkCommandBuffer cmd, const VkRenderingAttachmentInfo& color,
                           const VkRenderingAttachmentInfo& depth) const;
+  // Begins rendering on the colour and depth as they are (loaded, stored, samples resolved).
+  void beginRenderingLoaded(VkCommandBuffer cmd) const;
 
   const Context& mContext;
   std::uint32_t mWidth;
