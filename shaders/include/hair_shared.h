@@ -181,13 +181,13 @@ HS_CONST float kRasterFixedPoint = 4096.0;
 
 struct StrandRasterPush {
   uint pointCount;    // render points of the batch
-  uint pad3;
+  uint pad0;
   float widthScale;   // as HairDrawPush
   float depthFalloff; // scene units behind the nearest hair at which the weight falls to 1/e
   uint firstPoint;    // of this dispatch (a batch takes several past the workgroup count limit)
-  uint pad0;
   uint pad1;
   uint pad2;
+  uint pad3;
 };
 HS_SIZE_CHECK(StrandRasterPush, 32);
 
