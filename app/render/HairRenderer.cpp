@@ -119,7 +119,7 @@ std::vector<gpu::LineAttributesGpu> lineAttributes(const compute::HairLayout& la
     const gpu::StrandGpu& strand = layout.strands[s];
     for (std::uint32_t i = 0; i < strand.renderPointCount; ++i) {
       // The last point is exactly 1: it starts no segment.
-      const float along = strand.renderPointCount > 1 ? static_cast<float>(i) / (strand.renderPointCount - 1) : 1.0f;
+      const float along = strand.renderPointCount > 1 ? static_cast<float>(i) / static_cast<float>(strand.renderPointCount - 1) : 1.0f;
       attributes[strand.firstRenderPoint + i] = {along, firstStrand + static_cast<std::uint32_t>(s)};
     }
   }

@@ -84,7 +84,9 @@ TEST_F(StrandPrimitiveTest, EveryPrimitiveHoldsTheQualityBound) {
     ASSERT_GT(q.referenceCoverage, 0.01) << "the hair must be on screen";
     EXPECT_LE(std::abs(q.coverageError()), 0.05) << "coverage " << q.coverage << " against " << q.referenceCoverage;
     EXPECT_LE(q.meanColorDifference, 0.15);
-    if (primitive == app::StrandPrimitive::Ribbon) EXPECT_EQ(q.meanColorDifference, 0.0);
+    if (primitive == app::StrandPrimitive::Ribbon) {
+      EXPECT_EQ(q.meanColorDifference, 0.0);
+    }
   }
 }
 
@@ -136,7 +138,9 @@ TEST_F(StrandPrimitiveTest, ComputeStrandsCoverTheWalkOfAKnownSegment) {
   ASSERT_GT(strong, 50u);
   for (int y = 0; y < static_cast<int>(kHeight); ++y)
     for (int x = 0; x < static_cast<int>(kWidth); ++x)
-      if (hairAt(x, y)) EXPECT_TRUE(expected[static_cast<std::size_t>(y) * kWidth + x]) << "pixel " << x << "," << y;
+      if (hairAt(x, y)) {
+        EXPECT_TRUE(expected[static_cast<std::size_t>(y) * kWidth + x]) << "pixel " << x << "," << y;
+      }
 }
 
 // A strand behind the head does not show through it, whatever draws it: the picture is the bare
