@@ -270,8 +270,10 @@ private:
     HairRenderer bare(mContext, prepared.head->mesh(), std::span<const HairSource>(), drawn.width(), drawn.height(),
                       drawn.samples(), false, StrandPrimitive::Ribbon);
     const RenderStyle style = styleOf(scene);
-    mContext.submitAndWait([&](VkCommandBuffer cmd) { reference.record(cmd, scene.render.camera, style); });
-    mContext.submitAndWait([&](VkCommandBuffer cmd) { bare.record(cmd, scene.render.camera, style); });
+    mContext.submitAndWait([&](VkCommandBuffer cmd) {
+      reference.record(cmd, scene.render.camera, style);
+      bare.record(cmd, scene.render.camera, style);
+    });
     row.quality = comparePictures(bare.readPixels(), reference.readPixels(), rendered.readPixels());
   }
 

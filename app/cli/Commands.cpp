@@ -74,6 +74,20 @@ glm::uvec2 parseSize(const std::string& text) {
   return {w, h};
 }
 
+namespace {
+
+// The picture a command draws: the user's choice, else the scene camera's size and the device's
+// primitive.
+PictureOptions pictureOptions(const PictureChoice& choice, const compute::Scene& scene) {
+  PictureOptions options;
+  options.size = choice.size.value_or(glm::uvec2(static_cast<unsigned>(scene.render.camera.width),
+                                                 static_cast<unsigned>(scene.render.camera.height)));
+  options.primitive = choice.primitive;
+  return options;
+}
+
+} // namespace
+
 int renderViews(const compute::Scene& scene, const std::string& sourceName, const std::vector<RenderView>& views,
                 const PictureChoice& picture, const DeviceOptions& device) {
   compute::PreparedScene prepared = compute::prepareScene(scene, sourceName);
@@ -84,11 +98,8 @@ int renderViews(const compute::Scene& scene, const std::string& sourceName, cons
 
 int renderViews(const engine::Context& context, compute::PreparedScene& prepared, const compute::Scene& scene,
                 const std::vector<RenderView>& views, const PictureChoice& picture, std::uint64_t maxBindingBytes) {
-  const glm::uvec2 pictureSize =
-      picture.size.value_or(glm::uvec2(static_cast<unsigned>(scene.render.camera.width),
-                                       static_cast<unsigned>(scene.render.camera.height)));
-  PictureOptions options{pictureSize};
-  options.primitive = picture.primitive;
+  const PictureOptions options = pictureOptions(picture, scene);
+  const glm::uvec2 pictureSize = options.size;
   RenderedFrame frame(context, prepared, scene, options, false, maxBindingBytes);
   printBatches(frame);
   for (const RenderView& view : views) {
@@ -170,16 +181,13 @@ int playScene(const compute::Scene& scene, const std::string& sourceName, const 
 
 int playScene(const engine::Context& context, compute::PreparedScene& prepared, const compute::Scene& scene,
               const PlayOptions& options, std::uint64_t maxBindingBytes) {
-  const glm::uvec2 pictureSize =
-      options.picture.size.value_or(glm::uvec2(static_cast<unsigned>(scene.render.camera.width),
-                                               static_cast<unsigned>(scene.render.camera.height)));
+  PictureOptions picture = pictureOptions(options.picture, scene);
+  picture.showField = options.showField;
+  const glm::uvec2 pictureSize = picture.size;
   std::error_code error;
   std::filesystem::create_directories(options.outDir, error);
   if (error) throw std::runtime_error(options.outDir.string() + ": cannot create folder: " + error.message());
 
-  PictureOptions picture{pictureSize};
-  picture.primitive = options.picture.primitive;
-  picture.showField = options.showField;
   RenderedFrame frame(context, prepared, scene, picture, true, maxBindingBytes);
   printBatches(frame);
   std::cout << "pictures: " << pictureSize.x << "x" << pictureSize.y << ", " << pictureDescription(*frame.renderer())

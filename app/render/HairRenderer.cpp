@@ -38,12 +38,17 @@ std::optional<StrandPrimitive> parseStrandPrimitive(std::string_view name) {
   return std::nullopt;
 }
 
+namespace {
+bool cpuDevice(const engine::Context& context) {
+  return context.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
+}
+} // namespace
+
 StrandPrimitive defaultStrandPrimitive(const engine::Context& context) {
-  // On lavapipe, where vertex work and primitive setup run largely on one thread, lines draw a
-  // render point in 0.4-0.5x the ribbons' time, the fastest of the three, with the picture closest
-  // to the ribbons' in colour (docs/performance.md). A GPU draws ribbons at full quality.
-  return context.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU ? StrandPrimitive::Line
-                                                                          : StrandPrimitive::Ribbon;
+  // On lavapipe lines drew a render point in 0.36-0.46x the ribbons' time, the fastest of the
+  // three, with the picture closest to the ribbons' in colour (docs/performance.md, "Strand
+  // primitives"). A GPU draws ribbons at full quality.
+  return cpuDevice(context) ? StrandPrimitive::Line : StrandPrimitive::Ribbon;
 }
 
 std::string pictureDescription(const HairRenderer& renderer) {
@@ -53,8 +58,7 @@ std::string pictureDescription(const HairRenderer& renderer) {
 }
 
 VkSampleCountFlagBits defaultSamples(const engine::Context& context) {
-  return context.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU ? VK_SAMPLE_COUNT_1_BIT
-                                                                          : VK_SAMPLE_COUNT_8_BIT;
+  return cpuDevice(context) ? VK_SAMPLE_COUNT_1_BIT : VK_SAMPLE_COUNT_8_BIT;
 }
 
 RenderStyle styleOf(const compute::Scene& scene) {

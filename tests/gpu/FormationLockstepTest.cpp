@@ -1,9 +1,10 @@
 // Lockstep tests: each formation pass runs alone on the GPU from inputs computed by the CPU
 // reference, and its output is compared element by element with the reference step; the fused
 // strand formation is compared with the reference chain of the steps it fuses.
-#include <gtest/gtest.h>
-
 #include <cstring>
+#include <optional>
+
+#include <gtest/gtest.h>
 
 #include "Buffer.h"
 #include "CollisionReference.h"
@@ -31,14 +32,23 @@ struct Case {
 
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
-class FormationLockstep : public GpuTest, public ::testing::WithParamInterface<Case> {};
+// The case's hair on a cap patch, and the buffers its passes run in.
+class FormationLockstep : public GpuTest, public ::testing::WithParamInterface<Case> {
+protected:
+  void SetUp() override {
+    GpuTest::SetUp();
+    const Case& c = GetParam();
+    mHair.emplace(makeTestHair(patch, c.strands, c.points, c.seed));
+    mBuffers.emplace(context(), mHair->layout, patch);
+  }
+  const compute::ScalpPatch patch = capPatch();
+  std::optional<TestHair> mHair;
+  std::optional<HairBuffers> mBuffers;
+};
 
 TEST_P(FormationLockstep, EveryPassMatchesItsReference) {
-  const compute::ScalpPatch patch = capPatch();
-  const Case& c = GetParam();
-  TestHair hair = makeTestHair(patch, c.strands, c.points, c.seed);
-  const compute::HairLayout& layout = hair.layout;
-  HairBuffers buffers(context(), layout, patch);
+  const compute::HairLayout& layout = mHair->layout;
+  HairBuffers& buffers = *mBuffers;
 
   // Spiral roots.
   const auto roots = reference::spiralRoots(layout, patch);
@@ -76,11 +86,8 @@ TEST_P(FormationLockstep, EveryPassMatchesItsReference) {
 // expansion -> head collision), from the same reference roots and frames. The margin is wide (2 cm
 // around a head whose skull lies 1.2 cm inside the cap) so that many render points start inside it.
 TEST_P(FormationLockstep, FusedStrandFormationMatchesTheChain) {
-  const compute::ScalpPatch patch = capPatch();
-  const Case& c = GetParam();
-  TestHair hair = makeTestHair(patch, c.strands, c.points, c.seed);
-  const compute::HairLayout& layout = hair.layout;
-  HairBuffers buffers(context(), layout, patch);
+  const compute::HairLayout& layout = mHair->layout;
+  HairBuffers& buffers = *mBuffers;
   static const std::unique_ptr<compute::Head> head = compute::makeProceduralHead();
   const compute::HeadDistanceField field(*head, 64);
   const compute::HeadDistanceBuffers sdf(context(), field);
