@@ -14,7 +14,8 @@ namespace hs::engine {
 namespace {
 std::uint64_t texelBytes(VkFormat format) {
   switch (format) {
-  case VK_FORMAT_R32G32B32A32_SFLOAT: return 16;
+  case VK_FORMAT_R32G32B32A32_SFLOAT:
+  case VK_FORMAT_R32G32B32A32_UINT: return 16;
   case VK_FORMAT_R32G32_UINT: return 8;
   case VK_FORMAT_R32_SFLOAT:
   case VK_FORMAT_R32_UINT: return 4;

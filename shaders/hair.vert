@@ -1,13 +1,16 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 // Strands as camera-facing ribbons pulled from the render points: one instanced draw per wisp,
-// instance = strand, two vertices per render point in a triangle strip. Ribbons narrower than a
+// instance = strand (below full density a strand of the wisp in level-of-detail order, so a draw
+// of fewer instances draws a prefix of that order), two vertices per render point in a triangle
+// strip. Ribbons narrower than a
 // pixel are drawn one pixel wide with alpha scaled by their true coverage, so thousands of thin
 // strands blend into hair, not noise.
 #include "render_bindings.glsl"
 
 layout(std430, set = 0, binding = kBindingRenderPointsIn) readonly buffer RenderPoints { vec4 renderPoints[]; };
 layout(std430, set = 0, binding = kBindingRenderStrands) readonly buffer Strands { StrandGpu strands[]; };
+layout(std430, set = 0, binding = kBindingRenderStrandOrder) readonly buffer StrandOrder { uint strandOrder[]; };
 
 layout(location = 0) out vec3 vTangent;
 layout(location = 1) out vec3 vWorld;
@@ -18,7 +21,8 @@ layout(location = 5) flat out uint vStrand;
 layout(push_constant) uniform Push { HairDrawPush push; };
 
 void main() {
-  StrandGpu strand = strands[gl_InstanceIndex];
+  uint strandIndex = push.levelOrder != 0u ? strandOrder[gl_InstanceIndex] : uint(gl_InstanceIndex);
+  StrandGpu strand = strands[strandIndex];
   uint count = strand.renderPointCount;
   uint i = min(uint(gl_VertexIndex) >> 1u, count - 1u);
   float side = (gl_VertexIndex & 1) == 0 ? -1.0 : 1.0;
@@ -46,5 +50,5 @@ void main() {
   vAlong = count > 1u ? float(i) / float(count - 1u) : 0.0;
   vCoverage = widthPixels / drawnPixels;
   vSide = side;
-  vStrand = push.firstStrand + uint(gl_InstanceIndex);
+  vStrand = push.firstStrand + strandIndex;
 }

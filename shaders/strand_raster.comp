@@ -21,7 +21,7 @@ layout(constant_id = 0) const uint kPhase = 0u;
 // Inputs as texels (lavapipe fetches them 8 invocations at a time): render points, their
 // LineAttributesGpu (along as float bits, strand), the head's depth per pixel.
 layout(set = 0, binding = kBindingRenderPointsIn) uniform samplerBuffer renderPoints;
-layout(set = 0, binding = kBindingRenderLineAttributes) uniform usamplerBuffer attributes;
+layout(set = 0, binding = kBindingRenderLineAttributes) uniform usamplerBuffer attributes; // LineAttributesGpu
 layout(set = 0, binding = kBindingRasterHeadDepth) uniform samplerBuffer headDepth;
 layout(std430, set = 0, binding = kBindingRasterPixels) coherent buffer Pixels { uint pixels[]; };
 layout(push_constant) uniform Push { StrandRasterPush push; };
@@ -60,9 +60,10 @@ void plot(ivec2 pixel, float share, float ndcDepth, float viewDepth, Splat s, iv
 void main() {
   uint i = push.firstPoint + gl_GlobalInvocationID.x;
   if (i >= push.pointCount) return;
-  uvec2 a = texelFetch(attributes, int(i)).xy;
+  uvec4 a = texelFetch(attributes, int(i));
   float along0 = uintBitsToFloat(a.x);
-  if (along0 >= 1.0) return; // a strand's last point starts no segment
+  if (along0 >= 1.0) return;                    // a strand's last point starts no segment
+  if (uintBitsToFloat(a.z) >= push.level) return; // a strand this level of detail leaves out
   vec4 p0 = texelFetch(renderPoints, int(i));
   vec4 p1 = texelFetch(renderPoints, int(i + 1u));
   vec4 c0 = camera.viewProjection * vec4(p0.xyz, 1.0);

@@ -10,6 +10,7 @@
 #include "HairLayout.h"
 #include "Mesh.h"
 #include "Scene.h"
+#include "StrandLevels.h"
 #include "hair_shared.h"
 #include "spirv/hair_frag.h"
 #include "spirv/hair_line_frag.h"
@@ -82,7 +83,8 @@ const engine::BufferBinding kHeadBindings[] = {{gpu::kBindingRenderCamera, kUnif
 const engine::BufferBinding kHairBindings[] = {{gpu::kBindingRenderCamera, kUniform},
                                                {gpu::kBindingRenderShading, kUniform},
                                                {gpu::kBindingRenderPointsIn, kStorage},
-                                               {gpu::kBindingRenderStrands, kStorage}};
+                                               {gpu::kBindingRenderStrands, kStorage},
+                                               {gpu::kBindingRenderStrandOrder, kStorage}};
 const engine::BufferBinding kLineBindings[] = {{gpu::kBindingRenderCamera, kUniform},
                                                {gpu::kBindingRenderShading, kUniform}};
 
@@ -93,7 +95,7 @@ const engine::BufferBinding kRasterBindings[] = {
     {gpu::kBindingRenderCamera, kUniform},
     {gpu::kBindingRenderShading, kUniform},
     {gpu::kBindingRenderPointsIn, kTexels, VK_FORMAT_R32G32B32A32_SFLOAT},
-    {gpu::kBindingRenderLineAttributes, kTexels, VK_FORMAT_R32G32_UINT},
+    {gpu::kBindingRenderLineAttributes, kTexels, VK_FORMAT_R32G32B32A32_UINT},
     {gpu::kBindingRasterHeadDepth, kTexels, VK_FORMAT_R32_SFLOAT},
     {gpu::kBindingRasterPixels, kStorage}};
 const engine::BufferBinding kResolveBindings[] = {{gpu::kBindingRenderCamera, kUniform},
@@ -116,15 +118,17 @@ constexpr std::uint32_t kRestartIndex = 0xFFFFFFFFu;
 // (scene units: 4 mm, a few layers of hair).
 constexpr float kRasterDepthFalloff = 0.004f;
 
-// Every render point's place along its strand and the strand's index in the whole hairstyle.
-std::vector<gpu::LineAttributesGpu> lineAttributes(const compute::HairLayout& layout, std::uint32_t firstStrand) {
+// Every render point's place along its strand, the strand's index in the whole hairstyle and its
+// level-of-detail key.
+std::vector<gpu::LineAttributesGpu> lineAttributes(const compute::HairLayout& layout, std::uint32_t firstStrand,
+                                                   const compute::StrandLevels& levels) {
   std::vector<gpu::LineAttributesGpu> attributes(std::max<std::size_t>(layout.renderPointCount, 1));
   for (std::size_t s = 0; s < layout.strands.size(); ++s) {
     const gpu::StrandGpu& strand = layout.strands[s];
     for (std::uint32_t i = 0; i < strand.renderPointCount; ++i) {
       // The last point is exactly 1: it starts no segment.
       const float along = strand.renderPointCount > 1 ? static_cast<float>(i) / static_cast<float>(strand.renderPointCount - 1) : 1.0f;
-      attributes[strand.firstRenderPoint + i] = {along, firstStrand + static_cast<std::uint32_t>(s)};
+      attributes[strand.firstRenderPoint + i] = {along, firstStrand + static_cast<std::uint32_t>(s), levels.key[s], 0};
     }
   }
   return attributes;
@@ -245,13 +249,21 @@ HairRenderer::HairRenderer(const engine::Context& context, const DrawnHead& draw
 
 HairRenderer::HairSet HairRenderer::hairSet(const HairSource& source, StrandPrimitive drawnAs) const {
   const compute::HairLayout& layout = *source.layout;
-  HairSet hair{drawnAs, source.firstStrand, layout.renderPointCount, &source.buffers->renderPoints};
+  HairSet hair{drawnAs, source.firstStrand, layout.renderPointCount, &source.buffers->renderPoints,
+               compute::strandLevels(layout)};
   if (drawnAs == StrandPrimitive::Ribbon) {
+    // Each wisp's strands in its level-of-detail order, where its instances look them up.
+    std::vector<std::uint32_t> order(layout.strands.size());
+    for (const gpu::WispGpu& w : layout.wisps)
+      for (std::uint32_t s = w.firstStrand; s < w.firstStrand + w.strandCount; ++s)
+        order[w.firstStrand + hair.levels.rank[s]] = s;
+    hair.strandOrder.emplace(engine::createStorageBuffer(mContext, order, "strand order"));
     hair.set.emplace(mContext, mRibbonPipeline->setLayout(),
                      std::initializer_list<engine::BoundBuffer>{{kHairBindings[0], &mCamera},
                                                                 {kHairBindings[1], &mShading},
                                                                 {kHairBindings[2], &source.buffers->renderPoints},
-                                                                {kHairBindings[3], &source.buffers->strands}});
+                                                                {kHairBindings[3], &source.buffers->strands},
+                                                                {kHairBindings[4], &*hair.strandOrder}});
     hair.draws.reserve(layout.wisps.size());
     for (const gpu::WispGpu& w : layout.wisps) {
       const std::uint32_t renderPoints = layout.strands[w.firstStrand].renderPointCount;
@@ -260,7 +272,7 @@ HairRenderer::HairSet HairRenderer::hairSet(const HairSource& source, StrandPrim
     return hair;
   }
   hair.lineAttributes.emplace(engine::createDeviceBuffer(
-      mContext, std::span<const gpu::LineAttributesGpu>(lineAttributes(layout, source.firstStrand)),
+      mContext, std::span<const gpu::LineAttributesGpu>(lineAttributes(layout, source.firstStrand, hair.levels)),
       VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, "hair line attributes"));
   if (drawnAs == StrandPrimitive::Compute) {
     hair.set.emplace(mContext, mRasterPipeline[0]->setLayout(), // the same layout in both
@@ -275,14 +287,16 @@ HairRenderer::HairSet HairRenderer::hairSet(const HairSource& source, StrandPrim
   hair.set.emplace(mContext, mLinePipeline->setLayout(),
                    std::initializer_list<engine::BoundBuffer>{{kLineBindings[0], &mCamera},
                                                               {kLineBindings[1], &mShading}});
-  // A strip per strand, restarted between strands.
+  // A strip per strand, restarted between strands, in level-of-detail order: a level draws a prefix.
   std::vector<std::uint32_t> indices;
   indices.reserve(layout.renderPointCount + layout.strands.size());
-  for (const gpu::StrandGpu& strand : layout.strands) {
+  hair.lineIndexEnd.reserve(layout.strands.size());
+  for (std::uint32_t s : hair.levels.order) {
+    const gpu::StrandGpu& strand = layout.strands[s];
     for (std::uint32_t i = 0; i < strand.renderPointCount; ++i) indices.push_back(strand.firstRenderPoint + i);
     indices.push_back(kRestartIndex);
+    hair.lineIndexEnd.push_back(static_cast<std::uint32_t>(indices.size()));
   }
-  hair.lineIndexCount = static_cast<std::uint32_t>(indices.size());
   if (indices.empty()) indices.push_back(kRestartIndex); // a bare head still binds a buffer
   hair.lineIndices.emplace(engine::createDeviceBuffer(mContext, std::span<const std::uint32_t>(indices),
                                                       VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "hair line indices"));
@@ -352,19 +366,44 @@ void HairRenderer::recordHair(VkCommandBuffer cmd, const HairSet& hair) const {
   const VkDescriptorSet set = hair.set->handle();
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.pipeline());
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.layout(), 0, 1, &set, 0, nullptr);
-  const gpu::HairDrawPush push{hair.firstStrand, 1.0f, 0, 0};
+  const float level = mLive && &hair == &*mLive ? 1.0f : mLevel; // the wisp under the pen is drawn whole
+  const gpu::HairDrawPush push{hair.firstStrand, widthScale(hair, level), level < 1.0f ? 1u : 0u, 0};
   vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                      sizeof(push), &push);
   if (hair.drawnAs == StrandPrimitive::Line) {
-    if (hair.lineIndexCount == 0) return;
+    const std::uint32_t drawn = hair.levels.drawnAt(level);
+    if (drawn == 0) return;
     const VkBuffer buffers[] = {hair.renderPoints->handle(), hair.renderPoints->handle(), hair.lineAttributes->handle()};
     const VkDeviceSize offsets[] = {0, sizeof(glm::vec4), 0};
     vkCmdBindVertexBuffers(cmd, 0, 3, buffers, offsets);
     vkCmdBindIndexBuffer(cmd, hair.lineIndices->handle(), 0, VK_INDEX_TYPE_UINT32);
-    vkCmdDrawIndexed(cmd, hair.lineIndexCount, 1, 0, 0, 0);
+    vkCmdDrawIndexed(cmd, hair.lineIndexEnd[drawn - 1], 1, 0, 0, 0);
     return;
   }
-  for (const WispDraw& draw : hair.draws) vkCmdDraw(cmd, draw.vertexCount, draw.strandCount, 0, draw.firstStrand);
+  for (const WispDraw& draw : hair.draws)
+    vkCmdDraw(cmd, draw.vertexCount, compute::drawnInWisp(draw.strandCount, level), 0, draw.firstStrand);
+}
+
+float HairRenderer::widthScale(const HairSet& hair, float level) {
+  const std::uint32_t drawn = hair.levels.drawnAt(level);
+  return drawn > 0 ? static_cast<float>(hair.levels.order.size()) / static_cast<float>(drawn) : 1.0f;
+}
+
+void HairRenderer::setLevel(float level) {
+  if (!(level > 0.0f)) throw std::invalid_argument("HairRenderer::setLevel: a level must be above 0");
+  mLevel = std::min(level, 1.0f);
+}
+
+std::uint64_t HairRenderer::drawnStrands() const {
+  std::uint64_t drawn = 0;
+  for (const HairSet& hair : mHair) drawn += hair.levels.drawnAt(mLevel);
+  return drawn;
+}
+
+std::uint64_t HairRenderer::strandCount() const {
+  std::uint64_t strands = 0;
+  for (const HairSet& hair : mHair) strands += hair.levels.order.size();
+  return strands;
 }
 
 void HairRenderer::recordComputeStrands(VkCommandBuffer cmd) {
@@ -390,7 +429,8 @@ void HairRenderer::recordComputeStrands(VkCommandBuffer cmd) {
       // A batch past the workgroup count limit takes several dispatches.
       for (std::uint32_t first = 0; first < hair.renderPointCount;) {
         const std::uint32_t groups = std::min(engine::divideRoundUp(hair.renderPointCount - first, kGroup), maxGroups);
-        const gpu::StrandRasterPush push{hair.renderPointCount, 0, 1.0f, kRasterDepthFalloff, first, 0, 0, 0};
+        const gpu::StrandRasterPush push{hair.renderPointCount, mLevel, widthScale(hair, mLevel),
+                                         kRasterDepthFalloff, first, 0, 0, 0};
         vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
         vkCmdDispatch(cmd, groups, 1, 1);
         first += std::min(groups * kGroup, hair.renderPointCount - first);

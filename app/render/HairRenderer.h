@@ -21,6 +21,7 @@
 #include "GraphicsPipeline.h"
 #include "Image.h"
 #include "Mesh.h"
+#include "StrandLevels.h"
 
 namespace hs::compute {
 struct HairBuffers;
@@ -116,6 +117,13 @@ public:
   std::uint32_t height() const { return mTarget.height(); }
   VkSampleCountFlagBits samples() const { return mTarget.samples(); }
   StrandPrimitive primitive() const { return mPrimitive; }
+  // The strand level of detail the next record() draws (compute::StrandLevels): the fraction of
+  // every wisp's strands, in (0, 1], each drawn wider by the density compensation so that the
+  // hair's coverage stays close to the whole hairstyle's. The live hair is always drawn whole.
+  void setLevel(float level);
+  float level() const { return mLevel; }
+  std::uint64_t drawnStrands() const; // of the hairstyle at the level
+  std::uint64_t strandCount() const;
   // The uniform CameraGpu that record() writes, for overlays to bind.
   const engine::Buffer& cameraBuffer() const { return mCamera; }
 
@@ -144,12 +152,16 @@ private:
     std::uint32_t firstStrand = 0;
     std::uint32_t renderPointCount = 0;
     const engine::Buffer* renderPoints = nullptr;
+    compute::StrandLevels levels;
     std::optional<engine::DescriptorSet> set;
     std::vector<WispDraw> draws;
-    std::optional<engine::Buffer> lineIndices;
+    std::optional<engine::Buffer> strandOrder;     // ribbons: each wisp's strands by rank
+    std::optional<engine::Buffer> lineIndices;     // lines: strips in levels.order
+    std::vector<std::uint32_t> lineIndexEnd;       // lines: indices through each strand of levels.order
     std::optional<engine::Buffer> lineAttributes;
-    std::uint32_t lineIndexCount = 0;
   };
+  // The density compensation: the factor on the strands' width when `level` draws fewer of them.
+  static float widthScale(const HairSet& hair, float level);
   HairSet hairSet(const HairSource& source, StrandPrimitive drawnAs) const;
   // Draws a ribbon or line set inside a rendering scope.
   void recordHair(VkCommandBuffer cmd, const HairSet& hair) const;
@@ -175,6 +187,7 @@ private:
   std::optional<engine::DescriptorSet> mResolveSet;
   std::vector<HairSet> mHair;
   std::optional<HairSet> mLive;
+  float mLevel = 1.0f;
 };
 
 } // namespace hs::app

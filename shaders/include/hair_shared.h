@@ -163,14 +163,18 @@ HS_CONST uint kBindingHeadNormals = 5u;    // vec4[] head mesh normals (head pip
 HS_CONST uint kBindingRenderLineAttributes = 6u; // LineAttributesGpu[] per render point (compute strands)
 HS_CONST uint kBindingRasterHeadDepth = 7u;      // float[] per pixel: the head's depth (compute strands)
 HS_CONST uint kBindingRasterPixels = 8u;         // uint[kRasterPixelWords] per pixel (compute strands)
+HS_CONST uint kBindingRenderStrandOrder = 9u;    // uint[] strands in level-of-detail order per wisp (ribbons)
 
-// Per render point, for drawing it: its place along its strand (root 0 .. tip 1) and the strand's
-// index in the whole hairstyle. A point with along = 1 ends its strand and starts no segment.
+// Per render point, for drawing it: its place along its strand (root 0 .. tip 1), the strand's
+// index in the whole hairstyle and its level-of-detail key (StrandLevels: drawn when the level is
+// above it). A point with along = 1 ends its strand and starts no segment.
 struct LineAttributesGpu {
   float along;
   uint strand;
+  float levelKey;
+  uint pad0;
 };
-HS_SIZE_CHECK(LineAttributesGpu, 8);
+HS_SIZE_CHECK(LineAttributesGpu, 16);
 
 // The compute strand rasterizer's words per pixel: the nearest hair's view depth (bits inverted,
 // so that atomicMax keeps the nearest and 0 is "none"), then fixed-point sums of colour x alpha x
@@ -181,7 +185,7 @@ HS_CONST float kRasterFixedPoint = 4096.0;
 
 struct StrandRasterPush {
   uint pointCount;    // render points of the batch
-  uint pad0;
+  float level;        // strands with a level key at or above it are not drawn
   float widthScale;   // as HairDrawPush
   float depthFalloff; // scene units behind the nearest hair at which the weight falls to 1/e
   uint firstPoint;    // of this dispatch (a batch takes several past the workgroup count limit)
@@ -194,12 +198,15 @@ HS_SIZE_CHECK(StrandRasterPush, 32);
 // Push constants of a draw of hair: the index its strand 0 has in the whole hairstyle (a batch's
 // first strand), so the per-strand colour variation is the same whichever batch draws the strand;
 // and a factor on every strand's width in pixels (1 at full density; above 1 when fewer strands
-// stand for the whole hairstyle).
+// stand for the whole hairstyle: the density compensation).
+// Ribbons also take `levelOrder`: 1 when fewer than all strands are drawn, each wisp's instances
+// looking their strands up in level-of-detail order; 0 at full density, instance = strand, in the
+// layout's order (the full picture is every quality figure's reference).
 struct HairDrawPush {
   uint firstStrand;
   float widthScale;
-  uint pad1;
-  uint pad2;
+  uint levelOrder;
+  uint pad0;
 };
 HS_SIZE_CHECK(HairDrawPush, 16);
 
