@@ -241,6 +241,7 @@ void Context::createDevice() {
   f13.dynamicRendering = VK_TRUE;
   VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
   features.features.wideLines = available.features.wideLines;
+  mWideLines = available.features.wideLines == VK_TRUE;
   features.features.sampleRateShading = available.features.sampleRateShading;
 
   VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};

@@ -42,6 +42,8 @@ public:
   std::uint32_t queueFamily() const { return mQueueFamily; }
   const VkPhysicalDeviceProperties& properties() const { return mProperties; }
   const VkPhysicalDeviceLimits& limits() const { return mProperties.limits; }
+  // Lines wider than a pixel (the wideLines feature, enabled where the device has it).
+  bool wideLines() const { return mWideLines; }
   std::uint32_t subgroupSize() const { return mSubgroupSize; }
   const std::string& deviceName() const { return mDeviceName; }
   const std::string& driverName() const { return mDriverName; } // "llvmpipe: Mesa 22.3.6 (LLVM 15.0.6)"
@@ -74,6 +76,7 @@ private:
   void destroy();
 
   bool mValidation = false;
+  bool mWideLines = false;
   std::vector<std::string> mInstanceExtensions;
   bool mSwapchain = false;
   VkInstance mInstance = VK_NULL_HANDLE;

@@ -22,6 +22,7 @@ struct GraphicsPipelineDesc {
   std::uint32_t pushConstantBytes = 0;
   VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
   bool primitiveRestart = false; // an index of all ones starts a new strip
+  bool dynamicLineWidth = false; // vkCmdSetLineWidth before each draw (needs Context::wideLines())
   std::span<const VkVertexInputBindingDescription> vertexBindings;
   std::span<const VkVertexInputAttributeDescription> vertexAttributes;
   VkCullModeFlags cullMode = VK_CULL_MODE_NONE;

@@ -3,9 +3,8 @@
 // Strands as camera-facing ribbons pulled from the render points: one instanced draw per wisp,
 // instance = strand (below full density a strand of the wisp in level-of-detail order, so a draw
 // of fewer instances draws a prefix of that order), two vertices per render point in a triangle
-// strip. Ribbons narrower than a
-// pixel are drawn one pixel wide with alpha scaled by their true coverage, so thousands of thin
-// strands blend into hair, not noise.
+// strip. Ribbons narrower than push.minPixels (a pixel at full density) are drawn that wide with
+// alpha scaled by their true coverage, so thousands of thin strands blend into hair, not noise.
 #include "render_bindings.glsl"
 
 layout(std430, set = 0, binding = kBindingRenderPointsIn) readonly buffer RenderPoints { vec4 renderPoints[]; };
@@ -41,7 +40,7 @@ void main() {
   vec2 across = vec2(-direction.y, direction.x);
 
   float widthPixels = point.w * push.widthScale * camera.focalPixels / max(clip.w, 1e-6);
-  float drawnPixels = max(widthPixels, 1.0);
+  float drawnPixels = max(widthPixels, push.minPixels);
   clip.xy += across * (side * 0.5 * drawnPixels) * (2.0 / camera.viewport) * clip.w;
 
   gl_Position = clip;

@@ -3,7 +3,7 @@
 // Strands as one-pixel lines: an indexed line strip per batch (a primitive restart between
 // strands), the render points read as vertex attributes. Each segment is shaded with its own
 // direction (the first vertex of a segment provokes its flat values, and that vertex's `next` is
-// the segment's other end). A strand narrower than a pixel keeps its true coverage as alpha.
+// the segment's other end). A strand narrower than the line keeps its true coverage as alpha.
 #include "render_bindings.glsl"
 
 layout(location = 0) in vec4 inPoint;  // xyz, w = width (scene units)
@@ -26,6 +26,6 @@ void main() {
   vWorld = inPoint.xyz;
   vAlong = inAlong;
   float widthPixels = inPoint.w * push.widthScale * camera.focalPixels / max(clip.w, 1e-6);
-  vCoverage = min(widthPixels, 1.0);
+  vCoverage = min(widthPixels / push.minPixels, 1.0);
   vStrand = inStrand;
 }

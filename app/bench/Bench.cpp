@@ -29,6 +29,7 @@
 #include "PreparedScene.h"
 #include "Simulation.h"
 #include "SyntheticScene.h"
+#include "Thousands.h"
 #include "WispFormation.h"
 #include "hair_shared.h"
 #include "keyframe_shared.h"
@@ -157,6 +158,8 @@ public:
       if (config.render) {
         picture = PictureOptions{glm::uvec2(kRenderWidth, kRenderHeight)};
         picture->primitive = config.primitive;
+        if (config.level < 1.0f)
+          picture->lodStrands = static_cast<std::uint64_t>(config.level * static_cast<double>(layout.strandCount()));
       }
       RenderedFrame rendered(mContext, prepared, scene, picture, true, mRun.maxBindingBytes);
       row.batches = static_cast<std::uint32_t>(rendered.frame().batches().size());
@@ -263,7 +266,8 @@ private:
   void pictureQuality(BenchRow& row, const RenderedFrame& rendered, const compute::PreparedScene& prepared,
                       const compute::Scene& scene) {
     const HairRenderer& drawn = *rendered.renderer();
-    row.picture = pictureDescription(drawn);
+    row.picture = pictureDescription(drawn) + ", " + withThousands(drawn.drawnStrands()) + " of " +
+                  withThousands(drawn.strandCount()) + " strands drawn";
     const std::vector<HairSource> sources = rendered.hairSources();
     HairRenderer reference(mContext, prepared.head->mesh(), sources, drawn.width(), drawn.height(), drawn.samples(),
                            false, StrandPrimitive::Ribbon);

@@ -75,15 +75,20 @@ std::vector<BenchConfig> configurations(const BenchOptions& options) {
     BenchConfig c{"table1-" + id, "table1", {t.wisps, t.strands, 0}, false, false, t.fps, ""};
     c.target = "compute >= 10x paper fps (" + std::to_string(static_cast<int>(10 * t.fps)) + ")";
     out.push_back(c);
-    // A render row per strand primitive, ribbons first: every row's picture is compared with theirs.
-    for (StrandPrimitive primitive : kStrandPrimitives) {
-      if (options.primitive && *options.primitive != primitive) continue;
-      BenchConfig r{"render-" + id + "-" + std::string(primitiveName(primitive)), "render", {t.wisps, t.strands, 0},
-                    false, true, t.fps, ""};
-      r.primitive = primitive;
-      r.target = "rendered 1280x720 frame >= paper fps (" + std::to_string(static_cast<int>(t.fps)) + ")";
-      out.push_back(r);
-    }
+    // A render row per strand primitive and level of detail, ribbons at full density first: every
+    // row's picture is compared with theirs.
+    const std::vector<float> levels = options.quick ? std::vector<float>{1.0f} : std::vector<float>{1.0f, 0.5f, 0.25f};
+    for (StrandPrimitive primitive : kStrandPrimitives)
+      for (float level : levels) {
+        if (options.primitive && *options.primitive != primitive) continue;
+        std::string name = "render-" + id + "-" + std::string(primitiveName(primitive));
+        if (level < 1.0f) name += "-" + std::to_string(static_cast<int>(level * 100.0f + 0.5f)) + "pct";
+        BenchConfig r{name, "render", {t.wisps, t.strands, 0}, false, true, t.fps, ""};
+        r.primitive = primitive;
+        r.level = level;
+        r.target = "rendered 1280x720 frame >= paper fps (" + std::to_string(static_cast<int>(t.fps)) + ")";
+        out.push_back(r);
+      }
     if (options.quick) break;
   }
   for (const BenchConfig& k : keyFrameConfigs(options)) out.push_back(k);

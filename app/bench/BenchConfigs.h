@@ -24,6 +24,7 @@ struct BenchConfig {
   bool keyFrames = false;         // the hairstyle swings right, then left, over three key frames
   float physicsWeight = 0.0f;     // > 0: the physics-key-frame hybrid
   StrandPrimitive primitive = StrandPrimitive::Ribbon; // of a render row
+  float level = 1.0f;             // a render row's strand level of detail (HairRenderer::setLevel)
 };
 
 // Every row of a run, in order, as the options select them.

@@ -83,6 +83,7 @@ PictureOptions pictureOptions(const PictureChoice& choice, const compute::Scene&
   options.size = choice.size.value_or(glm::uvec2(static_cast<unsigned>(scene.render.camera.width),
                                                  static_cast<unsigned>(scene.render.camera.height)));
   options.primitive = choice.primitive;
+  options.lodStrands = choice.lodStrands;
   return options;
 }
 
@@ -106,7 +107,8 @@ int renderViews(const engine::Context& context, compute::PreparedScene& prepared
     const auto times = frame.run(view.camera, styleOf(scene));
     writePng(view.out, frame.readPixels(), pictureSize.x, pictureSize.y);
     std::cout << "picture: " << view.out.string() << " (" << pictureSize.x << "x" << pictureSize.y << ", "
-              << pictureDescription(*frame.renderer()) << ")\n";
+              << pictureDescription(*frame.renderer()) << ", " << withThousands(frame.renderer()->drawnStrands())
+              << " strands drawn)\n";
     printPassTimes(times);
   }
   return 0;

@@ -30,6 +30,7 @@ namespace hs::app {
 struct PictureChoice {
   std::optional<glm::uvec2> size;
   std::optional<StrandPrimitive> primitive;
+  std::optional<std::uint64_t> lodStrands; // `--lod N`: draw N strands of the hairstyle; none: all
 };
 
 struct RenderOptions {

@@ -133,6 +133,13 @@ int main(int argc, char** argv) {
   for (CLI::App* cmd : pictureCommands)
     cmd->add_option("--strand-primitive", primitiveName,
                     "Strands drawn as ribbon, line or compute (default: line on a CPU device, ribbon on a GPU)");
+  // The strand level of detail of the pictures of a command that writes them.
+  const std::array lodCommands{renderCmd, playCmd, demoCmd};
+  std::string lod;
+  for (CLI::App* cmd : lodCommands)
+    cmd->add_option("--lod", lod,
+                    "Strands drawn: full (default) or N, a prefix of every wisp's level-of-detail order drawn wider "
+                    "so the hair covers what the whole hairstyle would");
 
   // Hair past one storage binding is split into batches; a smaller limit forces batches (tests).
   const std::array batchedCommands{renderCmd, exportCmd, playCmd, sketchCmd};
@@ -158,6 +165,17 @@ int main(int argc, char** argv) {
     }
     render.picture.primitive = play.picture.primitive = demo.picture.primitive = desktop.primitive =
         bench.primitive = primitive;
+    if (!lod.empty() && lod != "full") {
+      std::size_t used = 0;
+      long long n = -1;
+      try {
+        n = std::stoll(lod, &used);
+      } catch (const std::exception&) {
+      }
+      if (n < 1 || used != lod.size())
+        throw std::invalid_argument("--lod: expected full or a strand count of at least 1, got \"" + lod + "\"");
+      render.picture.lodStrands = play.picture.lodStrands = demo.picture.lodStrands = static_cast<std::uint64_t>(n);
+    }
     if (*renderCmd) {
       if (!size.empty()) render.picture.size = parseSize(size);
       return runRender(render, device);

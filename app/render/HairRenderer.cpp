@@ -1,6 +1,7 @@
 #include "HairRenderer.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <stdexcept>
 
@@ -163,10 +164,14 @@ engine::GraphicsPipelineDesc headDesc(VkSampleCountFlagBits samples) {
 }
 
 // The ribbon or the line pipeline.
-engine::GraphicsPipelineDesc hairDesc(VkSampleCountFlagBits samples, StrandPrimitive primitive) {
+engine::GraphicsPipelineDesc hairDesc(const engine::Context& context, VkSampleCountFlagBits samples,
+                                      StrandPrimitive primitive) {
   engine::GraphicsPipelineDesc desc;
   if (primitive == StrandPrimitive::Line) {
+    desc.dynamicLineWidth = context.wideLines();
+    const bool wide = desc.dynamicLineWidth;
     desc = pipelineDesc(hair_line_vert_spv, hair_line_frag_spv, kLineBindings, samples);
+    desc.dynamicLineWidth = wide;
     desc.topology = VK_PRIMITIVE_TOPOLOGY_LINE_STRIP;
     desc.primitiveRestart = true;
     desc.vertexBindings = kLineVertexBindings;
@@ -222,9 +227,9 @@ HairRenderer::HairRenderer(const engine::Context& context, const DrawnHead& draw
   if (drawn.mesh.normals.size() != drawn.mesh.positions.size())
     throw std::invalid_argument("head mesh has no normals");
   if (primitive == StrandPrimitive::Ribbon)
-    mRibbonPipeline.emplace(context, hairDesc(mTarget.samples(), StrandPrimitive::Ribbon));
+    mRibbonPipeline.emplace(context, hairDesc(context, mTarget.samples(), StrandPrimitive::Ribbon));
   else
-    mLinePipeline.emplace(context, hairDesc(mTarget.samples(), StrandPrimitive::Line));
+    mLinePipeline.emplace(context, hairDesc(context, mTarget.samples(), StrandPrimitive::Line));
   if (primitive == StrandPrimitive::Compute) {
     const std::uint64_t pixels = std::uint64_t{width} * height;
     mHeadDepth.emplace(context, pixels * sizeof(float),
@@ -367,7 +372,16 @@ void HairRenderer::recordHair(VkCommandBuffer cmd, const HairSet& hair) const {
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.pipeline());
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.layout(), 0, 1, &set, 0, nullptr);
   const float level = mLive && &hair == &*mLive ? 1.0f : mLevel; // the wisp under the pen is drawn whole
-  const gpu::HairDrawPush push{hair.firstStrand, widthScale(hair, level), level < 1.0f ? 1u : 0u, 0};
+  const float scale = widthScale(hair, level);
+  // Fewer strands stand for the whole hairstyle by being drawn wider, at least as many pixels as
+  // strands each stands for (lines where the device draws wide lines): the pixels the hair covers
+  // stay, not only its alpha.
+  float minPixels = std::round(scale);
+  if (hair.drawnAs == StrandPrimitive::Line) {
+    minPixels = mContext.wideLines() ? std::clamp(minPixels, 1.0f, mContext.limits().lineWidthRange[1]) : 1.0f;
+    if (mContext.wideLines()) vkCmdSetLineWidth(cmd, minPixels);
+  }
+  const gpu::HairDrawPush push{hair.firstStrand, scale, level < 1.0f ? 1u : 0u, minPixels};
   vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                      sizeof(push), &push);
   if (hair.drawnAs == StrandPrimitive::Line) {

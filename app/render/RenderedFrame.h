@@ -25,6 +25,8 @@ struct PictureOptions {
   glm::uvec2 size{0};
   std::optional<VkSampleCountFlagBits> samples;  // per pixel; none: defaultSamples()
   std::optional<StrandPrimitive> primitive;      // none: defaultStrandPrimitive()
+  // Strands drawn of the whole hairstyle (HairRenderer::setLevel); none: all.
+  std::optional<std::uint64_t> lodStrands;
   // The simulation's GSFS field drawn as arrows over every frame (FieldArrowRenderer); needs
   // `animate` and a scene without key frames.
   bool showField = false;

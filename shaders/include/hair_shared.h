@@ -201,12 +201,14 @@ HS_SIZE_CHECK(StrandRasterPush, 32);
 // stand for the whole hairstyle: the density compensation).
 // Ribbons also take `levelOrder`: 1 when fewer than all strands are drawn, each wisp's instances
 // looking their strands up in level-of-detail order; 0 at full density, instance = strand, in the
-// layout's order (the full picture is every quality figure's reference).
+// layout's order (the full picture is every quality figure's reference). `minPixels` is the
+// narrowest a strand is drawn, in pixels (a line's width), over which a thinner strand's coverage
+// is spread as alpha: 1 at full density, more when each strand stands for several.
 struct HairDrawPush {
   uint firstStrand;
   float widthScale;
   uint levelOrder;
-  uint pad0;
+  float minPixels;
 };
 HS_SIZE_CHECK(HairDrawPush, 16);
 

@@ -54,11 +54,14 @@ protected:
   }
 
   std::vector<std::uint8_t> draw(const compute::HairLayout& layout, const compute::HairBuffers* buffers,
-                                 app::StrandPrimitive primitive, const compute::Camera& camera) {
+                                 app::StrandPrimitive primitive, const compute::Camera& camera, float level = 1.0f,
+                                 std::uint64_t* drawn = nullptr) {
     const app::HairSource source{&layout, buffers, 0};
     app::HairRenderer renderer(context(), mHead->mesh(),
                                buffers ? std::span<const app::HairSource>(&source, 1) : std::span<const app::HairSource>(),
                                kWidth, kHeight, VK_SAMPLE_COUNT_1_BIT, false, primitive);
+    renderer.setLevel(level);
+    if (drawn) *drawn = renderer.drawnStrands();
     context().submitAndWait([&](VkCommandBuffer cmd) { renderer.record(cmd, camera, app::RenderStyle{}); });
     return renderer.readPixels();
   }
@@ -87,6 +90,29 @@ TEST_F(StrandPrimitiveTest, EveryPrimitiveHoldsTheQualityBound) {
     if (primitive == app::StrandPrimitive::Ribbon) {
       EXPECT_EQ(q.meanColorDifference, 0.0);
     }
+  }
+}
+
+// Half the strands, drawn wider (the density compensation), cover what the whole hairstyle
+// covers, within the quality bound, with ribbons and with lines.
+TEST_F(StrandPrimitiveTest, HalfTheStrandsCoverWhatTheWholeHairstyleCovers) {
+  const TestHair hair = makeTestHair(*mPatch, {120, 120, 120, 120, 120, 120}, {10, 10, 10, 10, 10, 10}, 4u, true);
+  compute::WispFormation formation(context(), hair.layout, *mPatch);
+  context().submitAndWait([&](VkCommandBuffer cmd) {
+    formation.record(cmd, nullptr);
+    engine::computeToRender(cmd);
+  });
+  const auto bare = draw(hair.layout, nullptr, app::StrandPrimitive::Ribbon, mCamera);
+  const auto ribbons = draw(hair.layout, &formation.buffers(), app::StrandPrimitive::Ribbon, mCamera);
+  for (app::StrandPrimitive primitive : {app::StrandPrimitive::Ribbon, app::StrandPrimitive::Line}) {
+    SCOPED_TRACE(std::string(app::primitiveName(primitive)));
+    std::uint64_t drawn = 0;
+    const auto half = draw(hair.layout, &formation.buffers(), primitive, mCamera, 0.5f, &drawn);
+    EXPECT_EQ(drawn, 6u * 60u); // every wisp's first half
+    const app::PictureQuality q = app::comparePictures(bare, ribbons, half);
+    EXPECT_LE(std::abs(q.coverageError()), 0.05) << "coverage " << q.coverage << " against " << q.referenceCoverage;
+    EXPECT_LE(q.meanColorDifference, 0.2);
+    EXPECT_NE(half, draw(hair.layout, &formation.buffers(), primitive, mCamera)) << "fewer strands must show";
   }
 }
 
