@@ -292,15 +292,21 @@ HairRenderer::HairSet HairRenderer::hairSet(const HairSource& source, StrandPrim
   hair.set.emplace(mContext, mLinePipeline->setLayout(),
                    std::initializer_list<engine::BoundBuffer>{{kLineBindings[0], &mCamera},
                                                               {kLineBindings[1], &mShading}});
-  // A strip per strand, restarted between strands, in level-of-detail order: a level draws a prefix.
+  // A strip per strand, restarted between strands: every strand in the layout's order (full density,
+  // the same picture however the hair is split into batches), then in level-of-detail order (a
+  // level draws a prefix of that).
   std::vector<std::uint32_t> indices;
-  indices.reserve(layout.renderPointCount + layout.strands.size());
-  hair.lineIndexEnd.reserve(layout.strands.size());
-  for (std::uint32_t s : hair.levels.order) {
-    const gpu::StrandGpu& strand = layout.strands[s];
+  indices.reserve(2 * (layout.renderPointCount + layout.strands.size()));
+  const auto strip = [&](const gpu::StrandGpu& strand) {
     for (std::uint32_t i = 0; i < strand.renderPointCount; ++i) indices.push_back(strand.firstRenderPoint + i);
     indices.push_back(kRestartIndex);
-    hair.lineIndexEnd.push_back(static_cast<std::uint32_t>(indices.size()));
+  };
+  for (const gpu::StrandGpu& strand : layout.strands) strip(strand);
+  hair.lineLevelStart = static_cast<std::uint32_t>(indices.size());
+  hair.lineIndexEnd.reserve(layout.strands.size());
+  for (std::uint32_t s : hair.levels.order) {
+    strip(layout.strands[s]);
+    hair.lineIndexEnd.push_back(static_cast<std::uint32_t>(indices.size()) - hair.lineLevelStart);
   }
   if (indices.empty()) indices.push_back(kRestartIndex); // a bare head still binds a buffer
   hair.lineIndices.emplace(engine::createDeviceBuffer(mContext, std::span<const std::uint32_t>(indices),
@@ -391,7 +397,10 @@ void HairRenderer::recordHair(VkCommandBuffer cmd, const HairSet& hair) const {
     const VkDeviceSize offsets[] = {0, sizeof(glm::vec4), 0};
     vkCmdBindVertexBuffers(cmd, 0, 3, buffers, offsets);
     vkCmdBindIndexBuffer(cmd, hair.lineIndices->handle(), 0, VK_INDEX_TYPE_UINT32);
-    vkCmdDrawIndexed(cmd, hair.lineIndexEnd[drawn - 1], 1, 0, 0, 0);
+    if (level >= 1.0f)
+      vkCmdDrawIndexed(cmd, hair.lineLevelStart, 1, 0, 0, 0);
+    else
+      vkCmdDrawIndexed(cmd, hair.lineIndexEnd[drawn - 1], 1, hair.lineLevelStart, 0, 0);
     return;
   }
   for (const WispDraw& draw : hair.draws)

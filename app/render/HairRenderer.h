@@ -156,8 +156,9 @@ private:
     std::optional<engine::DescriptorSet> set;
     std::vector<WispDraw> draws;
     std::optional<engine::Buffer> strandOrder;     // ribbons: each wisp's strands by rank
-    std::optional<engine::Buffer> lineIndices;     // lines: strips in levels.order
-    std::vector<std::uint32_t> lineIndexEnd;       // lines: indices through each strand of levels.order
+    std::optional<engine::Buffer> lineIndices;     // lines: strips in layout order, then in levels.order
+    std::uint32_t lineLevelStart = 0;              // lines: where the strips in levels.order start
+    std::vector<std::uint32_t> lineIndexEnd;       // lines: their indices through each strand of levels.order
     std::optional<engine::Buffer> lineAttributes;
   };
   // The density compensation: the factor on the strands' width when `level` draws fewer of them.

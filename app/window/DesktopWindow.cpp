@@ -189,9 +189,9 @@ void DesktopWindow::rebuildIfChanged() {
     mPrepared = std::make_unique<compute::PreparedScene>(compute::prepareScene(mViewScene, "scene"));
     const bool animate = mMode == Mode::Physics || (mMode == Mode::KeyFrames && mPrepared->keyFrames);
     // At rest the picture of the hairstyle is kept, and a stroke being drawn is drawn over it.
-    mFrame3d = std::make_unique<RenderedFrame>(
-        mContext, *mPrepared, mViewScene, PictureOptions{mFrameSize, mSamples, mOptions.primitive, false, !animate},
-        animate, mMaxBindingBytes);
+    PictureOptions picture{mFrameSize, mSamples, mOptions.primitive};
+    picture.keepBackground = !animate;
+    mFrame3d = std::make_unique<RenderedFrame>(mContext, *mPrepared, mViewScene, picture, animate, mMaxBindingBytes);
   } catch (const std::exception& e) {
     mFrame3d.reset();
     mPrepared.reset();
