@@ -12,6 +12,25 @@
 #include "ImportCommand.h"
 #include "UpAxis.h"
 
+namespace {
+
+// A strand count of at least 1, or std::invalid_argument naming the option, what it takes (`words`
+// besides a count) and the text.
+std::uint64_t parseStrandCount(const char* option, const char* words, const std::string& text) {
+  std::size_t used = 0;
+  long long n = -1;
+  try {
+    n = std::stoll(text, &used);
+  } catch (const std::exception&) {
+  }
+  if (n < 1 || used != text.size())
+    throw std::invalid_argument(std::string(option) + ": expected " + words + " or a strand count of at least 1, got \"" +
+                                text + "\"");
+  return static_cast<std::uint64_t>(n);
+}
+
+} // namespace
+
 int main(int argc, char** argv) {
   using namespace hs::app;
   CLI::App app{"hairsketch: sketch hair on a 3D head and form every strand on the GPU (Vulkan compute)"};
@@ -88,6 +107,11 @@ int main(int argc, char** argv) {
   std::string recordTablet;
   sketchCmd->add_option("--record-tablet", recordTablet, "Record the tablet's raw reports to this file (.hsrec)");
   sketchCmd->add_option("--size", size, "Window size WIDTHxHEIGHT (default 1280x720)");
+  std::string sketchLod;
+  sketchCmd->add_option("--lod", sketchLod,
+                        "Strands drawn: auto (default; hold --fps while the picture moves, full density once it "
+                        "stops; a --script at full density), full, or N");
+  sketchCmd->add_option("--fps", desktop.fps, "The frame rate --lod auto holds (default 30)");
   bool noVsync = false;
   sketchCmd->add_flag("--no-vsync", noVsync, "Present as fast as frames are made");
   sketchCmd->add_option("--samples", desktop.samples, "Samples per pixel: 1, 2, 4 or 8 (default: 8 on a GPU, 1 on a CPU device)")
@@ -165,16 +189,11 @@ int main(int argc, char** argv) {
     }
     render.picture.primitive = play.picture.primitive = demo.picture.primitive = desktop.primitive =
         bench.primitive = primitive;
-    if (!lod.empty() && lod != "full") {
-      std::size_t used = 0;
-      long long n = -1;
-      try {
-        n = std::stoll(lod, &used);
-      } catch (const std::exception&) {
-      }
-      if (n < 1 || used != lod.size())
-        throw std::invalid_argument("--lod: expected full or a strand count of at least 1, got \"" + lod + "\"");
-      render.picture.lodStrands = play.picture.lodStrands = demo.picture.lodStrands = static_cast<std::uint64_t>(n);
+    if (!lod.empty() && lod != "full")
+      render.picture.lodStrands = play.picture.lodStrands = demo.picture.lodStrands = parseStrandCount("--lod", "full", lod);
+    if (!sketchLod.empty()) {
+      if (sketchLod != "auto" && sketchLod != "full") parseStrandCount("--lod", "auto, full", sketchLod);
+      desktop.lod = sketchLod;
     }
     if (*renderCmd) {
       if (!size.empty()) render.picture.size = parseSize(size);

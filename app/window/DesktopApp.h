@@ -31,6 +31,11 @@ struct DesktopOptions {
   // where multisampling triples the cost of drawing the hair.
   std::uint32_t samples = 0;
   std::optional<StrandPrimitive> primitive; // none: defaultStrandPrimitive()
+  // The strand level of detail: "auto" (the frame budget holds `fps` while the picture moves and
+  // refines to full density once it stops), "full", or a strand count. A replayed script draws at
+  // full density unless asked, so that its screenshots come out the same on any machine.
+  std::optional<std::string> lod;
+  double fps = 30.0;
 };
 
 // True when a window can be opened: a display is set and GLFW initialises with Vulkan support.

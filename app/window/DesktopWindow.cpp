@@ -48,6 +48,10 @@ DesktopWindow::DesktopWindow(const DesktopOptions& options, const DeviceOptions&
   mView = OrbitView::lookingAs(mDocument.scene().render.camera);
   if (options.script) mScript = loadScript(*options.script);
   mSamples = options.samples ? static_cast<VkSampleCountFlagBits>(options.samples) : defaultSamples(mContext);
+  mBudget = FrameBudget(options.fps);
+  const std::string lod = options.lod.value_or(options.script ? "full" : "auto");
+  mLodAuto = lod == "auto";
+  if (lod != "auto" && lod != "full") mLodStrands = std::stoull(lod); // checked by the command line
   std::cout << "device: " << mContext.properties().deviceName << "\n";
   openTablet();
 }
@@ -201,8 +205,14 @@ void DesktopWindow::rebuildIfChanged() {
   followHead();
   if (const std::size_t batches = mFrame3d->frame().batches().size(); batches > 1)
     std::cout << "batches: " << batches << " (the hair is split to fit the storage binding limit)\n";
+  if (mLodStrands) mLevel = compute::levelFraction(*mLodStrands, mFrame3d->renderer()->strandCount());
   if (mGood.revision == UINT64_MAX) {
-    std::cout << "picture: " << pictureDescription(*mFrame3d->renderer()) << "\n"; // as the device allows
+    std::cout << "picture: " << pictureDescription(*mFrame3d->renderer()) << "; level of detail ";
+    if (mLodAuto)
+      std::cout << "auto, holding " << mOptions.fps << " fps\n";
+    else
+      std::cout << mFrame3d->renderer()->drawnStrands() << " of " << mFrame3d->renderer()->strandCount()
+                << " strands\n";
   }
   mGood = {mDocument.revision(), mMode};
   mTookBack = false;

@@ -21,6 +21,7 @@
 
 #include "Context.h"
 #include "DesktopApp.h"
+#include "FrameBudget.h"
 #include "InputScript.h"
 #include "LiveWisp.h"
 #include "RenderedFrame.h"
@@ -67,11 +68,14 @@ struct PictureState {
   std::uint64_t revision = UINT64_MAX;
   bool live = false;
   std::size_t liveSamples = 0;
+  float level = 1.0f; // the strand level of detail
   bool operator==(const PictureState&) const = default;
   // The same head and hairstyle seen the same way (the live wisp aside).
   bool sameBackground(const PictureState& o) const {
-    return eye == o.eye && target == o.target && fovYDegrees == o.fovYDegrees && size == o.size &&
-           revision == o.revision;
+    return sameView(o) && revision == o.revision && level == o.level;
+  }
+  bool sameView(const PictureState& o) const {
+    return eye == o.eye && target == o.target && fovYDegrees == o.fovYDegrees && size == o.size;
   }
 };
 
@@ -197,6 +201,10 @@ private:
   int mCopyKey = 0;                              // the key "copy this key" copies
   VkSampleCountFlagBits mSamples = VK_SAMPLE_COUNT_8_BIT; // per pixel of the picture
   double mFrameSeconds = 0.0;
+  FrameBudget mBudget{30.0};                     // the level of detail that holds --fps ...
+  bool mLodAuto = true;                          // ... when --lod is auto
+  float mLevel = 1.0f;                           // the level the hairstyle is drawn at (or --lod N's)
+  std::optional<std::uint64_t> mLodStrands;      // --lod N
   std::chrono::steady_clock::time_point mLastFrame = std::chrono::steady_clock::now();
   float mMousePressure = 0.5f;
   int mNewStrands = 100;

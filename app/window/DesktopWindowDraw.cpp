@@ -52,7 +52,8 @@ void DesktopWindow::drawFrame() {
   // and draws the panels (an idle window, or one whose panels are being used, costs no render).
   // While a stroke is drawn, only its wisp is drawn, over the kept picture of the hairstyle.
   const PictureState state{view.eye, view.target, view.fovYDegrees, mFrameSize, mBuiltRevision, mLiveShown,
-                           mLiveSamples};
+                           mLiveSamples, mLevel};
+  mFrame3d->renderer()->setLevel(mLevel);
   const bool sameHair = state.sameBackground(mPictureState) && !animating && !forming;
   const bool redrawn = !sameHair || !(state == mPictureState);
   const auto frame = [&](VkCommandBuffer cmd) {
@@ -77,6 +78,8 @@ void DesktopWindow::drawFrame() {
   }
   if (!presented.submitted) return; // the same frame again next time
   if (!redrawn) return;
+  // A stroke drawn over the kept picture leaves the hairstyle's level as it was drawn.
+  const bool moving = (animating && !mPaused) || !state.sameView(mPictureState);
   mPictureState = state;
   mTimes = mFrame3d->passTimes();
   if (forming) {
@@ -89,6 +92,7 @@ void DesktopWindow::drawFrame() {
   }
   double total = 0.0;
   for (const auto& t : mTimes) total += t.milliseconds;
+  if (mLodAuto && (animating || forming || !sameHair)) mLevel = mBudget.next(mLevel, total, moving);
   std::ostringstream title;
   title << "hairsketch - " << modeName(mMode) << " - " << scene.wisps.size() << " wisps - GPU " << std::fixed
         << std::setprecision(1) << total << " ms" << (mDocument.dirty() ? " - unsaved" : "");
@@ -126,6 +130,9 @@ void DesktopWindow::panels() {
   if (mode != static_cast<int>(mMode)) setMode(static_cast<Mode>(mode));
   ImGui::Text("%.1f fps, %zu wisps, %u strands", mFrameSeconds > 0 ? 1.0 / mFrameSeconds : 0.0, scene.wisps.size(),
               mPrepared ? mPrepared->layout.strandCount() : 0u);
+  if (const HairRenderer* renderer = mFrame3d ? mFrame3d->renderer() : nullptr)
+    ImGui::Text("level of detail %.0f %% (%s): %llu strands drawn", 100.0 * renderer->level(),
+                mLodAuto ? "auto" : "fixed", static_cast<unsigned long long>(renderer->drawnStrands()));
   if (ImGui::CollapsingHeader("GPU time per pass")) {
     for (const auto& t : mTimes) ImGui::Text("%-18s %8.3f ms", t.name.c_str(), t.milliseconds);
     if (mFormed && mFrame3d->frame().motion() == compute::Frame::Motion::Rest) {
