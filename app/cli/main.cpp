@@ -112,6 +112,9 @@ int main(int argc, char** argv) {
                         "Strands drawn: auto (default; hold --fps while the picture moves, full density once it "
                         "stops; a --script at full density), full, or N");
   sketchCmd->add_option("--fps", desktop.fps, "The frame rate --lod auto holds (default 30)");
+  std::string frameReport;
+  sketchCmd->add_option("--frame-report", frameReport,
+                        "Write every frame's time and level of detail, by the script's marked phases, to this JSON file");
   bool noVsync = false;
   sketchCmd->add_flag("--no-vsync", noVsync, "Present as fast as frames are made");
   sketchCmd->add_option("--samples", desktop.samples, "Samples per pixel: 1, 2, 4 or 8 (default: 8 on a GPU, 1 on a CPU device)")
@@ -260,6 +263,7 @@ int main(int argc, char** argv) {
       if (!recovery.empty()) desktop.recovery = recovery;
       if (!recordTablet.empty()) desktop.recordTablet = recordTablet;
       desktop.vsync = !noVsync;
+      if (!frameReport.empty()) desktop.frameReport = frameReport;
       return runDesktop(desktop, device);
     }
     // No subcommand, or demo: headless when there is no display.

@@ -36,6 +36,9 @@ struct DesktopOptions {
   // full density unless asked, so that its screenshots come out the same on any machine.
   std::optional<std::string> lod;
   double fps = 30.0;
+  // Every frame's time, GPU time and level of detail, by the script's marked phases (FrameReport):
+  // printed and written here as JSON when the window closes.
+  std::optional<std::filesystem::path> frameReport;
 };
 
 // True when a window can be opened: a display is set and GLFW initialises with Vulkan support.

@@ -86,6 +86,11 @@ int DesktopWindow::run() {
     ++mFrame;
   }
   mDocument.close();
+  if (mOptions.frameReport) {
+    mReport.print(std::cout);
+    mReport.write(*mOptions.frameReport);
+    std::cout << "frame report: " << mOptions.frameReport->string() << "\n";
+  }
   return mScriptFailed ? 1 : 0;
 }
 

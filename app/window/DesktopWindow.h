@@ -22,6 +22,7 @@
 #include "Context.h"
 #include "DesktopApp.h"
 #include "FrameBudget.h"
+#include "FrameReport.h"
 #include "InputScript.h"
 #include "LiveWisp.h"
 #include "RenderedFrame.h"
@@ -205,6 +206,8 @@ private:
   bool mLodAuto = true;                          // ... when --lod is auto
   float mLevel = 1.0f;                           // the level the hairstyle is drawn at (or --lod N's)
   std::optional<std::uint64_t> mLodStrands;      // --lod N
+  std::string mPhase = "start";                  // the script's last mark
+  FrameReport mReport;                           // --frame-report
   std::chrono::steady_clock::time_point mLastFrame = std::chrono::steady_clock::now();
   float mMousePressure = 0.5f;
   int mNewStrands = 100;

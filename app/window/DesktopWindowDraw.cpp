@@ -37,6 +37,12 @@ int clampTo(const compute::ParameterRange& r, int v) {
   return std::clamp(v, static_cast<int>(r.lo), static_cast<int>(r.hi));
 }
 
+double gpuTotal(const std::vector<engine::PassTime>& times) {
+  double total = 0.0;
+  for (const auto& t : times) total += t.milliseconds;
+  return total;
+}
+
 } // namespace
 
 void DesktopWindow::drawFrame() {
@@ -77,7 +83,15 @@ void DesktopWindow::drawFrame() {
     if (w > 0 && h > 0) mPresenter.resize({static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h)});
   }
   if (!presented.submitted) return; // the same frame again next time
-  if (!redrawn) return;
+  if (mOptions.frameReport)
+    mReport.add({mPhase, 1000.0 * mFrameSeconds, redrawn ? gpuTotal(mFrame3d->passTimes()) : 0.0, mLevel,
+                 mFrame3d->renderer()->drawnStrands()});
+  if (!redrawn) {
+    // Nothing moves and nothing was drawn: the next frame refines the picture toward full density
+    // (not while a stroke is drawn over the kept picture, which would draw it all again).
+    if (mLodAuto && mLevel < 1.0f && !animating && !mStroke) mLevel = mBudget.next(mLevel, 0.0, false);
+    return;
+  }
   // A stroke drawn over the kept picture leaves the hairstyle's level as it was drawn.
   const bool moving = (animating && !mPaused) || !state.sameView(mPictureState);
   mPictureState = state;
@@ -90,8 +104,7 @@ void DesktopWindow::drawFrame() {
     if (!mPaused) ++mPhysicsFrame;
     if (mFrame3d->frame().timeline() && mPhysicsFrame >= mFrame3d->frame().timeline()->frameCount()) mPhysicsFrame = 0;
   }
-  double total = 0.0;
-  for (const auto& t : mTimes) total += t.milliseconds;
+  const double total = gpuTotal(mTimes);
   if (mLodAuto && (animating || forming || !sameHair)) mLevel = mBudget.next(mLevel, total, moving);
   std::ostringstream title;
   title << "hairsketch - " << modeName(mMode) << " - " << scene.wisps.size() << " wisps - GPU " << std::fixed

@@ -194,6 +194,7 @@ void DesktopWindow::handle(const InputEvent& e) {
   case K::Resize: glfwSetWindowSize(mWindow, e.size.x, e.size.y); break;
   case K::Screenshot: screenshot(e.text); break;
   case K::Save: save(e.text); break;
+  case K::Mark: mPhase = e.text; break;
   case K::Quit: mQuit = true; break;
   }
 }

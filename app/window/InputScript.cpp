@@ -32,7 +32,7 @@ RecordedScript loadScript(const std::filesystem::path& path) {
     if (!(ev.pressure >= 0.0f && ev.pressure <= 1.0f))
       throw std::runtime_error(where + ".pressure: expected a number in [0,1]");
     ev.amount = e.value("amount", 0.0f);
-    ev.text = e.value("key", e.value("path", std::string()));
+    ev.text = e.value("key", e.value("path", e.value("name", std::string())));
     if (type == "down") ev.kind = InputEvent::Kind::Down;
     else if (type == "move") ev.kind = InputEvent::Kind::Move;
     else if (type == "up") ev.kind = InputEvent::Kind::Up;
@@ -44,9 +44,11 @@ RecordedScript loadScript(const std::filesystem::path& path) {
     else if (type == "resize") ev.kind = InputEvent::Kind::Resize;
     else if (type == "screenshot") ev.kind = InputEvent::Kind::Screenshot;
     else if (type == "save") ev.kind = InputEvent::Kind::Save;
+    else if (type == "mark") ev.kind = InputEvent::Kind::Mark;
     else if (type == "quit") ev.kind = InputEvent::Kind::Quit;
     else throw std::runtime_error(where + ".type: expected down, move, up, pick, orbit-down, orbit-up, zoom, "
-                                  "key, resize, screenshot, save or quit, got \"" + type + "\"");
+                                  "key, resize, screenshot, save, mark or quit, got \"" + type + "\"");
+    if (ev.kind == InputEvent::Kind::Mark && ev.text.empty()) throw std::runtime_error(where + ".name: expected a name");
     if (ev.kind == InputEvent::Kind::Resize) {
       ev.size = {e.value("width", 0), e.value("height", 0)};
       if (ev.size.x < 16 || ev.size.y < 16 || ev.size.x > 8192 || ev.size.y > 8192)

@@ -1,0 +1,94 @@
+#include "FrameReport.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <span>
+
+#include <nlohmann/json.hpp>
+
+#include "AtomicFile.h"
+
+namespace hs::app {
+
+namespace {
+
+// The value at fraction q of the sorted values (nearest rank).
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const auto i = static_cast<std::size_t>(std::min<double>(static_cast<double>(v.size() - 1),
+                                                           std::ceil(q * static_cast<double>(v.size())) - 1.0));
+  return v[i];
+}
+
+} // namespace
+
+std::vector<PhaseSummary> FrameReport::summary() const {
+  std::vector<std::string> phases;
+  for (const FrameSample& s : mSamples)
+    if (std::find(phases.begin(), phases.end(), s.phase) == phases.end()) phases.push_back(s.phase);
+  std::vector<PhaseSummary> out;
+  for (const std::string& phase : phases) {
+    std::vector<const FrameSample*> in;
+    for (const FrameSample& s : mSamples)
+      if (s.phase == phase) in.push_back(&s);
+    if (in.size() > 1) in.erase(in.begin());
+    std::vector<double> ms, gpu, level, drawn;
+    for (const FrameSample* s : in) {
+      ms.push_back(s->frameMs);
+      if (s->gpuMs > 0.0) gpu.push_back(s->gpuMs);
+      level.push_back(s->level);
+      drawn.push_back(static_cast<double>(s->strandsDrawn));
+    }
+    PhaseSummary p;
+    p.phase = phase;
+    p.frames = in.size();
+    p.medianMs = quantile(ms, 0.5);
+    p.p95Ms = quantile(ms, 0.95);
+    p.medianGpuMs = quantile(gpu, 0.5);
+    p.medianLevel = quantile(level, 0.5);
+    p.lowestLevel = quantile(level, 0.0);
+    p.medianStrandsDrawn = static_cast<std::uint64_t>(quantile(drawn, 0.5));
+    out.push_back(p);
+  }
+  return out;
+}
+
+void FrameReport::print(std::ostream& out) const {
+  char line[256];
+  std::snprintf(line, sizeof(line), "%-12s %6s %10s %10s %8s %8s %10s %7s %9s\n", "phase", "frames", "median ms",
+                "p95 ms", "fps", "p95 fps", "GPU ms", "level", "strands");
+  out << line;
+  for (const PhaseSummary& p : summary()) {
+    std::snprintf(line, sizeof(line), "%-12s %6zu %10.1f %10.1f %8.1f %8.1f %10.1f %6.0f%% %9llu\n", p.phase.c_str(),
+                  p.frames, p.medianMs, p.p95Ms, p.medianMs > 0 ? 1000.0 / p.medianMs : 0.0,
+                  p.p95Ms > 0 ? 1000.0 / p.p95Ms : 0.0, p.medianGpuMs, 100.0 * p.medianLevel,
+                  static_cast<unsigned long long>(p.medianStrandsDrawn));
+    out << line;
+  }
+}
+
+void FrameReport::write(const std::filesystem::path& path) const {
+  nlohmann::json j;
+  j["phases"] = nlohmann::json::array();
+  for (const PhaseSummary& p : summary())
+    j["phases"].push_back({{"phase", p.phase},
+                           {"frames", p.frames},
+                           {"medianMs", p.medianMs},
+                           {"p95Ms", p.p95Ms},
+                           {"medianFps", p.medianMs > 0 ? 1000.0 / p.medianMs : 0.0},
+                           {"p95Fps", p.p95Ms > 0 ? 1000.0 / p.p95Ms : 0.0},
+                           {"medianGpuMs", p.medianGpuMs},
+                           {"medianLevel", p.medianLevel},
+                           {"lowestLevel", p.lowestLevel},
+                           {"medianStrandsDrawn", p.medianStrandsDrawn}});
+  j["frames"] = nlohmann::json::array();
+  for (const FrameSample& s : mSamples)
+    j["frames"].push_back({{"phase", s.phase}, {"frameMs", s.frameMs}, {"gpuMs", s.gpuMs}, {"level", s.level},
+                           {"strandsDrawn", s.strandsDrawn}});
+  const std::string text = j.dump(2) + "\n";
+  compute::writeFileAtomically(path, std::as_bytes(std::span<const char>(text.data(), text.size())));
+}
+
+} // namespace hs::app

@@ -1,0 +1,47 @@
+// The window's frames measured, phase by phase (`sketch --frame-report`, the phases named by a
+// script's "mark" events): for each, the frame time's median and 95th percentile (wall clock, from
+// one frame to the next, presentation included), the GPU time of the frames that drew, and the
+// strand level of detail they were drawn at. scripts/bench_window.sh replays the demo hairstyle
+// through it.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace hs::app {
+
+struct FrameSample {
+  std::string phase;
+  double frameMs = 0.0;  // since the frame before
+  double gpuMs = 0.0;    // 0 for a frame that only presented the kept picture
+  float level = 1.0f;
+  std::uint64_t strandsDrawn = 0;
+};
+
+struct PhaseSummary {
+  std::string phase;
+  std::size_t frames = 0;
+  double medianMs = 0.0, p95Ms = 0.0; // frame time
+  double medianGpuMs = 0.0;           // of the frames that drew
+  double medianLevel = 1.0, lowestLevel = 1.0;
+  std::uint64_t medianStrandsDrawn = 0;
+};
+
+class FrameReport {
+public:
+  void add(FrameSample sample) { mSamples.push_back(std::move(sample)); }
+  // The phases in the order they first came; a phase's first frame (it includes the switch to it)
+  // is left out when it has others.
+  std::vector<PhaseSummary> summary() const;
+  void print(std::ostream& out) const;
+  // JSON {"phases": [...], "frames": [...]}, written atomically.
+  void write(const std::filesystem::path& path) const;
+
+private:
+  std::vector<FrameSample> mSamples;
+};
+
+} // namespace hs::app
