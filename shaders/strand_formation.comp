@@ -78,8 +78,9 @@ void emit(uint index, vec4 point, bool collide) {
 }
 
 void main() {
-  uint index = gl_GlobalInvocationID.x;
-  if (index >= push.count) return;
+  if (gl_GlobalInvocationID.x >= push.count) return;
+  // At a level of detail, the strands it draws: a prefix of the level order.
+  uint index = push.levelOrder != 0u ? strandLevelOrder[gl_GlobalInvocationID.x] : gl_GlobalInvocationID.x;
   StrandGpu strand = strands[index];
   WispGpu wisp = wisps[strand.wisp];
 

@@ -255,13 +255,13 @@ HairRenderer::HairRenderer(const engine::Context& context, const DrawnHead& draw
 HairRenderer::HairSet HairRenderer::hairSet(const HairSource& source, StrandPrimitive drawnAs) const {
   const compute::HairLayout& layout = *source.layout;
   HairSet hair{drawnAs, source.firstStrand, layout.renderPointCount, &source.buffers->renderPoints,
-               compute::strandLevels(layout)};
+               &source.buffers->levels};
   if (drawnAs == StrandPrimitive::Ribbon) {
     // Each wisp's strands in its level-of-detail order, where its instances look them up.
     std::vector<std::uint32_t> order(layout.strands.size());
     for (const gpu::WispGpu& w : layout.wisps)
       for (std::uint32_t s = w.firstStrand; s < w.firstStrand + w.strandCount; ++s)
-        order[w.firstStrand + hair.levels.rank[s]] = s;
+        order[w.firstStrand + hair.levels->rank[s]] = s;
     hair.strandOrder.emplace(engine::createStorageBuffer(mContext, order, "strand order"));
     hair.set.emplace(mContext, mRibbonPipeline->setLayout(),
                      std::initializer_list<engine::BoundBuffer>{{kHairBindings[0], &mCamera},
@@ -277,7 +277,7 @@ HairRenderer::HairSet HairRenderer::hairSet(const HairSource& source, StrandPrim
     return hair;
   }
   hair.lineAttributes.emplace(engine::createDeviceBuffer(
-      mContext, std::span<const gpu::LineAttributesGpu>(lineAttributes(layout, source.firstStrand, hair.levels)),
+      mContext, std::span<const gpu::LineAttributesGpu>(lineAttributes(layout, source.firstStrand, *hair.levels)),
       VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, "hair line attributes"));
   if (drawnAs == StrandPrimitive::Compute) {
     hair.set.emplace(mContext, mRasterPipeline[0]->setLayout(), // the same layout in both
@@ -304,7 +304,7 @@ HairRenderer::HairSet HairRenderer::hairSet(const HairSource& source, StrandPrim
   for (const gpu::StrandGpu& strand : layout.strands) strip(strand);
   hair.lineLevelStart = static_cast<std::uint32_t>(indices.size());
   hair.lineIndexEnd.reserve(layout.strands.size());
-  for (std::uint32_t s : hair.levels.order) {
+  for (std::uint32_t s : hair.levels->order) {
     strip(layout.strands[s]);
     hair.lineIndexEnd.push_back(static_cast<std::uint32_t>(indices.size()) - hair.lineLevelStart);
   }
@@ -391,7 +391,7 @@ void HairRenderer::recordHair(VkCommandBuffer cmd, const HairSet& hair) const {
   vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                      sizeof(push), &push);
   if (hair.drawnAs == StrandPrimitive::Line) {
-    const std::uint32_t drawn = hair.levels.drawnAt(level);
+    const std::uint32_t drawn = hair.levels->drawnAt(level);
     if (drawn == 0) return;
     const VkBuffer buffers[] = {hair.renderPoints->handle(), hair.renderPoints->handle(), hair.lineAttributes->handle()};
     const VkDeviceSize offsets[] = {0, sizeof(glm::vec4), 0};
@@ -408,8 +408,8 @@ void HairRenderer::recordHair(VkCommandBuffer cmd, const HairSet& hair) const {
 }
 
 float HairRenderer::widthScale(const HairSet& hair, float level) {
-  const std::uint32_t drawn = hair.levels.drawnAt(level);
-  return drawn > 0 ? static_cast<float>(hair.levels.order.size()) / static_cast<float>(drawn) : 1.0f;
+  const std::uint32_t drawn = hair.levels->drawnAt(level);
+  return drawn > 0 ? static_cast<float>(hair.levels->order.size()) / static_cast<float>(drawn) : 1.0f;
 }
 
 void HairRenderer::setLevel(float level) {
@@ -419,13 +419,13 @@ void HairRenderer::setLevel(float level) {
 
 std::uint64_t HairRenderer::drawnStrands() const {
   std::uint64_t drawn = 0;
-  for (const HairSet& hair : mHair) drawn += hair.levels.drawnAt(mLevel);
+  for (const HairSet& hair : mHair) drawn += hair.levels->drawnAt(mLevel);
   return drawn;
 }
 
 std::uint64_t HairRenderer::strandCount() const {
   std::uint64_t strands = 0;
-  for (const HairSet& hair : mHair) strands += hair.levels.order.size();
+  for (const HairSet& hair : mHair) strands += hair.levels->order.size();
   return strands;
 }
 

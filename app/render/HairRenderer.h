@@ -152,7 +152,7 @@ private:
     std::uint32_t firstStrand = 0;
     std::uint32_t renderPointCount = 0;
     const engine::Buffer* renderPoints = nullptr;
-    compute::StrandLevels levels;
+    const compute::StrandLevels* levels = nullptr; // the batch's (HairBuffers::levels)
     std::optional<engine::DescriptorSet> set;
     std::vector<WispDraw> draws;
     std::optional<engine::Buffer> strandOrder;     // ribbons: each wisp's strands by rank

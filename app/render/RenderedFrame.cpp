@@ -41,8 +41,7 @@ RenderedFrame::RenderedFrame(const engine::Context& context, compute::PreparedSc
     mRenderer.emplace(context, prepared.head->mesh(), hairSources(), picture->size.x, picture->size.y,
                       picture->samples.value_or(defaultSamples(context)), picture->keepBackground,
                       picture->primitive.value_or(defaultStrandPrimitive(context)));
-  if (picture && picture->lodStrands)
-    mRenderer->setLevel(compute::levelFraction(*picture->lodStrands, mRenderer->strandCount()));
+  if (picture && picture->lodStrands) setLevel(compute::levelFraction(*picture->lodStrands, mRenderer->strandCount()));
   if (showField) // every batch splats the same strokes into the same grid: the first one's field
     mFieldArrows.emplace(context, *mRenderer, mFrame.batches().front().simulation->field().buffers(),
                          FieldArrowRenderer::maxStrength(prepared.forceSegments));
@@ -101,6 +100,11 @@ std::vector<engine::PassTime> RenderedFrame::runAnimationFrame(std::uint32_t fra
     throw std::logic_error("RenderedFrame was made without animation");
   mContext.submitAndWait([&](VkCommandBuffer cmd) { record(cmd, frame, {}, camera, style); });
   return mTimer.passTimes();
+}
+
+void RenderedFrame::setLevel(float level) {
+  if (mRenderer) mRenderer->setLevel(level);
+  if (mFrame.motion() != compute::Frame::Motion::Rest) mFrame.setLevel(level);
 }
 
 std::vector<HairSource> RenderedFrame::hairSources() const {

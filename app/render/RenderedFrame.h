@@ -85,6 +85,9 @@ public:
   // Seconds between animation frames (needs `animate`).
   float frameSeconds() const;
   const HairRenderer* renderer() const { return mRenderer ? &*mRenderer : nullptr; }
+  // The strand level of detail the next frames draw (HairRenderer::setLevel) and, when animating,
+  // form: a frame at rest forms every strand once, and later redraws draw them at any level.
+  void setLevel(float level);
   // The batches as a renderer draws them (another renderer may draw the same hair).
   std::vector<HairSource> hairSources() const;
   HairRenderer* renderer() { return mRenderer ? &*mRenderer : nullptr; }

@@ -59,7 +59,7 @@ void DesktopWindow::drawFrame() {
   // While a stroke is drawn, only its wisp is drawn, over the kept picture of the hairstyle.
   const PictureState state{view.eye, view.target, view.fovYDegrees, mFrameSize, mBuiltRevision, mLiveShown,
                            mLiveSamples, mLevel};
-  mFrame3d->renderer()->setLevel(mLevel);
+  mFrame3d->setLevel(mLevel);
   const bool sameHair = state.sameBackground(mPictureState) && !animating && !forming;
   const bool redrawn = !sameHair || !(state == mPictureState);
   const auto frame = [&](VkCommandBuffer cmd) {

@@ -88,7 +88,8 @@ std::vector<engine::BoundBuffer> strandFormationBuffers(const HairBuffers& b, co
                                                         const engine::Buffer& sdfCellsBuffer) {
   const engine::Buffer *wisps = &b.wisps, *controlPoints = &b.controlPoints, *strands = &b.strands, *roots = &b.roots,
                        *frames = &b.frames, *strandPoints = &b.strandPoints, *renderPoints = &b.renderPoints,
-                       *sdfGrid = &sdfGridBuffer, *sdfCells = &sdfCellsBuffer;
+                       *strandLevelOrder = &b.strandLevelOrder, *sdfGrid = &sdfGridBuffer,
+                       *sdfCells = &sdfCellsBuffer;
   return {HS_STRAND_FORMATION_BUFFERS};
 }
 } // namespace
@@ -103,8 +104,10 @@ StrandFormationPass::StrandFormationPass(const engine::Context& context, const H
 
 StrandFormationPass::~StrandFormationPass() = default;
 
-void StrandFormationPass::record(VkCommandBuffer cmd) const {
-  mPass.dispatch(cmd, mCount, gpu::FormationPush{mCount, mMargin, mCollide ? 1u : 0u, 0u});
+void StrandFormationPass::record(VkCommandBuffer cmd, std::uint32_t strands) const {
+  const std::uint32_t count = std::min(strands, mCount);
+  if (count == 0) return;
+  mPass.dispatch(cmd, count, gpu::FormationPush{count, mMargin, mCollide ? 1u : 0u, count < mCount ? 1u : 0u});
 }
 
 } // namespace hs::compute

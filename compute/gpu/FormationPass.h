@@ -33,7 +33,8 @@ public:
   StrandFormationPass(const StrandFormationPass&) = delete;
   StrandFormationPass& operator=(const StrandFormationPass&) = delete;
   ~StrandFormationPass();
-  void record(VkCommandBuffer cmd) const;
+  // Forms the first `strands` of the level-of-detail order (HairBuffers::levels), all by default.
+  void record(VkCommandBuffer cmd, std::uint32_t strands = UINT32_MAX) const;
 
 private:
   struct StandIn;

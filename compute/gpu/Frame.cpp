@@ -181,4 +181,8 @@ std::uint64_t Frame::deviceBytes() const {
   return n;
 }
 
+void Frame::setLevel(float level) const {
+  for (const Batch& b : mBatches) b.formation->setLevel(level);
+}
+
 } // namespace hs::compute

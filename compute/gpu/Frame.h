@@ -68,6 +68,8 @@ public:
 
   Motion motion() const { return mMotion; }
   const std::vector<Batch>& batches() const { return mBatches; }
+  // Forms only the strands a level of detail draws (WispFormation::setLevel), in every batch.
+  void setLevel(float level) const;
   // Seconds between animation frames.
   float frameSeconds() const { return mFrameSeconds; }
   // The key-frame timeline of the whole hairstyle (null unless Motion::KeyFrames).

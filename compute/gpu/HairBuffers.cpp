@@ -51,13 +51,14 @@ HairBuffers::HairBuffers(const engine::Context& context, const HairLayout& layou
                            "strand points")),
       // One spare point: the line renderer reads each point's successor as a vertex attribute.
       renderPoints(working(context, (std::uint64_t{renderPointCount} + 1) * sizeof(glm::vec4), "render points")),
+      levels(strandLevels(layout)), strandLevelOrder(engine::createStorageBuffer(context, levels.order, "strand level order")),
       explicitOffsets(engine::createStorageBuffer(
           context, layout.explicitOffsets.empty() ? std::vector<glm::vec4>(1, glm::vec4(0.0f)) : layout.explicitOffsets,
           "explicit strand offsets")) {}
 
 std::uint64_t HairBuffers::deviceBytes() const {
   return patch.size() + wisps.size() + controlPoints.size() + strands.size() + roots.size() + frames.size() +
-         strandPoints.size() + renderPoints.size() + explicitOffsets.size();
+         strandPoints.size() + renderPoints.size() + strandLevelOrder.size() + explicitOffsets.size();
 }
 
 std::vector<glm::vec4> HairBuffers::readRenderPoints(const engine::Context& context) const {

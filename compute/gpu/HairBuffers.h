@@ -7,6 +7,7 @@
 
 #include "Buffer.h"
 #include "HairLayout.h"
+#include "StrandLevels.h"
 
 namespace hs::engine {
 class Context;
@@ -41,6 +42,8 @@ struct HairBuffers {
   engine::Buffer frames;        // FrameGpu[] per skeleton control point, written by SkeletonFramesPass
   engine::Buffer strandPoints;  // vec4[] per strand control point, ImitatorOffsetsPass + FuzzinessPass
   engine::Buffer renderPoints;  // vec4[] per render point and one spare, SplineExpandPass
+  StrandLevels levels;             // the strands' level-of-detail order, for drawing and forming fewer
+  engine::Buffer strandLevelOrder; // uint[]: levels.order
   engine::Buffer explicitOffsets; // vec4[] per strand control point of explicit strands (one element when none)
 
   // Bytes of device memory held.

@@ -48,7 +48,7 @@ void WispFormation::recordFollowers(VkCommandBuffer cmd, engine::GpuTimer* timer
   mark(Pass::SkeletonFrames);
   engine::computeToCompute(cmd);
   if (mFused) {
-    mFused->record(cmd);        // strand points and render points, out of the head
+    mFused->record(cmd, mFormedStrands);        // strand points and render points, out of the head
     mark(Pass::StrandFormation);
     return;
   }

@@ -48,6 +48,10 @@ public:
   // Records, submits and waits; returns the GPU time of each pass.
   std::vector<engine::PassTime> run();
 
+  // Forms only the strands a level of detail draws (HairBuffers::levels; the fused formation only:
+  // the four separate passes form every strand). 1: all.
+  void setLevel(float level) { mFormedStrands = mBuffers.levels.drawnAt(level); }
+
   const HairBuffers& buffers() const { return mBuffers; }
   bool collides() const { return mCollides; }
   // One strand formation pass instead of four.
@@ -64,6 +68,7 @@ private:
   std::optional<HeadCollisionPass> mCollision;
   std::unique_ptr<StrandFormationPass> mFused;
   bool mCollides;
+  std::uint32_t mFormedStrands = UINT32_MAX;
   engine::GpuTimer mTimer;
 };
 

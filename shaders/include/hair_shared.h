@@ -111,10 +111,10 @@ HS_SIZE_CHECK(FrameGpu, 48);
 // ---------------------------------------------------------------------------------------------
 // Push constants of the formation kernels.
 struct FormationPush {
-  uint count;   // wisps or strands, whichever the kernel iterates over
-  float margin; // strand formation: render points end at least this far outside the head
-  uint collide; // strand formation: 1 to push render points out of the head
-  uint pad0;
+  uint count;      // wisps or strands, whichever the kernel iterates over
+  float margin;    // strand formation: render points end at least this far outside the head
+  uint collide;    // strand formation: 1 to push render points out of the head
+  uint levelOrder; // strand formation: 1 when invocation i forms strand strandLevelOrder[i] (a level of detail)
 };
 HS_SIZE_CHECK(FormationPush, 16);
 
@@ -130,6 +130,7 @@ HS_CONST uint kBindingRenderPoints = 7u; // vec4[] (one per render point)
 HS_CONST uint kBindingExplicitOffsets = 8u; // vec4[] (one per strand control point; one element when no strand is explicit)
 HS_CONST uint kBindingFormationSdfGrid = 9u;   // uniform GridGpu (strand formation: the head distance grid)
 HS_CONST uint kBindingFormationSdfCells = 10u; // vec4 texels, 2 per cell (strand formation)
+HS_CONST uint kBindingStrandLevelOrder = 11u;  // uint[] the strands in level-of-detail order (strand formation)
 
 // ---------------------------------------------------------------------------------------------
 // Rendering

@@ -64,6 +64,7 @@
   HS_VEC4S(kBindingFrames, frames)                                                                 \
   HS_BUFFER(kBindingStrandPoints, HS_WRITE, vec4, strandPoints)                                    \
   HS_BUFFER(kBindingRenderPoints, HS_WRITE, vec4, renderPoints)                                    \
+  HS_BUFFER(kBindingStrandLevelOrder, HS_READ, uint, strandLevelOrder)                             \
   HS_UNIFORM(kBindingFormationSdfGrid, GridGpu, sdfGrid)                                           \
   HS_VEC4S(kBindingFormationSdfCells, sdfCells)         
 

@@ -32,6 +32,40 @@ Formed form(engine::Context& context, const compute::HairLayout& layout, const c
 
 class FormationProperties : public GpuTest {};
 
+// A level of detail forms only the strands it draws, each exactly as the whole formation does:
+// their render points bit for bit, every other strand's left as the buffer held them.
+TEST_F(FormationProperties, ALevelFormsItsStrandsAsTheWholeFormationDoes) {
+  const auto patch = capPatch();
+  const TestHair hair = makeTestHair(patch, {40, 17, 1}, {12, 20, 6}, 5u);
+  const Formed whole = form(context(), hair.layout, patch);
+  compute::WispFormation formation(context(), hair.layout, patch);
+  ASSERT_TRUE(formation.fused());
+  // A mark in every render point first (the formation lends its buffers only as const).
+  const std::vector<glm::vec4> cleared(formation.buffers().renderPointCount + 1, glm::vec4(-7.0f));
+  engine::uploadBuffer(context(), const_cast<engine::Buffer&>(formation.buffers().renderPoints), cleared.data(),
+                       cleared.size() * sizeof(glm::vec4));
+  formation.setLevel(0.3f);
+  formation.run();
+  const std::vector<glm::vec4> part = formation.buffers().readRenderPoints(context());
+  const compute::StrandLevels& levels = formation.buffers().levels;
+  std::size_t formed = 0;
+  for (std::uint32_t s = 0; s < hair.layout.strandCount(); ++s) {
+    const gpu::StrandGpu& strand = hair.layout.strands[s];
+    const bool drawn = levels.key[s] < 0.3f;
+    formed += drawn;
+    for (std::uint32_t i = 0; i < strand.renderPointCount; ++i) {
+      const std::size_t p = strand.firstRenderPoint + i;
+      if (drawn)
+        ASSERT_EQ(std::memcmp(&part[p], &whole.renderPoints[p], sizeof(glm::vec4)), 0) << "strand " << s;
+      else
+        ASSERT_EQ(part[p], glm::vec4(-7.0f)) << "strand " << s << " was formed";
+    }
+  }
+  EXPECT_EQ(formed, levels.drawnAt(0.3f));
+  EXPECT_GT(formed, 3u);
+  EXPECT_LT(formed, hair.layout.strandCount() / 2);
+}
+
 TEST_F(FormationProperties, SkeletonPassesThroughItsControlPoints) {
   const auto patch = capPatch();
   const TestHair hair = makeTestHair(patch, {5, 9}, {6, 11}, 3u);
