@@ -263,8 +263,10 @@ private:
   }
 
   // The last frame's picture against the ribbons' picture of the same hair and the bare head's.
-  void pictureQuality(BenchRow& row, const RenderedFrame& rendered, const compute::PreparedScene& prepared,
+  void pictureQuality(BenchRow& row, RenderedFrame& rendered, const compute::PreparedScene& prepared,
                       const compute::Scene& scene) {
+    const std::vector<std::uint8_t> picture = rendered.readPixels();
+    rendered.formAllStrands(); // the reference draws every strand
     const HairRenderer& drawn = *rendered.renderer();
     row.picture = pictureDescription(drawn) + ", " + withThousands(drawn.drawnStrands()) + " of " +
                   withThousands(drawn.strandCount()) + " strands drawn";
@@ -278,7 +280,7 @@ private:
       reference.record(cmd, scene.render.camera, style);
       bare.record(cmd, scene.render.camera, style);
     });
-    row.quality = comparePictures(bare.readPixels(), reference.readPixels(), rendered.readPixels());
+    row.quality = comparePictures(bare.readPixels(), reference.readPixels(), picture);
   }
 
   static void judge(BenchRow& row, const BenchConfig& config) {

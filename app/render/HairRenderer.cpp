@@ -115,6 +115,10 @@ const VkVertexInputAttributeDescription kLineVertexAttributes[] = {
     {3, 2, VK_FORMAT_R32_UINT, offsetof(gpu::LineAttributesGpu, strand)}};
 constexpr std::uint32_t kRestartIndex = 0xFFFFFFFFu;
 
+// The widest the density compensation draws a strand, pixels: below a quarter of the strands the
+// hair covers less than the whole hairstyle rather than drawing wide bands (docs/performance.md).
+constexpr float kMaxCompensationPixels = 4.0f;
+
 // Compute strands: how far behind the nearest hair in a pixel the strands' weight falls to 1/e
 // (scene units: 4 mm, a few layers of hair).
 constexpr float kRasterDepthFalloff = 0.004f;
@@ -379,10 +383,10 @@ void HairRenderer::recordHair(VkCommandBuffer cmd, const HairSet& hair) const {
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.layout(), 0, 1, &set, 0, nullptr);
   const float level = mLive && &hair == &*mLive ? 1.0f : mLevel; // the wisp under the pen is drawn whole
   const float scale = widthScale(hair, level);
-  // Fewer strands stand for the whole hairstyle by being drawn wider, at least as many pixels as
-  // strands each stands for (lines where the device draws wide lines): the pixels the hair covers
-  // stay, not only its alpha.
-  float minPixels = std::round(scale);
+  // Fewer strands stand for the whole hairstyle by being drawn wider: at least a pixel for each
+  // strand one stands for, up to kMaxCompensationPixels (lines only where the device draws wide
+  // lines), so that the pixels the hair covers stay, not only its alpha.
+  float minPixels = std::clamp(std::round(scale), 1.0f, kMaxCompensationPixels);
   if (hair.drawnAs == StrandPrimitive::Line) {
     minPixels = mContext.wideLines() ? std::clamp(minPixels, 1.0f, mContext.limits().lineWidthRange[1]) : 1.0f;
     if (mContext.wideLines()) vkCmdSetLineWidth(cmd, minPixels);

@@ -107,6 +107,14 @@ void RenderedFrame::setLevel(float level) {
   if (mFrame.motion() != compute::Frame::Motion::Rest) mFrame.setLevel(level);
 }
 
+void RenderedFrame::formAllStrands() {
+  mFrame.setLevel(1.0f);
+  mContext.submitAndWait([&](VkCommandBuffer cmd) {
+    for (const compute::Frame::Batch& b : mFrame.batches()) b.formation->recordFollowers(cmd, nullptr);
+  });
+  if (mRenderer && mFrame.motion() != compute::Frame::Motion::Rest) mFrame.setLevel(mRenderer->level());
+}
+
 std::vector<HairSource> RenderedFrame::hairSources() const {
   std::vector<HairSource> sources;
   std::uint32_t firstStrand = 0;

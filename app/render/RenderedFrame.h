@@ -88,6 +88,9 @@ public:
   // The strand level of detail the next frames draw (HairRenderer::setLevel) and, when animating,
   // form: a frame at rest forms every strand once, and later redraws draw them at any level.
   void setLevel(float level);
+  // Forms every strand of the frame last recorded again (its skeletons as they are), whatever the
+  // level: for a picture of the whole hairstyle after frames formed at a level. Waits.
+  void formAllStrands();
   // The batches as a renderer draws them (another renderer may draw the same hair).
   std::vector<HairSource> hairSources() const;
   HairRenderer* renderer() { return mRenderer ? &*mRenderer : nullptr; }
