@@ -41,6 +41,20 @@ struct OneSegment {
   compute::HairBuffers buffers;
 };
 
+// Six plain wisps of 120 strands, formed.
+struct SixWisps {
+  SixWisps(engine::Context& context, const compute::ScalpPatch& patch)
+      : hair(makeTestHair(patch, {120, 120, 120, 120, 120, 120}, {10, 10, 10, 10, 10, 10}, 4u, true)),
+        formation(context, hair.layout, patch) {
+    context.submitAndWait([&](VkCommandBuffer cmd) {
+      formation.record(cmd, nullptr);
+      engine::computeToRender(cmd);
+    });
+  }
+  TestHair hair;
+  compute::WispFormation formation;
+};
+
 class StrandPrimitiveTest : public GpuTest {
 protected:
   static constexpr std::uint32_t kWidth = 320, kHeight = 240;
@@ -72,12 +86,9 @@ protected:
 };
 
 TEST_F(StrandPrimitiveTest, EveryPrimitiveHoldsTheQualityBound) {
-  const TestHair hair = makeTestHair(*mPatch, {120, 120, 120, 120, 120, 120}, {10, 10, 10, 10, 10, 10}, 4u, true);
-  compute::WispFormation formation(context(), hair.layout, *mPatch);
-  context().submitAndWait([&](VkCommandBuffer cmd) {
-    formation.record(cmd, nullptr);
-    engine::computeToRender(cmd);
-  });
+  const SixWisps six(context(), *mPatch);
+  const TestHair& hair = six.hair;
+  const compute::WispFormation& formation = six.formation;
   const auto bare = draw(hair.layout, nullptr, app::StrandPrimitive::Ribbon, mCamera);
   const auto ribbons = draw(hair.layout, &formation.buffers(), app::StrandPrimitive::Ribbon, mCamera);
   for (app::StrandPrimitive primitive : app::kStrandPrimitives) {
@@ -96,12 +107,9 @@ TEST_F(StrandPrimitiveTest, EveryPrimitiveHoldsTheQualityBound) {
 // Half the strands, drawn wider (the density compensation), cover what the whole hairstyle
 // covers, within the quality bound, with ribbons and with lines.
 TEST_F(StrandPrimitiveTest, HalfTheStrandsCoverWhatTheWholeHairstyleCovers) {
-  const TestHair hair = makeTestHair(*mPatch, {120, 120, 120, 120, 120, 120}, {10, 10, 10, 10, 10, 10}, 4u, true);
-  compute::WispFormation formation(context(), hair.layout, *mPatch);
-  context().submitAndWait([&](VkCommandBuffer cmd) {
-    formation.record(cmd, nullptr);
-    engine::computeToRender(cmd);
-  });
+  const SixWisps six(context(), *mPatch);
+  const TestHair& hair = six.hair;
+  const compute::WispFormation& formation = six.formation;
   const auto bare = draw(hair.layout, nullptr, app::StrandPrimitive::Ribbon, mCamera);
   const auto ribbons = draw(hair.layout, &formation.buffers(), app::StrandPrimitive::Ribbon, mCamera);
   for (app::StrandPrimitive primitive : {app::StrandPrimitive::Ribbon, app::StrandPrimitive::Line}) {
