@@ -10,12 +10,9 @@ hairsketch=$(realpath "${1:-build/app/hairsketch}")
 out=$(realpath -m "${2:-window-bench}")
 mkdir -p "$out"
 command -v Xvfb > /dev/null || { echo "bench_window: Xvfb is not installed (Debian: apt-get install xvfb)" >&2; exit 1; }
-display=":$((90 + RANDOM % 400))"
-Xvfb "$display" -screen 0 1920x1080x24 -nolisten tcp > "$out/xvfb.log" 2>&1 &
-xvfb=$!
+source "$(dirname "$0")/xvfb.sh"
+start_xvfb "$out/xvfb.log"
 trap 'kill $xvfb 2> /dev/null' EXIT
-export DISPLAY="$display"
-for _ in $(seq 50); do [ -e "/tmp/.X11-unix/X${display#:}" ] && break; sleep 0.1; done
 
 "$hairsketch" demo --out "$out/scene" --frames 0 --key-frames 1 --headless --scene-out "$out/demo.json" > /dev/null
 

@@ -12,12 +12,9 @@ if ! command -v Xvfb > /dev/null; then
   exit 0
 fi
 source "$(dirname "$0")/common.sh"
-display=":$((90 + RANDOM % 400))"
-Xvfb "$display" -screen 0 1024x768x24 -nolisten tcp > "$work/xvfb.log" 2>&1 &
-xvfb=$!
+source "$(dirname "$0")/../../scripts/xvfb.sh"
+start_xvfb "$work/xvfb.log"
 trap 'kill $xvfb 2> /dev/null; rm -rf "$work"' EXIT
-export DISPLAY="$display"
-for _ in $(seq 50); do [ -e "/tmp/.X11-unix/X${display#:}" ] && break; sleep 0.1; done
 cd "$work" || exit 1
 
 # Scripts: two strokes of the small scene's first wisp (the second 45 pixels to the left), in a
