@@ -361,7 +361,7 @@ void HairRenderer::record(VkCommandBuffer cmd, const compute::Camera& camera, co
   if (mPrimitive == StrandPrimitive::Compute)
     recordComputeStrands(cmd);
   else
-    for (const HairSet& hair : mHair) recordHair(cmd, hair);
+    for (const HairSet& hair : mHair) recordHair(cmd, hair, mLevel);
   if (mTarget.keepable()) {
     // The background without the live hair; the live hair drawn over it as recordLiveOver() will.
     if (overlay) overlay(cmd);
@@ -370,26 +370,28 @@ void HairRenderer::record(VkCommandBuffer cmd, const compute::Camera& camera, co
     if (mLive) recordLiveOver(cmd);
     return;
   }
-  if (mLive) recordHair(cmd, *mLive);
+  if (mLive) recordHair(cmd, *mLive, 1.0f);
   if (overlay) overlay(cmd);
   mTarget.endRendering(cmd);
 }
 
-void HairRenderer::recordHair(VkCommandBuffer cmd, const HairSet& hair) const {
+void HairRenderer::recordHair(VkCommandBuffer cmd, const HairSet& hair, float level) const {
   const engine::GraphicsPipeline& pipeline =
       hair.drawnAs == StrandPrimitive::Ribbon ? *mRibbonPipeline : *mLinePipeline;
   const VkDescriptorSet set = hair.set->handle();
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.pipeline());
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.layout(), 0, 1, &set, 0, nullptr);
-  const float level = mLive && &hair == &*mLive ? 1.0f : mLevel; // the wisp under the pen is drawn whole
   const float scale = widthScale(hair, level);
   // Fewer strands stand for the whole hairstyle by being drawn wider: at least a pixel for each
   // strand one stands for, up to kMaxCompensationPixels (lines only where the device draws wide
-  // lines), so that the pixels the hair covers stay, not only its alpha.
+  // lines; a device with wideLines draws at least 8 - granularity), so that the pixels the hair
+  // covers stay, not only its alpha.
   float minPixels = std::clamp(std::round(scale), 1.0f, kMaxCompensationPixels);
   if (hair.drawnAs == StrandPrimitive::Line) {
-    minPixels = mContext.wideLines() ? std::clamp(minPixels, 1.0f, mContext.limits().lineWidthRange[1]) : 1.0f;
-    if (mContext.wideLines()) vkCmdSetLineWidth(cmd, minPixels);
+    if (mContext.wideLines())
+      vkCmdSetLineWidth(cmd, minPixels);
+    else
+      minPixels = 1.0f;
   }
   const gpu::HairDrawPush push{hair.firstStrand, scale, level < 1.0f ? 1u : 0u, minPixels};
   vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
@@ -476,7 +478,7 @@ void HairRenderer::recordComputeStrands(VkCommandBuffer cmd) {
 void HairRenderer::recordLiveOver(VkCommandBuffer cmd) {
   if (!mTarget.hasBackground()) throw std::logic_error("HairRenderer::recordLiveOver: no background was kept");
   mTarget.beginRenderingOver(cmd);
-  if (mLive) recordHair(cmd, *mLive);
+  if (mLive) recordHair(cmd, *mLive, 1.0f);
   mTarget.endRendering(cmd);
 }
 

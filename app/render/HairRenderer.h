@@ -164,8 +164,8 @@ private:
   // The density compensation: the factor on the strands' width when `level` draws fewer of them.
   static float widthScale(const HairSet& hair, float level);
   HairSet hairSet(const HairSource& source, StrandPrimitive drawnAs) const;
-  // Draws a ribbon or line set inside a rendering scope.
-  void recordHair(VkCommandBuffer cmd, const HairSet& hair) const;
+  // Draws a ribbon or line set inside a rendering scope at `level` (the live hair: always 1).
+  void recordHair(VkCommandBuffer cmd, const HairSet& hair, float level) const;
   // Compute strands: ends the scope the head was drawn in, splats every batch, and composites the
   // sums over the head in a scope that goes on with the same attachments.
   void recordComputeStrands(VkCommandBuffer cmd);
