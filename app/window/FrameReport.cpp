@@ -17,8 +17,8 @@ namespace {
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
-  const auto i = static_cast<std::size_t>(std::min<double>(static_cast<double>(v.size() - 1),
-                                                           std::ceil(q * static_cast<double>(v.size())) - 1.0));
+  const double rank = std::ceil(q * static_cast<double>(v.size())) - 1.0;
+  const auto i = static_cast<std::size_t>(std::clamp(rank, 0.0, static_cast<double>(v.size() - 1)));
   return v[i];
 }
 
