@@ -98,7 +98,9 @@ void main() {
   float span = m.y - m.x;
   // A step of one pixel along the major axis crosses sqrt(1 + slope^2) of the strand's width.
   float slope = span > 0.0 ? (n.y - n.x) / span : 0.0;
-  s.alpha = shading.opacity * min(widthPixels * sqrt(1.0 + slope * slope), 1.0);
+  // Spread across push.minPixels pixels when each strand stands for several (the density
+  // compensation, as the other primitives draw wider).
+  s.alpha = shading.opacity * min(widthPixels * sqrt(1.0 + slope * slope) / push.minPixels, 1.0);
 
   // The pixel centres k + 0.5 in [m.x, m.y): consecutive segments of a strand share none.
   int majorSize = steep ? size.y : size.x;
@@ -115,9 +117,18 @@ void main() {
     float ndcDepth = mix(z.x, z.y, t);
     float viewDepth = 1.0 / mix(q.x, q.y, t);
     int j = int(below);
-    ivec2 pa = steep ? ivec2(j, k) : ivec2(k, j);
-    ivec2 pb = steep ? ivec2(j + 1, k) : ivec2(k, j + 1);
-    plot(pa, 1.0 - f, ndcDepth, viewDepth, s, size);
-    plot(pb, f, ndcDepth, viewDepth, s, size);
+    if (push.minPixels <= 1.0) {
+      ivec2 pa = steep ? ivec2(j, k) : ivec2(k, j);
+      ivec2 pb = steep ? ivec2(j + 1, k) : ivec2(k, j + 1);
+      plot(pa, 1.0 - f, ndcDepth, viewDepth, s, size);
+      plot(pb, f, ndcDepth, viewDepth, s, size);
+      continue;
+    }
+    // Wider: each pixel across gets the part of [centre - w/2, centre + w/2) it holds.
+    float lo = mix(n.x, n.y, t) - 0.5 * push.minPixels;
+    for (int i = int(floor(lo)); float(i) < lo + push.minPixels; ++i) {
+      float share = min(float(i + 1), lo + push.minPixels) - max(float(i), lo);
+      plot(steep ? ivec2(i, k) : ivec2(k, i), share, ndcDepth, viewDepth, s, size);
+    }
   }
 }

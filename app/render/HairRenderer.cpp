@@ -119,6 +119,10 @@ constexpr std::uint32_t kRestartIndex = 0xFFFFFFFFu;
 // hair covers less than the whole hairstyle rather than drawing wide bands (docs/performance.md).
 constexpr float kMaxCompensationPixels = 4.0f;
 
+// The narrowest a strand is drawn when each stands for `scale` strands: a pixel for each, up to
+// kMaxCompensationPixels, so that the pixels the hair covers stay, not only its alpha.
+float compensationPixels(float scale) { return std::clamp(std::round(scale), 1.0f, kMaxCompensationPixels); }
+
 // Compute strands: how far behind the nearest hair in a pixel the strands' weight falls to 1/e
 // (scene units: 4 mm, a few layers of hair).
 constexpr float kRasterDepthFalloff = 0.004f;
@@ -382,11 +386,9 @@ void HairRenderer::recordHair(VkCommandBuffer cmd, const HairSet& hair, float le
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.pipeline());
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.layout(), 0, 1, &set, 0, nullptr);
   const float scale = widthScale(hair, level);
-  // Fewer strands stand for the whole hairstyle by being drawn wider: at least a pixel for each
-  // strand one stands for, up to kMaxCompensationPixels (lines only where the device draws wide
-  // lines; a device with wideLines draws at least 8 - granularity), so that the pixels the hair
-  // covers stay, not only its alpha.
-  float minPixels = std::clamp(std::round(scale), 1.0f, kMaxCompensationPixels);
+  // Fewer strands stand for the whole hairstyle by being drawn wider (lines only where the device
+  // draws wide lines; one with wideLines draws at least 8 - granularity pixels wide).
+  float minPixels = compensationPixels(scale);
   if (hair.drawnAs == StrandPrimitive::Line) {
     if (mContext.wideLines())
       vkCmdSetLineWidth(cmd, minPixels);
@@ -458,8 +460,9 @@ void HairRenderer::recordComputeStrands(VkCommandBuffer cmd) {
       // A batch past the workgroup count limit takes several dispatches.
       for (std::uint32_t first = 0; first < hair.renderPointCount;) {
         const std::uint32_t groups = std::min(engine::divideRoundUp(hair.renderPointCount - first, kGroup), maxGroups);
-        const gpu::StrandRasterPush push{hair.renderPointCount, mLevel, widthScale(hair, mLevel),
-                                         kRasterDepthFalloff, first, 0, 0, 0};
+        const float scale = widthScale(hair, mLevel);
+        const gpu::StrandRasterPush push{hair.renderPointCount, mLevel, scale, kRasterDepthFalloff, first,
+                                         compensationPixels(scale), 0, 0};
         vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
         vkCmdDispatch(cmd, groups, 1, 1);
         first += std::min(groups * kGroup, hair.renderPointCount - first);

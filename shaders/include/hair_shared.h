@@ -190,9 +190,9 @@ struct StrandRasterPush {
   float widthScale;   // as HairDrawPush
   float depthFalloff; // scene units behind the nearest hair at which the weight falls to 1/e
   uint firstPoint;    // of this dispatch (a batch takes several past the workgroup count limit)
+  float minPixels;    // as HairDrawPush: the pixels across a segment's coverage is spread over
   uint pad1;
   uint pad2;
-  uint pad3;
 };
 HS_SIZE_CHECK(StrandRasterPush, 32);
 
