@@ -15,8 +15,7 @@ class Context;
 struct BufferBinding {
   std::uint32_t binding = 0;
   // Storage, uniform, or a uniform texel buffer read with texelFetch, whose view (made by
-  // DescriptorSet over the whole buffer) has `texelFormat` (R32G32B32A32_SFLOAT or _UINT, R32G32_UINT,
-  // R32_SFLOAT or R32_UINT).
+  // DescriptorSet over the whole buffer) has `texelFormat` (R32G32B32A32_SFLOAT or _UINT, or R32_SFLOAT).
   VkDescriptorType type = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
   VkFormat texelFormat = VK_FORMAT_UNDEFINED;
 };

@@ -16,9 +16,7 @@ std::uint64_t texelBytes(VkFormat format) {
   switch (format) {
   case VK_FORMAT_R32G32B32A32_SFLOAT:
   case VK_FORMAT_R32G32B32A32_UINT: return 16;
-  case VK_FORMAT_R32G32_UINT: return 8;
-  case VK_FORMAT_R32_SFLOAT:
-  case VK_FORMAT_R32_UINT: return 4;
+  case VK_FORMAT_R32_SFLOAT: return 4;
   default: throw std::invalid_argument("texel buffer binding with an unsupported format " + std::to_string(format));
   }
 }
