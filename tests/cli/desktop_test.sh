@@ -304,4 +304,30 @@ grep -q "tablet: disconnected" unplugged.log && pass || fail "the session saw th
 python3 -c 'import json,sys; sys.exit(len(json.load(open("unplugged.json"))["wisps"]) != 1)' 2> /dev/null &&
   pass || fail "a stroke cut short by the unplug ends cleanly as a wisp"
 
+# The frame budget and the frame report: an orbit and physics with --lod auto, the phases named by
+# marks; the report has both, with their frames timed and a level of detail in (0, 1].
+python3 - <<'EOF2'
+import json
+ev = [{"frame": 2, "type": "mark", "name": "orbit"}, {"frame": 2, "type": "orbit-down", "x": 320, "y": 180}]
+ev += [{"frame": 3 + i, "type": "move", "x": 320 + 5 * i, "y": 180} for i in range(10)]
+ev += [{"frame": 13, "type": "orbit-up", "x": 370, "y": 180}, {"frame": 14, "type": "key", "key": "2"},
+       {"frame": 15, "type": "mark", "name": "physics"}, {"frame": 30, "type": "quit"}]
+json.dump({"events": ev}, open("budget.json", "w"))
+EOF2
+if "$hairsketch" --validation sketch "$fixtures/sketch_scene.json" --size 640x360 --lod auto --fps 30 --script budget.json \
+    --frame-report report.json --recovery "$work/budget.recovery.json" > budget.log 2>&1; then pass; else fail "frame budget session (exit $?)"; cat budget.log; fi
+grep -q "\[vulkan" budget.log && fail "validation messages with the frame budget" || pass
+grep -q "level of detail auto, holding 30 fps" budget.log && pass || fail "the window said it holds 30 fps"
+python3 - report.json <<'EOF2' && pass || fail "the frame report has the marked phases, timed"
+import json, sys
+report = json.load(open(sys.argv[1]))
+phases = {p["phase"]: p for p in report["phases"]}
+for name in ("orbit", "physics"):
+    p = phases[name]
+    assert p["frames"] >= 5 and p["medianMs"] > 0 and p["p95Ms"] >= p["medianMs"], p
+    assert 0 < p["lowestLevel"] <= p["medianLevel"] <= 1, p
+assert len(report["frames"]) >= 25, len(report["frames"])
+EOF2
+grep -q "^physics " budget.log && pass || fail "the frame report was printed"
+
 finish desktop
