@@ -10,9 +10,11 @@
 namespace hs::compute::reference {
 namespace {
 
-// head_sdf.glsl's kHeadPushIterations and kHeadMinSlope.
+// head_sdf.glsl's kHeadPushIterations, kHeadRescueIterations, kHeadMinSlope and kHeadMaxStepDepths.
 constexpr int kPushIterations = 16;
+constexpr int kRescueIterations = 8;
 constexpr float kMinSlope = 0.25f;
+constexpr float kMaxStepDepths = 1.5f;
 
 // The sampled field as the kernel sees it: the grid block and the corner values.
 class GridSampler {
@@ -64,19 +66,24 @@ public:
   }
 
   // Newton steps to the margin along the interpolant's gradient, the slope taken as at least 1/4,
-  // each overshooting by 1e-4 of a cell; straight up where the gradient vanishes, and on along the
-  // last step where the gradient turns back against it.
+  // each overshooting by 1e-4 of a cell and, for the first 16, no longer than 1.5 times the first
+  // depth below the margin; straight up where the gradient vanishes. Then up to 8 steps more
+  // without that bound, on along the last step where the gradient turns back against it.
   glm::vec3 pushOutside(glm::vec3 p, float margin) const {
     glm::vec3 last(0.0f);
-    for (int iteration = 0; iteration < kPushIterations; ++iteration) {
+    float longest = 0.0f;
+    for (int iteration = 0; iteration < kPushIterations + kRescueIterations; ++iteration) {
       glm::vec3 g;
       const float d = distance(p, g);
       if (d >= margin) break;
+      if (iteration == 0) longest = kMaxStepDepths * (margin - d);
+      const bool rescue = iteration >= kPushIterations;
       const float slope = glm::length(g);
       glm::vec3 up = slope > 0.0f ? g / slope : glm::vec3(0.0f, 1.0f, 0.0f);
-      if (glm::dot(up, last) < 0.0f) up = last;
+      if (rescue && glm::dot(up, last) < 0.0f) up = last;
       last = up;
-      p += ((margin - d) / std::max(slope, kMinSlope) + 1e-4f * mGrid.cellSize.x) * up;
+      const float step = (margin - d) / std::max(slope, kMinSlope);
+      p += ((rescue ? step : std::min(step, longest)) + 1e-4f * mGrid.cellSize.x) * up;
     }
     return p;
   }
@@ -90,6 +97,11 @@ private:
 
 glm::vec3 headPushOutside(const HeadDistanceField& field, glm::vec3 p, float margin) {
   return GridSampler(field.grid(), field.values()).pushOutside(p, margin);
+}
+
+float headDistance(const HeadDistanceField& field, glm::vec3 p) {
+  glm::vec3 gradient;
+  return GridSampler(field.grid(), field.values()).distance(p, gradient);
 }
 
 void headCollision(std::span<const gpu::StrandGpu> strands, std::span<glm::vec4> renderPoints,

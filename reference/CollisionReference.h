@@ -22,6 +22,8 @@ namespace hs::compute::reference {
 // times), a Newton step to the margin along the interpolant's gradient. For the dynamics reference's
 // collision callback, so that it too can leave HeadDistanceField::pushOutside() out.
 glm::vec3 headPushOutside(const HeadDistanceField& field, glm::vec3 p, float margin);
+// head_sdf.glsl's headDistance(): the sampled distance at p.
+float headDistance(const HeadDistanceField& field, glm::vec3 p);
 
 // Pushes renderPoints[firstRenderPoint + 1 .. + renderPointCount) of every strand out of the head
 // to at least `margin` (xyz only, w kept; roots and points already outside untouched), in place.

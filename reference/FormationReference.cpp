@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "CollisionReference.h"
+
 #include "ScalpPatch.h" // the scalp surface is the roots' geometry input, evaluated as given, not a rule under test
 
 namespace hs::compute::reference {
@@ -19,6 +21,30 @@ std::uint32_t hash(std::uint32_t v) {
 
 namespace {
 float unit(std::uint32_t h) { return static_cast<float>(h >> 8u) / 16777216.0f; }
+
+// The strand's width scale: its layout's, or in key-frame playback both keys' streams blended.
+float widthScale(const gpu::WispGpu& w, const gpu::StrandGpu& s) {
+  if (!w.keyed) return s.thicknessScale;
+  const auto scale = [&](std::uint32_t seed, float jitter) {
+    if (s.imitatorIndex == 0) return 1.0f;
+    return 1.0f + jitter * (2.0f * unit(hash(seed * 0x85EBCA6Bu ^ hash(s.imitatorIndex))) - 1.0f);
+  };
+  const float a = scale(w.seed, w.jitterA);
+  const float b = scale(w.seedB, w.jitterB);
+  return a * (1.0f - w.styleBlend) + b * w.styleBlend;
+}
+
+// Point j's fuzziness offset for fuzziness 1 and a unit sphere, from the stream of `seed`.
+vec3 fuzzSample(std::uint32_t seed, std::uint32_t imitator, std::uint32_t j) {
+  const std::uint32_t key = hash(seed ^ hash(imitator));
+  const std::uint32_t h1 = hash(key ^ (j * 0x9E3779B9u));
+  const std::uint32_t h2 = hash(h1);
+  const std::uint32_t h3 = hash(h2);
+  const float z = 1.0f - 2.0f * unit(h1);
+  const float phi = 6.28318530718f * unit(h2);
+  const float ring = std::sqrt(std::max(0.0f, 1.0f - z * z));
+  return std::pow(unit(h3), 1.0f / 3.0f) * vec3(ring * std::cos(phi), ring * std::sin(phi), z);
+}
 
 vec3 controlPosition(const HairLayout& layout, std::uint32_t i) { return vec3(layout.controlPoints[i].position); }
 
@@ -128,7 +154,7 @@ std::vector<vec4> imitatorOffsets(const HairLayout& layout, std::span<const gpu:
       const vec3 carried = a * vec3(f.normal) + b * vec3(f.binormal) + c * vec3(f.tangent);
       const vec3 p = j == 0 ? root : vec3(cp.position) + spread * carried;
       const float along = static_cast<float>(j) * invLast;
-      const float width = (w.thicknessRoot + (w.thicknessTip - w.thicknessRoot) * along) * s.thicknessScale;
+      const float width = (w.thicknessRoot + (w.thicknessTip - w.thicknessRoot) * along) * widthScale(w, s);
       points[s.firstPoint + j] = vec4(p, width);
     }
   }
@@ -139,20 +165,48 @@ void fuzziness(const HairLayout& layout, std::vector<vec4>& points) {
   for (const gpu::StrandGpu& s : layout.strands) {
     if (s.imitatorIndex == 0 || (s.flags & gpu::kStrandExplicit)) continue;
     const gpu::WispGpu& w = layout.wisps[s.wisp];
-    const std::uint32_t key = hash(w.seed ^ hash(s.imitatorIndex));
     for (std::uint32_t j = 1; j < w.controlPointCount; ++j) {
       const float f = layout.controlPoints[w.firstControlPoint + j].fuzziness;
       if (f <= 0.0f) continue;
-      const std::uint32_t h1 = hash(key ^ (j * 0x9E3779B9u));
-      const std::uint32_t h2 = hash(h1);
-      const std::uint32_t h3 = hash(h2);
-      const float z = 1.0f - 2.0f * unit(h1);
-      const float phi = 6.28318530718f * unit(h2);
-      const float ring = std::sqrt(std::max(0.0f, 1.0f - z * z));
-      const vec3 dir(ring * std::cos(phi), ring * std::sin(phi), z);
-      const float radius = f * w.fuzzinessRadius * std::pow(unit(h3), 1.0f / 3.0f);
+      vec3 offset = fuzzSample(w.seed, s.imitatorIndex, j);
+      if (w.keyed && w.seedB != w.seed) {
+        const vec3 b = fuzzSample(w.seedB, s.imitatorIndex, j);
+        offset = offset * (1.0f - w.styleBlend) + b * w.styleBlend;
+      }
       vec4& p = points[s.firstPoint + j];
-      p = vec4(vec3(p) + radius * dir, p.w);
+      p = vec4(vec3(p) + (f * w.fuzzinessRadius) * offset, p.w);
+    }
+  }
+  // Strands only one of two keys draws: scaled toward their roots (WispGpu.partialFrom).
+  for (const gpu::StrandGpu& s : layout.strands) {
+    const gpu::WispGpu& w = layout.wisps[s.wisp];
+    if (w.partialFrom == 0 || s.imitatorIndex < w.partialFrom) continue;
+    const vec3 root(points[s.firstPoint]);
+    for (std::uint32_t j = 1; j < s.pointCount; ++j) {
+      vec4& p = points[s.firstPoint + j];
+      p = vec4(root + w.partialScale * (vec3(p) - root), p.w);
+    }
+  }
+}
+
+void walkStrands(const HairLayout& layout, std::vector<vec4>& points, std::uint32_t lengths, std::vector<float>& rest,
+                 const HeadDistanceField* head, float margin) {
+  if (lengths == gpu::kLengthsRecord) rest.assign(layout.strandPointCount, 0.0f);
+  for (const gpu::StrandGpu& s : layout.strands) {
+    const bool explicitStrand = (s.flags & gpu::kStrandExplicit) != 0;
+    for (std::uint32_t j = 1; j < s.pointCount; ++j) {
+      const std::uint32_t i = s.firstPoint + j;
+      const vec3 previous(points[i - 1]);
+      vec3 p(points[i]);
+      const bool collapsed = p == previous; // a strand not drawn at this key, on its root
+      if (head && !collapsed && (!explicitStrand || lengths == gpu::kLengthsKeep)) p = headPushOutside(*head, p, margin);
+      if (lengths == gpu::kLengthsRecord) rest[i] = glm::length(p - previous);
+      if (lengths == gpu::kLengthsKeep) {
+        const vec3 d = p - previous;
+        const float length = glm::length(d);
+        if (length > 0.0f) p = previous + d * (rest[i] / length);
+      }
+      points[i] = vec4(p, points[i].w);
     }
   }
 }

@@ -13,6 +13,7 @@
 #include "hair_shared.h"
 
 namespace hs::compute {
+class HeadDistanceField;
 class ScalpPatch;
 }
 
@@ -22,8 +23,16 @@ std::vector<gpu::StrandRootGpu> spiralRoots(const HairLayout& layout, const Scal
 std::vector<gpu::FrameGpu> skeletonFrames(const HairLayout& layout, std::span<const gpu::StrandRootGpu> roots);
 std::vector<glm::vec4> imitatorOffsets(const HairLayout& layout, std::span<const gpu::StrandRootGpu> roots,
                                        std::span<const gpu::FrameGpu> frames);
-// Perturbs strand points in place.
+// Perturbs strand points in place, then scales the strands a wisp draws only partly toward their roots.
 void fuzziness(const HairLayout& layout, std::vector<glm::vec4>& strandPoints);
+// The walk along every strand after fuzziness (strand_lengths.glsl), in place, from each root out:
+// with `head`, every point pushed out of it by `margin` (a formed strand's always, an explicit
+// strand's only with kLengthsKeep; none that lies on the point before it, a strand collapsed on
+// its root); then with kLengthsRecord the segment ending there measured
+// into `restLengths` (resized to the strand points, 0 at roots), with kLengthsKeep the point put
+// back at that length from the point before it, along the line to where it is (follow the leader).
+void walkStrands(const HairLayout& layout, std::vector<glm::vec4>& strandPoints, std::uint32_t lengths,
+                 std::vector<float>& restLengths, const HeadDistanceField* head = nullptr, float margin = 0.0f);
 std::vector<glm::vec4> splineExpand(const HairLayout& layout, std::span<const glm::vec4> strandPoints);
 
 // The hash the fuzziness kernel uses, restated (PCG output permutation).

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "CollisionReference.h"
 #include "KeyFrameMotion.h"
 // Only to place a moving root on the scalp: the patch is the kernel's geometry input, not the rule under test.
 #include "ScalpPatch.h"
@@ -28,7 +29,8 @@ void requireInside(std::size_t end, std::size_t size, const char* what, std::siz
 void interpolateKeyFrames(const ScalpPatch& patch, std::span<const gpu::KeyTransitionGpu> transitions,
                           std::span<const gpu::ControlPointGpu> keyNodes, std::uint32_t trackCount,
                           std::uint32_t transition, std::uint32_t nodesPerKey, float t, float seconds,
-                          std::span<gpu::ControlPointGpu> controlPoints, std::span<gpu::WispGpu> wisps) {
+                          std::span<gpu::ControlPointGpu> controlPoints, std::span<gpu::WispGpu> wisps,
+                          const HeadDistanceField* head, float margin) {
   requireInside(std::size_t{transition + 1} * trackCount, transitions.size(), "transition", transition);
   requireInside(std::size_t{transition + 2} * nodesPerKey, keyNodes.size(), "transition", transition);
   requireInside(trackCount, wisps.size(), "track count", trackCount);
@@ -47,6 +49,19 @@ void interpolateKeyFrames(const ScalpPatch& patch, std::span<const gpu::KeyTrans
     const glm::vec2 uv = uvA * (1.0f - fRoot) + uvB * fRoot;
     const bool rootMoves = uvA != uvB;
     wisps[track].rootUV = uv;
+    // Widths follow the root's fraction; strands only one key draws grow or shrink by it.
+    wisps[track].thicknessRoot = k.thickness.x + (k.thickness.z - k.thickness.x) * fRoot;
+    wisps[track].thicknessTip = k.thickness.y + (k.thickness.w - k.thickness.y) * fRoot;
+    const bool growing = k.strandsB > k.strandsA;
+    wisps[track].partialFrom = k.strandsA == k.strandsB ? 0u : std::min(k.strandsA, k.strandsB);
+    wisps[track].partialScale = growing ? fRoot : 1.0f - fRoot;
+    // The strands' random streams: key A's seed and jitter, passing to key B's by the same fraction.
+    wisps[track].keyed = 1u;
+    wisps[track].seed = k.seedA;
+    wisps[track].seedB = k.seedB;
+    wisps[track].jitterA = k.jitterA;
+    wisps[track].jitterB = k.jitterB;
+    wisps[track].styleBlend = fRoot;
     const float fade = keyNoiseFade(t);
     const std::size_t baseA = std::size_t{transition} * nodesPerKey + k.firstNode;
     const std::size_t baseB = baseA + nodesPerKey;
@@ -57,6 +72,12 @@ void interpolateKeyFrames(const ScalpPatch& patch, std::span<const gpu::KeyTrans
       // A moving root slides on the scalp instead of cutting through it.
       if (j == 0 && rootMoves) p = patch.position(uv);
       p += keyDragNoise(k.seed, track, a.position.w, seconds, k.noiseAmplitude) * fade;
+      // Out of the head, but never further than both keys are (so each key plays back as it is).
+      if (head && j > 0) {
+        const float keys = headDistance(*head, glm::vec3(a.position)) * (1.0f - fRoot) +
+                           headDistance(*head, glm::vec3(b.position)) * fRoot;
+        p = headPushOutside(*head, p, std::min(margin, keys));
+      }
       gpu::ControlPointGpu& c = controlPoints[std::size_t{k.firstNode} + j];
       c.position = glm::vec4(p, 1.0f);
       c.closeness = a.closeness * (1.0f - fRoot) + b.closeness * fRoot;

@@ -13,6 +13,7 @@
 #include "keyframe_shared.h"
 
 namespace hs::compute {
+class HeadDistanceField;
 class ScalpPatch;
 }
 
@@ -22,11 +23,13 @@ namespace hs::compute::reference {
 // timeline time `seconds`: writes controlPoints[firstNode .. +nodeCount) of every track and
 // wisps[track].rootUV; other entries are left as they are. `transitions` holds trackCount entries
 // per transition, `keyNodes` nodesPerKey nodes per key. Throws std::invalid_argument if an index
-// falls outside the spans.
+// falls outside the spans. With `head`, every node after a root is pushed out of the head to
+// min(margin, its distance at key A and at key B blended by the root's fraction).
 void interpolateKeyFrames(const ScalpPatch& patch, std::span<const gpu::KeyTransitionGpu> transitions,
                           std::span<const gpu::ControlPointGpu> keyNodes, std::uint32_t trackCount,
                           std::uint32_t transition, std::uint32_t nodesPerKey, float t, float seconds,
-                          std::span<gpu::ControlPointGpu> controlPoints, std::span<gpu::WispGpu> wisps);
+                          std::span<gpu::ControlPointGpu> controlPoints, std::span<gpu::WispGpu> wisps,
+                          const HeadDistanceField* head = nullptr, float margin = 0.0f);
 
 // The hybrid's rest state from this frame's key-frame path (keyframe_targets.comp): for every
 // wisp, the root mass placed on the path's root (not moving), and every later mass's target, rest

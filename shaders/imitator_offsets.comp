@@ -9,6 +9,8 @@
 // its exact shape at rest and follows the skeleton when it moves. One strand per invocation.
 #define HS_KERNEL_BUFFERS HS_IMITATOR_OFFSETS_BUFFERS
 #include "formation_bindings.glsl"
+#include "hash.glsl"
+#include "strand_streams.glsl"
 
 void main() {
   uint index = gl_GlobalInvocationID.x;
@@ -48,7 +50,7 @@ void main() {
     vec3 carried = alongNormal * frame.normal.xyz + alongBinormal * frame.binormal.xyz + alongTangent * frame.tangent.xyz;
     // The root itself stays exactly where the spiral put it, on the scalp.
     vec3 position = j == 0u ? rootPosition : cp.position.xyz + spread * carried;
-    float width = mix(wisp.thicknessRoot, wisp.thicknessTip, float(j) * invLast) * strand.thicknessScale;
+    float width = mix(wisp.thicknessRoot, wisp.thicknessTip, float(j) * invLast) * widthScaleOf(wisp, strand);
     strandPoints[strand.firstPoint + j] = vec4(position, width);
   }
 }

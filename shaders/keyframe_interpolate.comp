@@ -4,9 +4,18 @@
 // Key-frame in-betweens (§4.2.3-4.2.4): every node of a track moves from its place at key A toward
 // key B by the eased fraction of its axis (slow-in/slow-out only where the direction reverses at
 // that key), plus the drag noise, faded to zero on both keys so each key plays back as sketched.
-// The root moves in patch (u,v), so it stays on the scalp; closeness and fuzziness follow the
-// root's fraction. Writes the hair's skeleton control points and each wisp's root (u,v), which the
+// The root moves in patch (u,v), so it stays on the scalp; closeness, fuzziness and the strand
+// widths follow the root's fraction, and where the two keys draw different strand counts the
+// strands only one of them has grow out of (or shrink into) their roots by that fraction, and the
+// strands' fuzziness and width streams pass from key A's seed and jitter to key B's. Writes the
+// hair's skeleton control points and each wisp's root (u,v), widths and partial strands, which the
 // formation passes then read. One track per invocation.
+//
+// The head (push.collide): a straight path between two keys can pass through it (a fringe swept
+// from one side to the other crosses the forehead), so every node after the root is pushed out of
+// the head to the margin the physics keeps, or to its own clearance blended between the two keys
+// where that is less. At a key the node is the key's own, already that far out: it is not moved,
+// so each key still plays back exactly.
 //
 // CPU twin: reference/KeyFrameReference.cpp, interpolateKeyFrames().
 #include "keyframe_shared.h"
@@ -20,6 +29,7 @@ layout(push_constant) uniform Push { KeyFramePush push; };
 #include "kernel_buffers.glsl"
 
 #include "scalp_patch.glsl"
+#include "head_sdf.glsl"
 
 bool maskBit(uint mask, uint axis) { return ((mask >> axis) & 1u) != 0u; }
 
@@ -37,6 +47,16 @@ void main() {
   vec2 uv = k.rootUV.xy * (1.0 - fRoot) + k.rootUV.zw * fRoot;
   bool rootMoves = k.rootUV.xy != k.rootUV.zw;
   wisps[track].rootUV = uv;
+  wisps[track].thicknessRoot = k.thickness.x * (1.0 - fRoot) + k.thickness.z * fRoot;
+  wisps[track].thicknessTip = k.thickness.y * (1.0 - fRoot) + k.thickness.w * fRoot;
+  wisps[track].partialFrom = k.strandsA == k.strandsB ? 0u : min(k.strandsA, k.strandsB);
+  wisps[track].partialScale = k.strandsA > k.strandsB ? 1.0 - fRoot : fRoot;
+  wisps[track].keyed = 1u;
+  wisps[track].seed = k.seedA;
+  wisps[track].seedB = k.seedB;
+  wisps[track].jitterA = k.jitterA;
+  wisps[track].jitterB = k.jitterB;
+  wisps[track].styleBlend = fRoot;
   float fade = keyFade(push.t);
   uint baseA = push.transition * push.nodesPerKey + k.firstNode;
   uint baseB = baseA + push.nodesPerKey;
@@ -49,6 +69,10 @@ void main() {
       evaluatePatch(uv, p, dPdu, dPdv);
     }
     p += dragNoise(k.seed, push.firstTrack + track, a.position.w, push.seconds, k.noiseAmplitude) * fade;
+    if (push.collide != 0u && j > 0u) {
+      float keys = headDistance(a.position.xyz) * (1.0 - fRoot) + headDistance(b.position.xyz) * fRoot;
+      p = pushOutOfHead(p, min(push.margin, keys));
+    }
     ControlPointGpu c;
     c.position = vec4(p, 1.0);
     c.closeness = a.closeness * (1.0 - fRoot) + b.closeness * fRoot;

@@ -9,6 +9,10 @@
 // loop (../shared/LAVAPIPE.md). Formed strands only: a layout with explicit (imported) strands
 // keeps the separate kernels (WispFormation).
 //
+// The walk along the strand (strand_lengths.glsl): each control point after the root is pushed out
+// of the head and its segment's length recorded or kept as the window reaches it, so the window and
+// the spline see the walked points.
+//
 // Head collision (push.collide != 0) pushes every render point but the root, each from its own
 // sample: with the grid fetched as texels, the slope bound of head_collision.comp saved nothing
 // measurable here (docs/performance.md), so the kernel does without it.
@@ -16,6 +20,8 @@
 #include "formation_bindings.glsl"
 #include "hash.glsl"
 #include "head_sdf.glsl"
+#include "strand_lengths.glsl"
+#include "strand_streams.glsl"
 
 float knotInterval(vec3 a, vec3 b) { return max(sqrt(length(b - a)), 1e-6); }
 
@@ -35,7 +41,9 @@ struct StrandFrame {
   float thicknessScale;
   float fuzzinessRadius;
   bool fuzzy;        // an imitator: perturbed inside its fuzziness spheres
-  uint strandKey;
+  WispGpu wisp;      // its seeds (strand_streams.glsl)
+  uint imitatorIndex;
+  float lengthScale; // growing out of or shrinking into its root between two keys (WispGpu.partialFrom), else 1
 };
 
 // The skeleton, the frames and the roots are read as vec4 texels (gathered for 8
@@ -57,18 +65,16 @@ vec4 strandPoint(StrandFrame s, uint j) {
   vec3 position = j == 0u ? s.rootPosition : skeleton + spread * carried;
   float width = mix(s.thicknessRoot, s.thicknessTip, float(j) * s.invLast) * s.thicknessScale;
   float fuzziness = style.y;
-  if (s.fuzzy && j > 0u && fuzziness > 0.0) {
-    uint h1 = pcgHash(s.strandKey ^ (j * 0x9E3779B9u));
-    uint h2 = pcgHash(h1);
-    uint h3 = pcgHash(h2);
-    float z = 1.0 - 2.0 * unitFloat(h1);
-    float phi = 6.28318530718 * unitFloat(h2);
-    float ring = sqrt(max(0.0, 1.0 - z * z));
-    vec3 direction = vec3(ring * cos(phi), ring * sin(phi), z);
-    float radius = fuzziness * s.fuzzinessRadius * pow(unitFloat(h3), 1.0 / 3.0);
-    position += radius * direction;
-  }
+  if (s.fuzzy && j > 0u && fuzziness > 0.0)
+    position += (fuzziness * s.fuzzinessRadius) * fuzzOffsetOf(s.wisp, s.imitatorIndex, j);
+  position = s.rootPosition + s.lengthScale * (position - s.rootPosition);
   return vec4(position, width);
+}
+
+// Control point j > 0 of the strand after the walk (out of the head, lengths), given point j - 1 as walked.
+vec4 keptPoint(StrandFrame s, uint j, vec3 previous, uint firstPoint) {
+  vec4 point = strandPoint(s, j);
+  return vec4(keptLength(point.xyz, previous, firstPoint + j, false), point.w);
 }
 
 // Writes render point `index`, pushed out of the head first when `collide`.
@@ -97,10 +103,13 @@ void main() {
   s.invLast = s.count > 1u ? 1.0 / float(s.count - 1u) : 0.0;
   s.thicknessRoot = wisp.thicknessRoot;
   s.thicknessTip = wisp.thicknessTip;
-  s.thicknessScale = strand.thicknessScale;
+  s.thicknessScale = widthScaleOf(wisp, strand);
   s.fuzzinessRadius = wisp.fuzzinessRadius;
   s.fuzzy = strand.imitatorIndex != 0u;
-  s.strandKey = pcgHash(wisp.seed ^ pcgHash(strand.imitatorIndex));
+  s.wisp = wisp;
+  s.imitatorIndex = strand.imitatorIndex;
+  bool partial = wisp.partialFrom != 0u && strand.imitatorIndex >= wisp.partialFrom;
+  s.lengthScale = partial ? wisp.partialScale : 1.0;
 
   uint samples = wisp.samplesPerSegment;
   uint out0 = strand.firstRenderPoint;
@@ -110,11 +119,11 @@ void main() {
   // the ends, P[-1] = 2 P[0] - P[1]).
   vec4 q1 = strandPoint(s, 0u);
   strandPoints[strand.firstPoint] = q1;
-  vec4 q2 = s.count > 1u ? strandPoint(s, 1u) : q1;
+  vec4 q2 = s.count > 1u ? keptPoint(s, 1u, q1.xyz, strand.firstPoint) : q1;
   vec3 p0 = 2.0 * q1.xyz - q2.xyz;
   for (uint k = 0u; k + 1u < s.count; ++k) {
     strandPoints[strand.firstPoint + k + 1u] = q2;
-    vec4 q3 = k + 2u < s.count ? strandPoint(s, k + 2u) : vec4(2.0 * q2.xyz - q1.xyz, 0.0);
+    vec4 q3 = k + 2u < s.count ? keptPoint(s, k + 2u, q2.xyz, strand.firstPoint) : vec4(2.0 * q2.xyz - q1.xyz, 0.0);
     vec3 p1 = q1.xyz;
     vec3 p2 = q2.xyz;
     vec3 p3 = q3.xyz;

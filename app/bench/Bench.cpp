@@ -194,6 +194,7 @@ public:
         record(timer.passTimes(), f);
       }
       row.stretchPercent = stretchPercent(mContext, frame);
+      row.strandStretchPercent = strandStretchPercent(mContext, frame);
       row.renderMargin = margin;
       row.headDistance = smallestHeadDistance(mContext, frame, *prepared.distance);
       fillPasses(row, order, samples, passBytes(frame, prepared));

@@ -80,6 +80,7 @@ struct BenchRow {
   std::optional<double> cpuFrameMs;
   std::optional<double> nsPerPointStep; // dynamics / (masses x sub-steps)
   std::optional<double> stretchPercent; // largest |segment / rest length - 1| after the frames
+  std::optional<double> strandStretchPercent; // largest |formed strand length / its rest length - 1| after the frames
   std::optional<double> headDistance;   // smallest head distance of a render point (not a root) after the frames
   double renderMargin = 0.0;            // the render points' collision margin
   // Render rows: how the strands were drawn, the render pass per render point, and the picture of

@@ -55,6 +55,12 @@ BenchCpuFrame::BenchCpuFrame(const compute::Frame& frame, const compute::Prepare
       part.layout = compute::sliceLayout(layout, range);
       part.model = compute::sliceModel(batch.simulation->model(), layout, range);
       part.roots = compute::reference::spiralRoots(part.layout, prepared.patch);
+      // The formation at rest, for the segment lengths every physics frame keeps (as the GPU's).
+      part.strandPoints = compute::reference::imitatorOffsets(
+          part.layout, part.roots, compute::reference::skeletonFrames(part.layout, part.roots));
+      compute::reference::fuzziness(part.layout, part.strandPoints);
+      compute::reference::walkStrands(part.layout, part.strandPoints, gpu::kLengthsRecord, part.restLengths, &mField,
+                                      mRenderMargin);
       mParts.push_back(std::move(part));
     }
   }
@@ -145,7 +151,11 @@ std::vector<engine::PassTime> BenchCpuFrame::run(std::uint32_t frame) {
   timed("skeleton frames", [](Part& p) { p.frames = compute::reference::skeletonFrames(p.layout, p.roots); });
   timed("imitator offsets",
         [](Part& p) { p.strandPoints = compute::reference::imitatorOffsets(p.layout, p.roots, p.frames); });
-  timed("fuzziness", [](Part& p) { compute::reference::fuzziness(p.layout, p.strandPoints); });
+  timed("fuzziness", [&](Part& p) { // and the walk along each strand, as the strand formation does
+    compute::reference::fuzziness(p.layout, p.strandPoints);
+    compute::reference::walkStrands(p.layout, p.strandPoints, p.restLengths.empty() ? gpu::kLengthsFree : gpu::kLengthsKeep,
+                                    p.restLengths, &mField, mRenderMargin);
+  });
   timed("spline expand", [](Part& p) { p.renderPoints = compute::reference::splineExpand(p.layout, p.strandPoints); });
   timed("head collision", [&](Part& p) {
     compute::reference::headCollision(p.layout.strands, p.renderPoints, mField, mRenderMargin);

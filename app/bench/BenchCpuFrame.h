@@ -49,6 +49,7 @@ private:
     std::vector<gpu::StrandRootGpu> roots;
     std::vector<gpu::FrameGpu> frames;
     std::vector<glm::vec4> strandPoints;
+    std::vector<float> restLengths; // physics: every strand segment's length at rest, kept every frame
     std::vector<glm::vec4> renderPoints;
     std::vector<gpu::KeyTransitionGpu> transitions; // key frames: this part's tracks, rebased
     std::vector<gpu::ControlPointGpu> keyNodes;

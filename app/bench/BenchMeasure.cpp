@@ -72,6 +72,25 @@ double stretchPercent(const engine::Context& context, const compute::Frame& fram
   return 100.0 * worst;
 }
 
+std::optional<double> strandStretchPercent(const engine::Context& context, const compute::Frame& frame) {
+  std::optional<double> worst;
+  for (const compute::Frame::Batch& b : frame.batches()) {
+    if (!b.formation->keepsLengths()) continue;
+    const auto points = engine::readBufferAs<glm::vec4>(context, b.formation->buffers().strandPoints);
+    const auto rest = engine::readBufferAs<float>(context, b.formation->buffers().strandRestLengths);
+    for (const gpu::StrandGpu& s : b.scene->layout.strands) {
+      double length = 0.0, restLength = 0.0;
+      for (std::uint32_t j = 1; j < s.pointCount; ++j) {
+        const std::uint32_t i = s.firstPoint + j;
+        length += glm::length(glm::vec3(points[i]) - glm::vec3(points[i - 1]));
+        restLength += rest[i];
+      }
+      if (restLength > 0.0) worst = std::max(worst.value_or(0.0), 100.0 * std::abs(length / restLength - 1.0));
+    }
+  }
+  return worst;
+}
+
 double smallestHeadDistance(const engine::Context& context, const compute::Frame& frame,
                             const compute::HeadDistanceField& field) {
   double smallest = std::numeric_limits<double>::infinity();

@@ -35,6 +35,9 @@ std::map<std::string, std::uint64_t> passBytes(const compute::Frame& frame, cons
 std::vector<std::string> passNames(const std::vector<compute::Pass>& passes, bool render);
 // Largest |segment / rest length - 1| over every simulated segment, in percent (reads the masses).
 double stretchPercent(const engine::Context& context, const compute::Frame& frame);
+// Largest |length / rest length - 1| of a formed strand's control points, in percent, over the
+// batches that keep their strands' rest lengths (WispFormation::keepsLengths); none: nullopt.
+std::optional<double> strandStretchPercent(const engine::Context& context, const compute::Frame& frame);
 // The smallest head distance (sampled field, scene units) of any render point but a root after the
 // frame's last recorded frame, read back once.
 double smallestHeadDistance(const engine::Context& context, const compute::Frame& frame,

@@ -92,6 +92,7 @@ void printBenchTable(std::ostream& out, const BenchRun& run) {
       out << " ";
       if (r.nsPerPointStep) out << format(" dynamics %.2f ns per point per step;", *r.nsPerPointStep);
       if (r.stretchPercent) out << format(" largest stretch %.3f %%;", *r.stretchPercent);
+      if (r.strandStretchPercent) out << format(" formed strands %.4f %%;", *r.strandStretchPercent);
       if (r.headDistance)
         out << format(" closest render point %.3f mm from the head (render margin %.3f mm)", *r.headDistance * 1e3,
                       r.renderMargin * 1e3);
@@ -186,6 +187,7 @@ void writeBenchJson(const std::filesystem::path& path, const BenchRun& run) {
                           {"cpuFrameMs", optional(r.cpuFrameMs)},
                           {"nsPerPointStep", optional(r.nsPerPointStep)},
                           {"stretchPercent", optional(r.stretchPercent)},
+                          {"strandStretchPercent", optional(r.strandStretchPercent)},
                           {"headDistance", optional(r.headDistance)},
                           {"renderMargin", r.renderMargin},
                           {"picture", r.picture.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.picture)},

@@ -122,15 +122,20 @@ glm::vec3 HeadDistanceField::gradient(glm::vec3 p) const {
 
 glm::vec3 HeadDistanceField::pushOutside(glm::vec3 p, float margin) const {
   const float overshoot = 1e-4f * mGrid.cellSize.x;
+  float longestStep = 0.0f;
   glm::vec3 previous(0.0f);
-  for (int iteration = 0; iteration < kPushIterations; ++iteration) {
+  for (int iteration = 0; iteration < kPushIterations + kRescueIterations; ++iteration) {
     const Sample s = sample(p);
     if (s.distance >= margin) break;
+    if (iteration == 0) longestStep = kMaxStepDepths * (margin - s.distance);
+    const bool rescue = iteration >= kPushIterations;
     const float slope = glm::length(s.gradient);
     glm::vec3 direction = slope > 0.0f ? s.gradient / slope : glm::vec3(0.0f, 1.0f, 0.0f);
-    if (glm::dot(direction, previous) < 0.0f) direction = previous;
+    if (rescue && glm::dot(direction, previous) < 0.0f) direction = previous;
     previous = direction;
-    p += ((margin - s.distance) / std::max(slope, kMinSlope) + overshoot) * direction;
+    float step = (margin - s.distance) / std::max(slope, kMinSlope);
+    if (!rescue) step = std::min(step, longestStep);
+    p += (step + overshoot) * direction;
   }
   return p;
 }

@@ -23,16 +23,21 @@ public:
   // Padding of the head mesh's bounds on every side, as a fraction of its largest extent: room for
   // the hair's first centimetres, where collisions happen, to be inside the grid.
   static constexpr float kPadding = 0.15f;
-  // Steps of pushOutside(): each is a Newton step to the margin along the trilinear gradient, with
-  // the slope taken as at least kMinSlope, and a gradient that turns back against the previous step
-  // (a flat cell inside a thin part of the head) replaced by that step's direction. Measured on
-  // random points inside the heads of HeadDistanceFieldTest (margin 0.02 skull radii, resolution
-  // 64): on the built-in head every one of 8,760 points was out after at most 9 steps (99.2 % after
-  // 4); on the scanned head every one of 5,701 after at most 12 (99.4 % after 3). Without the
-  // turn-back rule 2 of the 8,760 never left. Points outside stop after one sample, so the extra
-  // steps cost only where a point is inside.
+  // Steps of pushOutside(): up to kPushIterations Newton steps to the margin along the trilinear
+  // gradient, the slope taken as at least kMinSlope, each at most kMaxStepDepths times the point's
+  // first depth below the margin, so a point goes out by the nearest way instead of being thrown
+  // through a thin part of the head (the nose, an ear) and on through the face. A point still
+  // inside after them (it swings across a flat cell inside a thin part) takes up to
+  // kRescueIterations uncapped steps, each gradient that turns back against the previous step
+  // replaced by that step's direction, which carries it on out. Measured on the built-in head at
+  // resolution 64 (mesh vertices pushed in along their normals, margin 3 mm; PushOutsideGoesOutByTheNearestWay):
+  // without the cap, 4.8 % of the points 1 cm deep travelled more than 3 times their depth, up to
+  // 49 times (out through the back of the head); with it 0.4 %, and every point ends outside.
+  // Points outside stop after one sample, so the extra steps cost only where a point is inside.
   static constexpr int kPushIterations = 16;
+  static constexpr int kRescueIterations = 8;
   static constexpr float kMinSlope = 0.25f;
+  static constexpr float kMaxStepDepths = 1.5f;
 
   // `resolution`: cells along the longest side of the padded box, in [8, 256]; otherwise throws
   // std::invalid_argument naming the value.
@@ -58,9 +63,10 @@ public:
   Sample sample(glm::vec3 p) const;
   // Unit direction of increasing distance; (0,1,0) where the field is flat.
   glm::vec3 gradient(glm::vec3 p) const;
-  // While distance < margin (at most kPushIterations times): a Newton step to the margin along the
-  // gradient (slope at least kMinSlope, never turning back against the last step) plus 1e-4 of a
-  // cell.
+  // While distance < margin: a Newton step to the margin along the gradient (slope at least
+  // kMinSlope, at most kMaxStepDepths times the first depth below the margin) plus 1e-4 of a cell,
+  // kPushIterations times at most, then up to kRescueIterations uncapped steps that never turn
+  // back against the last.
   glm::vec3 pushOutside(glm::vec3 p, float margin) const;
 
 private:

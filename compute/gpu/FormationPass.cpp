@@ -43,10 +43,12 @@ const FormationKernel& kernelOf(Pass pass) {
 }
 
 // The kernel's buffers, from the list its GLSL declares them from (kernel_bindings.h).
-std::vector<engine::BoundBuffer> boundBuffers(Pass pass, const HairBuffers& b) {
+std::vector<engine::BoundBuffer> boundBuffers(Pass pass, const HairBuffers& b, const HeadDistanceBuffers* head) {
   const engine::Buffer *scalp = &b.patch, *wisps = &b.wisps, *controlPoints = &b.controlPoints, *strands = &b.strands,
                        *roots = &b.roots, *frames = &b.frames, *strandPoints = &b.strandPoints,
-                       *renderPoints = &b.renderPoints, *explicitOffsets = &b.explicitOffsets;
+                       *renderPoints = &b.renderPoints, *explicitOffsets = &b.explicitOffsets,
+                       *strandRestLengths = &b.strandRestLengths, *sdfGrid = head ? &head->grid : nullptr,
+                       *sdfCells = head ? &head->cells : nullptr;
   switch (pass) {
   case Pass::SpiralRoots: return {HS_SPIRAL_ROOTS_BUFFERS};
   case Pass::SkeletonFrames: return {HS_SKELETON_FRAMES_BUFFERS};
@@ -59,29 +61,20 @@ std::vector<engine::BoundBuffer> boundBuffers(Pass pass, const HairBuffers& b) {
 
 } // namespace
 
-FormationPass::FormationPass(const engine::Context& context, const HairBuffers& buffers, Pass pass)
+FormationPass::FormationPass(const engine::Context& context, const HairBuffers& buffers, Pass pass,
+                             const HeadDistanceBuffers* head, float margin)
     : mKernel(pass),
-      mPass(context, kernelOf(pass).spirv, boundBuffers(pass, buffers), sizeof(gpu::FormationPush),
-            kernelOf(pass).perWisp ? gpu::kWispWorkgroupSize : gpu::kWorkgroupSize),
-      mCount(kernelOf(pass).perWisp ? buffers.wispCount : buffers.strandCount) {}
+      mNoHead(pass == Pass::Fuzziness && !head ? std::make_unique<HeadDistanceBuffers>(context) : nullptr),
+      mPass(context, kernelOf(pass).spirv, boundBuffers(pass, buffers, head ? head : mNoHead.get()),
+            sizeof(gpu::FormationPush), kernelOf(pass).perWisp ? gpu::kWispWorkgroupSize : gpu::kWorkgroupSize),
+      mCount(kernelOf(pass).perWisp ? buffers.wispCount : buffers.strandCount), mMargin(margin),
+      mCollide(pass == Pass::Fuzziness && head != nullptr) {}
 
-void FormationPass::record(VkCommandBuffer cmd) const {
-  mPass.dispatch(cmd, mCount, gpu::FormationPush{mCount, 0.0f, 0u, 0u});
+FormationPass::~FormationPass() = default;
+
+void FormationPass::record(VkCommandBuffer cmd, std::uint32_t lengths) const {
+  mPass.dispatch(cmd, mCount, gpu::FormationPush{mCount, mMargin, mCollide ? 1u : 0u, 0u, lengths});
 }
-
-// A one-cell grid of distance 1 everywhere, for a formation with no head (never sampled: the kernel
-// is told not to collide).
-struct StrandFormationPass::StandIn {
-  explicit StandIn(const engine::Context& context)
-      : grid(engine::createDeviceBuffer(context, &kGrid, sizeof(kGrid), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
-                                        "stand-in head grid")),
-        cells(engine::createDeviceBuffer(context, std::span<const glm::vec4>(kCells), VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
-                                         "stand-in head distance cells")) {}
-  static constexpr gpu::GridGpu kGrid{glm::vec4(0.0f), glm::vec4(1.0f, 1.0f, 1.0f, 1.0f), 1u, 1u, 1u, 0u};
-  static constexpr glm::vec4 kCells[2] = {glm::vec4(1.0f), glm::vec4(1.0f)};
-  engine::Buffer grid;
-  engine::Buffer cells;
-};
 
 namespace {
 std::vector<engine::BoundBuffer> strandFormationBuffers(const HairBuffers& b, const engine::Buffer& sdfGridBuffer,
@@ -89,25 +82,25 @@ std::vector<engine::BoundBuffer> strandFormationBuffers(const HairBuffers& b, co
   const engine::Buffer *wisps = &b.wisps, *controlPoints = &b.controlPoints, *strands = &b.strands, *roots = &b.roots,
                        *frames = &b.frames, *strandPoints = &b.strandPoints, *renderPoints = &b.renderPoints,
                        *strandLevelOrder = &b.strandLevelOrder, *sdfGrid = &sdfGridBuffer,
-                       *sdfCells = &sdfCellsBuffer;
+                       *sdfCells = &sdfCellsBuffer, *strandRestLengths = &b.strandRestLengths;
   return {HS_STRAND_FORMATION_BUFFERS};
 }
 } // namespace
 
 StrandFormationPass::StrandFormationPass(const engine::Context& context, const HairBuffers& buffers,
                                          const HeadDistanceBuffers* head, float margin)
-    : mStandIn(head ? nullptr : std::make_unique<StandIn>(context)),
+    : mNoHead(head ? nullptr : std::make_unique<HeadDistanceBuffers>(context)),
       mPass(context, strand_formation_comp_spv,
-            strandFormationBuffers(buffers, head ? head->grid : mStandIn->grid, head ? head->cells : mStandIn->cells),
+            strandFormationBuffers(buffers, (head ? *head : *mNoHead).grid, (head ? *head : *mNoHead).cells),
             sizeof(gpu::FormationPush)),
       mCount(buffers.strandCount), mMargin(margin), mCollide(head != nullptr) {}
 
 StrandFormationPass::~StrandFormationPass() = default;
 
-void StrandFormationPass::record(VkCommandBuffer cmd, std::uint32_t strands) const {
+void StrandFormationPass::record(VkCommandBuffer cmd, std::uint32_t strands, std::uint32_t lengths) const {
   const std::uint32_t count = std::min(strands, mCount);
   if (count == 0) return;
-  mPass.dispatch(cmd, count, gpu::FormationPush{count, mMargin, mCollide ? 1u : 0u, count < mCount ? 1u : 0u});
+  mPass.dispatch(cmd, count, gpu::FormationPush{count, mMargin, mCollide ? 1u : 0u, count < mCount ? 1u : 0u, lengths});
 }
 
 } // namespace hs::compute

@@ -16,6 +16,7 @@
 
 #include "ComputePass.h"
 #include "Passes.h"
+#include "hair_shared.h"
 
 namespace hs::compute {
 
@@ -25,7 +26,7 @@ struct HeadDistanceBuffers;
 // The fused strand formation (strand_formation.comp): imitator offsets, fuzziness, spline
 // expansion and, with a head, the render points' head collision, one invocation per strand, each
 // render point written once. For layouts with no explicit strand. Without a head it binds a
-// one-cell stand-in grid and does not collide.
+// one-cell stand-in grid (HeadDistanceBuffers without a field) and does not collide.
 class StrandFormationPass {
 public:
   StrandFormationPass(const engine::Context& context, const HairBuffers& buffers, const HeadDistanceBuffers* head,
@@ -33,12 +34,12 @@ public:
   StrandFormationPass(const StrandFormationPass&) = delete;
   StrandFormationPass& operator=(const StrandFormationPass&) = delete;
   ~StrandFormationPass();
-  // Forms the first `strands` of the level-of-detail order (HairBuffers::levels), all by default.
-  void record(VkCommandBuffer cmd, std::uint32_t strands = UINT32_MAX) const;
+  // Forms the first `strands` of the level-of-detail order (HairBuffers::levels), all by default,
+  // doing `lengths` (kLengthsFree, kLengthsRecord, kLengthsKeep) with their segment lengths.
+  void record(VkCommandBuffer cmd, std::uint32_t strands = UINT32_MAX, std::uint32_t lengths = gpu::kLengthsFree) const;
 
 private:
-  struct StandIn;
-  std::unique_ptr<StandIn> mStandIn; // before mPass: bound by it when there is no head
+  std::unique_ptr<HeadDistanceBuffers> mNoHead; // before mPass: bound by it when there is no head
   ComputePass mPass;
   std::uint32_t mCount;
   float mMargin;
@@ -48,15 +49,24 @@ private:
 class FormationPass {
 public:
   // `pass` is one of Pass::SpiralRoots, SkeletonFrames, ImitatorOffsets, Fuzziness, SplineExpand
-  // (std::invalid_argument otherwise).
-  FormationPass(const engine::Context& context, const HairBuffers& buffers, Pass pass);
-  void record(VkCommandBuffer cmd) const;
+  // (std::invalid_argument otherwise). The fuzziness pass, given `head` (which must outlive it),
+  // pushes the control points it keeps at their rest lengths out of the head by `margin`.
+  FormationPass(const engine::Context& context, const HairBuffers& buffers, Pass pass,
+                const HeadDistanceBuffers* head = nullptr, float margin = 0.0f);
+  ~FormationPass();
+  FormationPass(const FormationPass&) = delete;
+  FormationPass& operator=(const FormationPass&) = delete;
+  // `lengths`: what the fuzziness pass does with the strands' segment lengths (hair_shared.h).
+  void record(VkCommandBuffer cmd, std::uint32_t lengths = gpu::kLengthsFree) const;
   Pass pass() const { return mKernel; }
 
 private:
   Pass mKernel;
+  std::unique_ptr<HeadDistanceBuffers> mNoHead; // before mPass: bound by the fuzziness pass without a head
   ComputePass mPass;
   std::uint32_t mCount;
+  float mMargin;
+  bool mCollide;
 };
 
 } // namespace hs::compute

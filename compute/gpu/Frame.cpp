@@ -62,8 +62,10 @@ Frame::Frame(const engine::Context& context, PreparedScene& prepared, const Scen
     }
     const PreparedScene& s = *batch.scene;
     batch.formation = std::make_unique<WispFormation>(context, s.layout, s.patch, &head, renderMargin);
-    if (motion == Motion::Physics)
+    if (motion == Motion::Physics) {
+      batch.formation->keepRestLengths(); // from the skeletons as drawn, before the physics moves them
       batch.simulation = std::make_unique<Simulation>(context, s, scene, *batch.formation, *prepared.distance, head);
+    }
     if (motion == Motion::KeyFrames)
       batch.player = std::make_unique<KeyFramePlayer>(context, s, scene, *batch.formation, head, range.first);
   }

@@ -49,6 +49,8 @@ HairBuffers::HairBuffers(const engine::Context& context, const HairLayout& layou
                      "skeleton frames")),
       strandPoints(working(context, std::uint64_t{atLeast(layout.strandPointCount, capacity.strandPoints)} * sizeof(glm::vec4),
                            "strand points")),
+      strandRestLengths(working(context, std::uint64_t{atLeast(layout.strandPointCount, capacity.strandPoints)} * sizeof(float),
+                                "strand rest lengths")),
       // One spare point: the line renderer reads each point's successor as a vertex attribute.
       renderPoints(working(context, (std::uint64_t{renderPointCount} + 1) * sizeof(glm::vec4), "render points")),
       levels(strandLevels(layout)), strandLevelOrder(engine::createStorageBuffer(context, levels.order, "strand level order")),
@@ -58,7 +60,7 @@ HairBuffers::HairBuffers(const engine::Context& context, const HairLayout& layou
 
 std::uint64_t HairBuffers::deviceBytes() const {
   return patch.size() + wisps.size() + controlPoints.size() + strands.size() + roots.size() + frames.size() +
-         strandPoints.size() + renderPoints.size() + strandLevelOrder.size() + explicitOffsets.size();
+         strandPoints.size() + strandRestLengths.size() + renderPoints.size() + strandLevelOrder.size() + explicitOffsets.size();
 }
 
 std::vector<glm::vec4> HairBuffers::readRenderPoints(const engine::Context& context) const {

@@ -41,6 +41,7 @@ struct HairBuffers {
   engine::Buffer roots;         // StrandRootGpu[], written by SpiralRootsPass
   engine::Buffer frames;        // FrameGpu[] per skeleton control point, written by SkeletonFramesPass
   engine::Buffer strandPoints;  // vec4[] per strand control point, ImitatorOffsetsPass + FuzzinessPass
+  engine::Buffer strandRestLengths; // float[] per strand control point: the segment ending there, at rest
   engine::Buffer renderPoints;  // vec4[] per render point and one spare, SplineExpandPass
   StrandLevels levels;             // the strands' level-of-detail order, for drawing and forming fewer
   engine::Buffer strandLevelOrder; // uint[]: levels.order

@@ -31,4 +31,16 @@ HeadDistanceBuffers::HeadDistanceBuffers(const engine::Context& context, const H
       cells(engine::createDeviceBuffer(context, std::span<const glm::vec4>(headDistanceCells(field)),
                                        VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, "head distance cells")) {}
 
+namespace {
+constexpr gpu::GridGpu kNoHeadGrid{glm::vec4(0.0f), glm::vec4(1.0f, 1.0f, 1.0f, 1.0f), 1u, 1u, 1u, 0u};
+constexpr glm::vec4 kNoHeadCells[2] = {glm::vec4(1.0f), glm::vec4(1.0f)};
+} // namespace
+
+HeadDistanceBuffers::HeadDistanceBuffers(const engine::Context& context)
+    : gridInfo(kNoHeadGrid),
+      grid(engine::createDeviceBuffer(context, &kNoHeadGrid, sizeof(kNoHeadGrid), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                      "no head: distance grid")),
+      cells(engine::createDeviceBuffer(context, std::span<const glm::vec4>(kNoHeadCells),
+                                       VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, "no head: distance cells")) {}
+
 } // namespace hs::compute

@@ -27,6 +27,9 @@ std::vector<glm::vec4> headDistanceCells(const HeadDistanceField& field);
 
 struct HeadDistanceBuffers {
   HeadDistanceBuffers(const engine::Context& context, const HeadDistanceField& field);
+  // No head: a one-cell grid of distance 1 everywhere, for a pass that binds a head but is told not
+  // to collide (its kernel never samples it).
+  explicit HeadDistanceBuffers(const engine::Context& context);
 
   gpu::GridGpu gridInfo{}; // what `grid` holds, for host-side bookkeeping
   engine::Buffer grid;     // uniform GridGpu (bind as VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER)

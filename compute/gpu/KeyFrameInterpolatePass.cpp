@@ -7,6 +7,7 @@
 #include <string>
 
 #include "Buffer.h"
+#include "HeadDistanceBuffers.h"
 #include "KernelBindings.h"
 #include "spirv/keyframe_interpolate_comp.h"
 
@@ -31,9 +32,10 @@ const KeyFrameBuffers& checked(const KeyFrameBuffers& b, std::uint32_t tracks, s
 }
 
 // The kernel's buffers, from the list its GLSL declares them from (kernel_bindings.h).
-std::vector<engine::BoundBuffer> boundBuffers(const KeyFrameBuffers& b) {
+std::vector<engine::BoundBuffer> boundBuffers(const KeyFrameBuffers& b, const HeadDistanceBuffers& head) {
   const engine::Buffer *scalp = b.patch, *transitions = b.transitions, *keyNodes = b.keyNodes,
-                       *controlPoints = b.controlPoints, *wisps = b.wisps;
+                       *controlPoints = b.controlPoints, *wisps = b.wisps, *sdfGrid = &head.grid,
+                       *sdfCells = &head.cells;
   return {HS_KEYFRAME_INTERPOLATE_BUFFERS};
 }
 
@@ -41,13 +43,19 @@ std::vector<engine::BoundBuffer> boundBuffers(const KeyFrameBuffers& b) {
 
 KeyFrameInterpolatePass::KeyFrameInterpolatePass(const engine::Context& context, const KeyFrameBuffers& buffers,
                                                  std::uint32_t trackCount, std::uint32_t transitionCount,
-                                                 std::uint32_t nodesPerKey, std::uint32_t firstTrack)
+                                                 std::uint32_t nodesPerKey, std::uint32_t firstTrack, float margin)
     : mTrackCount(trackCount),
       mTransitionCount(transitionCount),
       mNodesPerKey(nodesPerKey),
       mFirstTrack(firstTrack),
-      mPass(context, keyframe_interpolate_comp_spv, boundBuffers(checked(buffers, trackCount, transitionCount, nodesPerKey)),
+      mMargin(margin),
+      mNoHead(buffers.head ? nullptr : std::make_unique<HeadDistanceBuffers>(context)),
+      mPass(context, keyframe_interpolate_comp_spv,
+            boundBuffers(checked(buffers, trackCount, transitionCount, nodesPerKey),
+                         buffers.head ? *buffers.head : *mNoHead),
             sizeof(gpu::KeyFramePush), gpu::kWispWorkgroupSize) {}
+
+KeyFrameInterpolatePass::~KeyFrameInterpolatePass() = default;
 
 void KeyFrameInterpolatePass::record(VkCommandBuffer cmd, std::uint32_t transition, float t, float seconds) const {
   if (transition >= mTransitionCount)
@@ -60,6 +68,8 @@ void KeyFrameInterpolatePass::record(VkCommandBuffer cmd, std::uint32_t transiti
   push.t = t;
   push.seconds = seconds;
   push.firstTrack = mFirstTrack;
+  push.margin = mMargin;
+  push.collide = mNoHead ? 0u : 1u;
   mPass.dispatch(cmd, mTrackCount, push);
 }
 

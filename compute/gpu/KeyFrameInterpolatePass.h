@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 
 #include <vulkan/vulkan.h>
 
@@ -17,12 +18,15 @@ class Buffer;
 
 namespace hs::compute {
 
+struct HeadDistanceBuffers;
+
 struct KeyFrameBuffers {
   const engine::Buffer* patch = nullptr;         // uniform ScalpPatchGpu
   const engine::Buffer* transitions = nullptr;   // KeyTransitionGpu[transitionCount * trackCount]
   const engine::Buffer* keyNodes = nullptr;      // ControlPointGpu[(transitionCount + 1) * nodesPerKey]
   const engine::Buffer* controlPoints = nullptr; // ControlPointGpu[>= nodesPerKey], written
   const engine::Buffer* wisps = nullptr;         // WispGpu[>= trackCount], rootUV written
+  const HeadDistanceBuffers* head = nullptr;     // nodes kept out of it; none: no collision
 };
 
 class KeyFrameInterpolatePass {
@@ -30,8 +34,12 @@ public:
   // Every buffer must outlive the pass. Throws std::invalid_argument naming the buffer if one is
   // missing or smaller than the counts need. `firstTrack`: the index of track 0 in the whole
   // hairstyle when these tracks are a batch of it (the drag noise follows each track's own index).
+  // With buffers.head, every node after a root ends at least `margin` outside the head, or as far
+  // out as its two keys blended, where that is less (so keys play back exactly).
   KeyFrameInterpolatePass(const engine::Context& context, const KeyFrameBuffers& buffers, std::uint32_t trackCount,
-                          std::uint32_t transitionCount, std::uint32_t nodesPerKey, std::uint32_t firstTrack = 0);
+                          std::uint32_t transitionCount, std::uint32_t nodesPerKey, std::uint32_t firstTrack = 0,
+                          float margin = 0.0f);
+  ~KeyFrameInterpolatePass();
 
   // The in-between at fraction t of transition `transition` (0 = its key A, 1 = key B);
   // `seconds` is the timeline time the drag noise is evaluated at. Throws std::out_of_range for a
@@ -46,6 +54,8 @@ private:
   std::uint32_t mTransitionCount;
   std::uint32_t mNodesPerKey;
   std::uint32_t mFirstTrack;
+  float mMargin;
+  std::unique_ptr<HeadDistanceBuffers> mNoHead; // before mPass: bound by it when there is no head
   ComputePass mPass;
 };
 

@@ -71,8 +71,9 @@ KeyFramePlayer::KeyFramePlayer(const engine::Context& context, const PreparedSce
       mKeyNodes(engine::createStorageBuffer(context, mTimeline.keyNodes, "key nodes")),
       mInterpolate(context,
                    KeyFrameBuffers{&formation.buffers().patch, &mTransitions, &mKeyNodes,
-                                   &formation.buffers().controlPoints, &formation.buffers().wisps},
-                   mTimeline.trackCount(), mTimeline.transitionCount(), mTimeline.nodesPerKey, firstTrack) {
+                                   &formation.buffers().controlPoints, &formation.buffers().wisps, &head},
+                   mTimeline.trackCount(), mTimeline.transitionCount(), mTimeline.nodesPerKey, firstTrack,
+                   scene.physics.collisionMargin) {
   if (scene.keyFrames.physicsWeight > 0.0f)
     mHybrid = std::make_unique<Hybrid>(context, prepared, scene, formation, head);
 }

@@ -19,7 +19,8 @@ WispFormation::WispFormation(const engine::Context& context, const HairLayout& l
                              const HeadDistanceBuffers* head, float collisionMargin, const HairCapacity& capacity)
     : mContext(context), mBuffers(context, layout, patch, capacity),
       mSpiralRoots(context, mBuffers, Pass::SpiralRoots), mSkeletonFrames(context, mBuffers, Pass::SkeletonFrames),
-      mImitatorOffsets(context, mBuffers, Pass::ImitatorOffsets), mFuzziness(context, mBuffers, Pass::Fuzziness),
+      mImitatorOffsets(context, mBuffers, Pass::ImitatorOffsets),
+      mFuzziness(context, mBuffers, Pass::Fuzziness, head, collisionMargin),
       mSplineExpand(context, mBuffers, Pass::SplineExpand), mCollides(head != nullptr),
       mTimer(context, static_cast<std::uint32_t>(kPasses.size())) {
   if (method() == FormationMethod::Fused && layout.explicitOffsets.empty()) {
@@ -48,14 +49,14 @@ void WispFormation::recordFollowers(VkCommandBuffer cmd, engine::GpuTimer* timer
   mark(Pass::SkeletonFrames);
   engine::computeToCompute(cmd);
   if (mFused) {
-    mFused->record(cmd, mFormedStrands);        // strand points and render points, out of the head
+    mFused->record(cmd, mFormedStrands, mLengths); // strand points and render points, out of the head
     mark(Pass::StrandFormation);
     return;
   }
   mImitatorOffsets.record(cmd); // strand control points from skeleton + carried offsets
   mark(Pass::ImitatorOffsets);
   engine::computeToCompute(cmd);
-  mFuzziness.record(cmd);       // perturbs the imitator control points in place
+  mFuzziness.record(cmd, mLengths); // perturbs the imitator control points in place, then their lengths
   mark(Pass::Fuzziness);
   engine::computeToCompute(cmd);
   mSplineExpand.record(cmd);    // render points
@@ -65,6 +66,15 @@ void WispFormation::recordFollowers(VkCommandBuffer cmd, engine::GpuTimer* timer
     mCollision->record(cmd);    // render points out of the head
     mark(Pass::HeadCollision);
   }
+}
+
+void WispFormation::keepRestLengths() {
+  const std::uint32_t formed = mFormedStrands;
+  mFormedStrands = UINT32_MAX; // every strand's rest lengths, whatever level is drawn
+  mLengths = gpu::kLengthsRecord;
+  mContext.submitAndWait([&](VkCommandBuffer cmd) { record(cmd, nullptr); });
+  mLengths = gpu::kLengthsKeep;
+  mFormedStrands = formed;
 }
 
 std::vector<engine::PassTime> WispFormation::run() {

@@ -48,6 +48,15 @@ public:
   // Records, submits and waits; returns the GPU time of each pass.
   std::vector<engine::PassTime> run();
 
+  // Forms the hairstyle once as its buffers hold it now (at rest), recording every strand's
+  // segment lengths, and from then on keeps every formed strand's control points at those distances
+  // (kLengthsKeep, strand_lengths.glsl): in motion, strands bend but do not stretch.
+  void keepRestLengths();
+  // Strands as the skeletons and carried offsets make them, stretched or not (a study variant, to
+  // measure what keeping the lengths changes).
+  void releaseLengths() { mLengths = gpu::kLengthsFree; }
+  bool keepsLengths() const { return mLengths == gpu::kLengthsKeep; }
+
   // Forms only the strands a level of detail draws (HairBuffers::levels; the fused formation only:
   // the four separate passes form every strand). 1: all.
   void setLevel(float level) { mFormedStrands = mBuffers.levels.drawnAt(level); }
@@ -69,6 +78,7 @@ private:
   std::unique_ptr<StrandFormationPass> mFused;
   bool mCollides;
   std::uint32_t mFormedStrands = UINT32_MAX;
+  std::uint32_t mLengths = gpu::kLengthsFree;
   engine::GpuTimer mTimer;
 };
 

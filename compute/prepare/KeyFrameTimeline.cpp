@@ -67,6 +67,13 @@ std::vector<CapturedPoint> trackPoints(const KeyFrameTrack& track, std::span<con
   return std::vector<CapturedPoint>(track.nodeCount, root);
 }
 
+// The style a track draws at key `key`: its wisp's there, or its nearest wisp's outside its keys
+// (collapsed then, so only its count and widths matter, and they do not change on the way).
+const WispStyle& trackStyle(const KeyFrameTrack& track, std::span<const std::vector<KeyedWisp>> keys, std::uint32_t key) {
+  const std::uint32_t nearest = std::clamp(key, track.firstKey, track.lastKey);
+  return keys[nearest][track.wisps[nearest - track.firstKey]].style;
+}
+
 } // namespace
 
 KeyFrameTimeline::Position KeyFrameTimeline::at(std::uint64_t frame) const {
@@ -111,7 +118,8 @@ KeyFrameSetup buildKeyFrameTimeline(std::span<const std::vector<KeyedWisp>> keys
     for (std::uint32_t t = 0; t < trackCount; ++t)
       points[std::size_t{k} * trackCount + t] = trackPoints(timeline.tracks[t], keys, k, roots[std::size_t{k} * trackCount + t]);
 
-  // The hair shows every track as it is at key 0, with the style of its first wisp.
+  // The hair shows every track as it is at key 0, with the style of its first wisp and as many
+  // strands as any of its keys draws (the key-frame kernel collapses those a key does not draw).
   std::vector<WispInput> inputs;
   setup.restWisps.reserve(trackCount);
   for (std::uint32_t t = 0; t < trackCount; ++t) {
@@ -122,7 +130,10 @@ KeyFrameSetup buildKeyFrameTimeline(std::span<const std::vector<KeyedWisp>> keys
   }
   for (std::uint32_t t = 0; t < trackCount; ++t) {
     const KeyFrameTrack& track = timeline.tracks[t];
-    inputs.push_back({&setup.restWisps[t], keys[track.firstKey][track.wisps.front()].style});
+    WispStyle style = keys[track.firstKey][track.wisps.front()].style;
+    for (std::uint32_t k = track.firstKey; k <= track.lastKey; ++k)
+      style.strandCount = std::max(style.strandCount, trackStyle(track, keys, k).strandCount);
+    inputs.push_back({&setup.restWisps[t], style});
   }
   setup.layout = buildHairLayout(inputs, settings);
   timeline.nodesPerKey = static_cast<std::uint32_t>(setup.layout.controlPoints.size());
@@ -167,6 +178,15 @@ KeyFrameSetup buildKeyFrameTimeline(std::span<const std::vector<KeyedWisp>> keys
       const glm::vec2 a = roots[std::size_t{k} * trackCount + t];
       const glm::vec2 b = roots[std::size_t{k + 1} * trackCount + t];
       transition.rootUV = glm::vec4(a, b);
+      const WispStyle& styleA = trackStyle(timeline.tracks[t], keys, k);
+      const WispStyle& styleB = trackStyle(timeline.tracks[t], keys, k + 1);
+      transition.strandsA = styleA.strandCount;
+      transition.strandsB = styleB.strandCount;
+      transition.thickness = glm::vec4(styleA.thicknessRoot, styleA.thicknessTip, styleB.thicknessRoot, styleB.thicknessTip);
+      transition.seedA = styleA.seed;
+      transition.seedB = styleB.seed;
+      transition.jitterA = styleA.thicknessJitter;
+      transition.jitterB = styleB.thicknessJitter;
       timeline.transitions.push_back(transition);
     }
 

@@ -65,8 +65,10 @@ struct KeyFrameSetup {
 
 // `keys`: the captured wisps of every key (at least 2 keys, none empty); `inbetweens[k]`: n_ib of
 // the transition from key k to key k + 1; wisps whose roots are more than `matchDistance` apart in
-// (u,v) are not matched. A track takes the strand count and style of its first
-// wisp. Throws std::invalid_argument naming the key for an empty key or a count mismatch, and
+// (u,v) are not matched. A track's layout has as many strands as any of its keys draws; each
+// transition carries both keys' strand counts, widths, seeds and thickness jitters (the strands
+// only one key draws grow out of or shrink into their roots; the strands' random streams blend).
+// Throws std::invalid_argument naming the key for an empty key or a count mismatch, and
 // LayoutError (from buildHairLayout) naming the track.
 KeyFrameSetup buildKeyFrameTimeline(std::span<const std::vector<KeyedWisp>> keys,
                                     std::span<const std::uint32_t> inbetweens, float dragNoise,

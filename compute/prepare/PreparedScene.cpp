@@ -83,6 +83,11 @@ PreparedScene prepareScene(const Scene& scene, const std::string& sourceName) {
           throw SceneError(sourceName + ": wisps[" + std::to_string(i) +
                            "].imitators: key-frame scenes take sketched wisps, not imported ones");
       const std::vector<std::vector<WispDesc>> keyDescs = resolveKeyFrames(scene, sourceName);
+      for (std::size_t k = 1; k < keyDescs.size(); ++k)
+        for (std::size_t i = 0; i < keyDescs[k].size(); ++i)
+          if (keyDescs[k][i].imitators)
+            throw SceneError(sourceName + ": key " + std::to_string(k) + ", wisp " + std::to_string(i) +
+                             ": imitators: key-frame scenes take sketched wisps, not imported ones");
       std::vector<std::vector<KeyedWisp>> keys(keyDescs.size());
       for (std::size_t k = 0; k < keyDescs.size(); ++k) {
         std::vector<CapturedWisp> captured =

@@ -53,8 +53,23 @@ struct WispGpu {
   float fuzzinessRadius; // sphere radius, scene units, for fuzziness 1
   float thicknessRoot;  // strand width at the root, scene units
   float thicknessTip;   // strand width at the tip
+  // Strands growing out of or shrinking into their roots between two key frames of different
+  // strand counts (keyframe_interpolate.comp writes both): 0, or the first imitator index drawn at
+  // partialScale of its length (0: collapsed on its root, 1: whole). 0 outside key frames.
+  uint partialFrom;
+  float partialScale;
+  // Key-frame playback (keyed = 1, written by keyframe_interpolate.comp every frame): the strands'
+  // random streams pass from key A's (seed, jitterA) to key B's (seedB, jitterB) by styleBlend:
+  // fuzziness offsets and width scales of both are blended, so each key draws exactly its own.
+  // Otherwise (keyed = 0) a strand's width scale is StrandGpu.thicknessScale and its stream `seed`.
+  uint keyed;
+  uint seedB;
+  float jitterA;
+  float jitterB;
+  float styleBlend;
+  uint pad0;
 };
-HS_SIZE_CHECK(WispGpu, 48);
+HS_SIZE_CHECK(WispGpu, 80);
 
 // A captured skeleton control point with its per-point style (§3.3).
 struct ControlPointGpu {
@@ -113,10 +128,18 @@ HS_SIZE_CHECK(FrameGpu, 48);
 struct FormationPush {
   uint count;      // wisps or strands, whichever the kernel iterates over
   float margin;    // strand formation: render points end at least this far outside the head
-  uint collide;    // strand formation: 1 to push render points out of the head
+  uint collide;    // strand formation: 1 to push render points (and kept control points) out of the head
   uint levelOrder; // strand formation: 1 when invocation i forms strand strandLevelOrder[i] (a level of detail)
+  uint lengths;    // strand formation and fuzziness: kLengthsFree, kLengthsRecord or kLengthsKeep
 };
-HS_SIZE_CHECK(FormationPush, 16);
+HS_SIZE_CHECK(FormationPush, 20);
+
+// What the strand formation (and, for explicit strands, the fuzziness pass) does with the lengths
+// of a strand's control-point segments, strandRestLengths[firstPoint + j] for segment j-1 -> j:
+HS_CONST uint kLengthsFree = 0u;   // nothing: the strand is what the skeleton and the offsets make it
+HS_CONST uint kLengthsRecord = 1u; // writes each segment's length (the hairstyle formed at rest)
+HS_CONST uint kLengthsKeep = 2u;   // follow the leader: from the root out, each point moves along the
+                                   // line from the point before it to its recorded distance
 
 // Bindings of the formation kernels (set 0). Each kernel uses the subset it needs.
 HS_CONST uint kBindingPatch = 0u;        // uniform ScalpPatchGpu
@@ -128,9 +151,10 @@ HS_CONST uint kBindingFrames = 5u;       // FrameGpu[] (one per skeleton control
 HS_CONST uint kBindingStrandPoints = 6u; // vec4[] (one per strand control point)
 HS_CONST uint kBindingRenderPoints = 7u; // vec4[] (one per render point)
 HS_CONST uint kBindingExplicitOffsets = 8u; // vec4[] (one per strand control point; one element when no strand is explicit)
-HS_CONST uint kBindingFormationSdfGrid = 9u;   // uniform GridGpu (strand formation: the head distance grid)
-HS_CONST uint kBindingFormationSdfCells = 10u; // vec4 texels, 2 per cell (strand formation)
+HS_CONST uint kBindingFormationSdfGrid = 9u;   // uniform GridGpu (strand formation, fuzziness: the head distance grid)
+HS_CONST uint kBindingFormationSdfCells = 10u; // vec4 texels, 2 per cell (strand formation, fuzziness)
 HS_CONST uint kBindingStrandLevelOrder = 11u;  // uint[] the strands in level-of-detail order (strand formation)
+HS_CONST uint kBindingStrandRestLengths = 12u; // float[] per strand control point: its segment's rest length
 
 // ---------------------------------------------------------------------------------------------
 // Rendering

@@ -15,8 +15,10 @@
 
 #include "hair_shared.h"
 
-const int kHeadPushIterations = 16;   // HeadDistanceField::kPushIterations (why 16: see there)
+const int kHeadPushIterations = 16;   // HeadDistanceField::kPushIterations (why: see there)
+const int kHeadRescueIterations = 8;  // HeadDistanceField::kRescueIterations
 const float kHeadMinSlope = 0.25;     // HeadDistanceField::kMinSlope
+const float kHeadMaxStepDepths = 1.5; // HeadDistanceField::kMaxStepDepths
 
 
 // Trilinear sample and its gradient, both from the same 8 corners; outside the grid, the sample at
@@ -63,26 +65,33 @@ float headDistance(vec3 p) {
   return headDistanceAndGradient(p, unused);
 }
 
-// While the distance at p is below `margin`, at most kHeadPushIterations times: a Newton step along
-// the gradient to the margin, plus 1e-4 of a cell so that a step that lands exactly ends the loop.
-// The slope is taken as at least kHeadMinSlope, so a flat spot cannot throw a point far; where the
-// gradient vanishes the point moves straight up. A gradient that turns back against the previous
-// step (a flat cell inside a thin part of the head, where the interpolant's gradient points back
-// across it) is replaced by that step's direction, so the point goes on out instead of swinging
-// between the two sides. One sample per iteration: a point already outside costs one sample and
-// is returned unchanged.
+// While the distance at p is below `margin`: a Newton step along the gradient to the margin, plus
+// 1e-4 of a cell so that a step that lands exactly ends the loop. The slope is taken as at least
+// kHeadMinSlope, so a flat spot cannot throw a point far, and a step is at most kHeadMaxStepDepths
+// times the point's first depth below the margin, so the point goes out by the nearest way instead
+// of through a thin part of the head; where the gradient vanishes the point moves straight up.
+// After kHeadPushIterations such steps a point still inside (swinging across a flat cell inside a
+// thin part, where the interpolant's gradient points back across it) takes up to
+// kHeadRescueIterations uncapped steps, a gradient that turns back against the previous step
+// replaced by that step's direction, so it goes on out. One sample per iteration: a point already
+// outside costs one sample and is returned unchanged.
 vec3 pushOutOfHead(vec3 p, float margin) {
   float overshoot = 1e-4 * sdfGrid.cellSize.x;
   vec3 previous = vec3(0.0);
-  for (int iteration = 0; iteration < kHeadPushIterations; ++iteration) {
+  float longestStep = 0.0;
+  for (int iteration = 0; iteration < kHeadPushIterations + kHeadRescueIterations; ++iteration) {
     vec3 g;
     float d = headDistanceAndGradient(p, g);
     if (d >= margin) break;
+    if (iteration == 0) longestStep = kHeadMaxStepDepths * (margin - d);
+    bool rescue = iteration >= kHeadPushIterations;
     float slope = length(g);
     vec3 direction = slope > 0.0 ? g / slope : vec3(0.0, 1.0, 0.0);
-    if (dot(direction, previous) < 0.0) direction = previous;
+    if (rescue && dot(direction, previous) < 0.0) direction = previous;
     previous = direction;
-    p += ((margin - d) / max(slope, kHeadMinSlope) + overshoot) * direction;
+    float step = (margin - d) / max(slope, kHeadMinSlope);
+    if (!rescue) step = min(step, longestStep);
+    p += (step + overshoot) * direction;
   }
   return p;
 }

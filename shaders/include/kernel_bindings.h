@@ -45,7 +45,10 @@
   HS_BUFFER(kBindingControlPoints, HS_READ, ControlPointGpu, controlPoints)                       \
   HS_BUFFER(kBindingStrands, HS_READ, StrandGpu, strands)                                          \
   HS_BUFFER(kBindingStrandRoots, HS_READ, StrandRootGpu, roots)                                    \
-  HS_BUFFER(kBindingStrandPoints, HS_READ_WRITE, vec4, strandPoints)
+  HS_BUFFER(kBindingStrandPoints, HS_READ_WRITE, vec4, strandPoints)                              \
+  HS_BUFFER(kBindingStrandRestLengths, HS_READ_WRITE, float, strandRestLengths)                    \
+  HS_UNIFORM(kBindingFormationSdfGrid, GridGpu, sdfGrid)                                           \
+  HS_VEC4S(kBindingFormationSdfCells, sdfCells)
 
 #define HS_SPLINE_EXPAND_BUFFERS                                                                   \
   HS_BUFFER(kBindingWisps, HS_READ, WispGpu, wisps)                                                \
@@ -66,7 +69,8 @@
   HS_BUFFER(kBindingRenderPoints, HS_WRITE, vec4, renderPoints)                                    \
   HS_BUFFER(kBindingStrandLevelOrder, HS_READ, uint, strandLevelOrder)                             \
   HS_UNIFORM(kBindingFormationSdfGrid, GridGpu, sdfGrid)                                           \
-  HS_VEC4S(kBindingFormationSdfCells, sdfCells)         
+  HS_VEC4S(kBindingFormationSdfCells, sdfCells)                                                    \
+  HS_BUFFER(kBindingStrandRestLengths, HS_READ_WRITE, float, strandRestLengths)
 
 // ---- Head collision of the render points
 #define HS_HEAD_COLLISION_BUFFERS                                                                  \
@@ -107,7 +111,9 @@
   HS_BUFFER(kBindingKeyTransitions, HS_READ, KeyTransitionGpu, transitions)                        \
   HS_BUFFER(kBindingKeyNodes, HS_READ, ControlPointGpu, keyNodes)                                  \
   HS_BUFFER(kBindingKeyControlPoints, HS_WRITE, ControlPointGpu, controlPoints)                    \
-  HS_BUFFER(kBindingKeyWisps, HS_READ_WRITE, WispGpu, wisps)
+  HS_BUFFER(kBindingKeyWisps, HS_READ_WRITE, WispGpu, wisps)                                       \
+  HS_UNIFORM(kBindingKeySdfGrid, GridGpu, sdfGrid)                                                 \
+  HS_VEC4S(kBindingKeySdfCells, sdfCells)
 
 #define HS_KEYFRAME_TARGETS_BUFFERS                                                                \
   HS_BUFFER(kBindingTargetWisps, HS_READ, WispGpu, wisps)                                          \

@@ -19,11 +19,16 @@ struct KeyTransitionGpu {
   uint easeEndMask;      // bit 0, 1, 2 = x, y, z: slow-out at key B on that axis
   uint seed;             // drag-noise stream
   float noiseAmplitude;  // drag-noise amplitude at the tip, scene units
-  uint pad0;
-  uint pad1;
+  uint strandsA;         // the track's strand count at key A (skeleton included)...
+  uint strandsB;         // ...and at key B: the strands between grow out of or shrink into their roots
   vec4 rootUV;           // xy: the root's patch (u,v) at key A, zw: at key B
+  vec4 thickness;        // strand width at the root and the tip at key A (xy) and at key B (zw)
+  uint seedA;            // the wisp's seed (fuzziness and width streams) at key A...
+  uint seedB;            // ...and at key B
+  float jitterA;         // the wisp's thickness jitter at key A...
+  float jitterB;         // ...and at key B
 };
-HS_SIZE_CHECK(KeyTransitionGpu, 48);
+HS_SIZE_CHECK(KeyTransitionGpu, 80);
 
 struct KeyFramePush {
   uint trackCount;
@@ -32,8 +37,8 @@ struct KeyFramePush {
   float t;           // fraction of the transition in [0,1]: 0 = key A, 1 = key B
   float seconds;     // timeline time, for the drag noise (continuous across keys)
   uint firstTrack;   // the first track's index in the whole hairstyle (a batch's), for the drag noise
-  uint pad1;
-  uint pad2;
+  float margin;      // nodes after the root end at least this far outside the head (collide = 1)...
+  uint collide;      // ...or as far out as their keys put them, where that is less (keyframe_interpolate.comp)
 };
 HS_SIZE_CHECK(KeyFramePush, 32);
 
@@ -42,6 +47,8 @@ HS_CONST uint kBindingKeyTransitions = 1u;   // KeyTransitionGpu[]
 HS_CONST uint kBindingKeyNodes = 2u;         // ControlPointGpu[] of every key; position.w = along in [0,1]
 HS_CONST uint kBindingKeyControlPoints = 3u; // ControlPointGpu[] skeleton control points, written
 HS_CONST uint kBindingKeyWisps = 4u;         // WispGpu[]: rootUV written
+HS_CONST uint kBindingKeySdfGrid = 5u;       // uniform GridGpu: the head distance grid
+HS_CONST uint kBindingKeySdfCells = 6u;      // vec4 texels, 2 per cell
 
 // The hybrid (keyframe_targets.comp): the key-frame path becomes the rest state the dynamics
 // pull toward. One track per invocation.

@@ -165,6 +165,30 @@ TEST_P(HeadDistanceFieldOnHead, PushOutsideLandsAtTheMargin) {
   EXPECT_GT(inside, 500);
 }
 
+// Points just under the head's surface (its mesh vertices moved in along their normals) go out by
+// the nearest way: none is thrown across a thin part of the head and on through the face.
+TEST_P(HeadDistanceFieldOnHead, PushOutsideGoesOutByTheNearestWay) {
+  const HeadDistanceField field(*mHead, 64);
+  const float margin = 0.003f;
+  const Mesh& mesh = mHead->mesh();
+  for (const float depth : {0.005f, 0.01f}) {
+    std::size_t far = 0, points = 0;
+    float worst = 0.0f;
+    for (std::size_t v = 0; v < mesh.positions.size(); v += 3, ++points) {
+      const glm::vec3 p = mesh.positions[v] - depth * mesh.normals[v];
+      const glm::vec3 q = field.pushOutside(p, margin);
+      ASSERT_GE(field.distance(q), 0.99f * margin) << "from (" << p.x << ", " << p.y << ", " << p.z << ")";
+      const float travel = glm::distance(p, q) / (margin - field.distance(p));
+      worst = std::max(worst, travel);
+      far += travel > 3.0f ? 1u : 0u;
+    }
+    std::printf("[ measured ] %s, %.0f mm deep: %zu of %zu points travel more than 3 times their depth below the "
+                "margin, at most %.1f times\n",
+                mHead->description().c_str(), 1e3 * depth, far, points, static_cast<double>(worst));
+    EXPECT_LT(far * 100, points) << "at " << depth << " m";
+  }
+}
+
 TEST_P(HeadDistanceFieldOnHead, BuildsAtResolution64WellUnderASecond) {
   const auto start = std::chrono::steady_clock::now();
   const HeadDistanceField field(*mHead, 64);

@@ -77,6 +77,44 @@ TEST(KeyFrameTimeline, FollowsWispsAsTracksWithGrowingAndShrinkingOnes) {
   }
 }
 
+// A wisp's strand count, widths, seed and jitter change from key to key: the track holds the most
+// strands any of its keys draws, and each transition carries both keys' values; a wisp that is
+// collapsed outside its keys keeps its nearest key's.
+TEST(KeyFrameTimeline, CarriesEveryKeysStrandCountAndWidths) {
+  KeyedWisp a = straightWisp({0.3f, 0.5f}, {0, -1, 0}, 5, 6);
+  KeyedWisp b = straightWisp({0.3f, 0.5f}, {0, -1, 0}, 5, 13);
+  b.style.thicknessRoot = 0.002f;
+  b.style.thicknessTip = 0.0001f;
+  b.style.seed = 77;
+  b.style.thicknessJitter = 0.5f;
+  KeyedWisp c = straightWisp({0.3f, 0.5f}, {0, -1, 0}, 5, 4);
+  const KeyedWisp added = straightWisp({0.7f, 0.5f}, {0, -1, 0}, 4, 9);
+  const std::vector<std::vector<KeyedWisp>> keys{{a}, {b, added}, {c, added}};
+  const std::vector<std::uint32_t> inbetweens{4, 4};
+  const KeyFrameSetup setup = buildKeyFrameTimeline(keys, inbetweens, 0.0f, 1u, 0.15f, FormationSettings{});
+  const KeyFrameTimeline& t = setup.timeline;
+  ASSERT_EQ(t.trackCount(), 2u);
+  EXPECT_EQ(setup.layout.wisps[0].strandCount, 13u);
+  EXPECT_EQ(setup.layout.wisps[1].strandCount, 9u);
+  const gpu::KeyTransitionGpu& first = t.transitions[0];  // track 0, key 0 -> 1
+  const gpu::KeyTransitionGpu& second = t.transitions[2]; // track 0, key 1 -> 2
+  EXPECT_EQ(first.strandsA, 6u);
+  EXPECT_EQ(first.strandsB, 13u);
+  EXPECT_EQ(second.strandsA, 13u);
+  EXPECT_EQ(second.strandsB, 4u);
+  EXPECT_EQ(first.thickness, glm::vec4(a.style.thicknessRoot, a.style.thicknessTip, 0.002f, 0.0001f));
+  EXPECT_EQ(second.thickness, glm::vec4(0.002f, 0.0001f, c.style.thicknessRoot, c.style.thicknessTip));
+  EXPECT_EQ(first.seedA, a.style.seed);
+  EXPECT_EQ(first.seedB, 77u);
+  EXPECT_EQ(second.seedA, 77u);
+  EXPECT_EQ(first.jitterA, a.style.thicknessJitter);
+  EXPECT_EQ(first.jitterB, 0.5f);
+  EXPECT_EQ(second.jitterB, c.style.thicknessJitter);
+  // The wisp added at key 1 is collapsed at key 0 with its own count: no strand grows on its own.
+  EXPECT_EQ(t.transitions[1].strandsA, 9u);
+  EXPECT_EQ(t.transitions[1].strandsB, 9u);
+}
+
 TEST(KeyFrameTimeline, EasesAnAxisOnlyWhereTheMotionReversesAtTheKey) {
   // One wisp swings +x then back -x while it keeps falling in y: at key 1 x reverses, y does not.
   auto at = [](float x, float y) {

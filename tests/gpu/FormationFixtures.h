@@ -61,9 +61,11 @@ struct TestHair {
 
 // `strandCounts[i]` strands and `pointCounts[i]` control points for wisp i. Strands hang from the
 // patch with a wave; closeness and fuzziness vary along each strand unless `plain` is set.
+// `styleSeed` (when not 0) replaces `seed` in the wisps' style seeds only: the same hair with other
+// fuzziness and width streams.
 inline TestHair makeTestHair(const compute::ScalpPatch& patch, std::vector<std::uint32_t> strandCounts,
                              std::vector<std::uint32_t> pointCounts, std::uint32_t seed, bool plain = false,
-                             std::uint32_t samplesPerSegment = 4) {
+                             std::uint32_t samplesPerSegment = 4, std::uint32_t styleSeed = 0) {
   TestHair hair;
   SeededRandom random{seed};
   hair.wisps.resize(strandCounts.size());
@@ -91,7 +93,7 @@ inline TestHair makeTestHair(const compute::ScalpPatch& patch, std::vector<std::
   for (std::size_t w = 0; w < strandCounts.size(); ++w) {
     compute::WispStyle style;
     style.strandCount = strandCounts[w];
-    style.seed = seed * 31u + static_cast<std::uint32_t>(w);
+    style.seed = (styleSeed != 0 ? styleSeed : seed) * 31u + static_cast<std::uint32_t>(w);
     hair.inputs.push_back({&hair.wisps[w], style});
   }
   compute::FormationSettings settings;

@@ -3,8 +3,10 @@
 // counts, one-node tracks included; every per-axis ease combination; roots that move on the scalp
 // and roots that stay), with the property that every key plays back as sketched; and
 // keyframe_targets.comp, the hybrid's rest state from the key-frame path.
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
 #include <sstream>
 #include <vector>
 
@@ -18,6 +20,10 @@
 #include "KeyFrameTargetsPass.h"
 #include "DynamicsBuffers.h"
 #include "HairBuffers.h"
+#include "Head.h"
+#include "HeadDistanceBuffers.h"
+#include "HeadDistanceField.h"
+#include "KeyFrameEasing.h"
 #include "PhysicsModel.h"
 #include "keyframe_shared.h"
 #include "KeyFrameReference.h"
@@ -77,6 +83,15 @@ KeyCase makeKeyCase(const compute::ScalpPatch& patch, std::uint32_t count, std::
       t.seed = 1000u + 17u * w;
       t.noiseAmplitude = 0.005f + 0.02f * random.next();
       t.rootUV = glm::vec4(roots[std::size_t{k} * count + w], roots[std::size_t{k + 1} * count + w]);
+      // Strand counts that stay, grow and shrink; widths that change.
+      t.strandsA = 1u + (w * 5u + 3u * k) % 7u;
+      t.strandsB = 1u + (w * 5u + 3u * (k + 1u)) % 7u;
+      t.thickness = glm::vec4(0.001f + 0.001f * random.next(), 0.0003f + 0.0003f * random.next(),
+                              0.001f + 0.001f * random.next(), 0.0003f + 0.0003f * random.next());
+      t.seedA = 40u + w + k;
+      t.seedB = w % 2 == 0 ? t.seedA : 40u + w + k + 1u;
+      t.jitterA = 0.25f * random.next();
+      t.jitterB = 0.25f * random.next();
       c.transitions.push_back(t);
     }
   c.wisps.resize(count);
@@ -210,6 +225,62 @@ TEST_F(KeyFrameLockstep, EveryKeyPlaysBackAsSketched) {
       }
     }
   }
+}
+
+// With the head: the in-betweens of seeded tracks hanging from a cap around the built-in head,
+// whose straight paths cross it, pushed out by the kernel as by the reference; no node after a
+// root ends closer to the head than the margin or its keys' blended clearance; keys stay exact.
+TEST_F(KeyFrameLockstep, InBetweensStayOutOfTheHeadAsTheReference) {
+  const compute::ScalpPatch patch = capPatch();
+  const KeyCase c = makeKeyCase(patch, 37, 11u);
+  static const std::unique_ptr<compute::Head> head = compute::makeProceduralHead();
+  const compute::HeadDistanceField field(*head, 64);
+  const compute::HeadDistanceBuffers sdf(context(), field);
+  const float margin = 0.02f;
+  const Gpu g = upload(patch, c);
+  const compute::KeyFrameInterpolatePass pass(
+      context(), compute::KeyFrameBuffers{&g.patch, &g.transitions, &g.keyNodes, &g.controlPoints, &g.wisps, &sdf},
+      c.trackCount, kKeys - 1, c.nodesPerKey, 0, margin);
+  std::size_t pushed = 0;
+  for (std::uint32_t transition = 0; transition + 1 < kKeys; ++transition)
+    for (float t : kFractions) {
+      const float seconds = 3.7f + 2.0f * t + static_cast<float>(transition);
+      Result expected;
+      expected.controlPoints = runCpu(patch, c, transition, t, seconds).controlPoints;
+      const Result straight = runCpu(patch, c, transition, t, seconds);
+      expected.wisps = c.wisps;
+      reference::interpolateKeyFrames(patch, c.transitions, c.keyNodes, c.trackCount, transition, c.nodesPerKey, t,
+                                      seconds, expected.controlPoints, expected.wisps, &field, margin);
+      const Result actual = runGpu(pass, g, transition, t, seconds);
+      std::ostringstream label;
+      label << "node (transition " << transition << ", t = " << t << ")";
+      // Pushing divides by slopes as small as 1/4 (HeadCollisionLockstepTest): a wider tolerance.
+      EXPECT_TRUE(closeElements(actual.controlPoints, expected.controlPoints, label.str().c_str(), 3e-5f, 1e-5f));
+      for (std::uint32_t w = 0; w < c.trackCount; ++w) {
+        const gpu::KeyTransitionGpu& k = c.transitions[std::size_t{transition} * c.trackCount + w];
+        const float fRoot = compute::easedFraction(t, k.easeStartMask != 0u, k.easeEndMask != 0u);
+        for (std::uint32_t j = 1; j < k.nodeCount; ++j) {
+          const std::size_t i = k.firstNode + j;
+          const auto keyDistance = [&](std::uint32_t key) {
+            return field.distance(glm::vec3(c.keyNodes[std::size_t{key} * c.nodesPerKey + i].position));
+          };
+          const float clearance =
+              std::min(margin, keyDistance(transition) * (1.0f - fRoot) + keyDistance(transition + 1) * fRoot);
+          // Where the keys themselves lie inside the head (the seeded paths are not sketches), the
+          // push's Newton steps meet the interpolant's flat inner cells: a looser bound there.
+          const float slack = clearance > 0.0f ? 1e-4f : 1e-3f;
+          EXPECT_GE(field.distance(glm::vec3(actual.controlPoints[i].position)), clearance - slack)
+              << "track " << w << " node " << j << ", transition " << transition << ", t = " << t;
+          if (t == 0.0f || t == 1.0f) {
+            const gpu::ControlPointGpu& key = c.keyNodes[std::size_t{transition + (t == 1.0f ? 1u : 0u)} * c.nodesPerKey + i];
+            EXPECT_LE(glm::length(glm::vec3(actual.controlPoints[i].position - key.position)), 1e-6f)
+                << "track " << w << " node " << j << " at its key";
+          }
+          pushed += straight.controlPoints[i].position != expected.controlPoints[i].position ? 1u : 0u;
+        }
+      }
+    }
+  EXPECT_GT(pushed, 20u) << "the case's straight paths must cross the head";
 }
 
 TEST_F(KeyFrameLockstep, RefusesBuffersTooSmallForTheCounts) {

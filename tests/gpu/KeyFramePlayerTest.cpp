@@ -18,6 +18,7 @@
 #include "GpuTest.h"
 #include "Frame.h"
 #include "HeadDistanceBuffers.h"
+#include "HeadDistanceField.h"
 #include "KeyFramePlayer.h"
 #include "PhysicsFixtures.h"
 #include "PreparedScene.h"
@@ -102,6 +103,7 @@ public:
     return mFormation.buffers().readRenderPoints(mContext);
   }
   const compute::KeyFramePlayer& player() const { return mPlayer; }
+  const compute::WispFormation& formation() const { return mFormation; }
 
 private:
   const engine::Context& mContext;
@@ -301,6 +303,169 @@ TEST_F(KeyFramePlayback, SplitHairPlaysBitForBitAsWhole) {
           << "physicsWeight " << weight << ", render point " << i % (whole.size() / 14) << " of frame "
           << i / (whole.size() / 14);
   }
+}
+
+// A key that doubles wisp 0's strands and halves its closeness (and gives it fuzziness, another
+// seed, jitter and root width): at that key's frame every strand of the hair — wisp 0's new ones
+// included, on the tighter spiral — is where, and as wide as, the key alone formed at rest puts it;
+// at key 0 the new strands lie collapsed on their roots; in between they grow steadily and no
+// skeleton node moves more than twice its linear step.
+TEST_F(KeyFramePlayback, AKeyChangesAWispsStrandCountAndCloseness) {
+  compute::Scene scene = makePhysicsScene(builtinHead());
+  scene.physics.enabled = false;
+  const std::uint32_t strands = scene.wisps[0].strandCount;
+  compute::KeyFrameDesc key1;
+  key1.inbetweens = 9;
+  compute::WispDesc denser = scene.wisps[0];
+  denser.strandCount = 2 * strands;
+  denser.seed = 99;              // other fuzziness and width streams
+  denser.thicknessJitter = 0.4f;
+  denser.thicknessRoot *= 1.5f;
+  for (compute::CapturedPoint& p : denser.controlPoints) {
+    p.closeness *= 0.5f;
+    p.fuzziness = 0.6f;            // fuzzier: key 0's wisp has none
+  }
+  key1.replace.push_back({0, denser});
+  scene.keyFrames.keys = {key1};
+  scene.keyFrames.dragNoise = 0.0f;
+
+  compute::PreparedScene prepared = compute::prepareScene(scene, "key-frame test");
+  const compute::KeyFrameTimeline& timeline = *prepared.keyFrames;
+  ASSERT_EQ(timeline.trackCount(), scene.wisps.size());
+  ASSERT_EQ(prepared.layout.wisps[0].strandCount, 2 * strands) << "the track holds the most strands a key draws";
+
+  // Key 1 on its own, at rest.
+  compute::Scene alone = scene;
+  alone.keyFrames.keys.clear();
+  alone.wisps[0] = denser;
+  compute::PreparedScene restPrepared = compute::prepareScene(alone, "key 1 alone");
+  compute::HeadDistanceBuffers restHead(context(), *restPrepared.distance);
+  const compute::Frame rest(context(), restPrepared, alone, compute::Frame::Motion::Rest, restHead,
+                            alone.physics.collisionMargin);
+  context().submitAndWait([&](VkCommandBuffer cmd) { rest.record(cmd, nullptr, 0); });
+  const auto& restBuffers = rest.batches().front().formation->buffers();
+  const auto expected = engine::readBufferAs<glm::vec4>(context(), restBuffers.strandPoints);
+  const auto expectedRoots = engine::readBufferAs<gpu::StrandRootGpu>(context(), restBuffers.roots);
+  ASSERT_EQ(restPrepared.layout.strandPointCount, prepared.layout.strandPointCount);
+
+  KeyFrameRig rig(context(), prepared, scene);
+  const compute::HairLayout& layout = prepared.layout;
+  const auto strandPoints = [&] { return engine::readBufferAs<glm::vec4>(context(), rig.formation().buffers().strandPoints); };
+  std::vector<float> grown(strands, 0.0f);
+  std::vector<gpu::ControlPointGpu> previous;
+  for (std::uint64_t frame = 0; frame < timeline.frameCount(); ++frame) {
+    rig.play(frame);
+    const auto points = strandPoints();
+    for (std::uint32_t i = strands; i < 2 * strands; ++i) { // wisp 0's new strands
+      const gpu::StrandGpu& st = layout.strands[layout.wisps[0].firstStrand + i];
+      float length = 0.0f;
+      for (std::uint32_t j = 1; j < st.pointCount; ++j)
+        length += glm::distance(glm::vec3(points[st.firstPoint + j]), glm::vec3(points[st.firstPoint + j - 1]));
+      if (frame == 0) {
+        EXPECT_EQ(length, 0.0f) << "strand " << i << " at key 0";
+      }
+      EXPECT_GE(length, 0.98f * grown[i - strands]) << "strand " << i << " shrank at frame " << frame;
+      grown[i - strands] = length;
+    }
+    const auto now = rig.controlPoints();
+    if (!previous.empty()) {
+      const float steps = static_cast<float>(timeline.keyStarts[1]);
+      for (std::uint32_t t = 0; t < timeline.trackCount(); ++t) {
+        const auto a = timeline.nodes(0, t);
+        const auto b = timeline.nodes(1, t);
+        const std::uint32_t first = layout.wisps[t].firstControlPoint;
+        for (std::size_t j = 0; j < a.size(); ++j) {
+          const float linear = glm::distance(glm::vec3(a[j].position), glm::vec3(b[j].position)) / steps;
+          EXPECT_LE(glm::distance(glm::vec3(now[first + j].position), glm::vec3(previous[first + j].position)),
+                    2.0f * linear + 1e-6f)
+              << "frame " << frame << " track " << t << " node " << j;
+        }
+      }
+    }
+    previous = now;
+  }
+  // At key 1's frame (the last): every strand as key 1 alone forms it.
+  const auto played = strandPoints();
+  const auto roots = engine::readBufferAs<gpu::StrandRootGpu>(context(), rig.formation().buffers().roots);
+  for (std::size_t i = 0; i < layout.strands.size(); ++i)
+    ASSERT_LE(glm::distance(glm::vec3(roots[i].position), glm::vec3(expectedRoots[i].position)), 1e-6f) << "root " << i;
+  for (std::size_t i = 0; i < layout.strandPointCount; ++i) {
+    ASSERT_LE(glm::distance(glm::vec3(played[i]), glm::vec3(expected[i])), 1e-5f) << "strand point " << i;
+    ASSERT_NEAR(played[i].w, expected[i].w, 1e-7f) << "width of strand point " << i;
+  }
+  // The halved closeness draws the tighter spiral: the last imitator's root is nearer the skeleton's.
+  const glm::vec2 skeletonUV = roots[layout.wisps[0].firstStrand].uv;
+  const float outer = glm::distance(roots[layout.wisps[0].firstStrand + strands - 1].uv, skeletonUV);
+  rig.play(0);
+  const auto keyZeroRoots = engine::readBufferAs<gpu::StrandRootGpu>(context(), rig.formation().buffers().roots);
+  EXPECT_NEAR(outer, 0.5f * glm::distance(keyZeroRoots[layout.wisps[0].firstStrand + strands - 1].uv,
+                                          keyZeroRoots[layout.wisps[0].firstStrand].uv), 1e-5f);
+  for (float g : grown) EXPECT_GT(g, 0.05f) << "every new strand has grown to its length";
+}
+
+// A wisp from the crown down the left side of the head at key 0 and down the right side at key 1:
+// the straight path between the two runs through the middle of the head. Every skeleton node of
+// every in-between stays at or outside the physics margin, and both keys still play back exactly.
+TEST_F(KeyFramePlayback, InBetweensStayOutsideTheHead) {
+  const compute::Head& head = builtinHead();
+  compute::Scene scene = makePhysicsScene(head);
+  scene.physics.enabled = false;
+  const float margin = scene.physics.collisionMargin;
+  const compute::ScalpPatch patch = compute::ScalpPatch::fit(head);
+  const glm::vec3 center = head.skull().center;
+  const float radius = head.skull().radius;
+  const glm::vec2 rootUV = patch.closestUV(center + glm::vec3(0.0f, 2.0f * radius, 0.0f));
+  const auto sideWisp = [&](float side) {
+    compute::WispDesc wisp;
+    wisp.rootUV = rootUV;
+    wisp.strandCount = 8;
+    wisp.seed = 5;
+    wisp.controlPoints.push_back({patch.position(rootUV), 0.0008f, 0.0f});
+    for (int j = 1; j <= 20; ++j) {
+      const float s = 1.6f * static_cast<float>(j) / 20.0f; // from the crown down to below the ear
+      const glm::vec3 p = center + (radius + 0.015f) * glm::vec3(side * std::sin(s), std::cos(s), 0.0f);
+      wisp.controlPoints.push_back({head.pushOutside(p, margin + 0.003f), 0.0008f, 0.0f});
+    }
+    return wisp;
+  };
+  scene.wisps = {sideWisp(-1.0f)};
+  compute::KeyFrameDesc right;
+  right.inbetweens = 11;
+  right.wisps = {sideWisp(1.0f)};
+  scene.keyFrames.keys = {right};
+  scene.keyFrames.dragNoise = 0.0f;
+
+  compute::PreparedScene prepared = compute::prepareScene(scene, "key-frame test");
+  const compute::KeyFrameTimeline& timeline = *prepared.keyFrames;
+  ASSERT_EQ(timeline.trackCount(), 1u);
+  const compute::HeadDistanceField& field = *prepared.distance;
+  const auto a = timeline.nodes(0, 0);
+  const auto b = timeline.nodes(1, 0);
+  float straightDeepest = 0.0f;
+  for (std::size_t j = 1; j < a.size(); ++j)
+    straightDeepest = std::min(straightDeepest, field.distance(0.5f * glm::vec3(a[j].position + b[j].position)));
+  ASSERT_LT(straightDeepest, -0.02f) << "the straight path must cross the head";
+
+  KeyFrameRig rig(context(), prepared, scene);
+  float closest = 1.0f;
+  for (std::uint64_t frame = 0; frame < timeline.frameCount(); ++frame) {
+    rig.play(frame);
+    const auto played = rig.controlPoints();
+    for (std::size_t j = 1; j < a.size(); ++j) {
+      const float d = field.distance(glm::vec3(played[j].position));
+      closest = std::min(closest, d);
+      EXPECT_GE(d, margin - 1e-4f) << "frame " << frame << " node " << j;
+    }
+    for (std::uint32_t key = 0; key < 2; ++key) {
+      if (frame != timeline.keyStarts[key]) continue;
+      const auto nodes = timeline.nodes(key, 0);
+      for (std::size_t j = 0; j < nodes.size(); ++j)
+        EXPECT_LE(glm::length(glm::vec3(played[j].position - nodes[j].position)), 1e-6f) << "key " << key << " node " << j;
+    }
+  }
+  std::printf("[ measured ] a key pair through the head: the straight path reaches %.3g m inside, the played "
+              "nodes stay %.3g m out (margin %.3g m)\n",
+              static_cast<double>(-straightDeepest), static_cast<double>(closest), static_cast<double>(margin));
 }
 
 } // namespace

@@ -42,6 +42,8 @@ protected:
     const auto frames = reference::skeletonFrames(layout, roots);
     auto points = reference::imitatorOffsets(layout, roots, frames);
     reference::fuzziness(layout, points);
+    std::vector<float> noLengths;
+    reference::walkStrands(layout, points, gpu::kLengthsFree, noLengths, &mField, margin());
     auto render = reference::splineExpand(layout, points);
     reference::headCollision(layout.strands, render, mField, margin());
     return render;
