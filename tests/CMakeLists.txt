@@ -7,6 +7,7 @@ get_filename_component(HS_SHARED_DATA_DIR ${PROJECT_SOURCE_DIR}/../shared/data A
 set(HS_INPUT_TESTS HidDescriptorTest MousePenTest PenReportTest PenStrokeTest PenWindowMappingTest ReportRecordingTest)
 set(HS_DOCUMENT_TESTS OrbitViewTest SceneDocumentTest)
 set(HS_ENGINE_TESTS VulkanCheckTest)
+set(HS_WINDOW_TESTS InputScriptTest)
 function(hs_cpu_test_binary name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LINK" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -20,12 +21,16 @@ list(TRANSFORM HS_DOCUMENT_TESTS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/cpu/ OUTPUT
 list(TRANSFORM document_sources APPEND .cpp)
 list(TRANSFORM HS_ENGINE_TESTS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/cpu/ OUTPUT_VARIABLE engine_sources)
 list(TRANSFORM engine_sources APPEND .cpp)
+list(TRANSFORM HS_WINDOW_TESTS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/cpu/ OUTPUT_VARIABLE window_sources)
+list(TRANSFORM window_sources APPEND .cpp)
 file(GLOB compute_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cpu/*.cpp)
-list(REMOVE_ITEM compute_sources ${input_sources} ${document_sources} ${engine_sources})
+list(REMOVE_ITEM compute_sources ${input_sources} ${document_sources} ${engine_sources} ${window_sources})
 hs_cpu_test_binary(hs_cpu_tests SOURCES ${compute_sources} LINK hs_prepare hs_content hs_reference)
 hs_cpu_test_binary(hs_input_tests SOURCES ${input_sources} LINK hs_input)
 hs_cpu_test_binary(hs_document_tests SOURCES ${document_sources} LINK hs_document)
 hs_cpu_test_binary(hs_engine_tests SOURCES ${engine_sources} LINK hs_engine)
+# The window's input that needs no window or device: input scripts and the samples pen events add.
+hs_cpu_test_binary(hs_window_tests SOURCES ${window_sources} LINK hs_window)
 
 # GPU tests: one validated Vulkan context per binary (tests/gpu/GpuTest.h).
 file(GLOB HS_GPU_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gpu/*.cpp)

@@ -89,7 +89,8 @@ public:
   int run();
 
   void onKey(int key, int mods);
-  // The wheel zooms; with Shift it sets the mouse's pen pressure (no tablet), 5 % a step.
+  // The wheel zooms; with Shift it sets the mouse's pen pressure (no tablet), 5 % a step, and with
+  // Ctrl its tilt, 5 degrees a step (also while a stroke is drawn: the samples after it lean so).
   void onScroll(double dy);
 
   // From GLFW's callbacks: nothing may be thrown through its C code.
@@ -209,7 +210,12 @@ private:
   std::string mPhase = "start";                  // the script's last mark
   FrameReport mReport;                           // --frame-report
   std::chrono::steady_clock::time_point mLastFrame = std::chrono::steady_clock::now();
-  float mMousePressure = 0.5f;
+  input::MousePen mMouse; // the mouse's pen pressure and tilt (the panel, Shift+ and Ctrl+wheel)
+  struct MouseCursor {
+    glm::vec2 position{0.0f};
+    bool shown = false; // over the picture (not a panel) in sketch mode, without a tablet
+    float pressure = 0.5f;
+  } mMouseCursor;
   int mNewStrands = 100;
   int mSelected = -1; // the selected wisp of editedWisps(), -1 for none
   std::size_t mSelectedFor = SIZE_MAX; // the wisp mEdited was taken from
@@ -231,6 +237,7 @@ private:
     glm::vec2 position;
     float pressure;
     bool touching;
+    glm::vec2 tilt; // degrees (tiltX, tiltY)
   };
   std::optional<PenCursor> mPen; // the tablet pen's latest place in the window
   std::optional<compute::Stroke> mStroke;

@@ -12,6 +12,7 @@
 #include "HairRenderer.h"
 #include "ParameterRanges.h"
 #include "PngFile.h"
+#include "StrokeCapture.h"
 
 namespace hs::app {
 
@@ -35,6 +36,23 @@ float sliderMax(const compute::ParameterRange& r, float shown) {
 }
 int clampTo(const compute::ParameterRange& r, int v) {
   return std::clamp(v, static_cast<int>(r.lo), static_cast<int>(r.hi));
+}
+
+// A pen at `at`: a ring, filled the harder it presses while it touches, and a tick from its centre
+// toward where the pen leans (tilt, degrees: tiltX to the right, tiltY down the screen), the longer
+// the more it leans (none when upright).
+void drawPenCursor(ImDrawList* draw, glm::vec2 at, float pressure, bool touching, glm::vec2 tilt) {
+  const ImU32 ink = IM_COL32(20, 20, 20, 200);
+  draw->AddCircle(ImVec2(at.x, at.y), 6.0f, ink, 16, 1.5f);
+  if (touching) draw->AddCircleFilled(ImVec2(at.x, at.y), 2.0f + 4.0f * pressure, IM_COL32(90, 50, 20, 200));
+  compute::StrokeSample lean;
+  lean.tiltX = tilt.x;
+  lean.tiltY = tilt.y;
+  const float degrees = compute::StrokeCapture::tiltMagnitudeDegrees(lean);
+  const glm::vec2 toward(std::tan(glm::radians(tilt.x)), std::tan(glm::radians(tilt.y)));
+  if (!(degrees >= 0.5f) || !(glm::length(toward) > 0.0f)) return;
+  const glm::vec2 tip = at + glm::normalize(toward) * (6.0f + 18.0f * std::sin(glm::radians(degrees)));
+  draw->AddLine(ImVec2(at.x, at.y), ImVec2(tip.x, tip.y), ink, 2.0f);
 }
 
 double gpuTotal(const std::vector<engine::PassTime>& times) {
@@ -116,11 +134,11 @@ void DesktopWindow::panels() {
   const compute::Scene& scene = mDocument.scene();
   ImDrawList* draw = ImGui::GetBackgroundDrawList();
   // Where the pen is, touching or hovering (a libusb tablet does not move the pointer).
-  if (mPen) {
-    const ImVec2 at(mPen->position.x, mPen->position.y);
-    draw->AddCircle(at, 6.0f, IM_COL32(20, 20, 20, 200), 16, 1.5f);
-    if (mPen->touching) draw->AddCircleFilled(at, 2.0f + 4.0f * mPen->pressure, IM_COL32(90, 50, 20, 200));
-  }
+  if (mPen) drawPenCursor(draw, mPen->position, mPen->pressure, mPen->touching, mPen->tilt);
+  // The mouse's pen beside the pointer: its pressure while it draws and its tilt (it has none of
+  // its own: the panel's, Ctrl+wheel's).
+  if (mMouseCursor.shown)
+    drawPenCursor(draw, mMouseCursor.position, mMouseCursor.pressure, mStroke.has_value(), {mMouse.tilt(), 0.0f});
   // The stroke being drawn, as a line while it has no hair (a force stroke, or one that does not
   // start on the scalp): thicker where it is pressed harder.
   if (mStroke && mStroke->samples.size() >= 2 && !mLiveShown) {
@@ -155,8 +173,16 @@ void DesktopWindow::panels() {
     }
   }
   if (ImGui::CollapsingHeader("Sketch", ImGuiTreeNodeFlags_DefaultOpen)) {
-    ImGui::SliderFloat("mouse pressure", &mMousePressure, static_cast<float>(kPressure.lo),
-                       static_cast<float>(kPressure.hi));
+    float mousePressure = mMouse.pressure();
+    if (ImGui::SliderFloat("mouse pressure", &mousePressure, static_cast<float>(kPressure.lo),
+                           static_cast<float>(kPressure.hi)))
+      mMouse.setPressure(mousePressure);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Shift+wheel; Shift presses 0.9, Alt 0.2");
+    float mouseTilt = mMouse.tilt();
+    if (ImGui::SliderFloat("mouse tilt (deg)", &mouseTilt, 0.0f, input::MousePen::maxTiltDegrees(), "%.0f"))
+      mMouse.setTilt(mouseTilt);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("Ctrl+wheel, 5 degrees a step, also while drawing: a tilted pen draws fuzzier hair");
     ImGui::InputInt("strands (new wisps)", &mNewStrands);
     mNewStrands = clampTo(kStrands, mNewStrands);
     const std::vector<compute::WispDesc>& wisps = mDocument.editedWisps();

@@ -38,8 +38,15 @@ void DesktopWindow::onKey(int key, int mods) {
 }
 
 void DesktopWindow::onScroll(double dy) {
-  if (glfwGetKey(mWindow, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS || glfwGetKey(mWindow, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS) {
-    mMousePressure = std::clamp(mMousePressure + 0.05f * static_cast<float>(dy), 0.0f, 1.0f);
+  const auto held = [this](int left, int right) {
+    return glfwGetKey(mWindow, left) == GLFW_PRESS || glfwGetKey(mWindow, right) == GLFW_PRESS;
+  };
+  if (held(GLFW_KEY_LEFT_SHIFT, GLFW_KEY_RIGHT_SHIFT)) {
+    mMouse.wheelPressure(dy);
+    return;
+  }
+  if (held(GLFW_KEY_LEFT_CONTROL, GLFW_KEY_RIGHT_CONTROL)) {
+    mMouse.wheelTilt(dy);
     return;
   }
   safely({InputEvent::Kind::Zoom, {}, 0.5f, static_cast<float>(dy), {}});
@@ -71,7 +78,7 @@ void DesktopWindow::pollTablet() {
   if (arrived.latest && arrived.latest->inRange) {
     const input::WindowPoint p = mapping.toWindow(arrived.latest->x, arrived.latest->y);
     mPen = PenCursor{{static_cast<float>(p.x), static_cast<float>(p.y)}, arrived.latest->pressure,
-                     arrived.latest->tip};
+                     arrived.latest->tip, {arrived.latest->tiltX, arrived.latest->tiltY}};
   }
   for (const input::StrokeEvent& s : arrived.events) {
     const input::WindowPoint p = mapping.toWindow(s.sample.x, s.sample.y);
@@ -81,8 +88,7 @@ void DesktopWindow::pollTablet() {
                                                            : InputEvent::Kind::Up;
     ev.position = {static_cast<float>(p.x), static_cast<float>(p.y)};
     ev.pressure = s.sample.pressure;
-    ev.tiltX = s.sample.tiltX;
-    ev.tiltY = s.sample.tiltY;
+    ev.tilt = glm::vec2(s.sample.tiltX, s.sample.tiltY);
     safely(ev);
   }
   if (!arrived.connected) {
@@ -114,12 +120,16 @@ void DesktopWindow::pollMouse() {
   // second stroke).
   const bool left = glfwGetMouseButton(mWindow, GLFW_MOUSE_BUTTON_LEFT) == GLFW_PRESS && !(mTablet && mTabletConnected);
   const bool right = glfwGetMouseButton(mWindow, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS;
-  // Pressure from the modifiers (no tablet): Shift presses hard, Alt lightly.
-  float pressure = mMousePressure;
-  if (glfwGetKey(mWindow, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS) pressure = 0.9f;
-  if (glfwGetKey(mWindow, GLFW_KEY_LEFT_ALT) == GLFW_PRESS) pressure = 0.2f;
+  // Pressure from the panel or the modifiers (no tablet): Shift presses hard, Alt lightly. The
+  // mouse's events carry no tilt: their samples take the mouse tilt (strokeSample).
+  const float pressure = mMouse.pressure(glfwGetKey(mWindow, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS,
+                                         glfwGetKey(mWindow, GLFW_KEY_LEFT_ALT) == GLFW_PRESS);
+  const bool overPanel = ImGui::GetIO().WantCaptureMouse && !mStroke && !mOrbiting;
+  mMouseCursor = {p, !overPanel && !(mTablet && mTabletConnected) && mMode == Mode::Sketch &&
+                         glfwGetWindowAttrib(mWindow, GLFW_HOVERED) == GLFW_TRUE,
+                  pressure};
   // A press on a panel belongs to the panel.
-  if (ImGui::GetIO().WantCaptureMouse && !mStroke && !mOrbiting) {
+  if (overPanel) {
     mMouseLeft = left;
     mMouseRight = right;
     return;
@@ -195,18 +205,15 @@ void DesktopWindow::handle(const InputEvent& e) {
   case K::Screenshot: screenshot(e.text); break;
   case K::Save: save(e.text); break;
   case K::Mark: mPhase = e.text; break;
+  case K::MouseTilt: mMouse.setTilt(e.amount); break;
   case K::Quit: mQuit = true; break;
   }
 }
 
 void DesktopWindow::addSample(const InputEvent& e) {
-  compute::StrokeSample s;
-  s.screen = e.position;
-  s.pressure = e.pressure;
-  s.tiltX = std::clamp(e.tiltX, -90.0f, 90.0f);
-  s.tiltY = std::clamp(e.tiltY, -90.0f, 90.0f);
-  s.time = mScript ? static_cast<double>(mStroke->samples.size()) * 0.01
-                   : std::chrono::duration<double>(std::chrono::steady_clock::now() - mStrokeStart).count();
+  const double time = mScript ? static_cast<double>(mStroke->samples.size()) * 0.01
+                               : std::chrono::duration<double>(std::chrono::steady_clock::now() - mStrokeStart).count();
+  const compute::StrokeSample s = strokeSample(e, mMouse, time);
   if (!mStroke->samples.empty() && glm::distance(mStroke->samples.back().screen, s.screen) < 1.0f) return;
   mStroke->samples.push_back(s);
 }
