@@ -27,6 +27,8 @@ constexpr compute::ParameterRange kThickness = compute::parameterRange("wisps[].
 constexpr compute::ParameterRange kCloseness = compute::parameterRange("style.pressureToCloseness.outputMax");
 constexpr compute::ParameterRange kGamma = compute::parameterRange("style.pressureToCloseness.gamma");
 constexpr compute::ParameterRange kFuzziness = compute::parameterRange("style.tiltToFuzziness.outputMax");
+static_assert(kFuzziness.lo == compute::parameterRange("style.tiltToFuzziness.outputMin").lo &&
+              kFuzziness.hi == compute::parameterRange("style.tiltToFuzziness.outputMin").hi);
 
 float sliderMin(const compute::ParameterRange& r, float shown) {
   return r.hasLo() ? std::max(static_cast<float>(r.lo), shown) : shown;
@@ -226,6 +228,10 @@ void DesktopWindow::panels() {
       mEdited.thicknessRoot = mm[0] / 1000.0f;
       mEdited.thicknessTip = mm[1] / 1000.0f;
       commit |= ImGui::IsItemDeactivatedAfterEdit();
+      // A wisp without a stroke (imported, or given as control points) has its closeness and
+      // fuzziness in its points: its curves would change nothing.
+      if (!mEdited.stroke) ImGui::TextDisabled("its closeness and fuzziness are its control points'");
+      ImGui::BeginDisabled(!mEdited.stroke);
       compute::StyleCurve& closeness = mEdited.style->pressureToCloseness;
       float spread[2] = {1000.0f * closeness.outputMin, 1000.0f * closeness.outputMax};
       ImGui::SliderFloat2("pressure -> closeness (x1000)", spread, 1000.0f * sliderMin(kCloseness, 0.0f),
@@ -235,10 +241,19 @@ void DesktopWindow::panels() {
       commit |= ImGui::IsItemDeactivatedAfterEdit();
       ImGui::SliderFloat("closeness gamma", &closeness.gamma, sliderMin(kGamma, 0.2f), sliderMax(kGamma, 5.0f));
       commit |= ImGui::IsItemDeactivatedAfterEdit();
+      // The fuzziness of the pen held upright (and of the mouse at tilt 0) and at full tilt: the
+      // wisp's own tilt -> fuzziness output range, its stroke captured again.
       compute::StyleCurve& fuzz = mEdited.style->tiltToFuzziness;
-      ImGui::SliderFloat("tilt -> fuzziness (max)", &fuzz.outputMax, sliderMin(kFuzziness, 0.0f),
-                         sliderMax(kFuzziness, 1.0f));
+      float fuzziness[2] = {fuzz.outputMin, fuzz.outputMax};
+      ImGui::SliderFloat2("tilt -> fuzziness (min/max)", fuzziness, sliderMin(kFuzziness, 0.0f),
+                          sliderMax(kFuzziness, 1.0f));
+      fuzz.outputMin = fuzziness[0];
+      fuzz.outputMax = std::max(fuzziness[1], fuzziness[0]);
       commit |= ImGui::IsItemDeactivatedAfterEdit();
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("min: the pen upright (tilt %.0f deg or less), max: tilted %.0f deg or more", fuzz.inputMin,
+                          fuzz.inputMax);
+      ImGui::EndDisabled();
       if (commit) mDocument.replaceWisp(index, mEdited, "change wisp style");
       if (ImGui::Button("delete wisp")) {
         mDocument.removeWisp(index);
