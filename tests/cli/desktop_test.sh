@@ -304,6 +304,44 @@ grep -q "tablet: disconnected" unplugged.log && pass || fail "the session saw th
 python3 -c 'import json,sys; sys.exit(len(json.load(open("unplugged.json"))["wisps"]) != 1)' 2> /dev/null &&
   pass || fail "a stroke cut short by the unplug ends cleanly as a wisp"
 
+# The mouse's tilt: the first session's first stroke drawn again with the mouse tilted 30 degrees
+# (a mouse-tilt event, as the panel or Ctrl+wheel sets it) and 45 from its middle on. The saved
+# samples carry the tilt, the hair frays where the upright stroke's did not, and a mouse tilt out of
+# range is refused, naming the event and the field.
+python3 - "$fixtures/small_scene.json" <<'EOF2'
+import json, sys
+samples = json.load(open(sys.argv[1]))["wisps"][0]["stroke"]["samples"]
+ev = [{"frame": 1, "type": "mouse-tilt", "degrees": 30}]
+for i, s in enumerate(samples):
+    if i == len(samples) // 2:
+        ev.append({"frame": 2 + i, "type": "mouse-tilt", "degrees": 45})
+    kind = "down" if i == 0 else "up" if i == len(samples) - 1 else "move"
+    ev.append({"frame": 2 + i, "type": kind, "x": s["x"] / 2, "y": s["y"] / 2, "pressure": 0.5})
+f = 2 + len(samples) + 2
+ev += [{"frame": f, "type": "screenshot", "path": "tilted.png"}, {"frame": f + 1, "type": "save", "path": "tilted.json"},
+       {"frame": f + 2, "type": "quit"}]
+json.dump({"events": ev}, open("tilt.json", "w"))
+json.dump({"events": [{"frame": 1, "type": "quit"}, {"frame": 2, "type": "mouse-tilt", "degrees": 120}]},
+          open("bad-tilt.json", "w"))
+EOF2
+if "$hairsketch" --validation sketch "$fixtures/sketch_scene.json" --size 640x360 --script tilt.json \
+    --recovery "$work/tilt.recovery.json" > tilt.log 2>&1; then pass; else fail "mouse tilt session (exit $?)"; cat tilt.log; fi
+grep -q "\[vulkan" tilt.log && fail "validation messages with the mouse tilted" || pass
+python3 - tilted.json <<'EOF2' && pass || fail "the mouse tilt reached the saved wisp's samples"
+import json, sys
+samples = json.load(open(sys.argv[1]))["wisps"][0]["stroke"]["samples"]
+tilts = [(s.get("tiltX", 0), s.get("tiltY", 0)) for s in samples]
+half = len(samples) // 2
+assert all(t == (30, 0) for t in tilts[:half]) and all(t == (45, 0) for t in tilts[half:]), tilts
+EOF2
+read -r _ inside _ outside <<< "$(python3 "$fixtures/png_check.py" one.png tilted.png 317 109 435 249)"
+echo "the stroke drawn tilted against upright: $inside pixels differ around it, $outside elsewhere"
+[ "${inside:-0}" -gt 100 ] && [ "${outside:-1}" -lt 200 ] && pass || fail "the tilted mouse stroke frays its hair"
+if "$hairsketch" sketch "$fixtures/sketch_scene.json" --size 640x360 --script bad-tilt.json \
+    --recovery "$work/bad-tilt.recovery.json" > bad-tilt.log 2>&1; then fail "a mouse tilt of 120 degrees was taken"; else pass; fi
+grep -q "bad-tilt.json: events\[1\].degrees: expected a number in \[0,90\], got 120" bad-tilt.log && pass ||
+  fail "the refused mouse tilt names the event and the field: $(tail -2 bad-tilt.log)"
+
 # The frame budget and the frame report: an orbit and physics with --lod auto, the phases named by
 # marks; the report has both, with their frames timed and a level of detail in (0, 1].
 python3 - <<'EOF2'
