@@ -88,10 +88,11 @@ Context::Context(const ContextOptions& options)
   try {
     createInstance();
     std::string filter = options.deviceFilter;
+    std::string source = options.deviceFilterSource.empty() ? "the device choice" : options.deviceFilterSource;
     if (filter.empty()) {
-      if (const char* env = std::getenv("HAIRSKETCH_DEVICE")) filter = env;
+      if (const char* env = std::getenv("HAIRSKETCH_DEVICE")) filter = env, source = "HAIRSKETCH_DEVICE";
     }
-    choosePhysicalDevice(filter);
+    choosePhysicalDevice(filter, source);
     createDevice();
   } catch (...) {
     // The destructor does not run for a constructor that throws.
@@ -176,7 +177,7 @@ void Context::createInstance() {
   }
 }
 
-void Context::choosePhysicalDevice(const std::string& filter) {
+void Context::choosePhysicalDevice(const std::string& filter, const std::string& filterSource) {
   std::uint32_t count = 0;
   HS_VK(vkEnumeratePhysicalDevices(mInstance, &count, nullptr));
   std::vector<VkPhysicalDevice> devices(count);
@@ -194,7 +195,7 @@ void Context::choosePhysicalDevice(const std::string& filter) {
     std::string why = rejection(devices[i], families[i], mSwapchain);
     if (why.empty() && !filter.empty() &&
         lowercase(candidate.name).find(lowercase(filter)) == std::string::npos)
-      why = "does not match HAIRSKETCH_DEVICE=\"" + filter + "\"";
+      why = "does not match " + filterSource + "=\"" + filter + "\"";
     candidate.verdict = why.empty() ? "usable" : "rejected, " + why;
     mCandidates.push_back(candidate);
     if (why.empty() && typeRank(props.deviceType) > bestRank) {

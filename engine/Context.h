@@ -16,6 +16,7 @@ namespace hs::engine {
 struct ContextOptions {
   bool validation = false;  // VK_LAYER_KHRONOS_validation + synchronization validation
   std::string deviceFilter; // substring of the device name; empty: $HAIRSKETCH_DEVICE, else best
+  std::string deviceFilterSource; // where deviceFilter came from, for messages (e.g. "--device")
   // A window's needs: the instance extensions its surface asks for, and VK_KHR_swapchain on the
   // device (a device without it is rejected).
   std::vector<std::string> instanceExtensions;
@@ -71,7 +72,8 @@ private:
                                                       const VkDebugUtilsMessengerCallbackDataEXT* data,
                                                       void* user);
   void createInstance();
-  void choosePhysicalDevice(const std::string& filter);
+  // `filterSource` names where `filter` came from in the message of a device it does not match.
+  void choosePhysicalDevice(const std::string& filter, const std::string& filterSource);
   void createDevice();
   void destroy();
 

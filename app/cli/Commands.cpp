@@ -64,11 +64,15 @@ void printPassTimes(const std::vector<engine::PassTime>& times) {
 } // namespace
 
 glm::uvec2 parseSize(const std::string& text) {
-  unsigned w = 0, h = 0;
-  char x = 0, extra = 0;
-  std::istringstream in(text);
-  if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || (in >> extra))
+  // Decimal digits, 'x', decimal digits: nothing else, not even a space or a sign.
+  const std::size_t x = text.find('x');
+  const auto digits = [&](std::size_t from, std::size_t to) {
+    return to > from && to - from <= 6 && text.find_first_not_of("0123456789", from) >= to;
+  };
+  if (x == std::string::npos || !digits(0, x) || !digits(x + 1, text.size()))
     throw std::invalid_argument("--size: expected WIDTHxHEIGHT such as 1280x720, got \"" + text + "\"");
+  const auto w = static_cast<unsigned>(std::stoul(text.substr(0, x)));
+  const auto h = static_cast<unsigned>(std::stoul(text.substr(x + 1)));
   if (w < 16 || h < 16 || w > 16384 || h > 16384)
     throw std::invalid_argument("--size: each side must be in [16, 16384], got \"" + text + "\"");
   return {w, h};

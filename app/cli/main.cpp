@@ -29,6 +29,25 @@ std::uint64_t parseStrandCount(const char* option, const char* words, const std:
   return static_cast<std::uint64_t>(n);
 }
 
+// Every integer option is read as plain decimal digits, a minus sign first only where the option
+// is signed: CLI11 alone also takes "0x10" (16), "+5" and " 5".
+void requireDecimalIntegers(CLI::App& app) {
+  for (CLI::App* cmd : app.get_subcommands({})) requireDecimalIntegers(*cmd);
+  for (CLI::Option* option : app.get_options()) {
+    const std::string type = option->get_type_name();
+    if (type != "INT" && type != "UINT") continue;
+    const bool signedOption = type == "INT";
+    option->check(CLI::Validator(
+        [signedOption](std::string& text) -> std::string {
+          const std::size_t digits = signedOption && !text.empty() && text[0] == '-' ? 1 : 0;
+          const bool decimal = text.size() > digits && text.size() <= digits + 18 &&
+                               text.find_first_not_of("0123456789", digits) == std::string::npos;
+          return decimal ? std::string() : "expected a decimal integer, got \"" + text + "\"";
+        },
+        signedOption ? "INTEGER" : "COUNT"));
+  }
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -175,6 +194,7 @@ int main(int argc, char** argv) {
     cmd->add_option("--max-binding-mib", maxBindingMiB,
                     "Split the hair into batches of at most this many MiB per storage binding (default: the device limit)");
 
+  requireDecimalIntegers(app);
   CLI11_PARSE(app, argc, argv);
   try {
     for (CLI::App* cmd : batchedCommands) {
@@ -203,18 +223,22 @@ int main(int argc, char** argv) {
       return runRender(render, device);
     }
     if (*exportCmd) {
-      if (exportFrame < -1 || exportFrame > 100000)
-        throw std::invalid_argument("--frame: expected an integer in [0, 100000], got " + std::to_string(exportFrame));
-      if (exportFrame >= 0) exportOptions.frame = static_cast<std::uint32_t>(exportFrame);
-      if (exportFrames != -1 && (exportFrames < 1 || exportFrames > 100000))
-        throw std::invalid_argument("--frames: expected an integer in [1, 100000], got " + std::to_string(exportFrames));
-      if (exportFrames >= 1) exportOptions.frames = static_cast<std::uint32_t>(exportFrames);
+      if (exportCmd->count("--frame")) {
+        if (exportFrame < 0 || exportFrame > 100000)
+          throw std::invalid_argument("--frame: expected an integer in [0, 100000], got " + std::to_string(exportFrame));
+        exportOptions.frame = static_cast<std::uint32_t>(exportFrame);
+      }
+      if (exportCmd->count("--frames")) {
+        if (exportFrames < 1 || exportFrames > 100000)
+          throw std::invalid_argument("--frames: expected an integer in [1, 100000], got " + std::to_string(exportFrames));
+        exportOptions.frames = static_cast<std::uint32_t>(exportFrames);
+      }
       return runExport(exportOptions, device);
     }
     if (*playCmd) {
       if (!size.empty()) play.picture.size = parseSize(size);
       if (!video.empty()) play.video = video;
-      if (playFrames != -1) {
+      if (playCmd->count("--frames")) {
         if (playFrames < 1 || playFrames > 100000)
           throw std::invalid_argument("--frames: expected an integer in [1, 100000], got " + std::to_string(playFrames));
         play.frames = static_cast<std::uint32_t>(playFrames);
@@ -249,7 +273,7 @@ int main(int argc, char** argv) {
       return runImport(importOptions);
     }
     if (!sceneOut.empty()) demo.sceneOut = sceneOut;
-    if (demoKeyFrames != -1) {
+    if (demoCmd->count("--key-frames")) {
       if (demoKeyFrames < 0 || demoKeyFrames > 100000)
         throw std::invalid_argument("--key-frames: expected an integer in [0, 100000], got " + std::to_string(demoKeyFrames));
       demo.keyFrameFrames = static_cast<std::uint32_t>(demoKeyFrames);

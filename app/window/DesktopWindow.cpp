@@ -97,6 +97,7 @@ int DesktopWindow::run() {
 engine::Context DesktopWindow::makeWindowContext(const DeviceOptions& device) {
   engine::ContextOptions options;
   options.deviceFilter = device.device;
+  options.deviceFilterSource = "--device";
   options.validation = device.validation;
   options.swapchain = true;
   std::uint32_t count = 0;

@@ -87,6 +87,15 @@ expect_error "play of a too soft bend" "$work/soft.json: physics.bendStiffness: 
 [ ! -e "$work/soft/frame-00000.png" ] && pass || fail "a refused play wrote a frame"
 [ -z "$(ls -A "$work/soft" 2>/dev/null)" ] && pass || fail "a refused play wrote into its folder"
 expect_error "bad size" "--size" "$hairsketch" render "$scene" --out "$work/small.png" --size 12xfoo
+# Options are read strictly: nothing but decimal digits where a number goes.
+for size in " 64x36" "64X36" "+64x36" "64x36 " "64x-36"; do
+  expect_error "loose size \"$size\"" "--size: expected WIDTHxHEIGHT" "$hairsketch" render "$scene" --out "$work/small.png" --size "$size"
+done
+expect_error "hex frame" '--frame: expected a decimal integer, got "0x10"' "$hairsketch" export "$scene" --frame 0x10 --out "$work/x.hair"
+expect_error "negative frame" "--frame: expected an integer in [0, 100000], got -1" "$hairsketch" export "$scene" --frame -1 --out "$work/x.hair"
+expect_error "negative frames" "--frames: expected an integer in [1, 100000], got -1" "$hairsketch" play "$scene" --frames -1 --out "$work/neg"
+expect_error "signed count" '--frames: expected a decimal integer, got "+3"' "$hairsketch" demo --out "$work/d" --frames +3
+expect_error "device named by the flag" 'does not match --device="nosuch"' "$hairsketch" --device nosuch render "$scene" --out "$work/small.png" --size 64x64
 expect_error "unwritable output" "cannot write" "$hairsketch" render "$scene" --out "$work/no/such/folder/x.png" --size 64x64
 cmp -s "$work/small.png" "$work/keep.png" && pass || fail "failed renders left the previous picture untouched"
 
