@@ -65,7 +65,12 @@ void dynamicsStep(const HairLayout& layout, std::span<const gpu::MassRestGpu> re
           const float len = glm::length(d);
           p = len > 1e-12f ? parent + (restLength / len) * d : parent + restLength * direction;
           if (params.useCollision != 0u) {
-            const vec3 q = env.pushOut(p);
+            vec3 q = env.pushOut(p);
+            if (q != p) { // and back at its rest length from the parent, along the line to where it went
+              const vec3 e = q - parent;
+              const float l = glm::length(e);
+              if (l > 1e-12f) q = parent + (restLength / l) * e;
+            }
             if (q != p) {
               const vec3 previous(m.previous);
               m.previous = vec4(q - (1.0f - params.friction) * (p - previous), 0.0f);

@@ -27,6 +27,17 @@ layout(push_constant) uniform Push { DynamicsPush push; };
 #include "force_field.glsl"
 #include "head_sdf.glsl"
 
+// A mass out of the head and still at its rest length from its parent: pushed out, then put back
+// at that length along the line from the parent (an outside point) to where the push put it, so a
+// hard gust into the head does not stretch the strand.
+vec3 keptOut(vec3 p, vec3 parent, float restLength) {
+  vec3 q = pushOutOfHead(p, params.collisionMargin);
+  if (q == p) return p;
+  vec3 d = q - parent;
+  float len = length(d);
+  return len > 1e-12 ? parent + (restLength / len) * d : q;
+}
+
 void main() {
   uint wisp = gl_GlobalInvocationID.x;
   if (wisp >= params.wispCount) return;
@@ -84,7 +95,7 @@ void main() {
         float len = length(d);
         p = len > 1e-12 ? parent + (rl[j] / len) * d : parent + rl[j] * direction;
         if (collide) {
-          vec3 q = pushOutOfHead(p, params.collisionMargin);
+          vec3 q = keptOut(p, parent, rl[j]);
           if (q != p) {
             previous = q - slide * (p - previous);
             p = q;
@@ -104,7 +115,7 @@ void main() {
           float len = length(d);
           p = len > 1e-12 ? parent + (rl[j] / len) * d : parent + rl[j] * vec3(dx[j], dy[j], dz[j]);
           if (collide) {
-            vec3 q = pushOutOfHead(p, params.collisionMargin);
+            vec3 q = keptOut(p, parent, rl[j]);
             if (q != p) {
               vec3 previous = q - slide * (p - vec3(qx[j], qy[j], qz[j]));
               qx[j] = previous.x, qy[j] = previous.y, qz[j] = previous.z;

@@ -61,6 +61,10 @@ add_test(NAME cli.batches
 set_tests_properties(cli.batches PROPERTIES LABELS cli TIMEOUT 900)
 
 # Real files in and out: groom import, round trip, USD read back with usd-core (skips what it lacks).
+# A short soak: the demo hairstyle under random gusts and turning winds keeps its invariants.
+add_test(NAME cli.soak COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/soak_test.sh $<TARGET_FILE:hairsketch>)
+set_tests_properties(cli.soak PROPERTIES LABELS cli TIMEOUT 900)
+
 add_test(NAME cli.import
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/import_test.sh $<TARGET_FILE:hairsketch>
                  ${CMAKE_CURRENT_SOURCE_DIR}/cli ${HS_SHARED_DATA_DIR})

@@ -1,5 +1,5 @@
 // hairsketch: sketch hair on a 3D head, form it and animate it on the GPU. Subcommands render,
-// export, play, demo, info and bench; see --help of each.
+// export, play, demo, sketch, info, import, bench and soak; see --help of each.
 #include <array>
 #include <exception>
 #include <iostream>
@@ -10,6 +10,7 @@
 #include "Commands.h"
 #include "DesktopApp.h"
 #include "ImportCommand.h"
+#include "Soak.h"
 #include "UpAxis.h"
 
 namespace {
@@ -149,6 +150,17 @@ int main(int argc, char** argv) {
   BenchOptions bench;
   std::string benchJson, benchCsv, benchPlot;
   std::uint32_t benchSubSteps = 0, benchIterations = 0, benchSamples = 0, benchMaxBinding = 0, benchWorkgroup = 0;
+  SoakOptions soak;
+  auto* soakCmd = app.add_subcommand(
+      "soak", "Simulate the demo hairstyle for a long time under random gusts and turning winds, checking it as it goes");
+  soakCmd->add_option("--sub-steps", soak.subSteps, "Physics sub-steps per mode (default 100000)");
+  soakCmd->add_option("--sub-steps-per-frame", soak.subStepsPerFrame, "Sub-steps per frame (default 16)");
+  soakCmd->add_option("--check-every", soak.checkEvery, "Frames between checks (default 25)");
+  soakCmd->add_option("--modes", soak.modes, "skeleton, full (every strand simulated) or both (default)");
+  soakCmd->add_option("--seed", soak.seed, "Seed of the gusts and winds (default 2008)");
+  soakCmd->add_option("--full-strands", soak.fullStrands,
+                      "Strands in full-strand mode, the demo's wisps thinned to about this many (default 1000; 0: all)");
+
   auto* benchCmd = app.add_subcommand("bench", "Measure every per-frame pass over a sweep of hairstyles (docs/performance.md)");
   benchCmd->add_flag("--quick", bench.quick, "The smallest rows and few frames (seconds; what CI runs)");
   benchCmd->add_option("--json", benchJson, "Also write the run as JSON to this file");
@@ -260,6 +272,7 @@ int main(int argc, char** argv) {
       return runBench(bench, device);
     }
     if (*infoCmd) return runInfo(info);
+    if (*soakCmd) return runSoak(soak, device);
     if (*importCmd) {
       const auto up = hs::compute::parseAxis(importUp);
       if (!up) throw std::invalid_argument("--up: expected x, y, z, -x, -y or -z, got \"" + importUp + "\"");
