@@ -244,7 +244,19 @@ HairRenderer::HairRenderer(const engine::Context& context, const DrawnHead& draw
                        VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                        engine::MemoryIntent::Device, "head depth");
     const std::uint64_t pixelBytes = pixels * gpu::kRasterPixelWords * sizeof(std::uint32_t);
-    engine::checkStorageRange(context, pixelBytes, "compute strand pixels");
+    const std::uint64_t limit = context.limits().maxStorageBufferRange;
+    if (pixelBytes > limit) {
+      // The sums are one binding: name the picture size, the limit and the largest picture it allows.
+      const std::uint64_t most = limit / (gpu::kRasterPixelWords * sizeof(std::uint32_t));
+      const auto side = static_cast<std::uint64_t>(std::sqrt(static_cast<double>(most) * width / height));
+      throw std::invalid_argument("a " + std::to_string(width) + "x" + std::to_string(height) +
+                                  " picture of compute strands needs " + std::to_string(pixelBytes >> 20) +
+                                  " MiB of per-pixel sums in one storage binding, over this device's maxStorageBufferRange of " +
+                                  std::to_string(limit >> 20) + " MiB (" + context.deviceName() + "): at most " +
+                                  std::to_string(most) + " pixels (" + std::to_string(side) + "x" +
+                                  std::to_string(side * height / width) +
+                                  " at this aspect); choose a smaller --size or --strand-primitive line or ribbon");
+    }
     mRasterPixels.emplace(context, pixelBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                           engine::MemoryIntent::Device, "compute strand pixels");
     for (std::uint32_t phase : {0u, 1u})

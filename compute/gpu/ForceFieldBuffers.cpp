@@ -3,6 +3,7 @@
 #include "ForceFieldBuffers.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -28,9 +29,24 @@ std::uint32_t countOf(std::span<const gpu::ForceSegmentGpu> segments) {
   return static_cast<std::uint32_t>(segments.size());
 }
 
-engine::Buffer forceBuffer(const engine::Context& context, std::uint64_t elements, const char* name) {
-  const std::uint64_t bytes = elements * sizeof(glm::vec4);
-  engine::checkStorageRange(context, bytes, name);
+// A vec4 per cell for each of `layers` fields (stroke groups, or 1), refused before allocation when
+// it passes one storage binding, naming the scene field that sets its size and what would fit.
+engine::Buffer forceBuffer(const engine::Context& context, const gpu::GridGpu& grid, std::uint64_t cells,
+                           std::uint64_t layers, const char* name) {
+  const std::uint64_t bytes = cells * layers * sizeof(glm::vec4);
+  const std::uint64_t limit = context.limits().maxStorageBufferRange;
+  if (bytes > limit) {
+    const std::uint32_t resolution = std::max({grid.cellsX, grid.cellsY, grid.cellsZ});
+    // Cells grow as the cube of the resolution (the cells along the longest side).
+    const auto fits = static_cast<std::uint32_t>(
+        std::floor(resolution * std::cbrt(static_cast<double>(limit) / static_cast<double>(bytes))));
+    throw std::invalid_argument("physics.fieldResolution " + std::to_string(resolution) + ": the " + name + " need " +
+                                std::to_string(bytes >> 20) + " MiB (" + std::to_string(cells) + " cells x " +
+                                std::to_string(layers) + " stroke timing" + (layers == 1 ? "" : "s") +
+                                ") in one storage binding, over this device's maxStorageBufferRange of " +
+                                std::to_string(limit >> 20) + " MiB (" + context.deviceName() + "); about " +
+                                std::to_string(fits) + " fits with these force strokes");
+  }
   return engine::Buffer(context, bytes, engine::kStorageUsage, engine::MemoryIntent::Device, name);
 }
 
@@ -63,7 +79,7 @@ ForceFieldBuffers::ForceFieldBuffers(const engine::Context& context, const gpu::
       segments(engine::createStorageBuffer(
           context, std::vector<gpu::ForceSegmentGpu>(segmentsIn.begin(), segmentsIn.end()), "force segments")),
       groups(engine::createStorageBuffer(context, groupList, "force stroke groups")),
-      groupForces(forceBuffer(context, std::uint64_t{cellCount} * std::max(groupCount, 1u), "force stroke fields")),
-      forces(forceBuffer(context, cellCount, "force field cells")) {}
+      groupForces(forceBuffer(context, gridIn, cellCount, std::max(groupCount, 1u), "force stroke fields")),
+      forces(forceBuffer(context, gridIn, cellCount, 1, "force field cells")) {}
 
 } // namespace hs::compute

@@ -84,6 +84,11 @@ sed 's/"spiralStepDegrees": 30.0,/"spiralStepDegrees": 30.0, "physics": {"bendSt
 expect_error "info of a too soft bend" "$work/soft.json: physics.bendStiffness: expected a number in [0.5,1], got 0.3" "$hairsketch" info "$work/soft.json"
 grep -q "^strands: " "$work/out.txt" && fail "a refused info printed the scene" || pass
 expect_error "play of a too soft bend" "$work/soft.json: physics.bendStiffness: expected a number in [0.5,1], got 0.3" "$hairsketch" play "$work/soft.json" --frames 3 --out "$work/soft" --size 160x90
+# The documented largest field resolution passes lavapipe's 128 MiB binding: refused, naming the
+# field, the limit and what fits.
+sed 's/"spiralStepDegrees": 30.0,/"spiralStepDegrees": 30.0, "physics": {"enabled": true, "fieldResolution": 256},/' "$scene" > "$work/field.json"
+expect_error "a field past one binding" "physics.fieldResolution 256: the force stroke fields need" "$hairsketch" play "$work/field.json" --frames 1 --out "$work/field" --size 64x64
+grep -q "maxStorageBufferRange of 128 MiB" "$work/out.txt" && grep -q "about [0-9]* fits" "$work/out.txt" && pass || fail "the refusal names the limit and what fits"
 [ ! -e "$work/soft/frame-00000.png" ] && pass || fail "a refused play wrote a frame"
 [ -z "$(ls -A "$work/soft" 2>/dev/null)" ] && pass || fail "a refused play wrote into its folder"
 expect_error "bad size" "--size" "$hairsketch" render "$scene" --out "$work/small.png" --size 12xfoo
