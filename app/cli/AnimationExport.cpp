@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "Context.h"
+#include "Interrupt.h"
 #include "CyHairFile.h"
 #include "RenderedFrame.h"
 #include "PreparedScene.h"
@@ -27,9 +28,13 @@ int runUsdAnimationExport(const ExportOptions& options, const DeviceOptions& dev
   std::vector<compute::StrandSet> frames;
   frames.reserve(frameCount);
   for (std::uint32_t f = 0; f < frameCount; ++f) {
+    stopIfInterrupted("at frame " + std::to_string(f) + " of " + std::to_string(frameCount) + "; " +
+                      options.out.string() + " was not written");
     frame.runAnimationFrame(f, scene.render.camera, style);
     frames.push_back(options.points == "control" ? frame.readControlPoints() : frame.readStrands());
+    printProgress(f + 1, frameCount);
   }
+  endProgress();
   compute::writeUsda(frames, options.out,
                      {scene.physics.frameRate, 1.0, "hairsketch export of " + options.scene.filename().string()});
   std::cout << "strands: " << options.out.string() << " (USD, " << options.points << " points, "

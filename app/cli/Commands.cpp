@@ -13,6 +13,7 @@
 #include "AnimationExport.h"
 #include "Context.h"
 #include "CyHairFile.h"
+#include "Interrupt.h"
 #include "RenderedFrame.h"
 #include "PngFile.h"
 #include "PreparedScene.h"
@@ -35,13 +36,6 @@ void printSummary(const engine::Context& context, const compute::PreparedScene& 
 }
 
 namespace {
-
-void printProgress(std::uint32_t done, std::uint32_t total) {
-  constexpr int kWidth = 30;
-  const int filled = static_cast<int>(static_cast<double>(done) / total * kWidth);
-  std::cerr << "\r[" << std::string(static_cast<std::size_t>(filled), '#') << std::string(static_cast<std::size_t>(kWidth - filled), ' ')
-            << "] " << done << "/" << total << std::flush;
-}
 
 // Hair past one storage binding is drawn in batches; say how many.
 void printBatches(const RenderedFrame& frame) {
@@ -142,7 +136,13 @@ int runExport(const ExportOptions& options, const DeviceOptions& device) {
   if (!animate) {
     times = frame.run(scene.render.camera, styleOf(scene));
   } else {
-    for (std::uint32_t f = 0; f <= *options.frame; ++f) times = frame.runAnimationFrame(f, scene.render.camera, styleOf(scene));
+    for (std::uint32_t f = 0; f <= *options.frame; ++f) {
+      stopIfInterrupted("at frame " + std::to_string(f) + " of " + std::to_string(*options.frame) + "; " +
+                        options.out.string() + " was not written");
+      times = frame.runAnimationFrame(f, scene.render.camera, styleOf(scene));
+      printProgress(f + 1, *options.frame + 1);
+    }
+    endProgress();
     std::cout << "frame: " << *options.frame << " (" << std::fixed << std::setprecision(3)
               << static_cast<float>(*options.frame) * frame.frameSeconds() << " s)\n";
     std::cout.unsetf(std::ios::floatfield);
@@ -217,17 +217,22 @@ int playScene(const engine::Context& context, compute::PreparedScene& prepared, 
   std::map<std::string, std::vector<double>> samples;
   std::vector<std::string> order;
   for (std::uint32_t f = 0; f < frames; ++f) {
+    char name[32];
+    if (f > 0) std::snprintf(name, sizeof(name), "frame-%05u.png", f - 1);
+    stopIfInterrupted(f == 0 ? "before the first frame; nothing was written"
+                             : "after " + std::to_string(f) + " of " + std::to_string(frames) +
+                                   " frames: frame-00000.png to " + name + " in " + options.outDir.string() +
+                                   " are whole, nothing later was written" + (options.video ? ", no video" : ""));
     const auto times = frame.runAnimationFrame(f, scene.render.camera, styleOf(scene));
     for (const auto& t : times) {
       if (!samples.count(t.name)) order.push_back(t.name);
       samples[t.name].push_back(t.milliseconds);
     }
-    char name[32];
     std::snprintf(name, sizeof(name), "frame-%05u.png", f);
     writePng(options.outDir / name, frame.readPixels(), pictureSize.x, pictureSize.y);
     printProgress(f + 1, frames);
   }
-  std::cerr << "\n";
+  endProgress();
   std::cout << "frames: " << frames << " in " << options.outDir.string() << " (frame-00000.png ...)\n";
   std::vector<engine::PassTime> medians;
   for (const auto& name : order) {

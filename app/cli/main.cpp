@@ -10,6 +10,7 @@
 #include "Commands.h"
 #include "DesktopApp.h"
 #include "ImportCommand.h"
+#include "Interrupt.h"
 #include "Soak.h"
 #include "UpAxis.h"
 
@@ -208,6 +209,7 @@ int main(int argc, char** argv) {
 
   requireDecimalIntegers(app);
   CLI11_PARSE(app, argc, argv);
+  watchInterrupts();
   try {
     for (CLI::App* cmd : batchedCommands) {
       if (!*cmd || !cmd->count("--max-binding-mib")) continue;
@@ -305,6 +307,9 @@ int main(int argc, char** argv) {
     }
     // No subcommand, or demo: headless when there is no display.
     return runDemo(demo, device);
+  } catch (const Interrupted& e) {
+    std::cerr << "hairsketch: " << e.what() << "\n";
+    return 130;
   } catch (const std::exception& e) {
     std::cerr << "hairsketch: error: " << e.what() << "\n";
     return 1;

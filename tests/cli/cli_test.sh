@@ -84,6 +84,23 @@ sed 's/"spiralStepDegrees": 30.0,/"spiralStepDegrees": 30.0, "physics": {"bendSt
 expect_error "info of a too soft bend" "$work/soft.json: physics.bendStiffness: expected a number in [0.5,1], got 0.3" "$hairsketch" info "$work/soft.json"
 grep -q "^strands: " "$work/out.txt" && fail "a refused info printed the scene" || pass
 expect_error "play of a too soft bend" "$work/soft.json: physics.bendStiffness: expected a number in [0.5,1], got 0.3" "$hairsketch" play "$work/soft.json" --frames 3 --out "$work/soft" --size 160x90
+# Ctrl+C during a long command stops it between frames (exit 130): the frames written are whole
+# PNGs, no temporary file is left, and an export that was stopped writes nothing.
+"$hairsketch" play "$scene" --frames 5000 --out "$work/stopped" --size 64x64 > "$work/out.txt" 2>&1 &
+pid=$!
+for _ in $(seq 1 100); do [ -e "$work/stopped/frame-00003.png" ] && break; sleep 0.2; done
+kill -INT "$pid"; wait "$pid"; status=$?
+[ "$status" -eq 130 ] && pass || fail "an interrupted play exits 130, got $status"
+grep -q "interrupted (SIGINT): after [0-9]* of 5000 frames: frame-00000.png to frame-[0-9]*.png in .* are whole" "$work/out.txt" && pass || { fail "an interrupted play says what it wrote"; cat "$work/out.txt"; }
+last=$(ls "$work/stopped" | grep -c '^frame-.*\.png$')
+[ "$last" -ge 4 ] && [ "$(ls -A "$work/stopped" | grep -vc '^frame-[0-9]*\.png$')" -eq 0 ] && pass || fail "only whole frames are left ($(ls -A "$work/stopped" | tail -3))"
+python3 "$fixtures/png_check.py" "$work/stopped/frame-00000.png" "$work/stopped/$(ls "$work/stopped" | tail -1)" 0 0 1 1 > /dev/null && pass || fail "the last frame written is a whole PNG"
+"$hairsketch" export "$scene" --frame 100000 --out "$work/stopped.hair" > "$work/out.txt" 2>&1 &
+pid=$!
+sleep 3; kill -INT "$pid"; wait "$pid"; status=$?
+[ "$status" -eq 130 ] && [ ! -e "$work/stopped.hair" ] && pass || fail "an interrupted export exits 130 and writes nothing (status $status)"
+grep -q "was not written" "$work/out.txt" && pass || fail "an interrupted export says nothing was written"
+
 # The documented largest field resolution passes lavapipe's 128 MiB binding: refused, naming the
 # field, the limit and what fits.
 sed 's/"spiralStepDegrees": 30.0,/"spiralStepDegrees": 30.0, "physics": {"enabled": true, "fieldResolution": 256},/' "$scene" > "$work/field.json"
