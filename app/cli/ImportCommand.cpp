@@ -52,7 +52,11 @@ int runImport(const ImportOptions& options) {
   scene.head = headDesc(options);
   const std::unique_ptr<compute::Head> head = compute::loadHead(scene.head);
   compute::GroomImportReport report;
-  scene.wisps = compute::importGroom(strands, *head, options.groomOptions, report);
+  try {
+    scene.wisps = compute::importGroom(strands, *head, options.groomOptions, report);
+  } catch (const compute::ImportError& e) { // name the groom file it came from
+    throw compute::ImportError(options.groom.string() + ": " + e.what());
+  }
   scene.render.camera = frontCamera(*head);
   scene.physics.enabled = true;
 

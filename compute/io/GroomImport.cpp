@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <sstream>
 #include <string>
 #include <unordered_map>
 
@@ -82,7 +83,17 @@ std::vector<WispDesc> importGroom(const StrandSet& strands, const Head& head, co
     const std::size_t n = strands.pointCounts[s];
     std::vector<glm::vec3> points;
     points.reserve(n);
-    for (std::size_t j = 0; j < n; ++j) points.push_back(toSceneAxes(strands.points[next + j] * options.scale, options.up, front));
+    for (std::size_t j = 0; j < n; ++j) {
+      const glm::vec3 scaled = strands.points[next + j] * options.scale;
+      if (!std::isfinite(scaled.x) || !std::isfinite(scaled.y) || !std::isfinite(scaled.z)) {
+        std::ostringstream what;
+        what << "strand " << s << ", point " << j << ": (" << strands.points[next + j].x << ", "
+             << strands.points[next + j].y << ", " << strands.points[next + j].z << ") times --scale " << options.scale
+             << " is past the range of a float";
+        throw ImportError(what.str());
+      }
+      points.push_back(toSceneAxes(scaled, options.up, front));
+    }
     next += n;
     if (n < 2) {
       ++report.tooShort;

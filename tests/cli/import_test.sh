@@ -55,6 +55,10 @@ common=(--head "$head" --scale 0.001 --up x --front -y --cluster-radius 0.03)
 expect_error "bad up axis" "--up: expected x, y, z, -x, -y or -z" \
   "$hairsketch" import "$groom" --head "$head" --up w --out "$work/none.json"
 [ -e "$work/none.json" ] && fail "a failed import wrote its scene" || pass
+expect_error "a scale past the float range" "Bangs_100.hair: strand 0, point 0: (" \
+  "$hairsketch" import "$groom" --head "$head" --scale 1e37 --up x --front -y --out "$work/none.json"
+grep -q "times --scale 1e+37 is past the range of a float" "$work/out.txt" && pass || fail "the overflow names the scale"
+[ -e "$work/none.json" ] && fail "an overflowing import wrote its scene" || pass
 
 # ---- import with the default root rules: some roots are snapped onto the head ----
 expect_ok "import" "$hairsketch" import "$groom" "${common[@]}" --out "$work/bangs.json"
