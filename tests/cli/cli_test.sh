@@ -84,6 +84,15 @@ sed 's/"spiralStepDegrees": 30.0,/"spiralStepDegrees": 30.0, "physics": {"bendSt
 expect_error "info of a too soft bend" "$work/soft.json: physics.bendStiffness: expected a number in [0.5,1], got 0.3" "$hairsketch" info "$work/soft.json"
 grep -q "^strands: " "$work/out.txt" && fail "a refused info printed the scene" || pass
 expect_error "play of a too soft bend" "$work/soft.json: physics.bendStiffness: expected a number in [0.5,1], got 0.3" "$hairsketch" play "$work/soft.json" --frames 3 --out "$work/soft" --size 160x90
+# A disk that fills while a picture is saved (a file-size limit stands in for it): the save fails
+# with the file named and the picture that was there before is left as it was, with no temporary.
+"$hairsketch" render "$scene" --out "$work/kept.png" --size 200x120 > /dev/null 2>&1
+cp "$work/kept.png" "$work/kept-before.png"
+expect_error "a save to a full disk" "kept.png: cannot write: File too large" \
+  bash -c 'ulimit -f 1; trap "" XFSZ; exec "$@"' - "$hairsketch" render "$scene" --out "$work/kept.png" --size 320x180
+cmp -s "$work/kept.png" "$work/kept-before.png" && pass || fail "a failed save changed the picture before it"
+[ -z "$(ls -A "$work" | grep 'kept.png.tmp')" ] && pass || fail "a failed save left a temporary file"
+
 # Ctrl+C during a long command stops it between frames (exit 130): the frames written are whole
 # PNGs, no temporary file is left, and an export that was stopped writes nothing.
 "$hairsketch" play "$scene" --frames 5000 --out "$work/stopped" --size 64x64 > "$work/out.txt" 2>&1 &
