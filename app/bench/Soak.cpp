@@ -85,6 +85,7 @@ struct Figures {
   double massStretch = 0.0;   // percent, the largest seen
   double strandStretch = 0.0; // percent
   double closest = std::numeric_limits<double>::infinity();
+  std::string closestWhere; // the frame, strand and render point of the closest
   std::uint64_t rootsMoved = 0;
   std::uint64_t memoryAfterWarmup = 0;
   std::uint64_t memoryAtEnd = 0;
@@ -110,7 +111,7 @@ std::vector<glm::vec4> rootsOf(const engine::Context& context, const compute::Fr
 }
 
 void check(const engine::Context& context, const compute::Frame& frame, const compute::HeadDistanceField& field,
-           const std::vector<glm::vec4>& roots, Figures& figures) {
+           const std::vector<glm::vec4>& roots, std::uint64_t frameNumber, Figures& figures) {
   for (const compute::Frame::Batch& b : frame.batches()) {
     const compute::HairBuffers& hair = b.formation->buffers();
     figures.nonFinite += nonFiniteIn(hair.readRenderPoints(context)) +
@@ -119,7 +120,21 @@ void check(const engine::Context& context, const compute::Frame& frame, const co
   }
   figures.massStretch = std::max(figures.massStretch, stretchPercent(context, frame));
   figures.strandStretch = std::max(figures.strandStretch, strandStretchPercent(context, frame).value_or(0.0));
-  figures.closest = std::min(figures.closest, smallestHeadDistance(context, frame, field));
+  for (const compute::Frame::Batch& b : frame.batches()) {
+    const auto points = b.formation->buffers().readRenderPoints(context);
+    for (const gpu::StrandGpu& s : b.scene->layout.strands)
+      for (std::uint32_t k = 1; k < s.renderPointCount; ++k) {
+        const glm::vec3 p(points[s.firstRenderPoint + k]);
+        const double d = field.distance(p);
+        if (d >= figures.closest) continue;
+        figures.closest = d;
+        char where[160];
+        std::snprintf(where, sizeof(where), "frame %llu, wisp %u, strand %u (imitator %u), render point %u at (%.4f, %.4f, %.4f)",
+                      static_cast<unsigned long long>(frameNumber), s.wisp, static_cast<unsigned>(&s - b.scene->layout.strands.data()),
+                      s.imitatorIndex, k, p.x, p.y, p.z);
+        figures.closestWhere = where;
+      }
+  }
   const auto now = rootsOf(context, frame);
   for (std::size_t i = 0; i < roots.size(); ++i) figures.rootsMoved += now[i] == roots[i] ? 0u : 1u;
   ++figures.checks;
@@ -167,7 +182,7 @@ bool soakMode(const engine::Context& context, const SoakOptions& options, bool f
       }
     });
     if (roots.empty()) roots = rootsOf(context, frame); // placed by frame 0
-    check(context, frame, *prepared.distance, roots, figures);
+    check(context, frame, *prepared.distance, roots, done - 1, figures);
     if (figures.checks == 3) figures.memoryAfterWarmup = residentBytes();
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const int tenth = static_cast<int>(10 * done / frames);
@@ -198,6 +213,7 @@ bool soakMode(const engine::Context& context, const SoakOptions& options, bool f
               figures.checks, elapsed, static_cast<unsigned long long>(figures.nonFinite), figures.massStretch,
               figures.strandStretch, 1e3 * figures.closest, 1e3 * floor, static_cast<unsigned long long>(figures.rootsMoved),
               static_cast<double>(figures.memoryAfterWarmup) / (1024.0 * 1024.0), growthMiB, ok ? "held" : "VIOLATED");
+  std::printf("  closest render point: %s\n", figures.closestWhere.c_str());
   return ok;
 }
 
