@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -46,7 +47,10 @@ struct RecordedScript {
 // wisp at x, y), orbit-down, orbit-up, zoom (amount), key (key), resize (width, height),
 // screenshot and save (path), mark (name: the frames after it are that phase of a
 // --frame-report), mouse-tilt (degrees: the mouse tilt from then on, as the panel's slider and
-// Ctrl+wheel set it), quit. Errors name the file, the event and the field.
+// Ctrl+wheel set it), quit. Errors (std::runtime_error) name the file, the event and the field; a
+// script nested deeper than compute::kMaxJsonDepth is refused at the byte that goes too deep.
 RecordedScript loadScript(const std::filesystem::path& path);
+// As loadScript, from the script's text; `source` starts every message.
+RecordedScript parseScript(std::string_view text, const std::string& source);
 
 } // namespace hs::app

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <vector>
 
+#include "JsonDepth.h"
 #include "Scene.h"
 
 namespace hs::compute {
@@ -162,6 +163,7 @@ std::string jsonIndexPath(const std::string& parent, std::size_t i) {
 }
 
 Json parseJsonText(std::string text, const std::string& source) {
+  if (const auto tooDeep = findJsonNestingBeyond(text)) throw SceneError(jsonTooDeepMessage(source, *tooDeep));
   std::vector<std::pair<Json::json_pointer, double>> overflows;
   for (;;) {
     Json root;

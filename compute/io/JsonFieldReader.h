@@ -26,8 +26,10 @@ std::string describeJson(const SceneJson& v);
 std::string jsonChildPath(const std::string& parent, const std::string& key);
 std::string jsonIndexPath(const std::string& parent, std::size_t i);
 
-// Throws SceneError "SOURCE: invalid JSON at byte N: line L, column C: ...". A number too large for
-// a double (1e999) is not a syntax error: it comes back as an infinity, refused at its field.
+// Throws SceneError "SOURCE: invalid JSON at byte N: line L, column C: ...", or "SOURCE: byte N:
+// JSON nested deeper than ..." for a text nested deeper than kMaxJsonDepth (JsonDepth.h), found
+// before it is parsed. A number too large for a double (1e999) is not a syntax error: it comes back
+// as an infinity, refused at its field.
 SceneJson parseJsonText(std::string text, const std::string& source);
 
 // An accepted interval of numbers, with the words the messages use for it.

@@ -128,5 +128,38 @@ TEST_F(InputScriptTest, PenSamplesCarryTheMouseTiltOrTheirOwn) {
   EXPECT_EQ(s.tiltY, 90.0f);
 }
 
+TEST_F(InputScriptTest, EveryMalformedShapeIsNamed) {
+  const std::string path = (mDir / "script.json").string();
+  EXPECT_EQ(refusal("[]"), path + ": expected an object {\"events\": [...]}, got []");
+  EXPECT_EQ(refusal("{}"), path + ": events: expected an array of events, got nothing");
+  EXPECT_EQ(refusal(R"({"events": {"type": "quit"}})"), path + ": events: expected an array of events, got {\"type\":\"quit\"}");
+  EXPECT_EQ(refusal(R"({"events": [3]})"), path + ": events[0]: expected an event object, got 3");
+  EXPECT_EQ(refusal(R"({"events": [{"type": 3}]})"), path + ": events[0].type: expected a string, got 3");
+  EXPECT_EQ(refusal(R"({"events": [{"type": "key", "key": ["z"]}]})"),
+            path + ": events[0].key: expected a string, got [\"z\"]");
+  EXPECT_EQ(refusal(R"({"events": [{"type": "quit", "frame": -1}]})"),
+            path + ": events[0].frame: expected an integer in [0, 9223372036854775807], got -1");
+  EXPECT_EQ(refusal(R"({"events": [{"type": "quit", "frame": 1.5}]})"),
+            path + ": events[0].frame: expected an integer in [0, 9223372036854775807], got 1.5");
+  EXPECT_EQ(refusal(R"({"events": [{"type": "resize", "width": "800", "height": 600}]})"),
+            path + ": events[0].width: expected an integer in [16, 8192], got \"800\"");
+  EXPECT_EQ(refusal(R"({"events": [{"type": "resize", "width": 800, "height": 9000}]})"),
+            path + ": events[0].height: expected an integer in [16, 8192], got 9000");
+  EXPECT_EQ(refusal(R"({"events": [{"type": "resize", "width": 800}]})"),
+            path + ": events[0]: expected width and height from 16 to 8192 pixels");
+  EXPECT_EQ(refusal(R"({"events": [{"type": "move", "x": 1e300}]})"), path + ": events[0].x: expected a number, got 1e+300");
+}
+
+TEST_F(InputScriptTest, DeepNestingIsRefusedBeforeParsing) {
+  const std::string deep = R"({"events": [)" + std::string(100000, '[') + std::string(100000, ']') + "]}";
+  EXPECT_EQ(refusal(deep), (mDir / "script.json").string() +
+                               ": byte 74: JSON nested deeper than 64 levels of arrays and objects (hairsketch reads at most 64)");
+  EXPECT_EQ(parseScript(R"({"events": [{"type": "quit", "name": "[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[["}]})",
+                        "inline")
+                .events.size(),
+            1u)
+      << "brackets inside strings do not nest";
+}
+
 } // namespace
 } // namespace hs::app
