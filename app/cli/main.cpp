@@ -2,7 +2,10 @@
 // export, play, demo, info and bench; see --help of each.
 #include <array>
 #include <exception>
+#include <filesystem>
 #include <iostream>
+#include <new>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -268,6 +271,31 @@ int main(int argc, char** argv) {
     }
     // No subcommand, or demo: headless when there is no display.
     return runDemo(demo, device);
+  } catch (const std::bad_alloc&) {
+    // Every reader bounds its counts by the file's size and reports its own shortage of memory,
+    // naming the file and where; this is what is left (a scene too large to prepare, say), named
+    // by the command and the files it was given.
+    std::string inputs;
+    const auto add = [&inputs](const std::filesystem::path& p) {
+      if (!p.empty()) inputs += (inputs.empty() ? " " : ", ") + p.string();
+    };
+    if (*renderCmd) add(render.scene);
+    if (*exportCmd) add(exportOptions.scene);
+    if (*playCmd) add(play.scene);
+    if (*infoCmd) add(info.scene);
+    if (*importCmd) {
+      add(importOptions.groom);
+      add(importOptions.head);
+    }
+    if (*sketchCmd) {
+      add(desktop.scene.value_or(""));
+      add(desktop.script.value_or(""));
+    }
+    const CLI::App* chosen = app.get_subcommands().empty() ? nullptr : app.get_subcommands().front();
+    std::cerr << "hairsketch: error: out of memory (std::bad_alloc) in "
+              << (chosen ? "`" + chosen->get_name() + "`" : std::string("the demo"))
+              << (inputs.empty() ? std::string() : " with" + inputs) << "\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "hairsketch: error: " << e.what() << "\n";
     return 1;

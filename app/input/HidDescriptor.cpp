@@ -15,6 +15,12 @@ constexpr uint32_t kMaxReportBits = 8 * 4096;    // a report larger than this is
 constexpr uint32_t kMaxReportCount = 4096;
 constexpr uint32_t kMaxUsageRange = 65536;
 constexpr std::size_t kMaxPushDepth = 32;
+// A one-byte main item lays out up to kMaxReportCount fields and a five-byte usage range adds
+// 65,536 usages, so without a bound on what is kept a descriptor of a few kilobytes would take
+// gigabytes. Real tablets declare a few hundred fields.
+constexpr std::size_t kMaxLocalUsages = 65536; // before one main item
+constexpr std::size_t kMaxFields = 65536;      // in all reports together
+constexpr std::size_t kMaxStoredUsages = 1u << 20; // kept by all array fields together
 
 enum class ItemType : uint8_t { Main = 0, Global = 1, Local = 2, Reserved = 3 };
 
@@ -173,7 +179,10 @@ private:
   void localItem(std::size_t offset, uint8_t tag, uint32_t data, uint32_t size) {
     const LocalUsage u{size == 4 ? data : (data & 0xFFFFu), size == 4};
     switch (tag) {
-    case kUsage: mLocals.usages.push_back(u); break;
+    case kUsage:
+      if (mLocals.usages.size() >= kMaxLocalUsages) tooManyLocalUsages(offset);
+      mLocals.usages.push_back(u);
+      break;
     case kUsageMin: mLocals.usageMin = u; mLocals.usageMinOffset = offset; break;
     case kUsageMax:
       if (!mLocals.usageMin) throw HidDescriptorError(offset, "Usage Maximum without a Usage Minimum before it");
@@ -182,6 +191,10 @@ private:
       break;
     default: break; // designators, strings and delimiters do not change the layout
     }
+  }
+
+  [[noreturn]] static void tooManyLocalUsages(std::size_t offset) {
+    throw HidDescriptorError(offset, "more than " + std::to_string(kMaxLocalUsages) + " usages before one main item");
   }
 
   uint32_t resolve(const LocalUsage& u) const { return u.extended ? u.value : (mGlobals.usagePage << 16) | u.value; }
@@ -194,6 +207,7 @@ private:
       throw HidDescriptorError(offset, "usage range " + hex(a) + ".." + hex(b) + " spans two usage pages");
     if (b < a) throw HidDescriptorError(offset, "usage range " + hex(a) + ".." + hex(b) + " is backwards");
     if (b - a >= kMaxUsageRange) throw HidDescriptorError(offset, "usage range " + hex(a) + ".." + hex(b) + " too long");
+    if (mLocals.usages.size() + (b - a + 1) > kMaxLocalUsages) tooManyLocalUsages(offset);
     // Ranges written with 16-bit IDs take the usage page at the main item, like single usages.
     const bool extended = lo.extended || hi.extended;
     for (uint32_t v = a; v <= b; ++v) mLocals.usages.push_back({extended ? v : (v & 0xFFFFu), extended});
@@ -267,8 +281,18 @@ private:
     usages.reserve(mLocals.usages.size());
     for (const LocalUsage& u : mLocals.usages) usages.push_back(resolve(u));
 
+    const bool array = base.isArray && !base.isConstant;
+    const std::size_t newFields = mGlobals.reportCount == 0 ? 0 : array ? 1 : mGlobals.reportCount;
+    if (mFieldCount + newFields > kMaxFields)
+      throw HidDescriptorError(offset, "more than " + std::to_string(kMaxFields) +
+                                           " fields in all reports together (Input, Output and Feature)");
+    if (array && mGlobals.reportCount > 0 && mStoredUsages + usages.size() > kMaxStoredUsages)
+      throw HidDescriptorError(offset, "more than " + std::to_string(kMaxStoredUsages) +
+                                           " usages in all array items together");
+    mFieldCount += newFields;
     if (mGlobals.reportCount > 0) {
-      if (base.isArray && !base.isConstant) {
+      if (array) {
+        mStoredUsages += usages.size();
         HidField f = base;
         f.bitOffset = report.bitLength;
         f.count = mGlobals.reportCount;
@@ -302,6 +326,8 @@ private:
   std::vector<OpenCollection> mCollections;
   bool mFieldsWithoutId = false;
   std::size_t mFirstFieldWithoutId = 0;
+  std::size_t mFieldCount = 0;
+  std::size_t mStoredUsages = 0;
 };
 
 } // namespace

@@ -72,7 +72,8 @@ struct HidDescriptor {
 
 // Throws HidDescriptorError for a truncated item, an unknown item type, Pop without Push, a
 // Report Size of 0 or over 32 bits, a Report ID of 0, an unbalanced End Collection or an
-// unclosed collection, a main item with no report size, or a usage range backwards or too long.
+// unclosed collection, a main item with no report size, a usage range backwards or too long, more
+// than 65,536 usages before one main item, or more than 65,536 fields (or 2^20 array usages) in all.
 // Long items (prefix 0xFE) carry no standard meaning and are skipped.
 HidDescriptor parseHidDescriptor(std::span<const uint8_t> bytes);
 

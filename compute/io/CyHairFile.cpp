@@ -4,6 +4,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <new>
 
 #include "AtomicFile.h"
 
@@ -94,13 +95,11 @@ void writeCyHair(const StrandSet& strands, const std::filesystem::path& path, co
   }
 }
 
-StrandSet readCyHair(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw HairFileError(path.string() + ": cannot open");
-  std::vector<char> raw((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::vector<std::byte> bytes(raw.size());
-  std::memcpy(bytes.data(), raw.data(), raw.size());
-  Reader r(std::move(bytes), path.string());
+StrandSet parseCyHair(std::vector<std::byte> bytes, const std::string& name) {
+  Reader r(std::move(bytes), name);
+  if (r.size() < kHeaderBytes)
+    throw HairFileError(r.name() + ": byte 0: expected a " + std::to_string(kHeaderBytes) + "-byte header, the file has " +
+                        std::to_string(r.size()) + " bytes");
   const auto magic = r.get<std::uint32_t>("the magic \"HAIR\"");
   if (std::memcmp(&magic, "HAIR", 4) != 0) throw HairFileError(r.name() + ": byte 0: expected the magic \"HAIR\"");
   const auto hairCount = r.get<std::uint32_t>("hair count");
@@ -110,7 +109,14 @@ StrandSet readCyHair(const std::filesystem::path& path) {
   const auto defaultThickness = r.get<float>("default thickness");
   r.skip(kHeaderBytes - r.offset());
   if (!(arrays & kHasPoints)) throw HairFileError(r.name() + ": byte 12: the file has no points array");
-  // Check the size before allocating anything, so absurd counts fail cleanly.
+  // Every count against the file before anything is allocated or looped over, in 64-bit
+  // arithmetic (no product of two 32-bit counts wraps there). Without a segments array every
+  // strand has the default segments, so the strands must add up to the point count exactly.
+  if (!(arrays & kHasSegments) && std::uint64_t{hairCount} * (std::uint64_t{defaultSegments} + 1) != pointCount)
+    throw HairFileError(r.name() + ": byte 16: " + std::to_string(hairCount) + " strands of the default " +
+                        std::to_string(defaultSegments) + " segments (the file has no segments array) make " +
+                        std::to_string(std::uint64_t{hairCount} * (std::uint64_t{defaultSegments} + 1)) +
+                        " points, the header says " + std::to_string(pointCount));
   std::uint64_t expected = kHeaderBytes;
   if (arrays & kHasSegments) expected += std::uint64_t{hairCount} * 2;
   expected += std::uint64_t{pointCount} * 12;
@@ -123,34 +129,50 @@ StrandSet readCyHair(const std::filesystem::path& path) {
                         " bytes) but the file has " + std::to_string(r.size()) + " bytes");
 
   StrandSet set;
-  set.pointCounts.resize(hairCount);
-  std::uint64_t sum = 0;
-  for (std::uint32_t i = 0; i < hairCount; ++i) {
-    const std::uint32_t segments = (arrays & kHasSegments) ? r.get<std::uint16_t>("segment count") : defaultSegments;
-    set.pointCounts[i] = segments + 1;
-    sum += segments + 1;
-  }
-  if (sum != pointCount)
-    throw HairFileError(r.name() + ": segments add up to " + std::to_string(sum) + " points, header says " +
-                        std::to_string(pointCount));
-  set.points.resize(pointCount);
-  for (std::uint32_t i = 0; i < pointCount; ++i) {
-    const std::size_t at = r.offset();
-    glm::vec3 p;
-    p.x = r.get<float>("point x");
-    p.y = r.get<float>("point y");
-    p.z = r.get<float>("point z");
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-      throw HairFileError(r.name() + ": byte " + std::to_string(at) + ": point " + std::to_string(i) + " is not finite");
-    set.points[i] = p;
-  }
-  if (arrays & kHasThickness) {
-    set.thickness.resize(pointCount);
-    for (float& t : set.thickness) t = r.get<float>("thickness");
-  } else {
-    set.thickness.assign(pointCount, defaultThickness);
+  try {
+    set.pointCounts.resize(hairCount);
+    std::uint64_t sum = 0;
+    for (std::uint32_t i = 0; i < hairCount; ++i) {
+      const std::uint64_t segments =
+          (arrays & kHasSegments) ? r.get<std::uint16_t>("segment count") : std::uint64_t{defaultSegments};
+      set.pointCounts[i] = static_cast<std::uint32_t>(segments + 1); // at most pointCount, checked above
+      sum += segments + 1;
+    }
+    if (sum != pointCount)
+      throw HairFileError(r.name() + ": segments add up to " + std::to_string(sum) + " points, header says " +
+                          std::to_string(pointCount));
+    set.points.resize(pointCount);
+    for (std::uint32_t i = 0; i < pointCount; ++i) {
+      const std::size_t at = r.offset();
+      glm::vec3 p;
+      p.x = r.get<float>("point x");
+      p.y = r.get<float>("point y");
+      p.z = r.get<float>("point z");
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+        throw HairFileError(r.name() + ": byte " + std::to_string(at) + ": point " + std::to_string(i) + " is not finite");
+      set.points[i] = p;
+    }
+    if (arrays & kHasThickness) {
+      set.thickness.resize(pointCount);
+      for (float& t : set.thickness) t = r.get<float>("thickness");
+    } else {
+      set.thickness.assign(pointCount, defaultThickness);
+    }
+  } catch (const std::bad_alloc&) {
+    throw HairFileError(r.name() + ": byte " + std::to_string(r.offset()) + ": out of memory reading " +
+                        std::to_string(hairCount) + " strands and " + std::to_string(pointCount) + " points");
   }
   return set;
+}
+
+StrandSet readCyHair(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw HairFileError(path.string() + ": cannot open");
+  std::vector<char> raw((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw HairFileError(path.string() + ": cannot read");
+  std::vector<std::byte> bytes(raw.size());
+  if (!raw.empty()) std::memcpy(bytes.data(), raw.data(), raw.size());
+  return parseCyHair(std::move(bytes), path.string());
 }
 
 } // namespace hs::compute

@@ -26,7 +26,10 @@ public:
 // Writes segments, points and thickness arrays (atomically). Throws HairFileError for a strand
 // with fewer than 2 or more than 65,536 points or a non-finite coordinate, naming the strand.
 void writeCyHair(const StrandSet& strands, const std::filesystem::path& path, const std::string& info);
-// Reads any cyHair file; errors name the file, the byte offset and what was expected.
+// Reads any cyHair file; errors name the file, the byte offset and what was expected. Every count
+// is checked against the file's size before anything is allocated.
 StrandSet readCyHair(const std::filesystem::path& path);
+// As readCyHair, from the file's bytes; `name` starts every message.
+StrandSet parseCyHair(std::vector<std::byte> bytes, const std::string& name);
 
 } // namespace hs::compute

@@ -1,15 +1,41 @@
 // Head meshes from files: OBJ and PLY, each turned into a Head through makeMeshHead (Head.h).
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
+#include <istream>
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 
 #include "Head.h"
 
 namespace hs::compute {
+
+// A mesh as a PLY file gives it, before makeMeshHead turns it into a Head: positions in the file's
+// units and axes, three position indices per triangle.
+struct MeshData {
+  std::vector<glm::vec3> positions;
+  std::vector<std::uint32_t> triangles;
+};
+
+// What an OBJ file gives: positions and normals, and per triangle corner a position index and a
+// normal index (-1 when the corner has none).
+struct ObjMesh {
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;
+  std::vector<std::uint32_t> cornerPositions;
+  std::vector<std::int64_t> cornerNormals;
+};
+
+// The readers behind loadObjHead and loadPlyHead, on a file's contents; `name` starts every
+// message. They throw HeadError as the loaders do (a mesh with no faces included), never
+// std::bad_alloc.
+ObjMesh parseObjMesh(std::istream& in, const std::string& name);
+MeshData parsePlyMesh(std::vector<char> bytes, const std::string& name);
 
 // A head from a Wavefront OBJ file (v, vn, f with any of the v/vt/vn forms, polygons fanned into
 // triangles). `scale` multiplies positions. The signed distance is sampled once into a grid.

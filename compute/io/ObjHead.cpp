@@ -6,6 +6,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <new>
 #include <sstream>
 #include <string_view>
 #include <unordered_map>
@@ -18,23 +19,20 @@
 namespace hs::compute {
 namespace {
 
-struct ObjData {
-  std::vector<glm::vec3> positions;
-  std::vector<glm::vec3> normals;
-  // Per triangle corner: position index and normal index (-1 when the corner has none).
-  std::vector<std::uint32_t> cornerPositions;
-  std::vector<std::int64_t> cornerNormals;
-};
-
 class ObjParser {
 public:
   ObjParser(std::string fileName, std::istream& in) : mFileName(std::move(fileName)), mIn(in) {}
 
-  ObjData parse() {
+  ObjMesh parse() {
     std::string line;
-    while (std::getline(mIn, line)) {
-      ++mLine;
-      parseLine(line);
+    try {
+      while (std::getline(mIn, line)) {
+        ++mLine;
+        parseLine(line);
+      }
+    } catch (const std::bad_alloc&) {
+      fail("out of memory reading the OBJ mesh (" + std::to_string(mData.positions.size()) + " vertices, " +
+           std::to_string(mData.cornerPositions.size() / 3) + " triangles so far)");
     }
     if (mData.cornerPositions.empty()) {
       throw HeadError(mFileName + ": no faces");
@@ -189,12 +187,12 @@ private:
   std::string mFileName;
   std::istream& mIn;
   std::size_t mLine = 0;
-  ObjData mData;
+  ObjMesh mData;
 };
 
 class ObjHead final : public Head {
 public:
-  ObjHead(const std::string& fileName, ObjData data, float scale, glm::vec3 up, glm::vec3 front) {
+  ObjHead(const std::string& fileName, ObjMesh data, float scale, glm::vec3 up, glm::vec3 front) {
     for (glm::vec3& p : data.positions) {
       p = toSceneAxes(p * scale, up, front);
     }
@@ -240,7 +238,7 @@ public:
 private:
   // The drawn mesh uses the file's normals when every corner has one (split where a position
   // carries several, so creases stay sharp), otherwise area-weighted normals.
-  void buildDrawMesh(const ObjData& data, const std::vector<std::int64_t>& compact,
+  void buildDrawMesh(const ObjMesh& data, const std::vector<std::int64_t>& compact,
                      const std::vector<glm::vec3>& positions, const std::vector<std::uint32_t>& triangles, bool flip) {
     const bool fileNormals =
         std::all_of(data.cornerNormals.begin(), data.cornerNormals.end(), [](std::int64_t n) { return n >= 0; });
@@ -323,12 +321,14 @@ std::unique_ptr<Head> makeMeshHead(const std::string& fileName, std::vector<glm:
   }
   if (!isAxis(up) || !isAxis(front) || glm::dot(up, front) != 0.0f)
     throw HeadError(fileName + ": expected up and front axes (+-x, +-y or +-z), perpendicular");
-  ObjData data;
+  ObjMesh data;
   data.positions = std::move(positions);
   data.cornerPositions = std::move(triangles);
   data.cornerNormals.assign(data.cornerPositions.size(), -1);
   return std::make_unique<ObjHead>(fileName, std::move(data), scale, up, front);
 }
+
+ObjMesh parseObjMesh(std::istream& in, const std::string& name) { return ObjParser(name, in).parse(); }
 
 std::unique_ptr<Head> loadObjHead(const std::filesystem::path& path, float scale, glm::vec3 up,
                                   std::optional<glm::vec3> frontAxis) {
@@ -343,7 +343,7 @@ std::unique_ptr<Head> loadObjHead(const std::filesystem::path& path, float scale
   }
   if (!isAxis(up) || !isAxis(front) || glm::dot(up, front) != 0.0f)
     throw HeadError(fileName + ": expected up and front axes (+-x, +-y or +-z), perpendicular");
-  ObjData data = ObjParser(path.string(), in).parse();
+  ObjMesh data = parseObjMesh(in, path.string());
   return std::make_unique<ObjHead>(fileName, std::move(data), scale, up, front);
 }
 

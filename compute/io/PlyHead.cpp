@@ -1,7 +1,8 @@
 // A head read from a PLY file (ASCII or binary little-endian), for scanned and exported heads such
-// as the ones grooms are published with. The header is parsed strictly, sizes are checked against
-// the file before anything is allocated, and every error names the file and the header line or
-// the byte offset (binary) or line (ASCII body) and what was expected.
+// as the ones grooms are published with. The header is parsed strictly, every element count is
+// checked against what the rest of the file can hold before anything is allocated or looped over,
+// and every error names the file and the header line or the byte offset (binary) or line (ASCII
+// body) and what was expected.
 #include <algorithm>
 #include <array>
 #include <bit>
@@ -11,6 +12,7 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <new>
 #include <optional>
 #include <string_view>
 
@@ -75,7 +77,11 @@ struct Element {
   std::string name;
   std::uint64_t count = 0;
   std::vector<Property> properties;
+  std::size_t line = 0; // of its header line
 };
+
+// Fewest bytes one ASCII value takes: a digit and the space or newline after it.
+constexpr std::uint64_t kAsciiValueBytes = 2;
 
 enum class Encoding { Ascii, BinaryLittleEndian };
 
@@ -167,6 +173,7 @@ private:
         const auto [ptr, ec] = std::from_chars(t[2].data(), t[2].data() + t[2].size(), e.count);
         if (ec != std::errc() || ptr != t[2].data() + t[2].size())
           failLine(mLine, "expected a non-negative integer element count, got '" + std::string(t[2]) + "'");
+        e.line = mLine;
         mElements.push_back(std::move(e));
       } else if (keyword == "property") {
         if (mElements.empty()) failLine(mLine, "expected an 'element' line before the first 'property'");
@@ -205,20 +212,37 @@ private:
     if (!list) failLine(mLine, "expected an integer list property 'vertex_indices' on the face element");
     if (vertex->count > std::numeric_limits<std::uint32_t>::max() || face->count > std::numeric_limits<std::uint32_t>::max())
       failLine(mLine, "expected at most 2^32 - 1 vertices and faces");
-    if (mEncoding == Encoding::BinaryLittleEndian) {
-      // The smallest possible body (every list empty) must fit in the file, so absurd counts fail
-      // before anything is allocated.
-      // (In double: counts near 2^64 must not wrap around.)
-      double minimum = 0.0;
-      for (const Element& e : mElements) {
-        std::uint64_t record = 0;
-        for (const Property& p : e.properties) record += byteSize(p.isList ? p.countType : p.type);
-        minimum += static_cast<double>(record) * static_cast<double>(e.count);
-      }
-      if (minimum > static_cast<double>(mBytes.size() - mOffset))
+    checkCountsFit();
+  }
+
+  // Every element count against what the body can hold, before anything is allocated or looped
+  // over: a record takes at least its scalars' and list counts' bytes (binary) or 2 bytes a value
+  // (ASCII), every list empty. A record type of no properties takes no bytes, so any count of it
+  // would fit; it is refused unless the count is 0. 64-bit arithmetic, overflow checked.
+  void checkCountsFit() const {
+    const std::uint64_t available = mBytes.size() - mOffset;
+    std::uint64_t needed = 0;
+    for (const Element& e : mElements) {
+      if (e.count == 0) continue;
+      if (e.properties.empty())
+        failLine(e.line, "element '" + e.name + "' has " + std::to_string(e.count) +
+                             " records but no properties (0 bytes each): expected a 'property' line after it, or a "
+                             "count of 0");
+      std::uint64_t record = 0;
+      for (const Property& p : e.properties)
+        record += mEncoding == Encoding::Ascii ? kAsciiValueBytes : byteSize(p.isList ? p.countType : p.type);
+      std::uint64_t bytes = 0;
+      const bool overflow = __builtin_mul_overflow(record, e.count, &bytes) || __builtin_add_overflow(needed, bytes, &needed);
+      // The last ASCII value may end the file without a newline.
+      const std::uint64_t slack = mEncoding == Encoding::Ascii ? 1 : 0;
+      if (overflow || needed > available + slack) {
+        const std::string counts = "element '" + e.name + "' (line " + std::to_string(e.line) + ") has " +
+                                   std::to_string(e.count) + " records of at least " + std::to_string(record) +
+                                   " bytes" + (mEncoding == Encoding::Ascii ? " (2 a value)" : "");
         throw HeadError(mName + ": byte " + std::to_string(mOffset) + ": the header's element counts need at least " +
-                        std::to_string(static_cast<std::uint64_t>(std::min(minimum, 1.8e19))) +
-                        " bytes of data, the file has " + std::to_string(mBytes.size() - mOffset));
+                        (overflow ? std::string("2^64") : std::to_string(needed)) + " bytes of data (" + counts +
+                        "), the file has " + std::to_string(available));
+      }
     }
   }
 
@@ -369,16 +393,26 @@ private:
 
 } // namespace
 
+MeshData parsePlyMesh(std::vector<char> bytes, const std::string& name) {
+  MeshData mesh;
+  try {
+    PlyReader(name, std::move(bytes)).read(mesh.positions, mesh.triangles);
+  } catch (const std::bad_alloc&) {
+    throw HeadError(name + ": out of memory reading the PLY mesh (" + std::to_string(mesh.positions.size()) +
+                    " vertices, " + std::to_string(mesh.triangles.size() / 3) + " triangles so far)");
+  }
+  if (mesh.triangles.empty()) throw HeadError(name + ": no faces");
+  return mesh;
+}
+
 std::unique_ptr<Head> loadPlyHead(const std::filesystem::path& path, float scale, glm::vec3 up,
                                   std::optional<glm::vec3> front) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw HeadError(path.string() + ": cannot open the head file (does it exist and is it readable?)");
   std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::vector<glm::vec3> positions;
-  std::vector<std::uint32_t> triangles;
-  PlyReader(path.string(), std::move(bytes)).read(positions, triangles);
-  if (triangles.empty()) throw HeadError(path.string() + ": no faces");
-  return makeMeshHead(path.filename().string(), std::move(positions), std::move(triangles), scale, up, front);
+  if (in.bad()) throw HeadError(path.string() + ": cannot read the head file");
+  MeshData mesh = parsePlyMesh(std::move(bytes), path.string());
+  return makeMeshHead(path.filename().string(), std::move(mesh.positions), std::move(mesh.triangles), scale, up, front);
 }
 
 } // namespace hs::compute

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <new>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -250,7 +251,11 @@ Scene SceneSectionReader::scene(const Json& root) const {
 Scene readSceneDocument(const SceneJson& document, const std::string& source) { return SceneSectionReader(source).scene(document); }
 
 Scene parseScene(const std::string& jsonText, const std::string& sourceName) {
-  return SceneSectionReader(sourceName).scene(parseJsonText(jsonText, sourceName));
+  try {
+    return SceneSectionReader(sourceName).scene(parseJsonText(jsonText, sourceName));
+  } catch (const std::bad_alloc&) {
+    throw SceneError(sourceName + ": out of memory reading the scene (" + std::to_string(jsonText.size()) + " bytes)");
+  }
 }
 
 Scene loadScene(const fs::path& path) {

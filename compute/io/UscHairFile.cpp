@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <new>
 
 #include "AtomicFile.h"
 
@@ -45,10 +46,8 @@ void put(std::vector<std::byte>& out, const T& value) {
 
 } // namespace
 
-StrandSet readUscHair(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw HairFileError(path.string() + ": cannot open");
-  Bytes r(std::vector<char>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()), path.string());
+StrandSet parseUscHair(std::vector<char> bytes, const std::string& name) {
+  Bytes r(std::move(bytes), name);
   const auto strandCount = r.get<std::int32_t>("the strand count (int32)");
   // Every strand takes at least its 4-byte point count, so the size bounds the count before any
   // allocation.
@@ -56,33 +55,46 @@ StrandSet readUscHair(const std::filesystem::path& path) {
     r.fail(0, "expected a strand count in [0, " + std::to_string(r.remaining() / 4) + "] (the file has " +
                   std::to_string(r.remaining()) + " bytes after it), got " + std::to_string(strandCount));
   StrandSet set;
-  set.pointCounts.reserve(static_cast<std::size_t>(strandCount));
-  for (std::int32_t s = 0; s < strandCount; ++s) {
-    const std::size_t at = r.offset();
-    const auto pointCount = r.get<std::int32_t>("the point count (int32) of strand " + std::to_string(s));
-    const std::uint64_t laterStrands = static_cast<std::uint64_t>(strandCount - s - 1) * 4;
-    if (pointCount < 0 || static_cast<std::uint64_t>(pointCount) * 12 + laterStrands > r.remaining())
-      r.fail(at, "expected a point count for strand " + std::to_string(s) + " in [0, " +
-                     std::to_string(r.remaining() > laterStrands ? (r.remaining() - laterStrands) / 12 : 0) +
-                     "] (what is left of the file), got " + std::to_string(pointCount));
-    set.pointCounts.push_back(static_cast<std::uint32_t>(pointCount));
-    for (std::int32_t i = 0; i < pointCount; ++i) {
-      const std::size_t pointAt = r.offset();
-      glm::vec3 p;
-      p.x = r.get<float>("x");
-      p.y = r.get<float>("y");
-      p.z = r.get<float>("z");
-      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
-        r.fail(pointAt, "expected finite coordinates for point " + std::to_string(i) + " of strand " +
-                            std::to_string(s) + ", got (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ", " +
-                            std::to_string(p.z) + ")");
-      set.points.push_back(p);
+  try {
+    set.pointCounts.reserve(static_cast<std::size_t>(strandCount));
+    for (std::int32_t s = 0; s < strandCount; ++s) {
+      const std::size_t at = r.offset();
+      const auto pointCount = r.get<std::int32_t>("the point count (int32) of strand " + std::to_string(s));
+      const std::uint64_t laterStrands = static_cast<std::uint64_t>(strandCount - s - 1) * 4;
+      if (pointCount < 0 || static_cast<std::uint64_t>(pointCount) * 12 + laterStrands > r.remaining())
+        r.fail(at, "expected a point count for strand " + std::to_string(s) + " in [0, " +
+                       std::to_string(r.remaining() > laterStrands ? (r.remaining() - laterStrands) / 12 : 0) +
+                       "] (what is left of the file), got " + std::to_string(pointCount));
+      set.pointCounts.push_back(static_cast<std::uint32_t>(pointCount));
+      for (std::int32_t i = 0; i < pointCount; ++i) {
+        const std::size_t pointAt = r.offset();
+        glm::vec3 p;
+        p.x = r.get<float>("x");
+        p.y = r.get<float>("y");
+        p.z = r.get<float>("z");
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+          r.fail(pointAt, "expected finite coordinates for point " + std::to_string(i) + " of strand " +
+                              std::to_string(s) + ", got (" + std::to_string(p.x) + ", " + std::to_string(p.y) + ", " +
+                              std::to_string(p.z) + ")");
+        set.points.push_back(p);
+      }
     }
+  } catch (const std::bad_alloc&) {
+    r.fail(r.offset(), "out of memory reading " + std::to_string(strandCount) + " strands (" +
+                           std::to_string(set.points.size()) + " points so far)");
   }
   if (r.remaining() != 0)
     r.fail(r.offset(), "expected the end of the file after " + std::to_string(strandCount) + " strands, " +
                            std::to_string(r.remaining()) + " bytes follow");
   return set;
+}
+
+StrandSet readUscHair(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw HairFileError(path.string() + ": cannot open");
+  std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw HairFileError(path.string() + ": cannot read");
+  return parseUscHair(std::move(bytes), path.string());
 }
 
 void writeUscHair(const StrandSet& strands, const std::filesystem::path& path) {

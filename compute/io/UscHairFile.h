@@ -4,6 +4,8 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "CyHairFile.h"
 
@@ -13,6 +15,8 @@ namespace hs::compute {
 // and what was expected for a truncated file, a negative count or one the file's size cannot hold,
 // a non-finite coordinate or bytes after the last strand.
 StrandSet readUscHair(const std::filesystem::path& path);
+// As readUscHair, from the file's bytes; `name` starts every message.
+StrandSet parseUscHair(std::vector<char> bytes, const std::string& name);
 
 // Writes the strands (thickness ignored) atomically; throws HairFileError for a strand with no
 // points, a non-finite coordinate or counts beyond 32-bit.

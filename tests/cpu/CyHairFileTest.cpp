@@ -1,3 +1,4 @@
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -70,6 +71,51 @@ TEST(CyHairFile, TruncatedAndWrongFilesNameTheProblem) {
   } catch (const HairFileError& e) {
     EXPECT_NE(std::string(e.what()).find("magic"), std::string::npos) << e.what();
   }
+}
+
+// A 128-byte header with these counts and flags (default thickness 1, default segments as given),
+// followed by `body`.
+std::vector<std::byte> header(std::uint32_t hairs, std::uint32_t points, std::uint32_t arrays, std::uint32_t segments,
+                              std::size_t bodyBytes = 0) {
+  std::vector<std::byte> b(128 + bodyBytes, std::byte{0});
+  std::memcpy(b.data(), "HAIR", 4);
+  const float one = 1.0f;
+  std::memcpy(b.data() + 4, &hairs, 4);
+  std::memcpy(b.data() + 8, &points, 4);
+  std::memcpy(b.data() + 12, &arrays, 4);
+  std::memcpy(b.data() + 16, &segments, 4);
+  std::memcpy(b.data() + 20, &one, 4);
+  return b;
+}
+
+std::string refusal(std::vector<std::byte> bytes) {
+  try {
+    parseCyHair(std::move(bytes), "x.hair");
+  } catch (const HairFileError& e) {
+    return e.what();
+  }
+  return "(read)";
+}
+
+TEST(CyHairFile, WithoutASegmentsArrayTheDefaultMustAddUp) {
+  // 3 strands of the default 2 segments, points only: 9 points.
+  const StrandSet s = parseCyHair(header(3, 9, 2, 2, 9 * 12), "x.hair");
+  EXPECT_EQ(s.pointCounts, (std::vector<std::uint32_t>{3, 3, 3}));
+  EXPECT_EQ(s.points.size(), 9u);
+  EXPECT_EQ(s.thickness, std::vector<float>(9, 1.0f));
+  EXPECT_EQ(refusal(header(3, 8, 2, 2, 8 * 12)),
+            "x.hair: byte 16: 3 strands of the default 2 segments (the file has no segments array) make 9 points, the "
+            "header says 8");
+  // Segments + 1 wraps to 0 in 32 bits: 0xFFFFFFF0 strands of no points each used to pass every
+  // check and loop over (or allocate) four billion strands.
+  EXPECT_EQ(refusal(header(0xFFFFFFF0u, 0, 2, 0xFFFFFFFFu)),
+            "x.hair: byte 16: 4294967280 strands of the default 4294967295 segments (the file has no segments array) "
+            "make 18446744004990074880 points, the header says 0");
+  EXPECT_EQ(refusal(header(0x40000000u, 0x40000000u, 2, 0)).find("x.hair: header promises 1073741824 strands"), 0u);
+}
+
+TEST(CyHairFile, ShortHeaderNamesItsSize) {
+  EXPECT_EQ(refusal(std::vector<std::byte>(20, std::byte{'H'})), "x.hair: byte 0: expected a 128-byte header, the file has 20 bytes");
 }
 
 TEST(CyHairFile, ReadsTheSharedBangsGroom) {

@@ -275,3 +275,31 @@ TEST(HidDescriptor, FieldsBeforeFirstReportId) {
   append(d, {0x75, 0x08, 0x95, 0x01, 0x81, 0x03, 0x85, 0x01, 0x81, 0x03, 0xC0});
   EXPECT_EQ(errorOffset(d), at);
 }
+
+TEST(HidDescriptor, WhatItKeepsIsBounded) {
+  // Usage ranges of 65,536 usages each, five bytes apiece: the second before one main item is too many.
+  std::vector<uint8_t> ranges = openPen();
+  append(ranges, {0x19, 0x00, 0x2A, 0xFF, 0xFF});
+  const std::size_t secondAt = ranges.size() + 2;
+  append(ranges, {0x19, 0x00, 0x2A, 0xFF, 0xFF, 0x75, 0x08, 0x95, 0x01, 0x81, 0x00, 0xC0});
+  std::string message;
+  EXPECT_EQ(errorOffset(ranges, &message), secondAt);
+  EXPECT_NE(message.find("more than 65536 usages before one main item"), std::string::npos) << message;
+
+  // Input items of 4,096 one-bit variables each, one report apiece: the 17th passes 65,536 fields
+  // in all.
+  std::vector<uint8_t> fields = openPen();
+  append(fields, {0x75, 0x01, 0x96, 0x00, 0x10}); // Report Size (1), Report Count (4096)
+  std::size_t seventeenthAt = 0;
+  for (uint8_t id = 1; id <= 17; ++id) {
+    append(fields, {0x85, id});
+    if (id == 17) seventeenthAt = fields.size();
+    append(fields, {0x81, 0x02}); // Input (Data, Variable, Absolute)
+  }
+  append(fields, {0xC0});
+  EXPECT_EQ(errorOffset(fields, &message), seventeenthAt);
+  EXPECT_NE(message.find("more than 65536 fields in all reports together"), std::string::npos) << message;
+  fields.erase(fields.end() - 5, fields.end() - 1); // without the 17th: 16 full reports parse
+  EXPECT_EQ(errorOffset(fields), std::string::npos);
+}
+

@@ -153,6 +153,42 @@ TEST_F(PlyHeadFiles, BadInputNamesTheLineOrByte) {
   expectError(binaryNan, ": byte " + std::to_string(header + 24), "expected a finite y coordinate of vertex 1");
 }
 
+TEST_F(PlyHeadFiles, EveryCountIsBoundedByTheFileBeforeAnythingIsAllocated) {
+  const std::string header = "ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nproperty float y\n"
+                             "property float z\nelement face 6\nproperty list uchar int vertex_indices\n";
+  std::string body = asciiCube().substr(asciiCube().find("end_header\n") + 11);
+  // An element of no properties takes no bytes, so no size could bound it: any count but 0 is
+  // refused at its line (it used to be skipped record by record, for minutes).
+  const std::string empty = header + "element junk 100000000000\nend_header\n" + body;
+  expectError(empty, ":9:", "element 'junk' has 100000000000 records but no properties (0 bytes each)");
+  expectError(binaryCube().replace(binaryCube().find("element edge 1\nproperty int a\n"), 30, "element edge 5\n"), ":10:",
+              "element 'edge' has 5 records but no properties");
+  EXPECT_NO_THROW(loadPlyHead(write("zero.ply", header + "element junk 0\nend_header\n" + body)));
+
+  // ASCII: every value takes 2 bytes at least, so 4e9 vertices need 24e9 bytes; refused before the
+  // vertices are allocated (std::bad_alloc before).
+  const std::string ascii = "ply\nformat ascii 1.0\nelement vertex 4000000000\nproperty float x\nproperty float y\n"
+                            "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n";
+  expectError(ascii, ": byte 163: ", "the header's element counts need at least 24000000000 bytes of data (element "
+                                     "'vertex' (line 3) has 4000000000 records of at least 6 bytes (2 a value)), the "
+                                     "file has 6");
+  // A compact file loads: one-digit values, the last without a newline.
+  const std::string tight = "ply\nformat ascii 1.0\nelement vertex 3\nproperty uchar x\nproperty uchar y\n"
+                            "property uchar z\nelement face 1\nproperty list uchar uchar vertex_indices\nend_header\n"
+                            "0 0 0\n1 0 0\n0 1 0\n3 0 1 2";
+  EXPECT_EQ(loadPlyHead(write("tight.ply", tight))->mesh().triangleCount(), 1u);
+  std::string five = tight;
+  five.replace(five.find("vertex 3"), 8, "vertex 5");
+  expectError(five, ": byte ", "need at least 30 bytes of data (element 'vertex' (line 3) has 5 records");
+
+  // A record size times a count past 2^64 does not wrap around to a small number.
+  const std::string wrap = "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                           "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                           "element big 6148914691236517206\nproperty uchar a\nproperty uchar b\nproperty uchar c\n"
+                           "end_header\n" + std::string(49, '\0');
+  expectError(wrap, ": byte ", "need at least 2^64 bytes of data (element 'big' (line 9)");
+}
+
 TEST(PlyHead, BangsHeadLoadsAndTakesAScalpPatch) {
   const std::filesystem::path path = std::filesystem::path(HS_SHARED_DATA_DIR) / "Bangs_head.ply";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is absent (third-party data in ../shared/data)";
