@@ -11,6 +11,7 @@ endif()
 
 option(HAIRSKETCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HAIRSKETCH_TESTS "Build the test suites" ON)
+option(HAIRSKETCH_FUZZ "Also build the libFuzzer targets of tests/fuzz (needs clang; docs/reliability.md)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(Warnings)
@@ -25,6 +26,18 @@ find_program(SPIRV_VAL spirv-val REQUIRED)
 
 if(HAIRSKETCH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(HAIRSKETCH_FUZZ)
+  # Every library is instrumented for coverage and checked by ASan and UBSan; only the fuzz
+  # programs link libFuzzer's main (tests/fuzz/CMakeLists.txt).
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "HAIRSKETCH_FUZZ needs clang (libFuzzer): configure with CC=clang CXX=clang++ (scripts/fuzz.sh does)")
+  endif()
+  if(NOT HAIRSKETCH_TESTS)
+    message(FATAL_ERROR "HAIRSKETCH_FUZZ needs HAIRSKETCH_TESTS: the fuzz targets live in tests/fuzz")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

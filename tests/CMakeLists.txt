@@ -78,3 +78,7 @@ add_test(NAME layout.include_rule
                  "-I$<JOIN:$<TARGET_PROPERTY:hs_model,INTERFACE_INCLUDE_DIRECTORIES>,;-I>"
          COMMAND_EXPAND_LISTS)
 set_tests_properties(layout.include_rule PROPERTIES LABELS cpu TIMEOUT 60)
+
+# Every reader's fuzz target on its seeds and on every input that once crashed or hung
+# (tests/fuzz; docs/reliability.md); with HAIRSKETCH_FUZZ also the libFuzzer programs.
+add_subdirectory(fuzz)

@@ -67,7 +67,10 @@ WispStyle styleOf(const WispDesc& d) {
 } // namespace
 
 PreparedScene prepareScene(const Scene& scene, const std::string& sourceName) {
-  std::unique_ptr<Head> head = loadHead(scene.head);
+  return prepareScene(scene, sourceName, loadHead(scene.head));
+}
+
+PreparedScene prepareScene(const Scene& scene, const std::string& sourceName, std::unique_ptr<Head> head) {
   ScalpPatch patch = ScalpPatch::fit(*head, scene.head.scalp);
   const StrokeCapture capture(*head, patch, scene.style, scene.capture);
 

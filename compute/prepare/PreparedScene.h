@@ -35,6 +35,9 @@ std::unique_ptr<Head> loadHead(const HeadDesc& desc);
 // Throws SceneError naming `sourceName` and the wisp ("scene.json: wisps[3].stroke: stroke starts
 // off the scalp at pixel (412, 80)"), or HeadError for the head file.
 PreparedScene prepareScene(const Scene& scene, const std::string& sourceName);
+// As prepareScene, on a head already made instead of the one scene.head names (whose scalp options
+// still apply), for a caller that prepares many scenes on one head (the fuzz targets, tests/fuzz).
+PreparedScene prepareScene(const Scene& scene, const std::string& sourceName, std::unique_ptr<Head> head);
 
 FormationSettings formationSettings(const Scene& scene);
 
