@@ -64,7 +64,8 @@ std::unique_ptr<Head> makeProceduralHead();
 
 // A head from triangles already read (three indices into `positions` per triangle), as the mesh
 // loaders build it: positions scaled, winding made outward, distance grid, skull estimated from the
-// top of the mesh. `fileName` names the head in descriptions and errors.
+// top of the mesh. `fileName` names the head in descriptions and errors; a corner naming a vertex
+// past `positions` is refused (HeadError).
 std::unique_ptr<Head> makeMeshHead(const std::string& fileName, std::vector<glm::vec3> positions,
                                    std::vector<std::uint32_t> triangles, float scale,
                                    glm::vec3 up = glm::vec3(0.0f, 1.0f, 0.0f),

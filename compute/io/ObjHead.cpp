@@ -319,6 +319,12 @@ std::unique_ptr<Head> makeMeshHead(const std::string& fileName, std::vector<glm:
   if (triangles.empty()) {
     throw HeadError(fileName + ": no faces");
   }
+  if (triangles.size() % 3 != 0)
+    throw HeadError(fileName + ": " + std::to_string(triangles.size()) + " triangle corners, not whole triangles");
+  for (std::size_t c = 0; c < triangles.size(); ++c)
+    if (triangles[c] >= positions.size())
+      throw HeadError(fileName + ": triangle " + std::to_string(c / 3) + " names vertex " + std::to_string(triangles[c]) +
+                      " of " + std::to_string(positions.size()));
   if (!isAxis(up) || !isAxis(front) || glm::dot(up, front) != 0.0f)
     throw HeadError(fileName + ": expected up and front axes (+-x, +-y or +-z), perpendicular");
   ObjMesh data;

@@ -173,6 +173,11 @@ private:
         const auto [ptr, ec] = std::from_chars(t[2].data(), t[2].data() + t[2].size(), e.count);
         if (ec != std::errc() || ptr != t[2].data() + t[2].size())
           failLine(mLine, "expected a non-negative integer element count, got '" + std::string(t[2]) + "'");
+        // One element of each name: a second vertex element would replace the vertices the faces
+        // before it were checked against.
+        if (const Element* first = find(e.name))
+          failLine(mLine, "element '" + e.name + "' declared a second time (first on line " + std::to_string(first->line) +
+                              "): expected one element of each name");
         e.line = mLine;
         mElements.push_back(std::move(e));
       } else if (keyword == "property") {

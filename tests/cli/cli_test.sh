@@ -90,4 +90,18 @@ expect_error "bad size" "--size" "$hairsketch" render "$scene" --out "$work/smal
 expect_error "unwritable output" "cannot write" "$hairsketch" render "$scene" --out "$work/no/such/folder/x.png" --size 64x64
 cmp -s "$work/small.png" "$work/keep.png" && pass || fail "failed renders left the previous picture untouched"
 
+# Malformed files that once crashed or hung the program (docs/reliability.md): refused by file and
+# place, quickly. The fuzz regression tests run the readers on them too; these run the program.
+regressions="$fixtures/../fuzz/regressions"
+python3 -c 'import sys; d = 200000; sys.stdout.write("{\"format\": \"hairsketch-scene\", \"version\": 1, \"wisps\": " + "[" * d + "]" * d + "}")' > "$work/deep.json"
+expect_error "deeply nested scene" "$work/deep.json: byte 117: JSON nested deeper than 64 levels" timeout 60 "$hairsketch" info "$work/deep.json"
+cp "$regressions/ply/zero_byte_element.ply" "$work/"
+echo '{"format": "hairsketch-scene", "version": 1, "head": {"kind": "ply", "path": "zero_byte_element.ply"}, "wisps": []}' > "$work/junk.json"
+expect_error "PLY element of no properties" "zero_byte_element.ply:9: element 'junk' has 100000000000 records but no properties" timeout 60 "$hairsketch" info "$work/junk.json"
+cp "$regressions/ply/duplicate_vertex_element.ply" "$work/"
+sed 's/zero_byte_element/duplicate_vertex_element/' "$work/junk.json" > "$work/twice.json"
+expect_error "PLY vertices declared twice" "duplicate_vertex_element.ply:16: element 'vertex' declared a second time" timeout 60 "$hairsketch" info "$work/twice.json"
+expect_error "cyHair counts that wrap" "wrapping_default_segments.hair: byte 16: 4294967280 strands" timeout 60 "$hairsketch" import "$regressions/cyhair/wrapping_default_segments.hair" --head "$regressions/ply/zero_byte_element.ply" --out "$work/wrap.json"
+[ ! -e "$work/wrap.json" ] && pass || fail "a refused import wrote its scene"
+
 finish cli

@@ -171,6 +171,17 @@ TEST_F(ObjHeadFiles, NoFacesAndMissingFile) {
   }
 }
 
+TEST(MeshHead, CornersPastTheVerticesAreRefused) {
+  const std::vector<glm::vec3> triangle{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  try {
+    makeMeshHead("mesh.ply", triangle, {0, 1, 2, 2, 1, 3}, 1.0f);
+    FAIL() << "a corner naming vertex 3 of 3 was accepted";
+  } catch (const HeadError& e) {
+    EXPECT_STREQ(e.what(), "mesh.ply: triangle 1 names vertex 3 of 3");
+  }
+  EXPECT_THROW(makeMeshHead("mesh.ply", triangle, {0, 1}, 1.0f), HeadError);
+}
+
 TEST(ObjHead, Demosthenes) {
   const std::filesystem::path path = std::filesystem::path(HS_SHARED_DATA_DIR) / "demosthenes-low-res.obj";
   if (!std::filesystem::exists(path)) {

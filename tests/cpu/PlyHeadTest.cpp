@@ -189,6 +189,19 @@ TEST_F(PlyHeadFiles, EveryCountIsBoundedByTheFileBeforeAnythingIsAllocated) {
   expectError(wrap, ": byte ", "need at least 2^64 bytes of data (element 'big' (line 9)");
 }
 
+TEST_F(PlyHeadFiles, AnElementNameIsDeclaredOnce) {
+  // Found by fuzzing: a second, shorter vertex element replaced the vertices the faces had been
+  // checked against, and the head read past its vertices (SIGSEGV in `hairsketch info`).
+  std::string twice = binaryCube();
+  const std::string second = "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
+  twice.insert(twice.find("end_header\n"), second);
+  twice += std::string(36, '\0');
+  expectError(twice, ":12:", "element 'vertex' declared a second time (first on line 3): expected one element of each name");
+  std::string faces = asciiCube();
+  faces.insert(faces.find("end_header\n"), "element face 0\n");
+  expectError(faces, ":10:", "element 'face' declared a second time (first on line 8)");
+}
+
 TEST(PlyHead, BangsHeadLoadsAndTakesAScalpPatch) {
   const std::filesystem::path path = std::filesystem::path(HS_SHARED_DATA_DIR) / "Bangs_head.ply";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is absent (third-party data in ../shared/data)";
