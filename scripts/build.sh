@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages hairsketch builds with (when any is missing), then configures and
-# builds it into build/ (or the folder given as $1, with extra CMake arguments after it).
+# builds it into build/ (or the folder given as $1, with extra CMake arguments after it). With
+# HAIRSKETCH_BUILD_TARGET set, only that target and what it needs are built (scripts/fuzz.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -24,4 +25,4 @@ fi
 build_dir="${1:-build}"
 shift || true
 cmake -S . -B "$build_dir" -G Ninja "$@"
-cmake --build "$build_dir"
+cmake --build "$build_dir" ${HAIRSKETCH_BUILD_TARGET:+--target "$HAIRSKETCH_BUILD_TARGET"}
