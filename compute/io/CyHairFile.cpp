@@ -97,9 +97,6 @@ void writeCyHair(const StrandSet& strands, const std::filesystem::path& path, co
 
 StrandSet parseCyHair(std::vector<std::byte> bytes, const std::string& name) {
   Reader r(std::move(bytes), name);
-  if (r.size() < kHeaderBytes)
-    throw HairFileError(r.name() + ": byte 0: expected a " + std::to_string(kHeaderBytes) + "-byte header, the file has " +
-                        std::to_string(r.size()) + " bytes");
   const auto magic = r.get<std::uint32_t>("the magic \"HAIR\"");
   if (std::memcmp(&magic, "HAIR", 4) != 0) throw HairFileError(r.name() + ": byte 0: expected the magic \"HAIR\"");
   const auto hairCount = r.get<std::uint32_t>("hair count");

@@ -114,8 +114,13 @@ TEST(CyHairFile, WithoutASegmentsArrayTheDefaultMustAddUp) {
   EXPECT_EQ(refusal(header(0x40000000u, 0x40000000u, 2, 0)).find("x.hair: header promises 1073741824 strands"), 0u);
 }
 
-TEST(CyHairFile, ShortHeaderNamesItsSize) {
-  EXPECT_EQ(refusal(std::vector<std::byte>(20, std::byte{'H'})), "x.hair: byte 0: expected a 128-byte header, the file has 20 bytes");
+TEST(CyHairFile, ShortHeaderNamesTheFieldOrItsSize) {
+  std::vector<std::byte> bytes = header(0, 0, 2, 0);
+  bytes.resize(20);
+  EXPECT_EQ(refusal(bytes), "x.hair: byte 20: expected default thickness, file ends at byte 20");
+  bytes = header(0, 0, 2, 0);
+  bytes.resize(40);
+  EXPECT_EQ(refusal(bytes), "x.hair: header promises 0 strands and 0 points (128 bytes) but the file has 40 bytes");
 }
 
 TEST(CyHairFile, ReadsTheSharedBangsGroom) {
