@@ -88,7 +88,7 @@ Context::Context(const ContextOptions& options)
   try {
     createInstance();
     std::string filter = options.deviceFilter;
-    std::string source = options.deviceFilterSource.empty() ? "the device choice" : options.deviceFilterSource;
+    std::string source = options.deviceFilterSource.empty() ? "the device filter" : options.deviceFilterSource;
     if (filter.empty()) {
       if (const char* env = std::getenv("HAIRSKETCH_DEVICE")) filter = env, source = "HAIRSKETCH_DEVICE";
     }

@@ -22,12 +22,13 @@ TEST_F(ContextTest, ReportsTheChosenDeviceAndItsLimits) {
 TEST_F(ContextTest, AFilterThatMatchesNothingSaysWhyEachDeviceWasRejected) {
   engine::ContextOptions options;
   options.deviceFilter = "no-such-device-xyz";
+  options.deviceFilterSource = "--device";
   try {
     engine::Context other(options);
     FAIL() << "a device was chosen";
   } catch (const std::runtime_error& e) {
     const std::string message = e.what();
-    EXPECT_NE(message.find("does not match HAIRSKETCH_DEVICE=\"no-such-device-xyz\""), std::string::npos) << message;
+    EXPECT_NE(message.find("does not match --device=\"no-such-device-xyz\""), std::string::npos) << message;
     EXPECT_NE(message.find(context().deviceName()), std::string::npos) << message;
   }
 }
