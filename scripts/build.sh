@@ -10,17 +10,8 @@ packages=(cmake ninja-build g++ pkg-config
   libglm-dev nlohmann-json3-dev libcli11-dev libstb-dev libgtest-dev libusb-1.0-0-dev libglfw3-dev libimgui-dev xvfb
   ffmpeg) # ffmpeg: the demo's and play --video's MP4s
 
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "installing: ${missing[*]}"
-  sudo=""
-  [ "$(id -u)" -eq 0 ] || sudo="sudo"
-  $sudo apt-get update -q
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
-fi
+source scripts/packages.sh
+install_packages "${packages[@]}"
 
 build_dir="${1:-build}"
 shift || true
