@@ -91,16 +91,27 @@ std::optional<double> strandStretchPercent(const engine::Context& context, const
   return worst;
 }
 
-double smallestHeadDistance(const engine::Context& context, const compute::Frame& frame,
+HeadClearance closestToHead(const compute::Frame::Batch& batch, const std::vector<glm::vec4>& points,
                             const compute::HeadDistanceField& field) {
-  double smallest = std::numeric_limits<double>::infinity();
+  HeadClearance closest;
+  const auto& strands = batch.scene->layout.strands;
+  for (std::uint32_t i = 0; i < strands.size(); ++i)
+    for (std::uint32_t k = 1; k < strands[i].renderPointCount; ++k) {
+      const glm::vec3 p(points[strands[i].firstRenderPoint + k]);
+      const double d = field.distance(p);
+      if (d < closest.distance) closest = {d, strands[i].wisp, i, strands[i].imitatorIndex, k, p};
+    }
+  return closest;
+}
+
+HeadClearance closestToHead(const engine::Context& context, const compute::Frame& frame,
+                            const compute::HeadDistanceField& field) {
+  HeadClearance closest;
   for (const compute::Frame::Batch& b : frame.batches()) {
-    const auto points = engine::readBufferAs<glm::vec4>(context, b.formation->buffers().renderPoints);
-    for (const gpu::StrandGpu& s : b.scene->layout.strands)
-      for (std::uint32_t k = 1; k < s.renderPointCount; ++k)
-        smallest = std::min(smallest, static_cast<double>(field.distance(glm::vec3(points[s.firstRenderPoint + k]))));
+    const HeadClearance c = closestToHead(b, b.formation->buffers().readRenderPoints(context), field);
+    if (c.distance < closest.distance) closest = c;
   }
-  return smallest;
+  return closest;
 }
 
 } // namespace hs::app

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -38,9 +39,21 @@ double stretchPercent(const engine::Context& context, const compute::Frame& fram
 // Largest |length / rest length - 1| of a formed strand's control points, in percent, over the
 // batches that keep their strands' rest lengths (WispFormation::keepsLengths); none: nullopt.
 std::optional<double> strandStretchPercent(const engine::Context& context, const compute::Frame& frame);
-// The smallest head distance (sampled field, scene units) of any render point but a root after the
-// frame's last recorded frame, read back once.
-double smallestHeadDistance(const engine::Context& context, const compute::Frame& frame,
+// The render point but a root closest to the head after the frame's last recorded frame: its
+// sampled distance (scene units; infinity when there is none) and where it is.
+struct HeadClearance {
+  double distance = std::numeric_limits<double>::infinity();
+  std::uint32_t wisp = 0, strand = 0, imitator = 0, point = 0; // the strand's index in its batch
+  glm::vec3 position{0.0f};
+};
+// Of one batch, from its render points as read back; then of every batch, reading each back once.
+HeadClearance closestToHead(const compute::Frame::Batch& batch, const std::vector<glm::vec4>& points,
                             const compute::HeadDistanceField& field);
+HeadClearance closestToHead(const engine::Context& context, const compute::Frame& frame,
+                            const compute::HeadDistanceField& field);
+inline double smallestHeadDistance(const engine::Context& context, const compute::Frame& frame,
+                                   const compute::HeadDistanceField& field) {
+  return closestToHead(context, frame, field).distance;
+}
 
 } // namespace hs::app

@@ -100,43 +100,36 @@ std::uint64_t nonFiniteIn(const std::vector<T>& values) {
   return n;
 }
 
-// Every batch's strand roots (each strand's first render point).
-std::vector<glm::vec4> rootsOf(const engine::Context& context, const compute::Frame& frame) {
-  std::vector<glm::vec4> roots;
-  for (const compute::Frame::Batch& b : frame.batches()) {
-    const auto points = b.formation->buffers().readRenderPoints(context);
-    for (const gpu::StrandGpu& s : b.scene->layout.strands) roots.push_back(points[s.firstRenderPoint]);
-  }
-  return roots;
+// Every batch's strand roots (each strand's first render point), from its render points.
+void addRoots(const compute::Frame::Batch& batch, const std::vector<glm::vec4>& points, std::vector<glm::vec4>& roots) {
+  for (const gpu::StrandGpu& s : batch.scene->layout.strands) roots.push_back(points[s.firstRenderPoint]);
 }
 
+// One check: every batch's render points, strand points and masses read back once.
 void check(const engine::Context& context, const compute::Frame& frame, const compute::HeadDistanceField& field,
-           const std::vector<glm::vec4>& roots, std::uint64_t frameNumber, Figures& figures) {
+           std::vector<glm::vec4>& roots, std::uint64_t frameNumber, Figures& figures) {
+  const bool firstCheck = roots.empty();
+  std::size_t root = 0;
   for (const compute::Frame::Batch& b : frame.batches()) {
     const compute::HairBuffers& hair = b.formation->buffers();
-    figures.nonFinite += nonFiniteIn(hair.readRenderPoints(context)) +
-                         nonFiniteIn(engine::readBufferAs<glm::vec4>(context, hair.strandPoints)) +
+    const auto points = hair.readRenderPoints(context);
+    figures.nonFinite += nonFiniteIn(points) + nonFiniteIn(engine::readBufferAs<glm::vec4>(context, hair.strandPoints)) +
                          nonFiniteIn(engine::readBufferAs<gpu::MassGpu>(context, b.simulation->buffers().masses));
+    if (firstCheck) addRoots(b, points, roots); // placed by frame 0
+    for (const gpu::StrandGpu& s : b.scene->layout.strands)
+      figures.rootsMoved += points[s.firstRenderPoint] == roots[root++] ? 0u : 1u;
+    const HeadClearance c = closestToHead(b, points, field);
+    if (c.distance < figures.closest) {
+      figures.closest = c.distance;
+      char where[160];
+      std::snprintf(where, sizeof(where), "frame %llu, wisp %u, strand %u (imitator %u), render point %u at (%.4f, %.4f, %.4f)",
+                    static_cast<unsigned long long>(frameNumber), c.wisp, c.strand, c.imitator, c.point, c.position.x,
+                    c.position.y, c.position.z);
+      figures.closestWhere = where;
+    }
   }
   figures.massStretch = std::max(figures.massStretch, stretchPercent(context, frame));
   figures.strandStretch = std::max(figures.strandStretch, strandStretchPercent(context, frame).value_or(0.0));
-  for (const compute::Frame::Batch& b : frame.batches()) {
-    const auto points = b.formation->buffers().readRenderPoints(context);
-    for (const gpu::StrandGpu& s : b.scene->layout.strands)
-      for (std::uint32_t k = 1; k < s.renderPointCount; ++k) {
-        const glm::vec3 p(points[s.firstRenderPoint + k]);
-        const double d = field.distance(p);
-        if (d >= figures.closest) continue;
-        figures.closest = d;
-        char where[160];
-        std::snprintf(where, sizeof(where), "frame %llu, wisp %u, strand %u (imitator %u), render point %u at (%.4f, %.4f, %.4f)",
-                      static_cast<unsigned long long>(frameNumber), s.wisp, static_cast<unsigned>(&s - b.scene->layout.strands.data()),
-                      s.imitatorIndex, k, p.x, p.y, p.z);
-        figures.closestWhere = where;
-      }
-  }
-  const auto now = rootsOf(context, frame);
-  for (std::size_t i = 0; i < roots.size(); ++i) figures.rootsMoved += now[i] == roots[i] ? 0u : 1u;
   ++figures.checks;
 }
 
@@ -181,7 +174,6 @@ bool soakMode(const engine::Context& context, const SoakOptions& options, bool f
         frame.record(cmd, nullptr, done);
       }
     });
-    if (roots.empty()) roots = rootsOf(context, frame); // placed by frame 0
     check(context, frame, *prepared.distance, roots, done - 1, figures);
     if (figures.checks == 3) figures.memoryAfterWarmup = residentBytes();
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
