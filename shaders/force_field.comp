@@ -1,10 +1,11 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// The GSFS force field at the frame's time (§4.1.2): one invocation per cell sums each stroke
-// group's splatted field (force_splat.comp) times the group's time factor: 0 before its
+// The GSFS force field at the frame's time (§4.1.2): one invocation per cell sums the cell's
+// entries (each stroke group's field at full strength where it reaches, splatted once on the host:
+// sparseForceField, ForceFieldBuffers.h) times their groups' time factors: 0 before the group's
 // startTime; then a gust (duration > 0) fades linearly to 0 over its duration, a steady wind
-// (duration <= 0) stays at 1. One load per group and cell: the frame's cost does not grow with the
-// strokes' lengths.
+// (duration <= 0) stays at 1. A frame costs the cells and their entries: not the strokes' lengths,
+// and not the strokes times the cells.
 //
 // CPU twin: reference/ForceFieldReference.cpp, forceField().
 #include "hair_shared.h"
@@ -25,9 +26,10 @@ void main() {
   uint cell = gl_GlobalInvocationID.x;
   if (cell >= push.cellCount) return;
   vec3 force = vec3(0.0);
-  for (uint g = 0u; g < push.groupCount; ++g) {
-    float tf = timeFactor(groups[g], push.time);
-    force += tf * groupForces[g * push.cellCount + cell].xyz;
+  uint end = cellStarts[cell + 1u];
+  for (uint e = cellStarts[cell]; e < end; ++e) {
+    ForceEntryGpu entry = entries[e];
+    force += timeFactor(groups[entry.group], push.time) * vec3(entry.forceX, entry.forceY, entry.forceZ);
   }
   fieldForces[cell] = vec4(force, 0.0);
 }

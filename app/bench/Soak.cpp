@@ -2,6 +2,20 @@
 
 #include <unistd.h>
 
+#include <cstddef>
+
+#if defined(__SANITIZE_ADDRESS__)
+#define HS_ADDRESS_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define HS_ADDRESS_SANITIZER 1
+#endif
+#endif
+#ifdef HS_ADDRESS_SANITIZER
+// The sanitizer runtime's allocator interface (declared here: GCC installs no allocator_interface.h).
+extern "C" std::size_t __sanitizer_get_current_allocated_bytes();
+#endif
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -32,13 +46,21 @@ namespace {
 
 constexpr float kG = 9.81f; // m/s^2; the demo's scene units are metres
 
-// Resident memory of this process (Linux /proc/self/statm), in bytes.
-std::uint64_t residentBytes() {
+// The memory this process holds, in bytes: its resident set (Linux /proc/self/statm). Under
+// AddressSanitizer, whose quarantine keeps freed blocks resident (up to 256 MiB by default), the
+// heap's live bytes instead: every malloc of the process, the driver's included, goes through it.
+#ifdef HS_ADDRESS_SANITIZER
+constexpr const char* kMemoryMeasure = "live heap";
+std::uint64_t memoryBytes() { return __sanitizer_get_current_allocated_bytes(); }
+#else
+constexpr const char* kMemoryMeasure = "resident memory";
+std::uint64_t memoryBytes() {
   std::ifstream statm("/proc/self/statm");
   std::uint64_t size = 0, resident = 0;
   statm >> size >> resident;
   return resident * static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE));
 }
+#endif
 
 // A stroke drawn straight across the head on the scene camera's screen at `angle`, through a point
 // `offset` (in head radii on screen) from the head's centre.
@@ -175,7 +197,7 @@ bool soakMode(const engine::Context& context, const SoakOptions& options, bool f
       }
     });
     check(context, frame, *prepared.distance, roots, done - 1, figures);
-    if (figures.checks == 3) figures.memoryAfterWarmup = residentBytes();
+    if (figures.checks == 3) figures.memoryAfterWarmup = memoryBytes();
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const int tenth = static_cast<int>(10 * done / frames);
     if (terminal) {
@@ -188,7 +210,7 @@ bool soakMode(const engine::Context& context, const SoakOptions& options, bool f
       std::fflush(stdout);
     }
   }
-  figures.memoryAtEnd = residentBytes();
+  figures.memoryAtEnd = memoryBytes();
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (terminal) std::printf("\n");
 
@@ -201,10 +223,10 @@ bool soakMode(const engine::Context& context, const SoakOptions& options, bool f
                   figures.closest >= floor && figures.rootsMoved == 0 && growthMiB < 1.0;
   std::printf("  %u checks in %.0f s: non-finite values %llu; largest stretch of a mass segment %.4f %%, of a formed "
               "strand %.4f %% (at most 1 %%); closest render point %.3f mm from the head (at least %.3f mm); roots "
-              "moved %llu; resident memory %.1f MiB after warm-up, %+.2f MiB at the end (under 1 MiB): %s\n",
+              "moved %llu; %s %.1f MiB after warm-up, %+.2f MiB at the end (under 1 MiB): %s\n",
               figures.checks, elapsed, static_cast<unsigned long long>(figures.nonFinite), figures.massStretch,
               figures.strandStretch, 1e3 * figures.closest, 1e3 * floor, static_cast<unsigned long long>(figures.rootsMoved),
-              static_cast<double>(figures.memoryAfterWarmup) / (1024.0 * 1024.0), growthMiB, ok ? "held" : "VIOLATED");
+              kMemoryMeasure, static_cast<double>(figures.memoryAfterWarmup) / (1024.0 * 1024.0), growthMiB, ok ? "held" : "VIOLATED");
   std::printf("  closest render point: %s\n", figures.closestWhere.c_str());
   return ok;
 }

@@ -1,7 +1,7 @@
-// The device buffers of the GSFS force field: the grid (uniform), every stroke's segments
-// concatenated and their groups (uploaded once, at input time), each group's field at full strength
-// (splatted once), and one force per cell, written every frame by ForceFieldPass and read by the
-// dynamics kernel through force_field.glsl.
+// The device buffers of the GSFS force field: the grid (uniform), the stroke groups, each group's
+// field at full strength where it reaches (splatted once on the host, sparseForceField), and one
+// force per cell, written every frame by ForceFieldPass and read by the dynamics kernel through
+// force_field.glsl.
 #pragma once
 
 #include <cstdint>
@@ -20,26 +20,37 @@ namespace hs::compute {
 // The runs of consecutive segments with the same startTime and duration (each stroke is one).
 std::vector<gpu::ForceGroupGpu> forceGroups(std::span<const gpu::ForceSegmentGpu> segments);
 
+// Every stroke group's field at full strength, kept only where it reaches. A segment whose midpoint
+// lies in its home cell reaches the cells within `falloffCells` of it (Chebyshev distance d, weight
+// 1 - d / (falloffCells + 1)) with weight * strength * its direction; a group's force at a cell is
+// the sum over its segments in segment order. cellStarts holds cellCount + 1 offsets: cell c's
+// entries are entries[cellStarts[c] .. cellStarts[c + 1]), their groups ascending. A frame then
+// costs the cells and their entries (force_field.comp), where a dense field per group would cost
+// the cells times the groups in time and memory: 500 strokes of different timings on a 32-cell grid
+// take 145 MiB densely, a few MiB here. Throws std::invalid_argument for a falloff over
+// kMaxForceFalloffCells or a grid with no cells.
+struct SparseForceField {
+  std::vector<gpu::ForceGroupGpu> groups;
+  std::vector<std::uint32_t> cellStarts;
+  std::vector<gpu::ForceEntryGpu> entries;
+};
+SparseForceField sparseForceField(const gpu::GridGpu& grid, std::span<const gpu::ForceSegmentGpu> segments,
+                                  std::uint32_t falloffCells);
+
 struct ForceFieldBuffers {
-  // Throws std::invalid_argument for a grid with no cells, and engine errors (naming the buffer and
-  // the limit) for a field too large for one storage binding (the groups' fields take cells x
-  // groups x 16 bytes).
-  ForceFieldBuffers(const engine::Context& context, const gpu::GridGpu& grid,
-                    std::span<const gpu::ForceSegmentGpu> segments);
+  // Throws engine errors naming the buffer, the scene fields that size it and the device's limit for
+  // entries or cells too many for one storage binding.
+  ForceFieldBuffers(const engine::Context& context, const gpu::GridGpu& grid, const SparseForceField& field);
 
   gpu::GridGpu gridDesc;
   std::uint32_t cellCount;
-  std::uint32_t segmentCount;
   std::uint32_t groupCount;
-  engine::Buffer grid;     // uniform GridGpu
-  engine::Buffer segments; // ForceSegmentGpu[max(segmentCount, 1)]
-  engine::Buffer groups;   // ForceGroupGpu[max(groupCount, 1)]
-  engine::Buffer groupForces; // vec4[cellCount * max(groupCount, 1)]: group g's field at cell c is [g * cellCount + c]
-  engine::Buffer forces;   // vec4[cellCount], xyz acceleration
-
-private:
-  ForceFieldBuffers(const engine::Context& context, const gpu::GridGpu& grid,
-                    std::span<const gpu::ForceSegmentGpu> segments, const std::vector<gpu::ForceGroupGpu>& groupList);
+  std::uint32_t entryCount;
+  engine::Buffer grid;       // uniform GridGpu
+  engine::Buffer groups;     // ForceGroupGpu[max(groupCount, 1)]
+  engine::Buffer cellStarts; // uint[cellCount + 1]
+  engine::Buffer entries;    // ForceEntryGpu[max(entryCount, 1)]
+  engine::Buffer forces;     // vec4[cellCount], xyz acceleration
 };
 
 } // namespace hs::compute

@@ -1,6 +1,7 @@
-// The GSFS force field (§4.1.2). At construction each stroke group's segments are splatted into
-// its own field at full strength (force_splat.comp, submitted once); every frame, record() weighs
-// those fields by the groups' time factors into one force per cell (force_field.comp). Owns the
+// The GSFS force field (§4.1.2). At construction each stroke group's segments are splatted on the
+// host into its field at full strength, kept where it reaches (sparseForceField), and uploaded;
+// every frame, record() weighs those fields by the groups' time factors into one force per cell
+// (force_field.comp). Owns the
 // field's buffers, its pipelines and descriptor sets; record() only records, so the caller (the
 // simulation step) places the barrier before the dynamics kernel reads buffers().forces.
 #pragma once
@@ -18,7 +19,7 @@ namespace hs::compute {
 
 class ForceFieldPass {
 public:
-  // `segments`: every stroke's segments (liftForceStrokes), uploaded once. `falloffCells`: cells
+  // `segments`: every stroke's segments (liftForceStrokes), splatted and uploaded once. `falloffCells`: cells
   // around a crossed cell that also feel it, in [0, kMaxForceFalloffCells]; else
   // std::invalid_argument.
   ForceFieldPass(const engine::Context& context, const gpu::GridGpu& grid,
@@ -33,7 +34,6 @@ public:
 private:
   std::uint32_t mFalloffCells;
   ForceFieldBuffers mBuffers;
-  ComputePass mSplat;
   ComputePass mPass;
 };
 

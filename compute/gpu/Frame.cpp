@@ -21,7 +21,8 @@ std::unique_ptr<PreparedScene> sliceOf(const PreparedScene& prepared, WispRange 
   auto slice = std::make_unique<PreparedScene>(PreparedScene{
       nullptr, prepared.patch,
       std::vector<CapturedWisp>(prepared.wisps.begin() + range.first, prepared.wisps.begin() + range.first + range.count),
-      sliceLayout(prepared.layout, range), nullptr, prepared.forceGrid, prepared.forceSegments, std::nullopt});
+      sliceLayout(prepared.layout, range), nullptr, prepared.forceGrid, prepared.forceSegments, prepared.forceFalloffCells,
+      std::nullopt});
   if (prepared.keyFrames) slice->keyFrames = sliceTimeline(*prepared.keyFrames, prepared.layout, range);
   return slice;
 }
@@ -172,7 +173,7 @@ std::uint64_t Frame::deviceBytes() const {
   const auto physicsBytes = [](const DynamicsBuffers& d, const ForceFieldPass& field) {
     const ForceFieldBuffers& f = field.buffers();
     return d.masses.size() + d.rest.size() + d.rootFrames.size() + d.params.size() + f.grid.size() +
-           f.segments.size() + f.groups.size() + f.groupForces.size() + f.forces.size();
+           f.groups.size() + f.cellStarts.size() + f.entries.size() + f.forces.size();
   };
   for (const Batch& b : mBatches) {
     n += b.formation->buffers().deviceBytes();

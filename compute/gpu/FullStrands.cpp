@@ -17,7 +17,7 @@ PreparedScene expandToFullStrands(const engine::Context& context, PreparedScene&
   }
 
   PreparedScene out{std::move(prepared.head), prepared.patch, {}, {}, std::move(prepared.distance),
-                    prepared.forceGrid, std::move(prepared.forceSegments)};
+                    prepared.forceGrid, std::move(prepared.forceSegments), prepared.forceFalloffCells};
   out.wisps.reserve(layout.strands.size());
   std::vector<WispStyle> styles;
   styles.reserve(layout.strands.size());

@@ -40,11 +40,11 @@ std::uint64_t passBytes(Pass pass, const HairLayout& l, const PreparedScene& pre
   case Pass::KeyTargets:
     return CP * (sizeof(gpu::ControlPointGpu) + sizeof(gpu::MassRestGpu)) +
            W * (sizeof(gpu::WispGpu) + sizeof(gpu::FrameGpu) + sizeof(gpu::MassGpu));
-  case Pass::ForceField: { // each stroke group's field read, the frame's field written
-    const gpu::GridGpu& g = prepared.forceGrid;
-    const std::uint64_t cells = std::uint64_t{g.cellsX} * g.cellsY * g.cellsZ;
-    const std::uint64_t groups = forceGroups(prepared.forceSegments).size();
-    return cells * 16 * (groups + 1) + groups * sizeof(gpu::ForceGroupGpu);
+  case Pass::ForceField: { // each cell's start and entries (and their groups) read, the frame's field written
+    const SparseForceField f = sparseForceField(prepared.forceGrid, prepared.forceSegments, prepared.forceFalloffCells);
+    const std::uint64_t cells = f.cellStarts.size() - 1;
+    return f.cellStarts.size() * sizeof(std::uint32_t) + f.entries.size() * sizeof(gpu::ForceEntryGpu) + cells * 16 +
+           f.groups.size() * sizeof(gpu::ForceGroupGpu);
   }
   case Pass::Dynamics: // masses and rest data read and written once, control points written
     return CP * (2 * sizeof(gpu::MassGpu) + sizeof(gpu::MassRestGpu) + 16) +

@@ -1,7 +1,8 @@
 // Global simulation force strokes (GSFS, §4.1.2, Fig. 7), the input-time half: the grid of force
 // cells around the head, and a screen stroke lifted into 3D and cut at every cell wall it crosses,
-// so each segment belongs to exactly one cell. force_field.comp (ForceFieldPass) splats the
-// segments into one force per cell on the GPU.
+// so each segment belongs to exactly one cell. ForceFieldPass splats the segments once into each
+// stroke's field where it reaches (sparseForceField) and force_field.comp weighs those fields into
+// one force per cell every frame, on the GPU.
 #pragma once
 
 #include <cstdint>

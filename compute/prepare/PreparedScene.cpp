@@ -125,7 +125,7 @@ PreparedScene prepareScene(const Scene& scene, const std::string& sourceName, st
   } catch (const std::invalid_argument& e) {
     throw SceneError(sourceName + ": keyFrames: " + e.what());
   }
-  PreparedScene prepared{std::move(head), std::move(patch), std::move(wisps), std::move(layout), nullptr, {}, {},
+  PreparedScene prepared{std::move(head), std::move(patch), std::move(wisps), std::move(layout), nullptr, {}, {}, 0,
                          std::move(keyFrames)};
   try {
     prepared.distance = std::make_unique<HeadDistanceField>(*prepared.head, static_cast<int>(scene.physics.distanceResolution));
@@ -137,6 +137,7 @@ PreparedScene prepareScene(const Scene& scene, const std::string& sourceName, st
   } catch (const std::invalid_argument& e) {
     throw SceneError(sourceName + ": physics.fieldResolution: " + e.what());
   }
+  prepared.forceFalloffCells = scene.physics.fieldFalloffCells;
   for (std::size_t i = 0; i < scene.forceStrokes.size(); ++i) {
     try {
       const auto segments = liftForceStroke(scene.forceStrokes[i], *prepared.head, prepared.forceGrid);

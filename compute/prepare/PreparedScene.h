@@ -27,6 +27,7 @@ struct PreparedScene {
   std::unique_ptr<HeadDistanceField> distance;   // the head's signed distance, sampled for the GPU
   gpu::GridGpu forceGrid{};                      // the GSFS grid around the head
   std::vector<gpu::ForceSegmentGpu> forceSegments; // every force stroke, lifted and cut at cell walls
+  std::uint32_t forceFalloffCells = 0;             // physics.fieldFalloffCells
   std::optional<KeyFrameTimeline> keyFrames;      // set when the scene has key frames
 };
 

@@ -265,8 +265,9 @@ struct ForceSegmentGpu {
 HS_SIZE_CHECK(ForceSegmentGpu, 48);
 
 // A run of consecutive segments that share their timing (one stroke): the field is linear in the
-// segments' time factors, so each group's field is splatted once (force_splat.comp) and every frame
-// only weighs the groups' fields by their time factors (force_field.comp).
+// segments' time factors, so each group's field is splatted once, at full strength, on the host
+// (sparseForceField, ForceFieldBuffers.h), and every frame only weighs the groups' fields by their
+// time factors (force_field.comp).
 struct ForceGroupGpu {
   uint firstSegment;
   uint segmentCount;
@@ -275,19 +276,27 @@ struct ForceGroupGpu {
 };
 HS_SIZE_CHECK(ForceGroupGpu, 16);
 
+// One group's field at one cell, at full strength. A cell's entries are consecutive, their groups
+// ascending; only the cells a group's segments reach have one.
+struct ForceEntryGpu {
+  float forceX; // acceleration, scene units / s^2
+  float forceY;
+  float forceZ;
+  uint group;   // index into the groups
+};
+HS_SIZE_CHECK(ForceEntryGpu, 16);
+
 struct ForceFieldPush {
-  uint groupCount;
   float time;        // timeline seconds the field is evaluated at (force_field.comp)
-  uint falloffCells; // cells around a crossed cell that also feel it (weight 1 - d / (falloff + 1))
   uint cellCount;
 };
-HS_SIZE_CHECK(ForceFieldPush, 16);
+HS_SIZE_CHECK(ForceFieldPush, 8);
 
-HS_CONST uint kBindingFieldGrid = 0u;      // uniform GridGpu
-HS_CONST uint kBindingFieldSegments = 1u;  // ForceSegmentGpu[]
-HS_CONST uint kBindingFieldForces = 2u;    // vec4[] one acceleration per cell (xyz)
-HS_CONST uint kBindingFieldGroups = 3u;    // ForceGroupGpu[]
-HS_CONST uint kBindingFieldGroupForces = 4u; // vec4[] per group, per cell: the group's field at full strength
+HS_CONST uint kBindingFieldGrid = 0u;       // uniform GridGpu
+HS_CONST uint kBindingFieldForces = 2u;     // vec4[] one acceleration per cell (xyz)
+HS_CONST uint kBindingFieldGroups = 3u;     // ForceGroupGpu[]
+HS_CONST uint kBindingFieldCellStarts = 4u; // uint[cells + 1]: cell c's entries are [starts[c], starts[c + 1])
+HS_CONST uint kBindingFieldEntries = 5u;    // ForceEntryGpu[]
 
 // Head collision against the signed distance field sampled on a GridGpu (values at cell corners,
 // index = (z * (cellsY + 1) + y) * (cellsX + 1) + x). A shader that includes head_sdf.glsl declares

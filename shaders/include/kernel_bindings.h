@@ -80,16 +80,10 @@
   HS_VEC4S(kBindingCollisionSdfCells, sdfCells)         
 
 // ---- Physics
-#define HS_FORCE_SPLAT_BUFFERS                                                                     \
-  HS_UNIFORM(kBindingFieldGrid, GridGpu, fieldGrid)                                                \
-  HS_BUFFER(kBindingFieldSegments, HS_READ, ForceSegmentGpu, segments)                             \
-  HS_BUFFER(kBindingFieldGroups, HS_READ, ForceGroupGpu, groups)                                   \
-  HS_BUFFER(kBindingFieldGroupForces, HS_WRITE, vec4, groupForces)
-
 #define HS_FORCE_FIELD_BUFFERS                                                                     \
-  HS_UNIFORM(kBindingFieldGrid, GridGpu, fieldGrid)                                                \
   HS_BUFFER(kBindingFieldGroups, HS_READ, ForceGroupGpu, groups)                                   \
-  HS_BUFFER(kBindingFieldGroupForces, HS_READ, vec4, groupForces)                                  \
+  HS_BUFFER(kBindingFieldCellStarts, HS_READ, uint, cellStarts)                                    \
+  HS_BUFFER(kBindingFieldEntries, HS_READ, ForceEntryGpu, entries)                                 \
   HS_BUFFER(kBindingFieldForces, HS_WRITE, vec4, fieldForces)
 
 #define HS_DYNAMICS_BUFFERS                                                                        \

@@ -79,7 +79,7 @@ TEST_F(DynamicsLockstep, OneFrameOfDynamicsAndReconstructionMatchTheReference) {
 
   compute::HairBuffers hairBuffers(context(), layout, *sPatch);
   compute::HeadDistanceBuffers headBuffers(context(), *sField);
-  compute::ForceFieldBuffers fieldBuffers(context(), grid, segments);
+  compute::ForceFieldBuffers fieldBuffers(context(), grid, compute::sparseForceField(grid, segments, 2));
   engine::uploadBuffer(context(), fieldBuffers.forces, forces.data(), forces.size() * sizeof(glm::vec4));
   std::vector<gpu::MassGpu> expected = model.masses;
   const reference::DynamicsEnvironment environment{
@@ -113,7 +113,8 @@ TEST_F(DynamicsLockstep, ReconstructionAtRestGivesBackTheSketch) {
   compute::DynamicsBuffers dynamics(context(), model);
   // No sweep: no step, only the control points rebuilt from the masses at rest.
   const compute::HeadDistanceBuffers head(context(), *sField);
-  const compute::ForceFieldBuffers forces(context(), compute::forceGrid(*sHead, 4), {});
+  const gpu::GridGpu grid = compute::forceGrid(*sHead, 4);
+  const compute::ForceFieldBuffers forces(context(), grid, compute::sparseForceField(grid, {}, 0));
   const compute::DynamicsPass pass(context(), hairBuffers, dynamics, head, forces, 0, hair.layout.longestSkeleton());
   context().submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd); });
   const auto points = engine::readBufferAs<gpu::ControlPointGpu>(context(), hairBuffers.controlPoints);

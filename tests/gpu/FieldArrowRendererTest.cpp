@@ -39,7 +39,7 @@ protected:
     grid.origin = glm::vec4(centre - glm::vec3(0.5f * kCells * kCellSize), 1.0f);
     grid.cellSize = glm::vec4(kCellSize, kCellSize, kCellSize, 0.0f);
     grid.cellsX = grid.cellsY = grid.cellsZ = kCells;
-    compute::ForceFieldBuffers field(context(), grid, {});
+    compute::ForceFieldBuffers field(context(), grid, compute::sparseForceField(grid, {}, 0));
     std::vector<glm::vec4> forces(field.cellCount, glm::vec4(0.0f));
     forces[cellIndex(kForceCell)] = glm::vec4(kStrength, 0.0f, 0.0f, 0.0f);
     engine::uploadBuffer(context(), field.forces, forces.data(), forces.size() * sizeof(glm::vec4));

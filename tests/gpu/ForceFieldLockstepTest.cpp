@@ -1,6 +1,7 @@
-// Lockstep test of the GSFS field splat: ForceFieldPass (force_field.comp) runs alone on the GPU
-// over seeded strokes on a grid whose cell count is not a multiple of the workgroup size, and
-// every cell is compared with reference/ForceFieldReference at the same time and falloff.
+// Lockstep test of the GSFS field: ForceFieldPass (the host splat, sparseForceField, and
+// force_field.comp) runs alone on the GPU over seeded strokes on a grid whose cell count is not a
+// multiple of the workgroup size, and every cell is compared with reference/ForceFieldReference
+// at the same time and falloff.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -146,6 +147,72 @@ TEST(ForceGroups, EachRunOfOneTimingIsOneGroup) {
     EXPECT_EQ(groups[g].duration, segments[first[g]].duration) << "group " << g;
   }
   EXPECT_TRUE(compute::forceGroups({}).empty());
+}
+
+// Each group's entries are that group's field alone at full strength, as the reference computes
+// it from the group's segments at its start time (time factor 1), in every cell.
+TEST(SparseForceField, EachGroupsEntriesAreItsFieldAtFullStrength) {
+  const gpu::GridGpu grid = oddGrid();
+  const auto segments = seededSegments(grid, 20240611u);
+  for (const std::uint32_t falloff : {0u, 2u}) {
+    const compute::SparseForceField field = compute::sparseForceField(grid, segments, falloff);
+    ASSERT_EQ(field.groups.size(), 4u);
+    ASSERT_EQ(field.cellStarts.size(), 106u);
+    EXPECT_EQ(field.cellStarts.front(), 0u);
+    EXPECT_EQ(field.cellStarts.back(), field.entries.size());
+    std::vector<std::vector<glm::vec4>> fromEntries(4, std::vector<glm::vec4>(105, glm::vec4(0.0f)));
+    for (std::size_t c = 0; c < 105; ++c) {
+      ASSERT_LE(field.cellStarts[c], field.cellStarts[c + 1]) << "cell " << c;
+      for (std::uint32_t e = field.cellStarts[c]; e < field.cellStarts[c + 1]; ++e) {
+        const gpu::ForceEntryGpu& entry = field.entries[e];
+        ASSERT_LT(entry.group, 4u);
+        if (e > field.cellStarts[c]) {
+          EXPECT_LT(field.entries[e - 1].group, entry.group) << "cell " << c << " in group order";
+        }
+        fromEntries[entry.group][c] = glm::vec4(entry.forceX, entry.forceY, entry.forceZ, 0.0f);
+      }
+    }
+    std::size_t reached = 0;
+    for (std::size_t g = 0; g < 4; ++g) {
+      const gpu::ForceGroupGpu& group = field.groups[g];
+      const std::span<const gpu::ForceSegmentGpu> own(segments.data() + group.firstSegment, group.segmentCount);
+      const auto expected = reference::forceField(grid, own, group.startTime, falloff);
+      EXPECT_TRUE(closeElements(fromEntries[g], expected, "cell", 1e-5f, 1e-6f)) << "group " << g << ", falloff " << falloff;
+      for (const glm::vec4& f : expected) reached += f != glm::vec4(0.0f) ? 1 : 0;
+    }
+    // No entry where no group reaches (cancelling segments aside, which these strokes have none of).
+    EXPECT_EQ(field.entries.size(), reached) << "falloff " << falloff;
+    EXPECT_LT(field.entries.size(), 4u * 105u) << "the strokes must leave cells unreached";
+  }
+}
+
+// 500 strokes, each with its own timing, on a 32-cell grid: a dense field per timing would need
+// 500 x 32768 x 16 bytes (250 MiB, over lavapipe's 128 MiB binding); the entries fit, and the
+// field still matches the reference while some gusts fade and others have not started.
+TEST_F(ForceFieldPassTest, FiveHundredStrokeTimingsFitAndMatchTheReference) {
+  gpu::GridGpu grid{};
+  grid.origin = glm::vec4(-0.16f, -0.16f, -0.16f, 1.0f);
+  grid.cellSize = glm::vec4(0.01f, 0.01f, 0.01f, 0.0f);
+  grid.cellsX = grid.cellsY = grid.cellsZ = 32;
+  SeededRandom random{500u};
+  std::vector<gpu::ForceSegmentGpu> segments;
+  for (int i = 0; i < 500; ++i) {
+    std::vector<glm::vec3> points;
+    glm::vec3 p = glm::vec3(grid.origin) + glm::vec3(random.next(), random.next(), random.next()) * 0.32f;
+    for (int k = 0; k < 4; ++k, p += (glm::vec3(random.next(), random.next(), random.next()) - 0.5f) * 0.04f)
+      points.push_back(p);
+    const auto s = compute::splitAtCellWalls(points, grid, 10.0f + static_cast<float>(i % 7), 0.002f * static_cast<float>(i),
+                                             i % 5 == 0 ? 0.0f : 0.3f + 0.001f * static_cast<float>(i));
+    segments.insert(segments.end(), s.begin(), s.end());
+  }
+  const compute::ForceFieldPass pass(context(), grid, segments, 2);
+  ASSERT_EQ(pass.buffers().groupCount, 500u);
+  EXPECT_LT(std::uint64_t{pass.buffers().entryCount} * sizeof(gpu::ForceEntryGpu), (500ull * 32768 * 16) / 20)
+      << "the entries hold what the strokes reach, not every cell for every timing";
+  const float time = 0.6f;
+  context().submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd, time); });
+  const auto gpuForces = engine::readBufferAs<glm::vec4>(context(), pass.buffers().forces);
+  EXPECT_TRUE(closeElements(gpuForces, reference::forceField(grid, segments, time, 2), "cell", 1e-3f, 1e-5f));
 }
 
 TEST_F(ForceFieldPassTest, FalloffBeyondTheLimitIsRefused) {
