@@ -269,6 +269,16 @@ std::string Context::deviceReportText() const {
   return s.str();
 }
 
+std::uint64_t Context::deviceHeapBytes() const {
+  VkPhysicalDeviceMemoryProperties memory{};
+  vkGetPhysicalDeviceMemoryProperties(mPhysicalDevice, &memory);
+  std::uint64_t largest = 0;
+  for (std::uint32_t i = 0; i < memory.memoryHeapCount; ++i)
+    if (memory.memoryHeaps[i].flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT)
+      largest = std::max<std::uint64_t>(largest, memory.memoryHeaps[i].size);
+  return largest;
+}
+
 std::uint32_t Context::findMemoryType(std::uint32_t typeBits, VkMemoryPropertyFlags required,
                                       VkMemoryPropertyFlags preferred) const {
   std::uint32_t fallback = UINT32_MAX;

@@ -51,6 +51,9 @@ public:
   const std::vector<DeviceCandidate>& deviceReport() const { return mCandidates; }
   std::string deviceReportText() const;
 
+  // Bytes of the largest device-local memory heap (lavapipe: one heap of host memory).
+  std::uint64_t deviceHeapBytes() const;
+
   // Index of a memory type with all of `required` flags, preferring one that also has `preferred`.
   std::uint32_t findMemoryType(std::uint32_t typeBits, VkMemoryPropertyFlags required,
                                VkMemoryPropertyFlags preferred) const;

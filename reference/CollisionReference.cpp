@@ -104,6 +104,10 @@ float headDistance(const HeadDistanceField& field, glm::vec3 p) {
   return GridSampler(field.grid(), field.values()).distance(p, gradient);
 }
 
+float headDistance(const HeadDistanceField& field, glm::vec3 p, glm::vec3& gradient) {
+  return GridSampler(field.grid(), field.values()).distance(p, gradient);
+}
+
 void headCollision(std::span<const gpu::StrandGpu> strands, std::span<glm::vec4> renderPoints,
                    const HeadDistanceField& field, float margin) {
   const GridSampler sampler(field.grid(), field.values());

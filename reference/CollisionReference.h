@@ -24,6 +24,8 @@ namespace hs::compute::reference {
 glm::vec3 headPushOutside(const HeadDistanceField& field, glm::vec3 p, float margin);
 // head_sdf.glsl's headDistance(): the sampled distance at p.
 float headDistance(const HeadDistanceField& field, glm::vec3 p);
+// head_sdf.glsl's headDistanceAndGradient(): the sampled distance at p and its gradient.
+float headDistance(const HeadDistanceField& field, glm::vec3 p, glm::vec3& gradient);
 
 // Pushes renderPoints[firstRenderPoint + 1 .. + renderPointCount) of every strand out of the head
 // to at least `margin` (xyz only, w kept; roots and points already outside untouched), in place.

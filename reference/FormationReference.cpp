@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "CollisionReference.h"
+#include "HeadDistanceField.h"
 
 #include "ScalpPatch.h" // the scalp surface is the roots' geometry input, evaluated as given, not a rule under test
 
@@ -59,6 +60,34 @@ vec3 tangentAt(const HairLayout& layout, std::uint32_t first, std::uint32_t j, s
 gpu::FrameGpu frame(vec3 tangent, vec3 normal) {
   return {vec4(tangent, 0.0f), vec4(normal, 0.0f), vec4(glm::cross(tangent, normal), 0.0f)};
 }
+
+// strand_lengths.glsl's keptOutside(): the point `rest` from `previous` toward `toward`, turned
+// about `previous` by Newton steps along the head's gradient projected onto the sphere of that
+// radius until it is `margin` outside the head (kKeptRounds steps at most, each at most half of
+// `rest` of arc, the slope taken as at least kKeptMinSlope); still inside after them, straight out
+// of the head from `previous` at that length where that is outside, else pushed out.
+vec3 keptOutside(const HeadDistanceField& head, vec3 previous, vec3 toward, float rest, float margin) {
+  vec3 r = glm::normalize(toward - previous);
+  vec3 kept = previous + rest * r;
+  for (std::uint32_t round = 0; round < gpu::kKeptRounds; ++round) {
+    vec3 g;
+    const float depth = margin - headDistance(head, kept, g);
+    if (depth <= 0.0f) return kept;
+    const vec3 t = g - glm::dot(g, r) * r;
+    const float slope = glm::length(t);
+    const vec3 side = std::abs(r.y) < 0.9f ? vec3(0.0f, 1.0f, 0.0f) : vec3(1.0f, 0.0f, 0.0f);
+    const vec3 along = slope > 1e-3f ? t / slope : glm::normalize(glm::cross(r, side));
+    const float arc = std::min((depth + 1e-4f * head.grid().cellSize.x) / std::max(slope, gpu::kKeptMinSlope), 0.5f * rest);
+    r = glm::normalize(kept + arc * along - previous);
+    kept = previous + rest * r;
+  }
+  vec3 g;
+  headDistance(head, previous, g);
+  const vec3 outward = glm::dot(g, g) > 0.0f ? previous + rest * glm::normalize(g) : kept;
+  if (headDistance(head, outward) >= margin) return outward;
+  return headPushOutside(head, kept, margin);
+}
+
 } // namespace
 
 std::vector<gpu::StrandRootGpu> spiralRoots(const HairLayout& layout, const ScalpPatch& patch) {
@@ -199,12 +228,13 @@ void walkStrands(const HairLayout& layout, std::vector<vec4>& points, std::uint3
       const vec3 previous(points[i - 1]);
       vec3 p(points[i]);
       const bool collapsed = p == previous; // a strand not drawn at this key, on its root
-      if (head && !collapsed && (!explicitStrand || lengths == gpu::kLengthsKeep)) p = headPushOutside(*head, p, margin);
+      const bool collide = head && !collapsed && (!explicitStrand || lengths == gpu::kLengthsKeep);
+      if (collide) p = headPushOutside(*head, p, margin);
       if (lengths == gpu::kLengthsRecord) rest[i] = glm::length(p - previous);
       if (lengths == gpu::kLengthsKeep) {
         const vec3 d = p - previous;
-        const float length = glm::length(d);
-        if (length > 0.0f) p = previous + d * (rest[i] / length);
+        if (glm::dot(d, d) > 0.0f)
+          p = collide ? keptOutside(*head, previous, p, rest[i], margin) : previous + d * (rest[i] / glm::length(d));
       }
       points[i] = vec4(p, points[i].w);
     }

@@ -30,7 +30,8 @@ void fuzziness(const HairLayout& layout, std::vector<glm::vec4>& strandPoints);
 // strand's only with kLengthsKeep; none that lies on the point before it, a strand collapsed on
 // its root); then with kLengthsRecord the segment ending there measured
 // into `restLengths` (resized to the strand points, 0 at roots), with kLengthsKeep the point put
-// back at that length from the point before it, along the line to where it is (follow the leader).
+// back at that length from the point before it, along the line to where it is (follow the leader),
+// and while that falls into the head pushed out and put back again, up to kKeptRounds times.
 void walkStrands(const HairLayout& layout, std::vector<glm::vec4>& strandPoints, std::uint32_t lengths,
                  std::vector<float>& restLengths, const HeadDistanceField* head = nullptr, float margin = 0.0f);
 std::vector<glm::vec4> splineExpand(const HairLayout& layout, std::span<const glm::vec4> strandPoints);

@@ -40,30 +40,6 @@ namespace {
 
 constexpr std::uint32_t kRenderWidth = 1280, kRenderHeight = 720;
 
-std::uint64_t heapBytes(const engine::Context& context) {
-  VkPhysicalDeviceMemoryProperties memory{};
-  vkGetPhysicalDeviceMemoryProperties(context.physicalDevice(), &memory);
-  std::uint64_t largest = 0;
-  for (std::uint32_t i = 0; i < memory.memoryHeapCount; ++i)
-    if (memory.memoryHeaps[i].flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT)
-      largest = std::max<std::uint64_t>(largest, memory.memoryHeaps[i].size);
-  return largest;
-}
-
-// Device bytes a layout will take, before anything is allocated (so a sweep row past the heap is
-// reported, not attempted).
-std::uint64_t estimateBytes(const compute::HairLayout& l, bool fullStrands) {
-  const std::uint64_t S = l.strandCount(), SP = l.strandPointCount, RP = l.renderPointCount, CP = l.controlPoints.size();
-  std::uint64_t bytes = RP * 16 + SP * 16 + S * (sizeof(gpu::StrandGpu) + sizeof(gpu::StrandRootGpu)) +
-                        CP * (sizeof(gpu::ControlPointGpu) + sizeof(gpu::FrameGpu) + sizeof(gpu::MassGpu) +
-                              sizeof(gpu::MassRestGpu));
-  if (fullStrands)
-    bytes += SP * (sizeof(gpu::ControlPointGpu) + sizeof(gpu::FrameGpu) + sizeof(gpu::MassGpu) +
-                   sizeof(gpu::MassRestGpu)) +
-             S * (sizeof(gpu::WispGpu) + 2 * sizeof(gpu::FrameGpu));
-  return bytes;
-}
-
 // A bar on stderr while rows run, when stderr is a terminal; otherwise one line per row.
 class Progress {
 public:
@@ -129,7 +105,7 @@ public:
     row.renderPoints = layout.renderPointCount;
     for (const gpu::StrandGpu& s : layout.strands) row.pointsPerStrand = std::max(row.pointsPerStrand, s.pointCount);
 
-    const std::uint64_t estimate = estimateBytes(layout, config.fullStrands);
+    const std::uint64_t estimate = compute::Frame::estimateDeviceBytes(layout, config.fullStrands);
     if (estimate > mRun.heapBytes * 9 / 10) {
       row.skipped = "needs about " + std::to_string(estimate >> 20) + " MiB of device memory; the device heap has " +
                     std::to_string(mRun.heapBytes >> 20) + " MiB";
@@ -434,7 +410,7 @@ int runBench(const BenchOptions& options, const DeviceOptions& device) {
   run.maxBindingBytes = options.maxBindingMiB
                             ? std::min<std::uint64_t>(std::uint64_t{*options.maxBindingMiB} << 20, run.maxStorageBufferRange)
                             : run.maxStorageBufferRange;
-  run.heapBytes = heapBytes(context);
+  run.heapBytes = context.deviceHeapBytes();
   run.cpuThreads = options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
   run.frames = options.frames ? options.frames : (options.quick ? 3 : 10);
   run.warmup = options.warmup ? options.warmup : (options.quick ? 1 : 3);

@@ -37,6 +37,15 @@ Frame::Frame(const engine::Context& context, PreparedScene& prepared, const Scen
   if (motion == Motion::KeyFrames) mTimeline = &*prepared.keyFrames;
   if (maxBindingBytes == 0) maxBindingBytes = context.limits().maxStorageBufferRange;
   const bool full = motion == Motion::Physics && scene.physics.fullStrands;
+  const std::uint64_t needed = estimateDeviceBytes(prepared.layout, full);
+  if (needed > context.deviceHeapBytes())
+    throw std::invalid_argument("hair: " + std::to_string(prepared.layout.strandCount()) + " strands with " +
+                                std::to_string(prepared.layout.renderPointCount) + " render points" +
+                                (full ? ", every strand simulated," : "") + " need about " +
+                                std::to_string(needed >> 20) + " MiB of device memory, over the " +
+                                std::to_string(context.deviceHeapBytes() >> 20) + " MiB heap of " +
+                                context.deviceName() + ": fewer strands (wisps[].strands), or fewer render "
+                                "points per segment (render.samplesPerSegment)");
   std::vector<WispRange> ranges = partitionWisps(prepared.layout, maxBindingBytes, full);
   if (ranges.empty()) ranges.push_back({0, 0}); // a bare head: one batch of no hair
   mBatches.reserve(ranges.size());
@@ -166,6 +175,16 @@ std::uint64_t Frame::massCount() const {
   for (const Batch& b : mBatches)
     if (b.simulation || (b.player && b.player->hybrid())) n += b.scene->layout.controlPoints.size();
   return n;
+}
+
+std::uint64_t Frame::estimateDeviceBytes(const HairLayout& l, bool fullStrands) {
+  const std::uint64_t S = l.strandCount(), SP = l.strandPointCount, RP = l.renderPointCount, CP = l.controlPoints.size();
+  const std::uint64_t perControlPoint =
+      sizeof(gpu::ControlPointGpu) + sizeof(gpu::FrameGpu) + sizeof(gpu::MassGpu) + sizeof(gpu::MassRestGpu);
+  std::uint64_t bytes = RP * 16 + SP * (16 + 4) + S * (sizeof(gpu::StrandGpu) + sizeof(gpu::StrandRootGpu)) +
+                        CP * perControlPoint;
+  if (fullStrands) bytes += SP * perControlPoint + S * (sizeof(gpu::WispGpu) + 2 * sizeof(gpu::FrameGpu));
+  return bytes;
 }
 
 std::uint64_t Frame::deviceBytes() const {

@@ -49,13 +49,19 @@ public:
   // head is lent to each batch while it is built and given back. `maxBindingBytes` 0: the device's
   // maxStorageBufferRange. In physics with scene.physics.fullStrands every batch is expanded to one
   // wisp per strand after the split (expandToFullStrands). Render points are pushed `renderMargin`
-  // out of the head. Throws std::invalid_argument for KeyFrames without a timeline, and for a wisp
-  // that does not fit one binding on its own.
+  // out of the head. Throws std::invalid_argument for KeyFrames without a timeline, for a wisp
+  // that does not fit one binding on its own, and for hair whose estimated device memory
+  // (estimateDeviceBytes) passes the device's heap, before anything is allocated.
   Frame(const engine::Context& context, PreparedScene& prepared, const Scene& scene, Motion motion,
         const HeadDistanceBuffers& head, float renderMargin, std::uint64_t maxBindingBytes = 0);
   ~Frame();
   Frame(const Frame&) = delete;
   Frame& operator=(const Frame&) = delete;
+
+  // Device bytes the hair of `layout` will take, before anything is allocated: render points,
+  // strand points and their rest lengths, strands, roots, control points, frames and masses (every
+  // strand's, with `fullStrands`). The buffers of a few kilobytes and the head are left out.
+  static std::uint64_t estimateDeviceBytes(const HairLayout& layout, bool fullStrands);
 
   // Records frame `frame` of every batch into `cmd` (animation frames in order from 0; at rest the
   // frame number is ignored), with a timestamp after each pass when `timer` is given. Ends with

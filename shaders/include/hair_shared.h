@@ -140,6 +140,11 @@ HS_CONST uint kLengthsFree = 0u;   // nothing: the strand is what the skeleton a
 HS_CONST uint kLengthsRecord = 1u; // writes each segment's length (the hairstyle formed at rest)
 HS_CONST uint kLengthsKeep = 2u;   // follow the leader: from the root out, each point moves along the
                                    // line from the point before it to its recorded distance
+// With kLengthsKeep and the head: a point put back at its length that falls into the head is turned
+// about the point before it, at most this many Newton steps, the slope taken as at least
+// kKeptMinSlope (strand_lengths.glsl).
+HS_CONST uint kKeptRounds = 8u;
+HS_CONST float kKeptMinSlope = 0.1f;
 
 // Bindings of the formation kernels (set 0). Each kernel uses the subset it needs.
 HS_CONST uint kBindingPatch = 0u;        // uniform ScalpPatchGpu

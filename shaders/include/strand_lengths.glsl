@@ -15,21 +15,60 @@
 // back at its recorded distance from the point before it, along the line from that point to where
 // the wisp (and the head) put it (follow the leader): directions stay what the wisp makes them, only
 // the distances are restored, and each strand is exactly as long as at rest.
+//
+// Both at once: a point put back at its length can fall into the head again (the line from the
+// point before it cuts through the head: across the lips, the nose, an ear). Such a point is turned
+// about the point before it, keeping its length, until it is outside: Newton steps to the margin
+// along the head's gradient projected onto the sphere of its length (each at most half a segment
+// of arc, the slope taken as at least kKeptMinSlope), up to kKeptRounds of them. A point still
+// inside after them (caught in a hollow) goes straight out of the head from the point before it,
+// at its length; only where that too is inside (a thin part) is it pushed out, off its length. Points left inside became render points that the render collision had to push out from
+// deep in a thin part of the head, where it could fail (the soak, docs/performance.md).
 #ifndef HAIRSKETCH_STRAND_LENGTHS_GLSL
 #define HAIRSKETCH_STRAND_LENGTHS_GLSL
+
+// A direction perpendicular to the unit vector r.
+vec3 perpendicularTo(vec3 r) { return normalize(cross(r, abs(r.y) < 0.9 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0))); }
+
+// The point `rest` from `previous` toward `toward`, turned about `previous` until it lies outside
+// the head by `margin` (see above).
+vec3 keptOutside(vec3 previous, vec3 toward, float rest) {
+  vec3 r = normalize(toward - previous);
+  vec3 kept = previous + rest * r;
+  for (uint round = 0u; round < kKeptRounds; ++round) {
+    vec3 g;
+    float depth = push.margin - headDistanceAndGradient(kept, g);
+    if (depth <= 0.0) return kept;
+    vec3 t = g - dot(g, r) * r;
+    float slope = length(t);
+    vec3 along = slope > 1e-3 ? t / slope : perpendicularTo(r);
+    // Aimed 1e-4 of a cell past the margin (as pushOutOfHead), so a step that lands ends the turn.
+    float arc = min((depth + 1e-4 * sdfGrid.cellSize.x) / max(slope, kKeptMinSlope), 0.5 * rest);
+    r = normalize(kept + arc * along - previous);
+    kept = previous + rest * r;
+  }
+  // Caught in a hollow of the head (a nostril, the corner of the mouth), where every nearby turn
+  // ends inside: straight out of the head from the point before it, at its length.
+  vec3 g;
+  headDistanceAndGradient(previous, g);
+  vec3 outward = dot(g, g) > 0.0 ? previous + rest * normalize(g) : kept;
+  if (headDistance(outward) >= push.margin) return outward;
+  return pushOutOfHead(kept, push.margin);
+}
 
 // Point `index` (a strand point after the root) as the walk makes it, given the point before it
 // as already walked.
 vec3 keptLength(vec3 point, vec3 previous, uint index, bool explicitStrand) {
   // A strand collapsed on its root (key frames: not drawn at this key) stays there.
   bool collapsed = point == previous;
-  if (push.collide != 0u && !collapsed && (!explicitStrand || push.lengths == kLengthsKeep))
-    point = pushOutOfHead(point, push.margin);
+  bool collide = push.collide != 0u && !collapsed && (!explicitStrand || push.lengths == kLengthsKeep);
+  if (collide) point = pushOutOfHead(point, push.margin);
   if (push.lengths == kLengthsRecord) strandRestLengths[index] = distance(point, previous);
   if (push.lengths != kLengthsKeep) return point;
   vec3 d = point - previous;
-  float len = length(d);
-  return len > 0.0 ? previous + d * (strandRestLengths[index] / len) : point;
+  if (!(dot(d, d) > 0.0)) return point;
+  if (collide) return keptOutside(previous, point, strandRestLengths[index]);
+  return previous + d * (strandRestLengths[index] / length(d));
 }
 
 #endif

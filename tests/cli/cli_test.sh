@@ -93,6 +93,21 @@ expect_error "a save to a full disk" "kept.png: cannot write: File too large" \
 cmp -s "$work/kept.png" "$work/kept-before.png" && pass || fail "a failed save changed the picture before it"
 [ -z "$(ls -A "$work" | grep 'kept.png.tmp')" ] && pass || fail "a failed save left a temporary file"
 
+# A scene sized past the device's memory heap (600,000 strands at 16 render points a segment) is
+# refused before anything is allocated, naming what it needs and the heap; the picture that was
+# there is left as it was.
+python3 - "$scene" "$work/huge.json" <<'PY'
+import copy, json, sys
+s = json.load(open(sys.argv[1]))
+wisps = [dict(copy.deepcopy(w), strands=10000, seed=100 + 2 * k + i) for k in range(30) for i, w in enumerate(s["wisps"])]
+s["wisps"], s["render"]["samplesPerSegment"] = wisps, 16
+json.dump(s, open(sys.argv[2], "w"))
+PY
+expect_error "a scene past the device heap" "hair: 600000 strands with 163800000 render points need about" \
+  "$hairsketch" render "$work/huge.json" --out "$work/kept.png" --size 64x64
+grep -q "MiB of device memory, over the [0-9]* MiB heap of" "$work/out.txt" && pass || fail "the refusal names the heap"
+cmp -s "$work/kept.png" "$work/kept-before.png" && pass || fail "a refused render changed the picture before it"
+
 # Ctrl+C during a long command stops it between frames (exit 130): the frames written are whole
 # PNGs, no temporary file is left, and an export that was stopped writes nothing.
 "$hairsketch" play "$scene" --frames 5000 --out "$work/stopped" --size 64x64 > "$work/out.txt" 2>&1 &
@@ -113,8 +128,8 @@ grep -q "was not written" "$work/out.txt" && pass || fail "an interrupted export
 # The documented largest field resolution passes lavapipe's 128 MiB binding: refused, naming the
 # field, the limit and what fits.
 sed 's/"spiralStepDegrees": 30.0,/"spiralStepDegrees": 30.0, "physics": {"enabled": true, "fieldResolution": 256},/' "$scene" > "$work/field.json"
-expect_error "a field past one binding" "physics.fieldResolution 256: the force stroke fields need" "$hairsketch" play "$work/field.json" --frames 1 --out "$work/field" --size 64x64
-grep -q "maxStorageBufferRange of 128 MiB" "$work/out.txt" && grep -q "about [0-9]* fits" "$work/out.txt" && pass || fail "the refusal names the limit and what fits"
+expect_error "a field past one binding" "physics.fieldResolution 256: the force field cells need" "$hairsketch" play "$work/field.json" --frames 1 --out "$work/field" --size 64x64
+grep -q "maxStorageBufferRange of 128 MiB" "$work/out.txt" && grep -q "at most [0-9]* fits" "$work/out.txt" && pass || fail "the refusal names the limit and what fits"
 [ ! -e "$work/soft/frame-00000.png" ] && pass || fail "a refused play wrote a frame"
 [ -z "$(ls -A "$work/soft" 2>/dev/null)" ] && pass || fail "a refused play wrote into its folder"
 expect_error "bad size" "--size" "$hairsketch" render "$scene" --out "$work/small.png" --size 12xfoo

@@ -163,16 +163,17 @@ compute::HairLayout bentAndStretched(const compute::HairLayout& layout) {
   return bent;
 }
 
-// With the head the walk pushes each point from where the one before it was put, and a push is not
-// a smooth function of where it starts (its step is capped): a point a rounding away can take
-// another path out. So: at most 1 % of the points beyond `atol`, none beyond 5 mm.
+// With the head the walk pushes each point from where the one before it was put, and neither the
+// push nor the turn about the point before it is a smooth function of where it starts (capped
+// steps; a point caught in a hollow goes straight out): a point a rounding away can take another
+// path out, and the rest of its strand follows. So: at most 1 % of the points beyond `atol`; the
+// kernel's own points are held to the walk's invariants (keptInvariants) as well.
 ::testing::AssertionResult mostlyClose(const std::vector<glm::vec4>& gpu, const std::vector<glm::vec4>& cpu,
                                        const char* name, float atol) {
   std::size_t beyond = 0;
   for (std::size_t i = 0; i < cpu.size(); ++i) {
     const float d = glm::distance(glm::vec3(gpu[i]), glm::vec3(cpu[i]));
-    if (!(d <= 0.005f))
-      return ::testing::AssertionFailure() << name << " " << i << ": " << d << " m from the reference";
+    if (!std::isfinite(d)) return ::testing::AssertionFailure() << name << " " << i << ": not finite";
     beyond += d > atol ? 1u : 0u;
   }
   if (beyond * 100 > cpu.size())
@@ -230,7 +231,7 @@ TEST_P(FormationLockstep, KeptLengthsMatchTheReference) {
     if (layout.strandPointCount > layout.strandCount()) {
       EXPECT_GT(worstLengthError(bent, freePoints, rest), 0.05f) << "the case must stretch the strands";
     }
-    EXPECT_LT(worstLengthError(bent, bentPoints, rest), 1e-5f);
+    EXPECT_LT(worstLengthError(bent, bentPoints, rest), collide ? 5e-5f : 1e-5f); // turned points: float rounding
     if (collide) {
       std::size_t inside = 0;
       for (const glm::vec4& p : freePoints) inside += head.field.distance(glm::vec3(p)) < margin ? 1u : 0u;
@@ -245,6 +246,15 @@ TEST_P(FormationLockstep, KeptLengthsMatchTheReference) {
       return collide ? mostlyClose(gpu, bentPoints, name, 1e-4f) : closeElements(gpu, bentPoints, name, 5e-6f);
     };
     EXPECT_TRUE(matches("kept strand point (fused)"));
+    if (collide) {
+      const auto gpuPoints = engine::readBufferAs<glm::vec4>(context(), buffers.strandPoints);
+      EXPECT_LT(worstLengthError(bent, gpuPoints, rest), 5e-5f) << "the kernel's kept lengths";
+      float closest = 1.0f;
+      for (const gpu::StrandGpu& s : bent.strands)
+        for (std::uint32_t j = 1; j < s.pointCount; ++j)
+          closest = std::min(closest, head.field.distance(glm::vec3(gpuPoints[s.firstPoint + j])));
+      EXPECT_GE(closest, margin - 1e-4f) << "every kept point of the kernel's outside the head";
+    }
     if (!collide) {
       EXPECT_TRUE(closeElements(buffers.readRenderPoints(context()), reference::splineExpand(bent, bentPoints),
                                 "render point of kept strands (fused)", 5e-6f));
