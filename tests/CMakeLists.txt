@@ -74,6 +74,14 @@ set_tests_properties(cli.import PROPERTIES LABELS cli TIMEOUT 900)
 add_test(NAME cli.desktop
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/desktop_test.sh $<TARGET_FILE:hairsketch> ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 set_tests_properties(cli.desktop PROPERTIES LABELS cli TIMEOUT 900)
+# Relative costs (seconds under the sanitizers here): ctest starts the longest first on a run with
+# no timings of its own yet (CI's), so the command-line tests do not end the run on one core.
+foreach(cost IN ITEMS commands:300 desktop:210 bench:120 soak:80 batches:70 import:30)
+  string(REPLACE ":" ";" cost ${cost})
+  list(GET cost 0 test)
+  list(GET cost 1 seconds)
+  set_tests_properties(cli.${test} PROPERTIES COST ${seconds})
+endforeach()
 
 # The folder rule is a compile error: compute/model's include path sees the model and not the
 # folders above it (tests/layout/include_rule_test.sh).
