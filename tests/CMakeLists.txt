@@ -46,9 +46,12 @@ if(HAIRSKETCH_SANITIZE)
 endif()
 gtest_discover_tests(hs_gpu_tests PROPERTIES LABELS gpu DISCOVERY_TIMEOUT 60)
 
-# The program end to end: subcommands on real files and bad input.
+# The program end to end: subcommands on real files and bad input; hs_kill_at_fsync kills it in
+# the middle of a save.
+add_library(hs_kill_at_fsync MODULE cli/KillAtFsync.cpp)
 add_test(NAME cli.commands
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:hairsketch> ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:hairsketch> ${CMAKE_CURRENT_SOURCE_DIR}/cli
+                 $<TARGET_FILE:hs_kill_at_fsync>)
 set_tests_properties(cli.commands PROPERTIES LABELS cli TIMEOUT 900)
 
 # `hairsketch bench --quick`: well-formed table, JSON, CSV and plot with every pass timed (not timed itself).

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # End-to-end checks of the hairsketch program: every subcommand on real files, and bad input that
 # must fail with a message naming what is wrong, without touching existing output.
-# Usage: cli_test.sh PATH/TO/hairsketch FOLDER/WITH/small_scene.json
+# Usage: cli_test.sh PATH/TO/hairsketch FOLDER/WITH/small_scene.json PATH/TO/hs_kill_at_fsync.so
 set -u
 hairsketch="$1"
 fixtures="$2"
+kill_at_fsync="$3"
 source "$(dirname "$0")/common.sh"
 
 scene="$fixtures/small_scene.json"
@@ -92,6 +93,16 @@ expect_error "a save to a full disk" "kept.png: cannot write: File too large" \
   bash -c 'ulimit -f 1; trap "" XFSZ; exec "$@"' - "$hairsketch" render "$scene" --out "$work/kept.png" --size 320x180
 cmp -s "$work/kept.png" "$work/kept-before.png" && pass || fail "a failed save changed the picture before it"
 [ -z "$(ls -A "$work" | grep 'kept.png.tmp')" ] && pass || fail "a failed save left a temporary file"
+
+# SIGKILL in the middle of a save (at its fsync: the new picture written to the temporary, not yet
+# renamed over the old one): the picture before is left as it was.
+ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}verify_asan_link_order=0" LD_PRELOAD="$kill_at_fsync" \
+  "$hairsketch" render "$scene" --out "$work/kept.png" --size 320x180 > "$work/out.txt" 2>&1
+status=$?
+[ "$status" -eq 137 ] && pass || fail "a save killed mid-way ends by SIGKILL (status $status)"
+ls -A "$work" | grep -q '^\.kept\.png\.tmp-' && pass || fail "the kill came with the new picture in its temporary"
+cmp -s "$work/kept.png" "$work/kept-before.png" && pass || fail "a save killed mid-way changed the picture before it"
+rm -f "$work"/.kept.png.tmp-*
 
 # A scene sized past the device's memory heap (600,000 strands at 16 render points a segment) is
 # refused before anything is allocated, naming what it needs and the heap; the picture that was
