@@ -26,9 +26,9 @@ std::vector<gpu::ForceGroupGpu> forceGroups(std::span<const gpu::ForceSegmentGpu
 // the sum over its segments in segment order. cellStarts holds cellCount + 1 offsets: cell c's
 // entries are entries[cellStarts[c] .. cellStarts[c + 1]), their groups ascending. A frame then
 // costs the cells and their entries (force_field.comp), where a dense field per group would cost
-// the cells times the groups in time and memory: 500 strokes of different timings on a 32-cell grid
-// take 145 MiB densely, a few MiB here. Throws std::invalid_argument for a falloff over
-// kMaxForceFalloffCells or a grid with no cells.
+// the cells times the groups in time and memory (500 strokes of different timings around the demo's
+// head on a 32-cell grid: 145 MiB, past lavapipe's 128 MiB binding). Throws std::invalid_argument
+// for a falloff over kMaxForceFalloffCells or a grid with no cells.
 struct SparseForceField {
   std::vector<gpu::ForceGroupGpu> groups;
   std::vector<std::uint32_t> cellStarts;

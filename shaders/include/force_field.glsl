@@ -3,7 +3,7 @@
 // writes them.
 //
 // The INCLUDING shader declares, at bindings of its own set:
-//   a uniform block with a member `GridGpu fieldGrid;` (e.g. binding kBindingFieldGrid), and
+//   a uniform block with a member `GridGpu fieldGrid;` (dynamics.comp: kBindingDynamicsFieldGrid), and
 //   a texel buffer `samplerBuffer fieldForces` of vec4 texels (one acceleration per cell, xyz).
 // The CPU twin is reference/ForceFieldReference.cpp, fieldForce().
 #ifndef HAIRSKETCH_FORCE_FIELD_GLSL

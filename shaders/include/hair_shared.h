@@ -297,11 +297,11 @@ struct ForceFieldPush {
 };
 HS_SIZE_CHECK(ForceFieldPush, 8);
 
-HS_CONST uint kBindingFieldGrid = 0u;       // uniform GridGpu
-HS_CONST uint kBindingFieldForces = 2u;     // vec4[] one acceleration per cell (xyz)
-HS_CONST uint kBindingFieldGroups = 3u;     // ForceGroupGpu[]
-HS_CONST uint kBindingFieldCellStarts = 4u; // uint[cells + 1]: cell c's entries are [starts[c], starts[c + 1])
-HS_CONST uint kBindingFieldEntries = 5u;    // ForceEntryGpu[]
+// Bindings of force_field.comp.
+HS_CONST uint kBindingFieldForces = 0u;     // vec4[] one acceleration per cell (xyz)
+HS_CONST uint kBindingFieldGroups = 1u;     // ForceGroupGpu[]
+HS_CONST uint kBindingFieldCellStarts = 2u; // uint[cells + 1]: cell c's entries are [starts[c], starts[c + 1])
+HS_CONST uint kBindingFieldEntries = 3u;    // ForceEntryGpu[]
 
 // Head collision against the signed distance field sampled on a GridGpu (values at cell corners,
 // index = (z * (cellsY + 1) + y) * (cellsX + 1) + x). A shader that includes head_sdf.glsl declares
