@@ -38,12 +38,13 @@ Frame::Frame(const engine::Context& context, PreparedScene& prepared, const Scen
   if (maxBindingBytes == 0) maxBindingBytes = context.limits().maxStorageBufferRange;
   const bool full = motion == Motion::Physics && scene.physics.fullStrands;
   const std::uint64_t needed = estimateDeviceBytes(prepared.layout, full);
-  if (needed > context.deviceHeapBytes())
+  const std::uint64_t heap = context.deviceHeapBytes();
+  if (needed > heap)
     throw std::invalid_argument("hair: " + std::to_string(prepared.layout.strandCount()) + " strands with " +
                                 std::to_string(prepared.layout.renderPointCount) + " render points" +
                                 (full ? ", every strand simulated," : "") + " need about " +
                                 std::to_string(needed >> 20) + " MiB of device memory, over the " +
-                                std::to_string(context.deviceHeapBytes() >> 20) + " MiB heap of " +
+                                std::to_string(heap >> 20) + " MiB heap of " +
                                 context.deviceName() + ": fewer strands (wisps[].strands), or fewer render "
                                 "points per segment (render.samplesPerSegment)");
   std::vector<WispRange> ranges = partitionWisps(prepared.layout, maxBindingBytes, full);
