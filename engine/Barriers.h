@@ -1,5 +1,6 @@
 // Global memory barriers (synchronization2) between the stages hairsketch chains: compute writes
-// read by compute, by vertex shading, or by a copy. Only the code that orders passes calls these.
+// read by compute, by vertex shading, or by a copy. Only the code that orders passes (and the GPU
+// timer, which orders its first stamp) calls these.
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -43,10 +44,13 @@ inline void computeToTransfer(VkCommandBuffer cmd) {
                 VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
 }
 
+// Copies into buffers made visible to the next dispatch's storage reads and writes and its
+// texel-buffer fetches.
 inline void transferToCompute(VkCommandBuffer cmd) {
   memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                 VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+                VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT |
+                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
 }
 
 } // namespace hs::engine

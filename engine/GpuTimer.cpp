@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "Barriers.h"
 #include "Context.h"
 #include "VulkanCheck.h"
 
@@ -20,6 +21,11 @@ void GpuTimer::begin(VkCommandBuffer cmd) {
   mNames.clear();
   vkCmdResetQueryPool(cmd, mPool, 0, mCapacity);
   vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, mPool, 0);
+  // The first pass starts after the first stamp. Without this barrier, lavapipe was seen to write
+  // the stamp after a first pass that is a dispatch before that dispatch had run (once a render had
+  // run in the same process), which handed the dispatch's time to the second pass.
+  memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                VK_ACCESS_2_NONE);
 }
 
 void GpuTimer::mark(VkCommandBuffer cmd, std::string name) {

@@ -7,8 +7,9 @@
 // target (shape), restore every rest length exactly (follow the leader) and push masses out of the
 // head with friction. All sub-steps of a frame run in one dispatch; then the skeleton's control
 // points are rebuilt from the masses (§4.1.1): mass + frame * detail vector, with the frames carried
-// along the current mass chain, so waves and curls ride on the swinging chain. One wisp per
-// invocation.
+// along the current mass chain, so waves and curls ride on the swinging chain; and the skeleton
+// frames the strand formation carries imitator offsets in are taken along the rebuilt control
+// points (skeleton_frames.glsl, as skeleton_frames.comp does at rest). One wisp per invocation.
 //
 // The chain lives in registers for the whole frame: its masses and rest data are fetched once (as
 // vec4 texels, gathered for 8 invocations at once on lavapipe), the rest directions turned into
@@ -26,6 +27,8 @@ layout(push_constant) uniform Push { DynamicsPush push; };
 
 #include "force_field.glsl"
 #include "head_sdf.glsl"
+#include "scalp_patch.glsl"
+#include "skeleton_frames.glsl"
 
 // A mass out of the head and still at its rest length from its parent: pushed out, then put back
 // at that length along the line from the parent (an outside point) to where the push put it, so a
@@ -46,7 +49,7 @@ void main() {
   float dt2 = params.stepSeconds * params.stepSeconds;
   ChainFrame root = rootFrameOf(wisp); // fixed to the head
   bool collide = params.useCollision != 0u;
-  bool field = params.useForceField != 0u;
+  bool field = params.useForceField != 0u && push.field != 0u;
   float keep = 1.0 - params.damping;
   float slide = 1.0 - params.friction;
 
@@ -129,9 +132,12 @@ void main() {
   }
 
   // The root mass is pinned: every other mass is stored once. Each control point is its mass plus
-  // its detail vector in the frame carried to it.
+  // its detail vector in the frame carried to it; the control points stay in registers (c*) for
+  // the skeleton frames.
+  float cx[kChainMasses], cy[kChainMasses], cz[kChainMasses];
   ChainFrame frame = root;
   [[unroll]] for (uint j = 0u; j < kChainMasses; ++j) {
+    vec3 c = vec3(0.0);
     if (j < count) {
       vec3 p = vec3(px[j], py[j], pz[j]);
       if (j > 0u) {
@@ -139,7 +145,29 @@ void main() {
         frame = advance(frame, vec3(px[j - 1u], py[j - 1u], pz[j - 1u]), p);
       }
       vec3 detail = texelFetch(rest, int(3u * (first + j)) + 2).xyz;
-      controlPoints[first + j].position = vec4(p + fromFrame(frame, detail), 1.0);
+      c = p + fromFrame(frame, detail);
+      controlPoints[first + j].position = vec4(c, 1.0);
+    }
+    cx[j] = c.x, cy[j] = c.y, cz[j] = c.z;
+  }
+
+  // The skeleton frames along the control points: tangents from each point's neighbours (itself at
+  // an end), the first normal from the scalp under the root, then carried point to point.
+  vec3 tangent = vec3(0.0), normal = vec3(0.0);
+  [[unroll]] for (uint j = 0u; j < kChainMasses; ++j) {
+    if (j < count) {
+      uint before = j == 0u ? 0u : j - 1u;
+      vec3 after = vec3(cx[j], cy[j], cz[j]);
+      if (j + 1u < kChainMasses && j + 1u < count) after = vec3(cx[j + 1u], cy[j + 1u], cz[j + 1u]);
+      vec3 nextTangent = skeletonTangent(vec3(cx[before], cy[before], cz[before]), after);
+      if (j == 0u) {
+        normal = skeletonRootFrameNormal(nextTangent, skeletonRootNormal(wisps[wisp].rootUV));
+      } else {
+        vec3 segment = vec3(cx[j], cy[j], cz[j]) - vec3(cx[j - 1u], cy[j - 1u], cz[j - 1u]);
+        normal = skeletonCarriedNormal(tangent, normal, segment, nextTangent);
+      }
+      tangent = nextTangent;
+      frames[first + j] = skeletonFrame(tangent, normal);
     }
   }
 }

@@ -1,21 +1,20 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
-// Rotation-minimising frames along each skeleton strand (double reflection), starting from the
-// scalp normal at the root. Imitator offsets are carried along the strand in these frames, so a
-// wisp keeps its cross-section where the skeleton bends. One wisp per invocation.
+// Rotation-minimising frames along each skeleton strand (skeleton_frames.glsl), starting from the
+// scalp normal at the wisp's root (u,v). One wisp per invocation. In physics the dynamics kernel
+// writes the frames itself, from the chain it holds (dynamics.comp); this pass serves the hairstyle
+// at rest and key-frame playback.
 #define HS_KERNEL_BUFFERS HS_SKELETON_FRAMES_BUFFERS
 #include "formation_bindings.glsl"
+#include "scalp_patch.glsl"
+#include "skeleton_frames.glsl"
 
-// Control points and roots are read as vec4 texels (gathered for 8 invocations at once on
-// lavapipe): a ControlPointGpu is 2, its position first; a StrandRootGpu 3, its normal second.
+// Control points are read as vec4 texels (gathered for 8 invocations at once on lavapipe): a
+// ControlPointGpu is 2, its position first.
 vec3 pointAt(uint i) { return texelFetch(controlPoints, int(2u * i)).xyz; }
 
 vec3 tangentAt(uint first, uint j, uint count) {
-  uint prev = j == 0u ? 0u : j - 1u;
-  uint next = min(j + 1u, count - 1u);
-  vec3 d = pointAt(first + next) - pointAt(first + prev);
-  float len = length(d);
-  return len > 1e-12 ? d / len : vec3(0.0, -1.0, 0.0);
+  return skeletonTangent(pointAt(first + (j == 0u ? 0u : j - 1u)), pointAt(first + min(j + 1u, count - 1u)));
 }
 
 void main() {
@@ -26,33 +25,12 @@ void main() {
   uint count = wisp.controlPointCount;
 
   vec3 tangent = tangentAt(first, 0u, count);
-  vec3 surfaceNormal = texelFetch(roots, int(3u * wisp.firstStrand) + 1).xyz;
-  vec3 normal = surfaceNormal - dot(surfaceNormal, tangent) * tangent;
-  if (dot(normal, normal) < 1e-8) {
-    // Strand leaves along the surface normal's line: any perpendicular will do.
-    vec3 axis = abs(tangent.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0);
-    normal = cross(tangent, axis);
-  }
-  normal = normalize(normal);
-  frames[first] = FrameGpu(vec4(tangent, 0.0), vec4(normal, 0.0), vec4(cross(tangent, normal), 0.0));
-
+  vec3 normal = skeletonRootFrameNormal(tangent, skeletonRootNormal(wisp.rootUV));
+  frames[first] = skeletonFrame(tangent, normal);
   for (uint j = 1u; j < count; ++j) {
-    vec3 v1 = pointAt(first + j) - pointAt(first + j - 1u);
-    float c1 = dot(v1, v1);
     vec3 nextTangent = tangentAt(first, j, count);
-    vec3 reflectedNormal = normal;
-    vec3 reflectedTangent = tangent;
-    if (c1 > 1e-20) {
-      reflectedNormal = normal - (2.0 / c1) * dot(v1, normal) * v1;
-      reflectedTangent = tangent - (2.0 / c1) * dot(v1, tangent) * v1;
-    }
-    vec3 v2 = nextTangent - reflectedTangent;
-    float c2 = dot(v2, v2);
-    vec3 nextNormal = c2 > 1e-20 ? reflectedNormal - (2.0 / c2) * dot(v2, reflectedNormal) * v2 : reflectedNormal;
-    // Re-orthonormalise against drift over long strands.
-    nextNormal = normalize(nextNormal - dot(nextNormal, nextTangent) * nextTangent);
+    normal = skeletonCarriedNormal(tangent, normal, pointAt(first + j) - pointAt(first + j - 1u), nextTangent);
     tangent = nextTangent;
-    normal = nextNormal;
-    frames[first + j] = FrameGpu(vec4(tangent, 0.0), vec4(normal, 0.0), vec4(cross(tangent, normal), 0.0));
+    frames[first + j] = skeletonFrame(tangent, normal);
   }
 }

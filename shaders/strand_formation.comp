@@ -13,6 +13,11 @@
 // of the head and its segment's length recorded or kept as the window reaches it, so the window and
 // the spline see the walked points.
 //
+// The roots (push.placeRoots != 0, when they moved: key frames, or were never placed): each strand
+// places its own on the scalp patch (spiral_roots.glsl) and writes it, and places its skeleton's
+// root the same way for its offset, so no pass before this one is needed for them. Otherwise
+// both are read from the roots placed before (as texels).
+//
 // Head collision (push.collide != 0) pushes every render point but the root, each from its own
 // sample: with the grid fetched as texels, the slope bound of head_collision.comp saved nothing
 // measurable here (docs/performance.md), so the kernel does without it.
@@ -20,6 +25,8 @@
 #include "formation_bindings.glsl"
 #include "hash.glsl"
 #include "head_sdf.glsl"
+#include "scalp_patch.glsl"
+#include "spiral_roots.glsl"
 #include "strand_lengths.glsl"
 #include "strand_streams.glsl"
 
@@ -46,10 +53,9 @@ struct StrandFrame {
   float lengthScale; // growing out of or shrinking into its root between two keys (WispGpu.partialFrom), else 1
 };
 
-// The skeleton, the frames and the roots are read as vec4 texels (gathered for 8
-// invocations at once on lavapipe): a ControlPointGpu is 2 (position; closeness, fuzziness), a FrameGpu 3
-// (tangent, normal, binormal), a StrandRootGpu 3 (position first).
-vec3 rootPosition(uint strand) { return texelFetch(roots, int(3u * strand)).xyz; }
+// The skeleton and the frames are read as vec4 texels (gathered for 8 invocations at once on
+// lavapipe): a ControlPointGpu is 2 (position; closeness, fuzziness), a FrameGpu 3 (tangent,
+// normal, binormal).
 float closenessAt(uint point) { return texelFetch(controlPoints, int(2u * point) + 1).x; }
 
 // Control point j of the strand: imitator_offsets.comp, then fuzziness.comp.
@@ -93,13 +99,22 @@ void main() {
   StrandFrame s;
   s.first = wisp.firstControlPoint;
   s.count = wisp.controlPointCount;
-  s.rootPosition = rootPosition(index);
-  vec3 offset = s.rootPosition - rootPosition(wisp.firstStrand);
+  s.rootCloseness = closenessAt(s.first);
+  vec3 skeletonRoot;
+  if (push.placeRoots != 0u) {
+    StrandRootGpu root = spiralRoot(wisp, strand.imitatorIndex, s.rootCloseness, false);
+    roots[index] = root;
+    s.rootPosition = root.position.xyz;
+    skeletonRoot = spiralRoot(wisp, 0u, s.rootCloseness, false).position.xyz;
+  } else { // a StrandRootGpu is 3 texels, its position first
+    s.rootPosition = texelFetch(rootTexels, int(3u * index)).xyz;
+    skeletonRoot = texelFetch(rootTexels, int(3u * wisp.firstStrand)).xyz;
+  }
+  vec3 offset = s.rootPosition - skeletonRoot;
   int rootFrame = int(3u * s.first);
   s.alongNormal = dot(offset, texelFetch(frames, rootFrame + 1).xyz);
   s.alongBinormal = dot(offset, texelFetch(frames, rootFrame + 2).xyz);
   s.alongTangent = dot(offset, texelFetch(frames, rootFrame).xyz);
-  s.rootCloseness = closenessAt(s.first);
   s.invLast = s.count > 1u ? 1.0 / float(s.count - 1u) : 0.0;
   s.thicknessRoot = wisp.thicknessRoot;
   s.thicknessTip = wisp.thicknessTip;

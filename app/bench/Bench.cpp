@@ -218,19 +218,31 @@ private:
   }
 
   void cpuFrames(BenchRow& row, BenchCpuFrame& cpu) {
+    // The reference runs each kernel of the chain apart: a pass that folds several of them in is
+    // put beside their sum.
+    using compute::Pass;
+    const std::map<Pass, Pass> folded{{Pass::SpiralRoots, Pass::StrandFormation},   {Pass::ImitatorOffsets, Pass::StrandFormation},
+                                      {Pass::Fuzziness, Pass::StrandFormation},     {Pass::SplineExpand, Pass::StrandFormation},
+                                      {Pass::HeadCollision, Pass::StrandFormation}, {Pass::SkeletonFrames, Pass::Dynamics}};
+    const auto timed = [&row](std::string_view name) {
+      return std::any_of(row.passes.begin(), row.passes.end(), [&](const BenchPass& p) { return p.name == name; });
+    };
+    const auto gpuPassOf = [&](const std::string& name) -> std::string {
+      if (timed(name)) return name;
+      for (const auto& [part, into] : folded)
+        if (name == compute::passName(part) && timed(compute::passName(into))) return std::string(compute::passName(into));
+      return {};
+    };
     std::map<std::string, std::vector<double>> samples;
     std::vector<double> totals;
     for (std::uint32_t f = 1; f <= mRun.cpuFrames; ++f) {
-      double total = 0.0, fused = 0.0;
+      double total = 0.0;
+      std::map<std::string, double> frame;
       for (const engine::PassTime& t : cpu.run(f)) {
-        samples[t.name].push_back(t.milliseconds);
         total += t.milliseconds;
-        for (compute::Pass p : {compute::Pass::ImitatorOffsets, compute::Pass::Fuzziness, compute::Pass::SplineExpand,
-                                compute::Pass::HeadCollision})
-          if (t.name == compute::passName(p)) fused += t.milliseconds;
+        if (const std::string pass = gpuPassOf(t.name); !pass.empty()) frame[pass] += t.milliseconds;
       }
-      // The references of the passes the strand formation fuses, beside it.
-      samples[std::string(compute::passName(compute::Pass::StrandFormation))].push_back(fused);
+      for (const auto& [name, ms] : frame) samples[name].push_back(ms);
       totals.push_back(total);
       if (total > 2000.0) break; // one frame of seconds is figure enough beside the GPU's
     }

@@ -125,8 +125,8 @@ std::vector<engine::PassTime> BenchCpuFrame::run(std::uint32_t frame) {
                                                at.transition, static_cast<std::uint32_t>(p.layout.controlPoints.size()),
                                                at.t, seconds, p.layout.controlPoints, p.layout.wisps);
     });
-    if (mPhysics)
-      timed("key targets", [](Part& p) {
+    if (mPhysics) // the hybrid's rest state, which the same kernel writes on the GPU
+      timed("key frames", [](Part& p) {
         compute::reference::keyFrameTargets(p.layout.wisps, p.layout.controlPoints, p.model.rootFrames, p.model.masses,
                                             p.model.rest);
       });

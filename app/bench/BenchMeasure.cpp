@@ -42,7 +42,7 @@ std::map<std::string, std::uint64_t> passBytes(const compute::Frame& frame, cons
   std::map<std::string, std::uint64_t> bytes;
   for (const compute::PassInfo& pass : compute::kPasses)
     for (const compute::Frame::Batch& b : frame.batches())
-      bytes[std::string(pass.name)] += compute::passBytes(pass.pass, b.scene->layout, prepared);
+      bytes[std::string(pass.name)] += compute::passBytes(pass.pass, b.scene->layout, prepared, frame.hybrid());
   return bytes;
 }
 

@@ -6,6 +6,7 @@
 #include "Barriers.h"
 #include "Buffer.h"
 #include "Context.h"
+#include "ForceFieldPass.h"
 #include "Simulation.h"
 #include "WispFormation.h"
 
@@ -50,11 +51,16 @@ RenderedFrame::RenderedFrame(const engine::Context& context, compute::PreparedSc
 void RenderedFrame::record(VkCommandBuffer cmd, std::optional<std::uint64_t> frame, const ExtraPasses& extra,
                           const compute::Camera& camera, const RenderStyle& style) {
   mTimer.begin(cmd);
-  if (frame) mFrame.record(cmd, &mTimer, *frame);
+  if (frame && !(mFormedFrame && mFrame.holds(*frame, *mFormedFrame))) {
+    mFrame.record(cmd, &mTimer, *frame);
+    mFormedFrame = frame;
+  }
+  if (frame && mFieldArrows)
+    mFieldActs = mFrame.batches().front().simulation->field().acts(mFrame.secondsAt(*frame));
   if (extra) extra(cmd, &mTimer);
   if (mRenderer) {
     engine::computeToRender(cmd);
-    if (mFieldArrows)
+    if (mFieldArrows && mFieldActs)
       mRenderer->record(cmd, camera, style, [this](VkCommandBuffer c) { mFieldArrows->record(c); });
     else
       mRenderer->record(cmd, camera, style);
@@ -103,6 +109,8 @@ std::vector<engine::PassTime> RenderedFrame::runAnimationFrame(std::uint32_t fra
 }
 
 void RenderedFrame::setLevel(float level) {
+  if (level != mLevel) mFormedFrame.reset(); // another level forms other strands
+  mLevel = level;
   if (mRenderer) mRenderer->setLevel(level);
   if (mFrame.motion() != compute::Frame::Motion::Rest) mFrame.setLevel(level);
 }
@@ -110,7 +118,7 @@ void RenderedFrame::setLevel(float level) {
 void RenderedFrame::formAllStrands() {
   mFrame.setLevel(1.0f);
   mContext.submitAndWait([&](VkCommandBuffer cmd) {
-    for (const compute::Frame::Batch& b : mFrame.batches()) b.formation->recordFollowers(cmd, nullptr);
+    for (const compute::Frame::Batch& b : mFrame.batches()) b.formation->recordStrands(cmd, nullptr, true);
   });
   if (mRenderer && mFrame.motion() != compute::Frame::Motion::Rest) mFrame.setLevel(mRenderer->level());
 }

@@ -107,6 +107,11 @@ private:
   compute::Frame mFrame;
   std::optional<HairRenderer> mRenderer;
   std::optional<FieldArrowRenderer> mFieldArrows; // binds the renderer's camera and the simulation's field
+  bool mFieldActs = false; // at the last animation frame recorded: else the field's buffer is not written
+  // The animation frame whose hair the buffers hold: a frame that holds it (Frame::holds) records
+  // no compute pass. Reset by a change of level.
+  std::optional<std::uint64_t> mFormedFrame;
+  float mLevel = 1.0f; // the level of detail last set
   engine::GpuTimer mTimer;
 };
 

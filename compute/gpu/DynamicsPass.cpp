@@ -20,7 +20,8 @@ std::vector<engine::BoundBuffer> boundBuffers(const HairBuffers& hair, const Dyn
   const engine::Buffer *wisps = &hair.wisps, *masses = &d.masses, *massTexels = &d.masses, *rest = &d.rest,
                        *rootFrames = &d.rootFrames,
                        *params = &d.params, *sdfGrid = &head.grid, *sdfCells = &head.cells,
-                       *fieldGrid = &field.grid, *fieldForces = &field.forces, *controlPoints = &hair.controlPoints;
+                       *fieldGrid = &field.grid, *fieldForces = &field.forces, *controlPoints = &hair.controlPoints,
+                       *scalp = &hair.patch, *frames = &hair.frames;
   return {HS_DYNAMICS_BUFFERS};
 }
 
@@ -41,6 +42,8 @@ DynamicsPass::DynamicsPass(const engine::Context& context, const HairBuffers& ha
             gpu::kWispWorkgroupSize, std::span<const std::uint32_t>(&mChainMasses, 1)),
       mWispCount(hair.wispCount), mSweeps(sweeps) {}
 
-void DynamicsPass::record(VkCommandBuffer cmd) const { mPass.dispatch(cmd, mWispCount, gpu::DynamicsPush{mSweeps, 0, 0, 0}); }
+void DynamicsPass::record(VkCommandBuffer cmd, bool field) const {
+  mPass.dispatch(cmd, mWispCount, gpu::DynamicsPush{mSweeps, field ? 1u : 0u, 0, 0});
+}
 
 } // namespace hs::compute

@@ -1,6 +1,7 @@
 // Mass-spring dynamics of every skeleton's physical masses, all sub-steps of a frame in one
 // dispatch (dynamics.comp): gravity, the GSFS field, rest directions, lengths, head collision; then
-// the skeleton control points rebuilt from the masses and their detail vectors.
+// the skeleton control points rebuilt from the masses and their detail vectors, and the skeleton
+// frames along them (so no skeleton-frames pass follows it in a physics frame).
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -22,7 +23,9 @@ public:
   DynamicsPass(const engine::Context& context, const HairBuffers& hair, const DynamicsBuffers& dynamics,
                const HeadDistanceBuffers& head, const ForceFieldBuffers& field, std::uint32_t sweeps,
                std::uint32_t longestChain);
-  void record(VkCommandBuffer cmd) const;
+  // `field`: whether the GSFS field acts this frame (ForceFieldPass::acts); without it the masses
+  // feel none and the field's buffer is not read.
+  void record(VkCommandBuffer cmd, bool field = true) const;
   // The chain length the kernel was specialized for.
   std::uint32_t chainMasses() const { return mChainMasses; }
 

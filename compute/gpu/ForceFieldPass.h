@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include <vulkan/vulkan.h>
 
@@ -27,13 +28,22 @@ public:
 
   // The field at timeline `time` (seconds), one invocation per cell.
   void record(VkCommandBuffer cmd, float time) const;
+  // Whether any stroke pushes at `time`: a group that reaches some cell with a time factor above 0
+  // (the factor as force_field.comp takes it). While none does the field is zero everywhere, so a
+  // frame records no field pass and the dynamics leave the field out (DynamicsPass::record).
+  bool acts(float time) const;
 
   const ForceFieldBuffers& buffers() const { return mBuffers; }
   std::uint32_t falloffCells() const { return mFalloffCells; }
 
 private:
+  // From the field splatted once.
+  ForceFieldPass(const SparseForceField& field, const engine::Context& context, const gpu::GridGpu& grid,
+                 std::uint32_t falloffCells);
+
   std::uint32_t mFalloffCells;
   ForceFieldBuffers mBuffers;
+  std::vector<gpu::ForceGroupGpu> mReachingGroups; // the groups with an entry in some cell
   ComputePass mPass;
 };
 

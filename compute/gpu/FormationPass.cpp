@@ -73,15 +73,15 @@ FormationPass::FormationPass(const engine::Context& context, const HairBuffers& 
 FormationPass::~FormationPass() = default;
 
 void FormationPass::record(VkCommandBuffer cmd, std::uint32_t lengths) const {
-  mPass.dispatch(cmd, mCount, gpu::FormationPush{mCount, mMargin, mCollide ? 1u : 0u, 0u, lengths});
+  mPass.dispatch(cmd, mCount, gpu::FormationPush{mCount, mMargin, mCollide ? 1u : 0u, 0u, lengths, 0u});
 }
 
 namespace {
 std::vector<engine::BoundBuffer> strandFormationBuffers(const HairBuffers& b, const engine::Buffer& sdfGridBuffer,
                                                         const engine::Buffer& sdfCellsBuffer) {
-  const engine::Buffer *wisps = &b.wisps, *controlPoints = &b.controlPoints, *strands = &b.strands, *roots = &b.roots,
-                       *frames = &b.frames, *strandPoints = &b.strandPoints, *renderPoints = &b.renderPoints,
-                       *strandLevelOrder = &b.strandLevelOrder, *sdfGrid = &sdfGridBuffer,
+  const engine::Buffer *scalp = &b.patch, *wisps = &b.wisps, *controlPoints = &b.controlPoints,
+                       *strands = &b.strands, *roots = &b.roots, *rootTexels = &b.roots, *frames = &b.frames,
+                       *strandPoints = &b.strandPoints, *renderPoints = &b.renderPoints, *strandLevelOrder = &b.strandLevelOrder, *sdfGrid = &sdfGridBuffer,
                        *sdfCells = &sdfCellsBuffer, *strandRestLengths = &b.strandRestLengths;
   return {HS_STRAND_FORMATION_BUFFERS};
 }
@@ -97,10 +97,13 @@ StrandFormationPass::StrandFormationPass(const engine::Context& context, const H
 
 StrandFormationPass::~StrandFormationPass() = default;
 
-void StrandFormationPass::record(VkCommandBuffer cmd, std::uint32_t strands, std::uint32_t lengths) const {
+void StrandFormationPass::record(VkCommandBuffer cmd, bool placeRoots, std::uint32_t strands,
+                                 std::uint32_t lengths) const {
   const std::uint32_t count = std::min(strands, mCount);
   if (count == 0) return;
-  mPass.dispatch(cmd, count, gpu::FormationPush{count, mMargin, mCollide ? 1u : 0u, count < mCount ? 1u : 0u, lengths});
+  mPass.dispatch(cmd, count,
+                 gpu::FormationPush{count, mMargin, mCollide ? 1u : 0u, count < mCount ? 1u : 0u, lengths,
+                                    placeRoots ? 1u : 0u});
 }
 
 } // namespace hs::compute

@@ -23,8 +23,8 @@ namespace hs::compute {
 struct HairBuffers;
 struct HeadDistanceBuffers;
 
-// The fused strand formation (strand_formation.comp): imitator offsets, fuzziness, spline
-// expansion and, with a head, the render points' head collision, one invocation per strand, each
+// The fused strand formation (strand_formation.comp): spiral roots (each strand's, placed and
+// written, or read when they have not moved), imitator offsets, fuzziness, spline expansion and, with a head, the render points' head collision, one invocation per strand, each
 // render point written once. For layouts with no explicit strand. Without a head it binds a
 // one-cell stand-in grid (HeadDistanceBuffers without a field) and does not collide.
 class StrandFormationPass {
@@ -35,8 +35,11 @@ public:
   StrandFormationPass& operator=(const StrandFormationPass&) = delete;
   ~StrandFormationPass();
   // Forms the first `strands` of the level-of-detail order (HairBuffers::levels), all by default,
-  // doing `lengths` (kLengthsFree, kLengthsRecord, kLengthsKeep) with their segment lengths.
-  void record(VkCommandBuffer cmd, std::uint32_t strands = UINT32_MAX, std::uint32_t lengths = gpu::kLengthsFree) const;
+  // doing `lengths` (kLengthsFree, kLengthsRecord, kLengthsKeep) with their segment lengths;
+  // `placeRoots`: places every formed strand's root on the patch (and writes it), else reads the
+  // roots placed before.
+  void record(VkCommandBuffer cmd, bool placeRoots = true, std::uint32_t strands = UINT32_MAX,
+              std::uint32_t lengths = gpu::kLengthsFree) const;
 
 private:
   std::unique_ptr<HeadDistanceBuffers> mNoHead; // before mPass: bound by it when there is no head

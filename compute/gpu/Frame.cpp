@@ -8,6 +8,7 @@
 #include "FullStrands.h"
 #include "GpuTimer.h"
 #include "HeadDistanceBuffers.h"
+#include "ForceFieldPass.h"
 #include "KeyFramePlayer.h"
 #include "Simulation.h"
 #include "WispFormation.h"
@@ -91,38 +92,43 @@ void Frame::record(VkCommandBuffer cmd, engine::GpuTimer* timer, std::uint64_t f
   const auto mark = [&](Pass pass) {
     if (timer) timer->mark(cmd, std::string(passName(pass)));
   };
-  const float seconds = static_cast<float>(static_cast<double>(frame) * mFrameSeconds);
+  const float seconds = secondsAt(frame);
   // Batches share nothing they write: no barrier between them.
   for (const Batch& b : mBatches) {
     const WispFormation& formation = *b.formation;
+    // The GSFS field at this time, while a stroke acts; the dynamics are told whether one does.
+    const auto field = [&](const ForceFieldPass& pass) {
+      if (!pass.acts(seconds)) return false;
+      pass.record(cmd, seconds);
+      mark(Pass::ForceField);
+      return true;
+    };
     if (const KeyFramePlayer* player = b.player.get()) {
+      const KeyFramePlayer::Hybrid* hybrid = player->hybridPasses();
+      const bool forces = hybrid && field(hybrid->field); // no barrier: the interpolation writes none of its buffers
+      // Skeletons and roots on the path (the hybrid: also what the masses are pulled toward).
       const KeyFrameTimeline::Position at = player->timeline().at(frame);
-      player->interpolate().record(cmd, at.transition, at.t, seconds); // skeletons and roots on the path
+      player->interpolate().record(cmd, at.transition, at.t, seconds);
       mark(Pass::KeyFrames);
       engine::computeToCompute(cmd);
-      if (const KeyFramePlayer::Hybrid* hybrid = player->hybridPasses()) {
-        hybrid->targets.record(cmd); // the path becomes what the masses are pulled toward
-        mark(Pass::KeyTargets);
-        hybrid->field.record(cmd, seconds);
-        mark(Pass::ForceField);
-        engine::computeToCompute(cmd);
-        hybrid->dynamics.record(cmd); // masses, then the skeletons' control points
+      if (hybrid) {
+        hybrid->dynamics.record(cmd, forces); // masses, then the skeletons' control points and frames
         mark(Pass::Dynamics);
         engine::computeToCompute(cmd);
+      } else {
+        formation.recordFrames(cmd, timer);
       }
-      formation.record(cmd, timer); // roots move in (u,v) between keys: every formation pass
+      formation.recordStrands(cmd, timer, true); // roots move in (u,v) between keys
     } else if (const Simulation* simulation = b.simulation.get()) {
-      if (frame == 0) {
-        formation.recordRoots(cmd, timer); // the roots never move afterwards
-        engine::computeToCompute(cmd);
-      }
-      simulation->field().record(cmd, seconds); // the GSFS field at this time
-      mark(Pass::ForceField);
-      engine::computeToCompute(cmd);
-      simulation->dynamics().record(cmd); // masses, every sub-step; then control points from masses + details
+      const bool forces = field(simulation->field());
+      if (forces) engine::computeToCompute(cmd);
+      // Masses, every sub-step; then control points from masses + details, and the skeleton frames.
+      simulation->dynamics().record(cmd, forces);
       mark(Pass::Dynamics);
       engine::computeToCompute(cmd);
-      formation.recordFollowers(cmd, timer); // imitators, fuzziness, render points, collision
+      // Imitators, fuzziness, render points, collision. The roots never move: keepRestLengths()
+      // placed every strand's when the frame was built.
+      formation.recordStrands(cmd, timer, false);
     } else {
       formation.record(cmd, timer); // the hairstyle at rest
     }
@@ -130,31 +136,43 @@ void Frame::record(VkCommandBuffer cmd, engine::GpuTimer* timer, std::uint64_t f
 }
 
 std::vector<Pass> Frame::passes(std::uint64_t frame) const {
+  const float seconds = secondsAt(frame);
   std::vector<Pass> out;
   for (const Batch& b : mBatches) {
-    if (b.player) {
+    const auto field = [&](const ForceFieldPass& pass) {
+      if (pass.acts(seconds)) out.push_back(Pass::ForceField);
+    };
+    if (const KeyFramePlayer* player = b.player.get()) {
+      if (const KeyFramePlayer::Hybrid* hybrid = player->hybridPasses()) field(hybrid->field);
       out.push_back(Pass::KeyFrames);
-      if (b.player->hybrid())
-        out.insert(out.end(), {Pass::KeyTargets, Pass::ForceField, Pass::Dynamics});
-      out.push_back(Pass::SpiralRoots);
+      if (player->hybrid()) out.push_back(Pass::Dynamics);
+      b.formation->appendPasses(out, !player->hybrid(), true);
     } else if (b.simulation) {
-      if (frame == 0) out.push_back(Pass::SpiralRoots);
-      out.insert(out.end(), {Pass::ForceField, Pass::Dynamics});
+      field(b.simulation->field());
+      out.push_back(Pass::Dynamics);
+      b.formation->appendPasses(out, false, false);
     } else {
-      out.push_back(Pass::SpiralRoots);
-    }
-    if (b.formation->fused()) {
-      out.insert(out.end(), {Pass::SkeletonFrames, Pass::StrandFormation});
-    } else {
-      out.insert(out.end(), {Pass::SkeletonFrames, Pass::ImitatorOffsets, Pass::Fuzziness, Pass::SplineExpand});
-      if (b.formation->collides()) out.push_back(Pass::HeadCollision);
+      b.formation->appendPasses(out, true, true);
     }
   }
   return out;
 }
 
 std::uint32_t Frame::timerSlots(std::uint32_t extra) const {
-  return static_cast<std::uint32_t>(passes(0).size()) + 1 + extra; // frame 0 records the most
+  // Frame 0 records the most, but for the force field, which may act only later.
+  std::uint32_t fields = 0;
+  for (const Batch& b : mBatches) fields += b.simulation || (b.player && b.player->hybrid()) ? 1 : 0;
+  return static_cast<std::uint32_t>(passes(0).size()) + fields + 1 + extra;
+}
+
+float Frame::secondsAt(std::uint64_t frame) const {
+  return static_cast<float>(static_cast<double>(frame) * mFrameSeconds);
+}
+
+bool Frame::holds(std::uint64_t frame, std::uint64_t previous) const {
+  if (mMotion != Motion::KeyFrames || hybrid()) return false;
+  const std::uint64_t end = mTimeline->keyStarts.back();
+  return frame == previous || (frame >= end && previous >= end);
 }
 
 bool Frame::hybrid() const { return !mBatches.empty() && mBatches.front().player && mBatches.front().player->hybrid(); }

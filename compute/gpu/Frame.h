@@ -67,6 +67,12 @@ public:
   // frame number is ignored), with a timestamp after each pass when `timer` is given. Ends with
   // every batch's render points written.
   void record(VkCommandBuffer cmd, engine::GpuTimer* timer, std::uint64_t frame) const;
+  // Whether recording animation frame `frame` after `previous` would write the same hair again, so
+  // that buffers holding `previous` need no pass for it. Only in key-frame playback without the
+  // hybrid, where a frame is a function of its number: the same frame, or two frames on the held
+  // end of the timeline (the last key, its drag noise faded out). Never at rest (the hairstyle
+  // may have been edited in its buffers) nor in physics (each frame steps on from the last).
+  bool holds(std::uint64_t frame, std::uint64_t previous) const;
   // The passes record() records for `frame`, in order, batch after batch.
   std::vector<Pass> passes(std::uint64_t frame) const;
   // Timestamps one frame takes at the most (begin() and a mark per pass), plus `extra`.
@@ -78,6 +84,8 @@ public:
   void setLevel(float level) const;
   // Seconds between animation frames.
   float frameSeconds() const { return mFrameSeconds; }
+  // The timeline time of animation frame `frame`.
+  float secondsAt(std::uint64_t frame) const;
   // The key-frame timeline of the whole hairstyle (null unless Motion::KeyFrames).
   const KeyFrameTimeline* timeline() const { return mTimeline; }
   bool hybrid() const;

@@ -3,12 +3,14 @@
 #include "KeyFrameInterpolatePass.h"
 
 #include <array>
+#include <span>
 #include <stdexcept>
 #include <string>
 
 #include "Buffer.h"
 #include "HeadDistanceBuffers.h"
 #include "KernelBindings.h"
+#include "spirv/keyframe_hybrid_comp.h"
 #include "spirv/keyframe_interpolate_comp.h"
 
 namespace hs::compute {
@@ -28,6 +30,11 @@ const KeyFrameBuffers& checked(const KeyFrameBuffers& b, std::uint32_t tracks, s
   need(b.keyNodes, "key nodes", VkDeviceSize{transitions + 1} * nodesPerKey * sizeof(gpu::ControlPointGpu));
   need(b.controlPoints, "control points", VkDeviceSize{nodesPerKey} * sizeof(gpu::ControlPointGpu));
   need(b.wisps, "wisps", VkDeviceSize{tracks} * sizeof(gpu::WispGpu));
+  if (b.masses || b.rest || b.rootFrames) {
+    need(b.masses, "masses", VkDeviceSize{nodesPerKey} * sizeof(gpu::MassGpu));
+    need(b.rest, "rest state", VkDeviceSize{nodesPerKey} * sizeof(gpu::MassRestGpu));
+    need(b.rootFrames, "root frames", VkDeviceSize{tracks} * sizeof(gpu::FrameGpu));
+  }
   return b;
 }
 
@@ -35,7 +42,8 @@ const KeyFrameBuffers& checked(const KeyFrameBuffers& b, std::uint32_t tracks, s
 std::vector<engine::BoundBuffer> boundBuffers(const KeyFrameBuffers& b, const HeadDistanceBuffers& head) {
   const engine::Buffer *scalp = b.patch, *transitions = b.transitions, *keyNodes = b.keyNodes,
                        *controlPoints = b.controlPoints, *wisps = b.wisps, *sdfGrid = &head.grid,
-                       *sdfCells = &head.cells;
+                       *sdfCells = &head.cells, *masses = b.masses, *rest = b.rest, *rootFrames = b.rootFrames;
+  if (masses) return {HS_KEYFRAME_HYBRID_BUFFERS};
   return {HS_KEYFRAME_INTERPOLATE_BUFFERS};
 }
 
@@ -49,8 +57,9 @@ KeyFrameInterpolatePass::KeyFrameInterpolatePass(const engine::Context& context,
       mNodesPerKey(nodesPerKey),
       mFirstTrack(firstTrack),
       mMargin(margin),
+      mHybrid(buffers.masses != nullptr),
       mNoHead(buffers.head ? nullptr : std::make_unique<HeadDistanceBuffers>(context)),
-      mPass(context, keyframe_interpolate_comp_spv,
+      mPass(context, mHybrid ? std::span<const std::uint32_t>(keyframe_hybrid_comp_spv) : keyframe_interpolate_comp_spv,
             boundBuffers(checked(buffers, trackCount, transitionCount, nodesPerKey),
                          buffers.head ? *buffers.head : *mNoHead),
             sizeof(gpu::KeyFramePush), gpu::kWispWorkgroupSize) {}

@@ -1,6 +1,7 @@
 // Key-frame in-betweens on the GPU (keyframe_interpolate.comp, §4.2.3-4.2.4): one invocation per
 // track moves its nodes from key A toward key B with per-axis slow-in/slow-out and the drag noise,
-// writing the hair's skeleton control points and every wisp's root (u,v). The buffers belong to
+// writing the hair's skeleton control points and every wisp's root (u,v); in the hybrid
+// (keyframe_hybrid.comp) also the rest state the dynamics pull toward. The buffers belong to
 // the caller (KeyFramePlayer); the pass owns its pipeline and descriptor set over them, and
 // record() only records, so the caller places every barrier.
 #pragma once
@@ -27,6 +28,11 @@ struct KeyFrameBuffers {
   const engine::Buffer* controlPoints = nullptr; // ControlPointGpu[>= nodesPerKey], written
   const engine::Buffer* wisps = nullptr;         // WispGpu[>= trackCount], rootUV written
   const HeadDistanceBuffers* head = nullptr;     // nodes kept out of it; none: no collision
+  // The hybrid (keyframe_hybrid.comp), when all three are given: the path is also written as the
+  // masses' rest state (root masses on the path, targets, rest lengths and directions).
+  const engine::Buffer* masses = nullptr;        // MassGpu[>= nodesPerKey], root masses written
+  const engine::Buffer* rest = nullptr;          // MassRestGpu[>= nodesPerKey], written
+  const engine::Buffer* rootFrames = nullptr;    // FrameGpu[>= trackCount]
 };
 
 class KeyFrameInterpolatePass {
@@ -48,6 +54,8 @@ public:
 
   std::uint32_t trackCount() const { return mTrackCount; }
   std::uint32_t transitionCount() const { return mTransitionCount; }
+  // Writes the hybrid's rest state too (KeyFrameBuffers::masses, rest, rootFrames given).
+  bool hybrid() const { return mHybrid; }
 
 private:
   std::uint32_t mTrackCount;
@@ -55,6 +63,7 @@ private:
   std::uint32_t mNodesPerKey;
   std::uint32_t mFirstTrack;
   float mMargin;
+  bool mHybrid;
   std::unique_ptr<HeadDistanceBuffers> mNoHead; // before mPass: bound by it when there is no head
   ComputePass mPass;
 };

@@ -7,7 +7,6 @@
 #include "DynamicsBuffers.h"
 #include "DynamicsPass.h"
 #include "ForceFieldPass.h"
-#include "KeyFrameTargetsPass.h"
 #include "PreparedScene.h"
 #include "WispFormation.h"
 
@@ -32,7 +31,7 @@ PhysicsModel buildHybridModel(const HairLayout& layout, const PhysicsDesc& physi
     const glm::vec4 p(glm::vec3(c.position), 0.0f);
     model.masses.push_back({p, p});
   }
-  model.rest.resize(layout.controlPoints.size()); // written by keyframe_targets.comp every frame
+  model.rest.resize(layout.controlPoints.size()); // written by keyframe_hybrid.comp every frame
   const gpu::FrameGpu axes{glm::vec4(1, 0, 0, 0), glm::vec4(0, 1, 0, 0), glm::vec4(0, 0, 1, 0)};
   model.rootFrames.assign(layout.wisps.size(), axes);
   model.axisPieces = layout.wisps.size();
@@ -58,7 +57,6 @@ KeyFramePlayer::Hybrid::Hybrid(const engine::Context& context, const PreparedSce
     : model(buildHybridModel(prepared.layout, scene.physics, scene.keyFrames.physicsWeight)),
       buffers(context, withField(model, !prepared.forceSegments.empty())),
       field(context, prepared.forceGrid, prepared.forceSegments, scene.physics.fieldFalloffCells),
-      targets(context, formation.buffers(), buffers),
       dynamics(context, formation.buffers(), buffers, head, field.buffers(), model.sweeps,
                prepared.layout.longestSkeleton()) {}
 
@@ -69,14 +67,16 @@ KeyFramePlayer::KeyFramePlayer(const engine::Context& context, const PreparedSce
       mFrameSeconds(1.0f / scene.physics.frameRate),
       mTransitions(engine::createStorageBuffer(context, mTimeline.transitions, "key transitions")),
       mKeyNodes(engine::createStorageBuffer(context, mTimeline.keyNodes, "key nodes")),
+      mHybrid(scene.keyFrames.physicsWeight > 0.0f ? std::make_unique<Hybrid>(context, prepared, scene, formation, head)
+                                                   : nullptr),
       mInterpolate(context,
                    KeyFrameBuffers{&formation.buffers().patch, &mTransitions, &mKeyNodes,
-                                   &formation.buffers().controlPoints, &formation.buffers().wisps, &head},
+                                   &formation.buffers().controlPoints, &formation.buffers().wisps, &head,
+                                   mHybrid ? &mHybrid->buffers.masses : nullptr,
+                                   mHybrid ? &mHybrid->buffers.rest : nullptr,
+                                   mHybrid ? &mHybrid->buffers.rootFrames : nullptr},
                    mTimeline.trackCount(), mTimeline.transitionCount(), mTimeline.nodesPerKey, firstTrack,
-                   scene.physics.collisionMargin) {
-  if (scene.keyFrames.physicsWeight > 0.0f)
-    mHybrid = std::make_unique<Hybrid>(context, prepared, scene, formation, head);
-}
+                   scene.physics.collisionMargin) {}
 
 KeyFramePlayer::~KeyFramePlayer() = default;
 

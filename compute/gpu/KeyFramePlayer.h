@@ -1,8 +1,8 @@
 // Key-frame playback on the GPU (§4.2): each frame the interpolation kernel moves every track's
 // skeleton from one key toward the next; in the hybrid, the dynamics then simulate the skeletons
 // pulled toward that path (gravity, GSFS strokes and head collision still act); then the
-// formation passes rebuild the spiral roots (roots move in (u,v) between keys), imitators,
-// fuzziness, render points and their collision. This object holds the timeline's buffers and the
+// formation rebuilds the skeleton frames (the hybrid's dynamics write them), the roots (they move
+// in (u,v) between keys), imitators, fuzziness, render points and their collision. This object holds the timeline's buffers and the
 // passes; Frame::record() orders them. Everything the frames need is uploaded once.
 #pragma once
 
@@ -16,7 +16,6 @@
 #include "DynamicsPass.h"
 #include "ForceFieldPass.h"
 #include "KeyFrameInterpolatePass.h"
-#include "KeyFrameTargetsPass.h"
 #include "KeyFrameTimeline.h"
 #include "PhysicsModel.h"
 
@@ -47,19 +46,19 @@ public:
   ~KeyFramePlayer();
 
   // The hybrid's passes over the same buffers, in the order Frame::record() records them after the
-  // interpolation: the path becomes the masses' rest state (targets) and the GSFS field is
-  // splatted, then dynamics (with the control points rebuilt) as in a physics frame.
+  // interpolation (which also writes the path as the masses' rest state): the GSFS field at the
+  // frame's time, then dynamics (with the control points rebuilt) as in a physics frame.
   struct Hybrid {
     Hybrid(const engine::Context& context, const PreparedScene& prepared, const Scene& scene,
            const WispFormation& formation, const HeadDistanceBuffers& head);
     PhysicsModel model;
     DynamicsBuffers buffers;
     ForceFieldPass field;
-    KeyFrameTargetsPass targets;
     DynamicsPass dynamics;
   };
 
-  // Skeletons and roots on the key-frame path (record with timeline().at(frame)).
+  // Skeletons and roots on the key-frame path, and in the hybrid the masses' rest state (record
+  // with timeline().at(frame)).
   const KeyFrameInterpolatePass& interpolate() const { return mInterpolate; }
   // The hybrid's passes; null for pure key frames.
   const Hybrid* hybridPasses() const { return mHybrid.get(); }
@@ -76,8 +75,8 @@ private:
   float mFrameSeconds;
   engine::Buffer mTransitions;
   engine::Buffer mKeyNodes;
+  std::unique_ptr<Hybrid> mHybrid; // before mInterpolate, which writes the hybrid's rest state
   KeyFrameInterpolatePass mInterpolate;
-  std::unique_ptr<Hybrid> mHybrid;
 };
 
 } // namespace hs::compute

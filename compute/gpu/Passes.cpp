@@ -31,34 +31,34 @@ std::uint64_t fuzzyPoints(const HairLayout& l) {
 
 } // namespace
 
-std::uint64_t passBytes(Pass pass, const HairLayout& l, const PreparedScene& prepared) {
+std::uint64_t passBytes(Pass pass, const HairLayout& l, const PreparedScene& prepared, bool hybrid) {
   const std::uint64_t W = l.wispCount(), S = l.strandCount(), CP = l.controlPoints.size();
   const std::uint64_t SP = l.strandPointCount, RP = l.renderPointCount;
   switch (pass) {
-  case Pass::KeyFrames: // both keys' nodes read, the skeletons written, each track's transition and wisp
-    return CP * 3 * sizeof(gpu::ControlPointGpu) + W * (sizeof(gpu::KeyTransitionGpu) + sizeof(gpu::WispGpu));
-  case Pass::KeyTargets:
-    return CP * (sizeof(gpu::ControlPointGpu) + sizeof(gpu::MassRestGpu)) +
-           W * (sizeof(gpu::WispGpu) + sizeof(gpu::FrameGpu) + sizeof(gpu::MassGpu));
+  case Pass::KeyFrames: { // both keys' nodes read, the skeletons written, each track's transition and wisp
+    const std::uint64_t path =
+        CP * 3 * sizeof(gpu::ControlPointGpu) + W * (sizeof(gpu::KeyTransitionGpu) + sizeof(gpu::WispGpu));
+    // The hybrid: the rest state written, each track's root frame read and root mass written.
+    return hybrid ? path + CP * sizeof(gpu::MassRestGpu) + W * (sizeof(gpu::FrameGpu) + sizeof(gpu::MassGpu)) : path;
+  }
   case Pass::ForceField: { // each cell's start and entries (and their groups) read, the frame's field written
     const SparseForceField f = sparseForceField(prepared.forceGrid, prepared.forceSegments, prepared.forceFalloffCells);
     const std::uint64_t cells = f.cellStarts.size() - 1;
     return f.cellStarts.size() * sizeof(std::uint32_t) + f.entries.size() * sizeof(gpu::ForceEntryGpu) + cells * 16 +
            f.groups.size() * sizeof(gpu::ForceGroupGpu);
   }
-  case Pass::Dynamics: // masses and rest data read and written once, control points written
-    return CP * (2 * sizeof(gpu::MassGpu) + sizeof(gpu::MassRestGpu) + 16) +
+  case Pass::Dynamics: // masses and rest data read and written once, control points and frames written
+    return CP * (2 * sizeof(gpu::MassGpu) + sizeof(gpu::MassRestGpu) + 16 + sizeof(gpu::FrameGpu)) +
            W * (sizeof(gpu::FrameGpu) + sizeof(gpu::WispGpu));
   case Pass::SpiralRoots: return S * (sizeof(gpu::StrandGpu) + sizeof(gpu::StrandRootGpu));
-  case Pass::SkeletonFrames:
-    return CP * (sizeof(gpu::ControlPointGpu) + sizeof(gpu::FrameGpu)) + W * (sizeof(gpu::WispGpu) + sizeof(gpu::StrandRootGpu));
+  case Pass::SkeletonFrames: return CP * (sizeof(gpu::ControlPointGpu) + sizeof(gpu::FrameGpu)) + W * sizeof(gpu::WispGpu);
   case Pass::ImitatorOffsets:
     return S * (sizeof(gpu::StrandGpu) + sizeof(gpu::StrandRootGpu)) +
            CP * (sizeof(gpu::ControlPointGpu) + sizeof(gpu::FrameGpu)) + SP * 16;
   case Pass::Fuzziness: return S * sizeof(gpu::StrandGpu) + fuzzyPoints(l) * 32;
   case Pass::SplineExpand: return S * sizeof(gpu::StrandGpu) + SP * 16 + RP * 16;
   case Pass::HeadCollision: return S * sizeof(gpu::StrandGpu) + RP * 32;
-  case Pass::StrandFormation: // the strands' roots and the skeletons read; strand and render points written once
+  case Pass::StrandFormation: // the skeletons read; roots, strand and render points written once
     return S * (sizeof(gpu::StrandGpu) + sizeof(gpu::StrandRootGpu)) +
            CP * (sizeof(gpu::ControlPointGpu) + sizeof(gpu::FrameGpu)) + SP * 16 + RP * 16;
   case Pass::Render: return 0;

@@ -14,17 +14,17 @@ struct HairLayout;
 struct PreparedScene;
 
 enum class Pass : std::uint8_t {
-  KeyFrames,       // skeletons and roots between the frame's two keys
-  KeyTargets,      // the hybrid: the key-frame path becomes the masses' rest state
+  KeyFrames,       // skeletons and roots between the frame's two keys (the hybrid: and the masses' rest state)
   ForceField,      // the GSFS field at the frame's time: each stroke group's splatted field by its time factor
-  Dynamics,        // every sub-step of the skeletons' masses, then their control points from masses and details
+  Dynamics,        // every sub-step of the skeletons' masses, then their control points from masses and
+                   // details, and the skeleton frames
   SpiralRoots,     // strand roots on the scalp patch
   SkeletonFrames,  // frames carried along the skeletons
   ImitatorOffsets, // imitator control points from the skeleton and their offsets
   Fuzziness,       // imitator points perturbed inside their spheres
   SplineExpand,    // render points
   HeadCollision,   // render points pushed out of the head
-  StrandFormation, // imitator offsets, fuzziness, spline expansion and head collision in one pass
+  StrandFormation, // spiral roots, imitator offsets, fuzziness, spline expansion and head collision in one pass
   Render,          // the picture (app/render)
 };
 
@@ -35,8 +35,7 @@ struct PassInfo {
 };
 
 inline constexpr std::array kPasses{
-    PassInfo{Pass::KeyFrames, "key frames", "keyframe_interpolate.comp"},
-    PassInfo{Pass::KeyTargets, "key targets", "keyframe_targets.comp"},
+    PassInfo{Pass::KeyFrames, "key frames", "keyframe_interpolate.comp, keyframe_hybrid.comp"},
     PassInfo{Pass::ForceField, "force field", "force_field.comp"},
     PassInfo{Pass::Dynamics, "dynamics", "dynamics.comp"},
     PassInfo{Pass::SpiralRoots, "spiral roots", "spiral_roots.comp"},
@@ -53,7 +52,8 @@ constexpr const PassInfo& passInfo(Pass pass) { return kPasses[static_cast<std::
 constexpr std::string_view passName(Pass pass) { return passInfo(pass).name; }
 
 // The bytes `pass` must move over one batch of hair (`layout`; the force field's grid and strokes
-// from `prepared`). 0 for the render, whose cost is not in its bytes.
-std::uint64_t passBytes(Pass pass, const HairLayout& layout, const PreparedScene& prepared);
+// from `prepared`), `hybrid` when the key frames drive the hybrid's physics. 0 for the render, whose
+// cost is not in its bytes.
+std::uint64_t passBytes(Pass pass, const HairLayout& layout, const PreparedScene& prepared, bool hybrid = false);
 
 } // namespace hs::compute

@@ -31,27 +31,30 @@ WispFormation::WispFormation(const engine::Context& context, const HairLayout& l
 }
 
 void WispFormation::record(VkCommandBuffer cmd, engine::GpuTimer* timer) const {
-  recordRoots(cmd, timer);
+  recordFrames(cmd, timer);
+  recordStrands(cmd, timer, true);
+}
+
+void WispFormation::recordFrames(VkCommandBuffer cmd, engine::GpuTimer* timer) const {
+  mSkeletonFrames.record(cmd); // frames along skeletons, from the scalp normals under their roots
+  if (timer) timer->mark(cmd, std::string(passName(Pass::SkeletonFrames)));
   engine::computeToCompute(cmd);
-  recordFollowers(cmd, timer);
 }
 
-void WispFormation::recordRoots(VkCommandBuffer cmd, engine::GpuTimer* timer) const {
-  mSpiralRoots.record(cmd); // roots of every strand on the patch
-  if (timer) timer->mark(cmd, std::string(passName(Pass::SpiralRoots)));
-}
-
-void WispFormation::recordFollowers(VkCommandBuffer cmd, engine::GpuTimer* timer) const {
+void WispFormation::recordStrands(VkCommandBuffer cmd, engine::GpuTimer* timer, bool placeRoots) const {
   auto mark = [&](Pass pass) {
     if (timer) timer->mark(cmd, std::string(passName(pass)));
   };
-  mSkeletonFrames.record(cmd);  // frames along skeletons, from the skeleton roots' normals
-  mark(Pass::SkeletonFrames);
-  engine::computeToCompute(cmd);
   if (mFused) {
-    mFused->record(cmd, mFormedStrands, mLengths); // strand points and render points, out of the head
+    // Roots, strand points and render points, out of the head.
+    mFused->record(cmd, placeRoots, mFormedStrands, mLengths);
     mark(Pass::StrandFormation);
     return;
+  }
+  if (placeRoots) {
+    mSpiralRoots.record(cmd); // roots of every strand on the patch
+    mark(Pass::SpiralRoots);
+    engine::computeToCompute(cmd);
   }
   mImitatorOffsets.record(cmd); // strand control points from skeleton + carried offsets
   mark(Pass::ImitatorOffsets);
@@ -66,6 +69,17 @@ void WispFormation::recordFollowers(VkCommandBuffer cmd, engine::GpuTimer* timer
     mCollision->record(cmd);    // render points out of the head
     mark(Pass::HeadCollision);
   }
+}
+
+void WispFormation::appendPasses(std::vector<Pass>& passes, bool frames, bool placeRoots) const {
+  if (frames) passes.push_back(Pass::SkeletonFrames);
+  if (mFused) {
+    passes.push_back(Pass::StrandFormation);
+    return;
+  }
+  if (placeRoots) passes.push_back(Pass::SpiralRoots);
+  passes.insert(passes.end(), {Pass::ImitatorOffsets, Pass::Fuzziness, Pass::SplineExpand});
+  if (mCollision) passes.push_back(Pass::HeadCollision);
 }
 
 void WispFormation::keepRestLengths() {

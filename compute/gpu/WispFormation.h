@@ -37,14 +37,20 @@ public:
                 const HeadDistanceBuffers* head = nullptr, float collisionMargin = 0.0f,
                 const HairCapacity& capacity = {});
 
-  // Records all passes; with a timer, a timestamp after each (named from Passes.h). Ends with the
-  // render points written.
+  // Records all passes: the skeleton frames, then the strands with their roots. With a timer, a
+  // timestamp after each (named from Passes.h). Ends with the render points written.
   void record(VkCommandBuffer cmd, engine::GpuTimer* timer) const;
-  // Only the spiral roots (the first frame of an animation; they never move afterwards).
-  void recordRoots(VkCommandBuffer cmd, engine::GpuTimer* timer) const;
-  // The passes after the spiral roots, for frames in which only the skeletons moved (the roots are
-  // fixed to the scalp and stay in their buffer).
-  void recordFollowers(VkCommandBuffer cmd, engine::GpuTimer* timer) const;
+  // The two steps of record(); animation frames record only what moved:
+  // - the skeleton frames, from the skeletons and their roots' (u,v), with the barrier after them
+  //   (physics writes them in the dynamics, from the chain it holds);
+  void recordFrames(VkCommandBuffer cmd, engine::GpuTimer* timer) const;
+  // - the strands: strand points and render points, out of the head. `placeRoots`: the roots moved
+  //   (key frames) or were never placed (a first frame): placed again on the patch (by the fused
+  //   strand formation itself, else by the spiral-roots pass first); else they are read.
+  void recordStrands(VkCommandBuffer cmd, engine::GpuTimer* timer, bool placeRoots) const;
+  // The passes recordFrames() (when `frames`) and recordStrands(placeRoots) record, appended to
+  // `passes` in order.
+  void appendPasses(std::vector<Pass>& passes, bool frames, bool placeRoots) const;
   // Records, submits and waits; returns the GPU time of each pass.
   std::vector<engine::PassTime> run();
 

@@ -131,8 +131,9 @@ struct FormationPush {
   uint collide;    // strand formation: 1 to push render points (and kept control points) out of the head
   uint levelOrder; // strand formation: 1 when invocation i forms strand strandLevelOrder[i] (a level of detail)
   uint lengths;    // strand formation and fuzziness: kLengthsFree, kLengthsRecord or kLengthsKeep
+  uint placeRoots; // strand formation: 1 to place (and write) each strand's root on the patch, 0 to read it
 };
-HS_SIZE_CHECK(FormationPush, 20);
+HS_SIZE_CHECK(FormationPush, 24);
 
 // What the strand formation (and, for explicit strands, the fuzziness pass) does with the lengths
 // of a strand's control-point segments, strandRestLengths[firstPoint + j] for segment j-1 -> j:
@@ -160,6 +161,7 @@ HS_CONST uint kBindingFormationSdfGrid = 9u;   // uniform GridGpu (strand format
 HS_CONST uint kBindingFormationSdfCells = 10u; // vec4 texels, 2 per cell (strand formation, fuzziness)
 HS_CONST uint kBindingStrandLevelOrder = 11u;  // uint[] the strands in level-of-detail order (strand formation)
 HS_CONST uint kBindingStrandRestLengths = 12u; // float[] per strand control point: its segment's rest length
+HS_CONST uint kBindingStrandRootTexels = 13u;  // the roots again, read as vec4 texels (strand formation)
 
 // ---------------------------------------------------------------------------------------------
 // Rendering
@@ -366,13 +368,15 @@ HS_CONST uint kBindingDynamicsFieldForces = 8u; // vec4[], read as texels
 // Push constants of the dynamics kernel: length-constraint sweeps per sub-step.
 struct DynamicsPush {
   uint sweeps;
-  uint pad0;
+  uint field;  // 1: the GSFS field acts this frame (ForceFieldPass::acts); 0: it is zero and not read
   uint pad1;
   uint pad2;
 };
 HS_SIZE_CHECK(DynamicsPush, 16);
 HS_CONST uint kBindingDynamicsControlPoints = 9u; // ControlPointGpu[], written by the dynamics' reconstruction
 HS_CONST uint kBindingDynamicsMassTexels = 10u;   // the masses again, read as vec4 texels (2 per MassGpu)
+HS_CONST uint kBindingDynamicsPatch = 11u;        // uniform ScalpPatchGpu (the normal under each root)
+HS_CONST uint kBindingDynamicsFrames = 12u;       // FrameGpu[] per control point: the skeleton frames, written
 
 #ifdef __cplusplus
 } // namespace hs::gpu

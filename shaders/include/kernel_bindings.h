@@ -25,10 +25,9 @@
   HS_BUFFER(kBindingExplicitOffsets, HS_READ, vec4, explicitOffsets)
 
 #define HS_SKELETON_FRAMES_BUFFERS                                                                 \
+  HS_UNIFORM(kBindingPatch, ScalpPatchGpu, scalp)                                                  \
   HS_BUFFER(kBindingWisps, HS_READ, WispGpu, wisps)                                                \
   HS_VEC4S(kBindingControlPoints, controlPoints)                                                   \
-  HS_BUFFER(kBindingStrands, HS_READ, StrandGpu, strands)                                          \
-  HS_VEC4S(kBindingStrandRoots, roots)                                                             \
   HS_BUFFER(kBindingFrames, HS_WRITE, FrameGpu, frames)
 
 #define HS_IMITATOR_OFFSETS_BUFFERS                                                                \
@@ -58,12 +57,15 @@
   HS_BUFFER(kBindingStrandPoints, HS_READ_WRITE, vec4, strandPoints)                              \
   HS_BUFFER(kBindingRenderPoints, HS_WRITE, vec4, renderPoints)
 
-// The fused strand formation (imitator offsets, fuzziness, spline expansion and head collision).
+// The fused strand formation (spiral roots, imitator offsets, fuzziness, spline expansion and head
+// collision).
 #define HS_STRAND_FORMATION_BUFFERS                                                                \
+  HS_UNIFORM(kBindingPatch, ScalpPatchGpu, scalp)                                                  \
   HS_BUFFER(kBindingWisps, HS_READ, WispGpu, wisps)                                                \
   HS_VEC4S(kBindingControlPoints, controlPoints)                                                   \
   HS_BUFFER(kBindingStrands, HS_READ, StrandGpu, strands)                                          \
-  HS_VEC4S(kBindingStrandRoots, roots)                                                             \
+  HS_BUFFER(kBindingStrandRoots, HS_WRITE, StrandRootGpu, roots)                                   \
+  HS_VEC4S(kBindingStrandRootTexels, rootTexels)                                                   \
   HS_VEC4S(kBindingFrames, frames)                                                                 \
   HS_BUFFER(kBindingStrandPoints, HS_WRITE, vec4, strandPoints)                                    \
   HS_BUFFER(kBindingRenderPoints, HS_WRITE, vec4, renderPoints)                                    \
@@ -97,7 +99,9 @@
   HS_VEC4S(kBindingDynamicsSdfCells, sdfCells)                                           \
   HS_UNIFORM(kBindingDynamicsFieldGrid, GridGpu, fieldGrid)                                        \
   HS_VEC4S(kBindingDynamicsFieldForces, fieldForces)                                               \
-  HS_BUFFER(kBindingDynamicsControlPoints, HS_WRITE, ControlPointGpu, controlPoints)
+  HS_BUFFER(kBindingDynamicsControlPoints, HS_WRITE, ControlPointGpu, controlPoints)                \
+  HS_UNIFORM(kBindingDynamicsPatch, ScalpPatchGpu, scalp)                                          \
+  HS_BUFFER(kBindingDynamicsFrames, HS_WRITE, FrameGpu, frames)
 
 // ---- Key frames
 #define HS_KEYFRAME_INTERPOLATE_BUFFERS                                                            \
@@ -109,11 +113,11 @@
   HS_UNIFORM(kBindingKeySdfGrid, GridGpu, sdfGrid)                                                 \
   HS_VEC4S(kBindingKeySdfCells, sdfCells)
 
-#define HS_KEYFRAME_TARGETS_BUFFERS                                                                \
-  HS_BUFFER(kBindingTargetWisps, HS_READ, WispGpu, wisps)                                          \
-  HS_VEC4S(kBindingTargetControlPoints, controlPoints)                                             \
-  HS_BUFFER(kBindingTargetMasses, HS_WRITE, MassGpu, masses)                                       \
-  HS_BUFFER(kBindingTargetRest, HS_WRITE, MassRestGpu, rest)                                       \
-  HS_BUFFER(kBindingTargetRootFrames, HS_READ, FrameGpu, rootFrames)
+// The hybrid's: the interpolation's, and the masses' rest state it writes from the path.
+#define HS_KEYFRAME_HYBRID_BUFFERS                                                                 \
+  HS_KEYFRAME_INTERPOLATE_BUFFERS                                                                  \
+  HS_BUFFER(kBindingKeyMasses, HS_WRITE, MassGpu, masses)                                          \
+  HS_BUFFER(kBindingKeyRest, HS_WRITE, MassRestGpu, rest)                                          \
+  HS_BUFFER(kBindingKeyRootFrames, HS_READ, FrameGpu, rootFrames)
 
 #endif

@@ -1,4 +1,4 @@
-// Data layouts of the key-frame kernels (keyframe_interpolate.comp, keyframe_targets.comp; §4.2.3-4.2.4),
+// Data layouts of the key-frame kernels (keyframe_interpolate.comp, keyframe_hybrid.comp; §4.2.3-4.2.4),
 // shared by the C++ host and GLSL like hair_shared.h, whose types and macros it uses.
 #ifndef HAIRSKETCH_KEYFRAME_SHARED_H
 #define HAIRSKETCH_KEYFRAME_SHARED_H
@@ -50,21 +50,10 @@ HS_CONST uint kBindingKeyWisps = 4u;         // WispGpu[]: rootUV written
 HS_CONST uint kBindingKeySdfGrid = 5u;       // uniform GridGpu: the head distance grid
 HS_CONST uint kBindingKeySdfCells = 6u;      // vec4 texels, 2 per cell
 
-// The hybrid (keyframe_targets.comp): the key-frame path becomes the rest state the dynamics
-// pull toward. One track per invocation.
-struct KeyTargetsPush {
-  uint trackCount;
-  uint pad0;
-  uint pad1;
-  uint pad2;
-};
-HS_SIZE_CHECK(KeyTargetsPush, 16);
-
-HS_CONST uint kBindingTargetWisps = 0u;         // WispGpu[]
-HS_CONST uint kBindingTargetControlPoints = 1u; // ControlPointGpu[]: the key-frame path of this frame
-HS_CONST uint kBindingTargetMasses = 2u;        // MassGpu[]: root masses placed on the path
-HS_CONST uint kBindingTargetRest = 3u;          // MassRestGpu[]: targets, rest lengths and directions
-HS_CONST uint kBindingTargetRootFrames = 4u;    // FrameGpu[] per track
+// The hybrid (keyframe_hybrid.comp) binds these as well: the path becomes the masses' rest state.
+HS_CONST uint kBindingKeyMasses = 7u;        // MassGpu[]: root masses placed on the path
+HS_CONST uint kBindingKeyRest = 8u;          // MassRestGpu[]: targets, rest lengths and directions
+HS_CONST uint kBindingKeyRootFrames = 9u;    // FrameGpu[] per track
 
 #ifdef __cplusplus
 } // namespace hs::gpu

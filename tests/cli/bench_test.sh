@@ -23,7 +23,7 @@ run = json.load(open(path))
 errors = []
 # The passes come from the program's one table (compute/gpu/Passes.h) and its frame recorder.
 table = [p["name"] for p in run.get("passTable", [])]
-if len(table) < 12 or len(set(table)) != len(table): errors.append(f"pass table: {table}")
+if len(table) < 11 or len(set(table)) != len(table): errors.append(f"pass table: {table}")
 if run.get("format") != "hairsketch-bench": errors.append("format")
 if not run.get("device") or not run.get("driver"): errors.append("device or driver missing")
 if not run["bandwidthFloor"]["gbPerSecond"] > 0: errors.append("bandwidth floor not positive")
@@ -44,16 +44,21 @@ for row in run["rows"]:
     # The render-point collision's quality bound: no render point closer than the margin - 0.1 mm.
     if row.get("headDistance") is None or not row["headDistance"] >= row["renderMargin"] - 1e-4:
         errors.append(f"{name}: closest render point {row.get('headDistance')}, margin {row['renderMargin']}")
-    # What the frame recorder says the measured frames record, as timed; physics rows without the
-    # spiral roots (they run on frame 0 only), key-frame rows with them, render rows with the picture.
+    # What the frame recorder says the measured frames record, as timed: at most 4 passes (the strand
+    # formation places the roots, the dynamics write the skeleton frames, the hybrid's in-betweens
+    # its rest state), render rows with the picture.
     expected = row.get("framePasses", [])
     names = [p["name"] for p in row["passes"]]
     if names != expected: errors.append(f"{name}: timed passes {names}, the frame records {expected}")
     for p in expected:
         if p not in table: errors.append(f"{name}: pass '{p}' is not in the pass table")
-    if name.endswith("-keyframes") and expected[:2] != ["key frames", "spiral roots"]: errors.append(f"{name}: {expected}")
-    if name.endswith("-hybrid") and expected[:4] != ["key frames", "key targets", "force field", "dynamics"]:
-        errors.append(f"{name}: {expected}")
+    compute = [p for p in expected if p != "render"]
+    if len(compute) > 4 * row["batches"]: errors.append(f"{name}: {len(compute)} passes: {compute}")
+    if name.endswith("-keyframes") and compute != ["key frames", "skeleton frames", "strand formation"] * row["batches"]:
+        errors.append(f"{name}: {compute}")
+    if name.endswith("-hybrid") and compute not in (["force field", "key frames", "dynamics", "strand formation"],
+                                                    ["key frames", "dynamics", "strand formation"]):
+        errors.append(f"{name}: {compute}")
     if row["group"] == "render" and expected[-1:] != ["render"]: errors.append(f"{name}: no render pass")
     for p in row["passes"]:
         for key in ("medianMs", "minMs", "maxMs"):

@@ -1,6 +1,7 @@
 // Lockstep tests of the dynamics kernel: one dispatch of dynamics.comp (all sub-steps of a frame,
 // with gravity, a force field, rest directions, lengths and head collision, then the control points
-// rebuilt from the masses), from the same state as the CPU reference, compared element by element.
+// rebuilt from the masses and the skeleton frames along them), from the same state as the CPU
+// reference, compared element by element.
 #include <gtest/gtest.h>
 
 #include "Buffer.h"
@@ -17,6 +18,7 @@
 #include "PhysicsModel.h"
 #include "DynamicsReference.h"
 #include "ForceFieldReference.h"
+#include "FormationReference.h"
 
 namespace hs::test {
 namespace {
@@ -96,8 +98,15 @@ TEST_F(DynamicsLockstep, OneFrameOfDynamicsAndReconstructionMatchTheReference) {
     SCOPED_TRACE("chains of up to " + std::to_string(pass.chainMasses()) + " masses");
     context().submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd); });
     EXPECT_TRUE(closeElements(engine::readBufferAs<gpu::MassGpu>(context(), dynamics.masses), expected, "mass", 2e-5f));
-    EXPECT_TRUE(closeElements(engine::readBufferAs<gpu::ControlPointGpu>(context(), hairBuffers.controlPoints), points,
-                              "control point", 2e-5f));
+    const auto controlPoints = engine::readBufferAs<gpu::ControlPointGpu>(context(), hairBuffers.controlPoints);
+    EXPECT_TRUE(closeElements(controlPoints, points, "control point", 2e-5f));
+    // The skeleton frames along the control points the kernel rebuilt, as skeleton_frames.comp's
+    // reference takes them (a frame's error grows as a segment's shrinks: from the kernel's own points).
+    compute::HairLayout rebuilt = layout;
+    rebuilt.controlPoints = controlPoints;
+    EXPECT_TRUE(closeElements(engine::readBufferAs<gpu::FrameGpu>(context(), hairBuffers.frames),
+                              reference::skeletonFrames(rebuilt, reference::spiralRoots(layout, *sPatch)), "frame",
+                              2e-5f));
   }
   std::size_t moved = 0;
   for (std::size_t i = 0; i < expected.size(); ++i)

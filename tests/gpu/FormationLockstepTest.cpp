@@ -99,7 +99,9 @@ TEST_P(FormationLockstep, EveryPassMatchesItsReference) {
 
 // The fused strand formation against the reference chain (imitator offsets -> fuzziness -> the walk
 // along each strand, pushing control points out of the head -> spline expansion -> head
-// collision), from the same reference roots and frames, with the HeadCase.
+// collision), from the same reference frames, with the HeadCase. Placing the roots, the pass puts
+// every strand's on the patch itself (its roots buffer starts as garbage and must end as the
+// reference's); else it reads the reference's.
 TEST_P(FormationLockstep, FusedStrandFormationMatchesTheChain) {
   const compute::HairLayout& layout = mHair->layout;
   HairBuffers& buffers = *mBuffers;
@@ -110,7 +112,8 @@ TEST_P(FormationLockstep, FusedStrandFormationMatchesTheChain) {
 
   const auto roots = reference::spiralRoots(layout, patch);
   const auto frames = reference::skeletonFrames(layout, roots);
-  upload(context(), buffers.roots, roots);
+  gpu::StrandRootGpu garbage{};
+  garbage.position = garbage.normal = glm::vec4(-7.0f);
   upload(context(), buffers.frames, frames);
   auto strandPoints = reference::imitatorOffsets(layout, roots, frames);
   reference::fuzziness(layout, strandPoints);
@@ -122,16 +125,21 @@ TEST_P(FormationLockstep, FusedStrandFormationMatchesTheChain) {
   auto renderPoints = reference::splineExpand(layout, walked);
   reference::headCollision(layout.strands, renderPoints, field, margin);
 
-  for (const bool collide : {false, true}) {
-    SCOPED_TRACE(collide ? "with the head" : "without a head");
-    const compute::StrandFormationPass pass(context(), buffers, collide ? &sdf : nullptr, margin);
-    context().submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd); });
-    // Pushing divides by slopes as small as 1/4 (HeadCollisionLockstepTest): a wider tolerance.
-    EXPECT_TRUE(closeElements(engine::readBufferAs<glm::vec4>(context(), buffers.strandPoints),
-                              collide ? walked : strandPoints, "strand point", collide ? 3e-5f : 2e-6f));
-    EXPECT_TRUE(closeElements(buffers.readRenderPoints(context()),
-                              collide ? renderPoints : expanded, "render point", collide ? 3e-5f : 5e-6f));
-  }
+  for (const bool collide : {false, true})
+    for (const bool placeRoots : {true, false}) {
+      SCOPED_TRACE(std::string(collide ? "with the head" : "without a head") +
+                   (placeRoots ? ", placing the roots" : ", reading the roots"));
+      const compute::StrandFormationPass pass(context(), buffers, collide ? &sdf : nullptr, margin);
+      upload(context(), buffers.roots, placeRoots ? std::vector<gpu::StrandRootGpu>(roots.size(), garbage) : roots);
+      context().submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd, placeRoots); });
+      EXPECT_TRUE(closeElements(engine::readBufferAs<gpu::StrandRootGpu>(context(), buffers.roots), roots,
+                                "strand root", 2e-6f));
+      // Pushing divides by slopes as small as 1/4 (HeadCollisionLockstepTest): a wider tolerance.
+      EXPECT_TRUE(closeElements(engine::readBufferAs<glm::vec4>(context(), buffers.strandPoints),
+                                collide ? walked : strandPoints, "strand point", collide ? 3e-5f : 2e-6f));
+      EXPECT_TRUE(closeElements(buffers.readRenderPoints(context()),
+                                collide ? renderPoints : expanded, "render point", collide ? 3e-5f : 5e-6f));
+    }
   std::size_t startedInside = 0, points = 0, controlInside = 0;
   for (const gpu::StrandGpu& s : layout.strands) {
     for (std::uint32_t k = 1; k < s.renderPointCount; ++k, ++points)
@@ -217,7 +225,7 @@ TEST_P(FormationLockstep, KeptLengthsMatchTheReference) {
     upload(context(), buffers.roots, roots);
     upload(context(), buffers.frames, reference::skeletonFrames(layout, roots));
     const compute::StrandFormationPass pass(context(), buffers, collide ? &head.sdf : nullptr, margin);
-    context().submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd, UINT32_MAX, gpu::kLengthsRecord); });
+    context().submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd, true, UINT32_MAX, gpu::kLengthsRecord); });
     auto recorded = engine::readBufferAs<float>(context(), buffers.strandRestLengths);
     recorded.resize(layout.strandPointCount);
     for (const gpu::StrandGpu& s : layout.strands) recorded[s.firstPoint] = 0.0f; // a root ends no segment
@@ -240,7 +248,7 @@ TEST_P(FormationLockstep, KeptLengthsMatchTheReference) {
 
     upload(context(), buffers.controlPoints, bent.controlPoints);
     upload(context(), buffers.frames, bentFrames);
-    context().submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd, UINT32_MAX, gpu::kLengthsKeep); });
+    context().submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd, true, UINT32_MAX, gpu::kLengthsKeep); });
     const auto matches = [&](const char* name) {
       const auto gpu = engine::readBufferAs<glm::vec4>(context(), buffers.strandPoints);
       return collide ? mostlyClose(gpu, bentPoints, name, 1e-4f) : closeElements(gpu, bentPoints, name, 5e-6f);

@@ -2,7 +2,7 @@
 // keyframe_interpolate.comp over seeded tracks (an odd count, so the bounds guard runs; varied node
 // counts, one-node tracks included; every per-axis ease combination; roots that move on the scalp
 // and roots that stay), with the property that every key plays back as sketched; and
-// keyframe_targets.comp, the hybrid's rest state from the key-frame path.
+// keyframe_hybrid.comp, which also writes the hybrid's rest state from the key-frame path.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -17,7 +17,6 @@
 #include "GpuTest.h"
 #include "KeyFrameInterpolatePass.h"
 #include "KeyFramePlayer.h"
-#include "KeyFrameTargetsPass.h"
 #include "DynamicsBuffers.h"
 #include "HairBuffers.h"
 #include "Head.h"
@@ -297,35 +296,47 @@ TEST_F(KeyFrameLockstep, RefusesBuffersTooSmallForTheCounts) {
   });
 }
 
-// keyframe_targets.comp: wisps of varied counts, a repeated node (a zero-length segment, as a
-// growing wisp has at its first frame) and a rotated root frame.
-TEST_F(KeyFrameLockstep, HybridTargetsMatchTheReference) {
+// keyframe_hybrid.comp: the same path as keyframe_interpolate.comp, and the rest state the
+// reference makes of it, over tracks of varied counts, with a repeated node (a zero-length segment,
+// as a growing wisp has at its first frame) and a rotated root frame.
+TEST_F(KeyFrameLockstep, HybridInBetweensWriteThePathAndItsRestState) {
   const compute::ScalpPatch patch = capPatch();
-  TestHair hair = makeTestHair(patch, {3, 5, 2, 4, 6, 1, 2, 3, 7, 2, 3}, {2, 9, 17, 3, 30, 5, 12, 8, 4, 21, 6}, 71u);
-  hair.layout.controlPoints[hair.layout.wisps[4].firstControlPoint + 3].position =
-      hair.layout.controlPoints[hair.layout.wisps[4].firstControlPoint + 2].position;
-  compute::PhysicsModel model = compute::buildHybridModel(hair.layout, compute::PhysicsDesc{}, 0.5f);
-  const float c = std::cos(0.7f), s = std::sin(0.7f);
-  model.rootFrames[1] = {glm::vec4(c, s, 0, 0), glm::vec4(-s, c, 0, 0), glm::vec4(0, 0, 1, 0)};
-  for (auto& m : model.masses) m.position = m.previous = glm::vec4(9.0f); // the kernel must set the roots
-  const compute::HairBuffers buffers(context(), hair.layout, patch);
+  KeyCase c = makeKeyCase(patch, 11, 71u);
+  const std::uint32_t track = 3; // 23 nodes: node 3 repeats node 2 at every key
+  ASSERT_GE(c.wisps[track].controlPointCount, 4u);
+  const std::size_t repeated = c.wisps[track].firstControlPoint + 3;
+  for (std::uint32_t k = 0; k < kKeys; ++k)
+    c.keyNodes[std::size_t{k} * c.nodesPerKey + repeated] = c.keyNodes[std::size_t{k} * c.nodesPerKey + repeated - 1];
+  compute::PhysicsModel model;
+  model.masses.assign(c.nodesPerKey, gpu::MassGpu{glm::vec4(9.0f), glm::vec4(9.0f)}); // the kernel sets the roots
+  model.rest.resize(c.nodesPerKey);
+  model.rootFrames.assign(c.trackCount, gpu::FrameGpu{glm::vec4(1, 0, 0, 0), glm::vec4(0, 1, 0, 0), glm::vec4(0, 0, 1, 0)});
+  const float cs = std::cos(0.7f), sn = std::sin(0.7f);
+  const std::uint32_t rotatedTrack = 1;
+  model.rootFrames[rotatedTrack] = {glm::vec4(cs, sn, 0, 0), glm::vec4(-sn, cs, 0, 0), glm::vec4(0, 0, 1, 0)};
+  const Gpu g = upload(patch, c);
   const compute::DynamicsBuffers dynamics(context(), model);
-  const compute::KeyFrameTargetsPass pass(context(), buffers, dynamics);
-  context().submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd); });
+  const compute::KeyFrameInterpolatePass hybrid(
+      context(),
+      compute::KeyFrameBuffers{&g.patch, &g.transitions, &g.keyNodes, &g.controlPoints, &g.wisps, nullptr,
+                               &dynamics.masses, &dynamics.rest, &dynamics.rootFrames},
+      c.trackCount, kKeys - 1, c.nodesPerKey);
+  ASSERT_TRUE(hybrid.hybrid());
 
+  const Result expected = runCpu(patch, c, 1, 0.4f, 4.4f);
+  const Result actual = runGpu(hybrid, g, 1, 0.4f, 4.4f);
+  EXPECT_TRUE(closeElements(actual.controlPoints, expected.controlPoints, "node", 2e-6f, 1e-5f));
   std::vector<gpu::MassGpu> masses = model.masses;
   std::vector<gpu::MassRestGpu> rest = model.rest;
-  reference::keyFrameTargets(hair.layout.wisps, hair.layout.controlPoints, model.rootFrames, masses, rest);
+  reference::keyFrameTargets(c.wisps, actual.controlPoints, model.rootFrames, masses, rest);
   EXPECT_TRUE(closeElements(engine::readBufferAs<gpu::MassGpu>(context(), dynamics.masses), masses, "mass", 1e-7f));
   EXPECT_TRUE(closeElements(engine::readBufferAs<gpu::MassRestGpu>(context(), dynamics.rest), rest, "rest", 2e-6f));
-  // The case has a zero-length segment and a non-trivial frame, and targets equal the path.
-  const std::size_t repeated = hair.layout.wisps[4].firstControlPoint + 3;
+  // The case has a zero-length segment and a non-trivial frame.
   EXPECT_EQ(rest[repeated].target.w, 0.0f);
   EXPECT_EQ(glm::vec3(rest[repeated].restDirection), glm::vec3(0.0f));
-  const std::size_t rotated = hair.layout.wisps[1].firstControlPoint + 1;
-  EXPECT_GT(std::abs(rest[rotated].restDirection.x - glm::normalize(glm::vec3(hair.layout.controlPoints[rotated].position -
-                                                                             hair.layout.controlPoints[rotated - 1].position)).x),
-            1e-3f);
+  const std::size_t rotated = c.wisps[rotatedTrack].firstControlPoint + 1;
+  const glm::vec3 segment = glm::vec3(actual.controlPoints[rotated].position - actual.controlPoints[rotated - 1].position);
+  EXPECT_GT(std::abs(rest[rotated].restDirection.x - glm::normalize(segment).x), 1e-3f);
 }
 
 } // namespace
