@@ -20,6 +20,9 @@ class ScalpPatch;
 namespace hs::compute::reference {
 
 std::vector<gpu::StrandRootGpu> spiralRoots(const HairLayout& layout, const ScalpPatch& patch);
+// The frames start from the normal of each wisp's skeleton root (its first strand's), which the
+// kernels (skeleton_frames.comp, dynamics.comp) take from the patch at the wisp's root (u,v): the
+// same point, as the skeleton's spiral radius is 0.
 std::vector<gpu::FrameGpu> skeletonFrames(const HairLayout& layout, std::span<const gpu::StrandRootGpu> roots);
 std::vector<glm::vec4> imitatorOffsets(const HairLayout& layout, std::span<const gpu::StrandRootGpu> roots,
                                        std::span<const gpu::FrameGpu> frames);

@@ -1,4 +1,4 @@
-// CPU twin of keyframe_interpolate.comp and keyframe_targets.comp; see KeyFrameReference.h.
+// CPU twin of keyframe_interpolate.comp and keyframe_hybrid.comp; see KeyFrameReference.h.
 #include "KeyFrameReference.h"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Plain C++ of the key-frame kernels (keyframe_interpolate.comp, keyframe_targets.comp), written
+// Plain C++ of the key-frame kernels (keyframe_interpolate.comp, keyframe_hybrid.comp), written
 // apart from compute/prepare's KeyFrameEasing and DragNoise (the easing and noise are restated in
 // KeyFrameMotion) in the kernels' order of operations, so the lockstep tests check the GLSL
 // against an independent statement of the rules and only rounding (sin, the patch evaluation)
@@ -31,7 +31,7 @@ void interpolateKeyFrames(const ScalpPatch& patch, std::span<const gpu::KeyTrans
                           std::span<gpu::ControlPointGpu> controlPoints, std::span<gpu::WispGpu> wisps,
                           const HeadDistanceField* head = nullptr, float margin = 0.0f);
 
-// The hybrid's rest state from this frame's key-frame path (keyframe_targets.comp): for every
+// The hybrid's rest state from this frame's key-frame path (keyframe_hybrid.comp): for every
 // wisp, the root mass placed on the path's root (not moving), and every later mass's target, rest
 // length and rest direction (in the wisp's root frame) taken from the path; detail vectors zero.
 void keyFrameTargets(std::span<const gpu::WispGpu> wisps, std::span<const gpu::ControlPointGpu> controlPoints,

@@ -18,9 +18,11 @@
 // root the same way for its offset, so no pass before this one is needed for them. Otherwise
 // both are read from the roots placed before (as texels).
 //
-// Head collision (push.collide != 0) pushes every render point but the root, each from its own
-// sample: with the grid fetched as texels, the slope bound of head_collision.comp saved nothing
-// measurable here (docs/performance.md), so the kernel does without it.
+// Head collision (push.collide == kCollideEverything) pushes every render point but the root, each
+// from its own sample: with the grid fetched as texels, the slope bound of head_collision.comp
+// saved nothing measurable here (docs/performance.md), so the kernel does without it.
+// kCollideControlPoints leaves the render points where the spline through the walked control
+// points puts them.
 #define HS_KERNEL_BUFFERS HS_STRAND_FORMATION_BUFFERS
 #include "formation_bindings.glsl"
 #include "hash.glsl"
@@ -128,7 +130,7 @@ void main() {
 
   uint samples = wisp.samplesPerSegment;
   uint out0 = strand.firstRenderPoint;
-  bool collide = push.collide != 0u;
+  bool collide = push.collide == kCollideEverything;
 
   // The window: q1 = point k, q2 = point k + 1, p0 and p3 their outer neighbours (reflected at
   // the ends, P[-1] = 2 P[0] - P[1]).

@@ -391,8 +391,8 @@ void validateBenchOptions(const BenchOptions& o) {
   if (o.samplesPerSegment) range("--samples", *o.samplesPerSegment, 1, gpu::kMaxSamplesPerSegment);
   if (o.maxBindingMiB) range("--max-binding-mib", *o.maxBindingMiB, 1, 4096);
   if (o.workgroupSize) range("--workgroup-size", *o.workgroupSize, 1, 1024);
-  if (o.collision != "sample" && o.collision != "bound")
-    throw std::invalid_argument("--collision: expected sample or bound, got \"" + o.collision + "\"");
+  if (o.collision != "sample" && o.collision != "bound" && o.collision != "control")
+    throw std::invalid_argument("--collision: expected sample, bound or control, got \"" + o.collision + "\"");
   if (o.formation != "separate" && o.formation != "fused")
     throw std::invalid_argument("--formation: expected separate or fused, got \"" + o.formation + "\"");
 }
@@ -404,8 +404,9 @@ int runBench(const BenchOptions& options, const DeviceOptions& device) {
   engine::Context context = makeContext(device);
   // Every pass is built after this, so all of them take the variant's workgroup size.
   compute::ComputePass::setWorkgroupSize(options.workgroupSize.value_or(0));
-  compute::HeadCollisionPass::setMethod(options.collision == "sample" ? compute::CollisionMethod::Sample
-                                                                      : compute::CollisionMethod::Bound);
+  compute::HeadCollisionPass::setMethod(options.collision == "sample"  ? compute::CollisionMethod::Sample
+                                        : options.collision == "bound" ? compute::CollisionMethod::Bound
+                                                                       : compute::CollisionMethod::Control);
   compute::WispFormation::setMethod(options.formation == "separate" ? compute::FormationMethod::Separate
                                                                     : compute::FormationMethod::Fused);
   BenchRun run;

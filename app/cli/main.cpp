@@ -183,7 +183,7 @@ int main(int argc, char** argv) {
   benchCmd->add_option("--samples", benchSamples, "Variant: render points per control-point segment (default 4)");
   benchCmd->add_option("--workgroup-size", benchWorkgroup, "Variant: invocations per workgroup of every hair kernel (default 64)");
   benchCmd->add_option("--collision", bench.collision,
-                       "Variant: the separate head collision pass, sample (every point; default) or bound (points the slope bound clears skip)");
+                       "Variant: render points' head collision, sample (every point; default), bound (separate pass: points the slope bound clears skip) or control (only the control points)");
   benchCmd->add_option("--formation", bench.formation,
                        "Variant: strand formation, separate (four passes) or fused (one pass; default)");
   benchCmd->add_option("--max-binding-mib", benchMaxBinding,

@@ -7,6 +7,7 @@
 
 #include "Buffer.h"
 #include "HairBuffers.h"
+#include "HeadCollisionPass.h"
 #include "HeadDistanceBuffers.h"
 #include "KernelBindings.h"
 #include "spirv/fuzziness_comp.h"
@@ -93,7 +94,10 @@ StrandFormationPass::StrandFormationPass(const engine::Context& context, const H
       mPass(context, strand_formation_comp_spv,
             strandFormationBuffers(buffers, (head ? *head : *mNoHead).grid, (head ? *head : *mNoHead).cells),
             sizeof(gpu::FormationPush)),
-      mCount(buffers.strandCount), mMargin(margin), mCollide(head != nullptr) {}
+      mCount(buffers.strandCount), mMargin(margin),
+      mCollide(!head                                                        ? gpu::kCollideNone
+               : HeadCollisionPass::method() == CollisionMethod::Control ? gpu::kCollideControlPoints
+                                                                          : gpu::kCollideEverything) {}
 
 StrandFormationPass::~StrandFormationPass() = default;
 
@@ -102,8 +106,7 @@ void StrandFormationPass::record(VkCommandBuffer cmd, bool placeRoots, std::uint
   const std::uint32_t count = std::min(strands, mCount);
   if (count == 0) return;
   mPass.dispatch(cmd, count,
-                 gpu::FormationPush{count, mMargin, mCollide ? 1u : 0u, count < mCount ? 1u : 0u, lengths,
-                                    placeRoots ? 1u : 0u});
+                 gpu::FormationPush{count, mMargin, mCollide, count < mCount ? 1u : 0u, lengths, placeRoots ? 1u : 0u});
 }
 
 } // namespace hs::compute

@@ -46,7 +46,7 @@ private:
   ComputePass mPass;
   std::uint32_t mCount;
   float mMargin;
-  bool mCollide;
+  std::uint32_t mCollide; // kCollideNone, kCollideEverything or kCollideControlPoints
 };
 
 class FormationPass {

@@ -20,10 +20,14 @@ namespace hs::compute {
 struct HairBuffers;
 struct HeadDistanceBuffers;
 
-// How the render points of a span between two sampled points are cleared (head_collision.comp).
+// How the render points are kept out of the head (head_collision.comp, strand_formation.comp).
 enum class CollisionMethod : std::uint32_t {
   Sample = 0, // every point takes its own sample (the default: the bound saves nothing measurable, docs/performance.md)
   Bound = 1,  // a point the slope bound clears from the span's ends takes none
+  // No render point takes a sample: only the control points are pushed out, by the walk along each
+  // strand (strand_lengths.glsl), and the spline between them is left as it bows. A study of what
+  // the render points' own collision buys (the bench's closest render point shows it).
+  Control = 2,
 };
 
 class HeadCollisionPass {

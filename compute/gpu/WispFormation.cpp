@@ -21,11 +21,11 @@ WispFormation::WispFormation(const engine::Context& context, const HairLayout& l
       mSpiralRoots(context, mBuffers, Pass::SpiralRoots), mSkeletonFrames(context, mBuffers, Pass::SkeletonFrames),
       mImitatorOffsets(context, mBuffers, Pass::ImitatorOffsets),
       mFuzziness(context, mBuffers, Pass::Fuzziness, head, collisionMargin),
-      mSplineExpand(context, mBuffers, Pass::SplineExpand), mCollides(head != nullptr),
+      mSplineExpand(context, mBuffers, Pass::SplineExpand),
       mTimer(context, static_cast<std::uint32_t>(kPasses.size())) {
   if (method() == FormationMethod::Fused && layout.explicitOffsets.empty()) {
     mFused = std::make_unique<StrandFormationPass>(context, mBuffers, head, collisionMargin);
-  } else if (head) {
+  } else if (head && HeadCollisionPass::method() != CollisionMethod::Control) {
     mCollision.emplace(context, mBuffers, *head, collisionMargin);
   }
 }

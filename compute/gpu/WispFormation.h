@@ -68,7 +68,6 @@ public:
   void setLevel(float level) { mFormedStrands = mBuffers.levels.drawnAt(level); }
 
   const HairBuffers& buffers() const { return mBuffers; }
-  bool collides() const { return mCollides; }
   // One strand formation pass instead of four.
   bool fused() const { return mFused != nullptr; }
 
@@ -82,7 +81,6 @@ private:
   FormationPass mSplineExpand;
   std::optional<HeadCollisionPass> mCollision;
   std::unique_ptr<StrandFormationPass> mFused;
-  bool mCollides;
   std::uint32_t mFormedStrands = UINT32_MAX;
   std::uint32_t mLengths = gpu::kLengthsFree;
   engine::GpuTimer mTimer;

@@ -128,12 +128,17 @@ HS_SIZE_CHECK(FrameGpu, 48);
 struct FormationPush {
   uint count;      // wisps or strands, whichever the kernel iterates over
   float margin;    // strand formation: render points end at least this far outside the head
-  uint collide;    // strand formation: 1 to push render points (and kept control points) out of the head
+  uint collide;    // strand formation and fuzziness: kCollideNone, kCollideEverything or kCollideControlPoints
   uint levelOrder; // strand formation: 1 when invocation i forms strand strandLevelOrder[i] (a level of detail)
   uint lengths;    // strand formation and fuzziness: kLengthsFree, kLengthsRecord or kLengthsKeep
   uint placeRoots; // strand formation: 1 to place (and write) each strand's root on the patch, 0 to read it
 };
 HS_SIZE_CHECK(FormationPush, 24);
+
+// What the strand formation does with the head (FormationPush.collide):
+HS_CONST uint kCollideNone = 0u;          // nothing
+HS_CONST uint kCollideEverything = 1u;    // control points pushed out by the walk, then every render point
+HS_CONST uint kCollideControlPoints = 2u; // the control points only (a bench variant: --collision control)
 
 // What the strand formation (and, for explicit strands, the fuzziness pass) does with the lengths
 // of a strand's control-point segments, strandRestLengths[firstPoint + j] for segment j-1 -> j:
