@@ -8,8 +8,9 @@
 // head with friction. All sub-steps of a frame run in one dispatch; then the skeleton's control
 // points are rebuilt from the masses (§4.1.1): mass + frame * detail vector, with the frames carried
 // along the current mass chain, so waves and curls ride on the swinging chain; and the skeleton
-// frames the strand formation carries imitator offsets in are taken along the rebuilt control
-// points (skeleton_frames.glsl, as skeleton_frames.comp does at rest). One wisp per invocation.
+// frames the strand formation carries imitator offsets in can be taken along the rebuilt control
+// points (kSkeletonFrames; skeleton_frames.glsl, as skeleton_frames.comp does). One wisp per
+// invocation.
 //
 // The chain lives in registers for the whole frame: its masses and rest data are fetched once (as
 // vec4 texels, gathered for 8 invocations at once on lavapipe), the rest directions turned into
@@ -22,6 +23,9 @@
 #include "dynamics_bindings.glsl"
 
 layout(constant_id = 1) const uint kChainMasses = 64u;
+// 1: the skeleton frames are taken here too (the hybrid, DynamicsPass), so no skeleton-frames
+// pass follows; physics leaves them to skeleton_frames.comp, cheaper over many chains.
+layout(constant_id = 2) const uint kSkeletonFrames = 0u;
 
 layout(push_constant) uniform Push { DynamicsPush push; };
 
@@ -132,12 +136,9 @@ void main() {
   }
 
   // The root mass is pinned: every other mass is stored once. Each control point is its mass plus
-  // its detail vector in the frame carried to it; the control points stay in registers (c*) for
-  // the skeleton frames.
-  float cx[kChainMasses], cy[kChainMasses], cz[kChainMasses];
+  // its detail vector in the frame carried to it.
   ChainFrame frame = root;
   [[unroll]] for (uint j = 0u; j < kChainMasses; ++j) {
-    vec3 c = vec3(0.0);
     if (j < count) {
       vec3 p = vec3(px[j], py[j], pz[j]);
       if (j > 0u) {
@@ -145,29 +146,30 @@ void main() {
         frame = advance(frame, vec3(px[j - 1u], py[j - 1u], pz[j - 1u]), p);
       }
       vec3 detail = texelFetch(rest, int(3u * (first + j)) + 2).xyz;
-      c = p + fromFrame(frame, detail);
-      controlPoints[first + j].position = vec4(c, 1.0);
+      controlPoints[first + j].position = vec4(p + fromFrame(frame, detail), 1.0);
     }
-    cx[j] = c.x, cy[j] = c.y, cz[j] = c.z;
   }
 
-  // The skeleton frames along the control points: tangents from each point's neighbours (itself at
-  // an end), the first normal from the scalp under the root, then carried point to point.
+  // The skeleton frames along the control points just written (read back: this invocation's own
+  // writes), one point behind the walk so that each point's neighbour after it is known. A loop
+  // that is not unrolled: unrolled over the chain it multiplied the kernel's compile time.
+  if (kSkeletonFrames == 0u) return;
+  vec3 surfaceNormal = skeletonRootNormal(wisps[wisp].rootUV);
+  vec3 c1 = controlPoints[first].position.xyz;
+  vec3 c0 = c1;
   vec3 tangent = vec3(0.0), normal = vec3(0.0);
-  [[unroll]] for (uint j = 0u; j < kChainMasses; ++j) {
-    if (j < count) {
-      uint before = j == 0u ? 0u : j - 1u;
-      vec3 after = vec3(cx[j], cy[j], cz[j]);
-      if (j + 1u < kChainMasses && j + 1u < count) after = vec3(cx[j + 1u], cy[j + 1u], cz[j + 1u]);
-      vec3 nextTangent = skeletonTangent(vec3(cx[before], cy[before], cz[before]), after);
-      if (j == 0u) {
-        normal = skeletonRootFrameNormal(nextTangent, skeletonRootNormal(wisps[wisp].rootUV));
-      } else {
-        vec3 segment = vec3(cx[j], cy[j], cz[j]) - vec3(cx[j - 1u], cy[j - 1u], cz[j - 1u]);
-        normal = skeletonCarriedNormal(tangent, normal, segment, nextTangent);
-      }
-      tangent = nextTangent;
-      frames[first + j] = skeletonFrame(tangent, normal);
+  for (uint j = 1u; j <= count; ++j) {
+    // Point j (the last point repeated past the end: a tangent at the tip from the point before it).
+    vec3 c = j < count ? controlPoints[first + j].position.xyz : c1;
+    vec3 nextTangent = skeletonTangent(c0, c);
+    if (j == 1u) {
+      normal = skeletonRootFrameNormal(nextTangent, surfaceNormal);
+    } else {
+      normal = skeletonCarriedNormal(tangent, normal, c1 - c0, nextTangent);
     }
+    tangent = nextTangent;
+    frames[first + j - 1u] = skeletonFrame(tangent, normal);
+    c0 = c1;
+    c1 = c;
   }
 }

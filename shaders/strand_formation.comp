@@ -6,8 +6,9 @@
 // kernels imitator_offsets.comp -> fuzziness.comp -> spline_expand.comp -> head_collision.comp
 // (read them for the why of each step); only the round trips through memory are gone. The strand
 // walks its control points with a window of four (p0..p3) in scalars: no local array indexed in a
-// loop (../shared/LAVAPIPE.md). Formed strands only: a layout with explicit (imported) strands
-// keeps the separate kernels (WispFormation).
+// loop (../shared/LAVAPIPE.md). An explicit (imported) strand (kExplicitStrands) places each of its own points from its
+// stored offset in the frame of the skeleton control point it follows (imitator_offsets.comp), is
+// never fuzzed, and is walked only while its lengths are kept (strand_lengths.glsl).
 //
 // The walk along the strand (strand_lengths.glsl): each control point after the root is pushed out
 // of the head and its segment's length recorded or kept as the window reaches it, so the window and
@@ -25,6 +26,10 @@
 // points puts them.
 #define HS_KERNEL_BUFFERS HS_STRAND_FORMATION_BUFFERS
 #include "formation_bindings.glsl"
+
+// 1 when the layout has explicit strands (StrandFormationPass): without them their path is
+// compiled out, so formed strands pay nothing for it.
+layout(constant_id = 1) const uint kExplicitStrands = 0u;
 #include "hash.glsl"
 #include "head_sdf.glsl"
 #include "scalp_patch.glsl"
@@ -38,7 +43,10 @@ float knotInterval(vec3 a, vec3 b) { return max(sqrt(length(b - a)), 1e-6); }
 // skeleton root in the root frame, its width taper and its fuzziness stream.
 struct StrandFrame {
   uint first;        // the wisp's first control point
-  uint count;        // control points
+  uint count;        // the strand's control points (the wisp's, or an explicit strand's own)
+  uint skeletonCount; // the wisp's control points
+  bool explicitStrand;
+  uint firstPoint;   // the strand's first strand point (an explicit strand's offsets)
   vec3 rootPosition;
   float alongNormal;
   float alongBinormal;
@@ -60,8 +68,23 @@ struct StrandFrame {
 // normal, binormal).
 float closenessAt(uint point) { return texelFetch(controlPoints, int(2u * point) + 1).x; }
 
+// Control point j of an explicit strand: its offset in the frame of the skeleton point it follows.
+vec3 explicitPoint(StrandFrame s, uint j) {
+  vec4 o = texelFetch(explicitOffsets, int(s.firstPoint + j));
+  uint k = s.first + min(uint(o.w), s.skeletonCount - 1u);
+  int frame = int(3u * k);
+  vec3 carried = o.x * texelFetch(frames, frame + 1).xyz + o.y * texelFetch(frames, frame + 2).xyz +
+                 o.z * texelFetch(frames, frame).xyz;
+  return j == 0u ? s.rootPosition : texelFetch(controlPoints, int(2u * k)).xyz + carried;
+}
+
 // Control point j of the strand: imitator_offsets.comp, then fuzziness.comp.
 vec4 strandPoint(StrandFrame s, uint j) {
+  float width = mix(s.thicknessRoot, s.thicknessTip, float(j) * s.invLast) * s.thicknessScale;
+  if (s.explicitStrand) {
+    vec3 position = explicitPoint(s, j);
+    return vec4(s.rootPosition + s.lengthScale * (position - s.rootPosition), width);
+  }
   int cp = int(2u * (s.first + j)), frame = int(3u * (s.first + j));
   vec3 skeleton = texelFetch(controlPoints, cp).xyz;
   vec2 style = texelFetch(controlPoints, cp + 1).xy; // closeness, fuzziness
@@ -71,7 +94,6 @@ vec4 strandPoint(StrandFrame s, uint j) {
   float spread = s.rootCloseness > 0.0 ? style.x / s.rootCloseness : 1.0;
   vec3 carried = s.alongNormal * normal + s.alongBinormal * binormal + s.alongTangent * tangent;
   vec3 position = j == 0u ? s.rootPosition : skeleton + spread * carried;
-  float width = mix(s.thicknessRoot, s.thicknessTip, float(j) * s.invLast) * s.thicknessScale;
   float fuzziness = style.y;
   if (s.fuzzy && j > 0u && fuzziness > 0.0)
     position += (fuzziness * s.fuzzinessRadius) * fuzzOffsetOf(s.wisp, s.imitatorIndex, j);
@@ -82,7 +104,7 @@ vec4 strandPoint(StrandFrame s, uint j) {
 // Control point j > 0 of the strand after the walk (out of the head, lengths), given point j - 1 as walked.
 vec4 keptPoint(StrandFrame s, uint j, vec3 previous, uint firstPoint) {
   vec4 point = strandPoint(s, j);
-  return vec4(keptLength(point.xyz, previous, firstPoint + j, false), point.w);
+  return vec4(keptLength(point.xyz, previous, firstPoint + j, s.explicitStrand), point.w);
 }
 
 // Writes render point `index`, pushed out of the head first when `collide`.
@@ -100,11 +122,15 @@ void main() {
 
   StrandFrame s;
   s.first = wisp.firstControlPoint;
-  s.count = wisp.controlPointCount;
+  s.skeletonCount = wisp.controlPointCount;
+  s.explicitStrand = kExplicitStrands != 0u && (strand.flags & kStrandExplicit) != 0u;
+  s.count = s.explicitStrand ? strand.pointCount : wisp.controlPointCount;
+  s.firstPoint = strand.firstPoint;
   s.rootCloseness = closenessAt(s.first);
   vec3 skeletonRoot;
   if (push.placeRoots != 0u) {
-    StrandRootGpu root = spiralRoot(wisp, strand.imitatorIndex, s.rootCloseness, false);
+    StrandRootGpu root = spiralRoot(wisp, strand.imitatorIndex, s.rootCloseness, s.explicitStrand);
+    if (s.explicitStrand) root.position.xyz = texelFetch(explicitOffsets, int(strand.firstPoint)).xyz;
     roots[index] = root;
     s.rootPosition = root.position.xyz;
     skeletonRoot = spiralRoot(wisp, 0u, s.rootCloseness, false).position.xyz;
@@ -120,9 +146,9 @@ void main() {
   s.invLast = s.count > 1u ? 1.0 / float(s.count - 1u) : 0.0;
   s.thicknessRoot = wisp.thicknessRoot;
   s.thicknessTip = wisp.thicknessTip;
-  s.thicknessScale = widthScaleOf(wisp, strand);
+  s.thicknessScale = s.explicitStrand ? strand.thicknessScale : widthScaleOf(wisp, strand);
   s.fuzzinessRadius = wisp.fuzzinessRadius;
-  s.fuzzy = strand.imitatorIndex != 0u;
+  s.fuzzy = strand.imitatorIndex != 0u && !s.explicitStrand;
   s.wisp = wisp;
   s.imitatorIndex = strand.imitatorIndex;
   bool partial = wisp.partialFrom != 0u && strand.imitatorIndex >= wisp.partialFrom;

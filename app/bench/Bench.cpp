@@ -147,7 +147,7 @@ public:
       row.headDistance = smallestHeadDistance(mContext, rendered.frame(), *prepared.distance);
       if (config.render) pictureQuality(row, rendered, prepared, scene);
       fillPasses(row, order, samples, passBytes(rendered.frame(), prepared));
-      row.framePasses = passNames(rendered.frame().passes(warmup + frames), config.render);
+      row.framePasses = passNames(rendered.frame(), warmup + 1, warmup + frames, config.render);
       if (config.keyFrames && !mOptions.noCpu) {
         BenchCpuFrame cpu(prepared, scene, RenderedFrame::renderCollisionMargin(prepared), mRun.cpuThreads);
         cpuFrames(row, cpu);
@@ -174,7 +174,7 @@ public:
       row.renderMargin = margin;
       row.headDistance = smallestHeadDistance(mContext, frame, *prepared.distance);
       fillPasses(row, order, samples, passBytes(frame, prepared));
-      row.framePasses = passNames(frame.passes(warmup + frames), false);
+      row.framePasses = passNames(frame, warmup + 1, warmup + frames, false);
       if (!mOptions.noCpu) cpuBaseline(row, frame, prepared, scene, margin);
     }
     row.frame = statOf(totals);

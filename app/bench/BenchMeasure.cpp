@@ -28,13 +28,25 @@ BenchStat statOf(std::vector<double> values) {
 
 double medianOf(std::vector<double> values) { return statOf(std::move(values)).median; }
 
+void mergePassOrder(const std::vector<std::string>& names, std::vector<std::string>& order) {
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (std::find(order.begin(), order.end(), names[i]) != order.end()) continue;
+    auto before = order.end();
+    for (std::size_t j = i + 1; j < names.size() && before == order.end(); ++j)
+      before = std::find(order.begin(), order.end(), names[j]);
+    order.insert(before, names[i]);
+  }
+}
+
 void accumulate(const std::vector<engine::PassTime>& times, std::vector<std::string>& order,
                 std::map<std::string, std::vector<double>>& samples) {
   std::map<std::string, double> frame;
+  std::vector<std::string> names;
   for (const engine::PassTime& t : times) {
-    if (!frame.contains(t.name) && std::find(order.begin(), order.end(), t.name) == order.end()) order.push_back(t.name);
+    names.push_back(t.name);
     frame[t.name] += t.milliseconds;
   }
+  mergePassOrder(names, order);
   for (const auto& [name, ms] : frame) samples[name].push_back(ms);
 }
 
@@ -46,12 +58,15 @@ std::map<std::string, std::uint64_t> passBytes(const compute::Frame& frame, cons
   return bytes;
 }
 
-std::vector<std::string> passNames(const std::vector<compute::Pass>& passes, bool render) {
-  std::vector<std::string> names;
-  for (compute::Pass p : passes)
-    if (std::find(names.begin(), names.end(), compute::passName(p)) == names.end()) names.emplace_back(compute::passName(p));
-  if (render) names.emplace_back(compute::passName(compute::Pass::Render));
-  return names;
+std::vector<std::string> passNames(const compute::Frame& frame, std::uint64_t first, std::uint64_t last, bool render) {
+  std::vector<std::string> order;
+  for (std::uint64_t f = first; f <= last; ++f) {
+    std::vector<std::string> names;
+    for (compute::Pass p : frame.passes(f)) names.emplace_back(compute::passName(p));
+    mergePassOrder(names, order);
+  }
+  if (render) order.emplace_back(compute::passName(compute::Pass::Render));
+  return order;
 }
 
 double stretchPercent(const engine::Context& context, const compute::Frame& frame) {

@@ -25,15 +25,20 @@ namespace hs::app {
 
 BenchStat statOf(std::vector<double> values);
 double medianOf(std::vector<double> values);
-// Adds one frame's pass times (summed over batches) to `samples`; `order` keeps the pass order as
-// first recorded.
+// Merges one frame's pass names into `order`: a name not in it yet goes before the next of the
+// frame's names that is (a pass some frames skip, as the force field while no stroke acts, keeps its
+// place in the frame).
+void mergePassOrder(const std::vector<std::string>& names, std::vector<std::string>& order);
+// Adds one frame's pass times (summed over batches) to `samples`; `order` keeps the passes in their
+// frames' order (mergePassOrder).
 void accumulate(const std::vector<engine::PassTime>& times, std::vector<std::string>& order,
                 std::map<std::string, std::vector<double>>& samples);
 // Compulsory bytes of each pass over every batch of `frame`.
 std::map<std::string, std::uint64_t> passBytes(const compute::Frame& frame, const compute::PreparedScene& prepared);
-// The names of a measured frame's passes, each once in the order of their first timestamp (batches
-// repeat them), with the render after them when the frame draws a picture.
-std::vector<std::string> passNames(const std::vector<compute::Pass>& passes, bool render);
+// The names of the passes the measured frames `first`..`last` of `frame` record, each once in
+// their frames' order (batches repeat them), with the render after them when the frame draws a
+// picture.
+std::vector<std::string> passNames(const compute::Frame& frame, std::uint64_t first, std::uint64_t last, bool render);
 // Largest |segment / rest length - 1| over every simulated segment, in percent (reads the masses).
 double stretchPercent(const engine::Context& context, const compute::Frame& frame);
 // Largest |length / rest length - 1| of a formed strand's control points, in percent, over the

@@ -36,10 +36,10 @@ std::uint32_t DynamicsPass::chainVariant(std::uint32_t longestChain) {
 
 DynamicsPass::DynamicsPass(const engine::Context& context, const HairBuffers& hair, const DynamicsBuffers& d,
                            const HeadDistanceBuffers& head, const ForceFieldBuffers& field, std::uint32_t sweeps,
-                           std::uint32_t longestChain)
-    : mChainMasses(chainVariant(longestChain)),
+                           std::uint32_t longestChain, bool skeletonFrames)
+    : mConstants{chainVariant(longestChain), skeletonFrames ? 1u : 0u},
       mPass(context, dynamics_comp_spv, boundBuffers(hair, d, head, field), sizeof(gpu::DynamicsPush),
-            gpu::kWispWorkgroupSize, std::span<const std::uint32_t>(&mChainMasses, 1)),
+            gpu::kWispWorkgroupSize, mConstants),
       mWispCount(hair.wispCount), mSweeps(sweeps) {}
 
 void DynamicsPass::record(VkCommandBuffer cmd, bool field) const {

@@ -83,7 +83,8 @@ std::vector<engine::BoundBuffer> strandFormationBuffers(const HairBuffers& b, co
   const engine::Buffer *scalp = &b.patch, *wisps = &b.wisps, *controlPoints = &b.controlPoints,
                        *strands = &b.strands, *roots = &b.roots, *rootTexels = &b.roots, *frames = &b.frames,
                        *strandPoints = &b.strandPoints, *renderPoints = &b.renderPoints, *strandLevelOrder = &b.strandLevelOrder, *sdfGrid = &sdfGridBuffer,
-                       *sdfCells = &sdfCellsBuffer, *strandRestLengths = &b.strandRestLengths;
+                       *sdfCells = &sdfCellsBuffer, *strandRestLengths = &b.strandRestLengths,
+                       *explicitOffsets = &b.explicitOffsets;
   return {HS_STRAND_FORMATION_BUFFERS};
 }
 } // namespace
@@ -91,9 +92,10 @@ std::vector<engine::BoundBuffer> strandFormationBuffers(const HairBuffers& b, co
 StrandFormationPass::StrandFormationPass(const engine::Context& context, const HairBuffers& buffers,
                                          const HeadDistanceBuffers* head, float margin)
     : mNoHead(head ? nullptr : std::make_unique<HeadDistanceBuffers>(context)),
+      mExplicitStrands(buffers.explicitStrands ? 1u : 0u),
       mPass(context, strand_formation_comp_spv,
             strandFormationBuffers(buffers, (head ? *head : *mNoHead).grid, (head ? *head : *mNoHead).cells),
-            sizeof(gpu::FormationPush)),
+            sizeof(gpu::FormationPush), gpu::kWorkgroupSize, std::span<const std::uint32_t>(&mExplicitStrands, 1)),
       mCount(buffers.strandCount), mMargin(margin),
       mCollide(!head                                                        ? gpu::kCollideNone
                : HeadCollisionPass::method() == CollisionMethod::Control ? gpu::kCollideControlPoints

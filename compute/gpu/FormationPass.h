@@ -24,9 +24,10 @@ struct HairBuffers;
 struct HeadDistanceBuffers;
 
 // The fused strand formation (strand_formation.comp): spiral roots (each strand's, placed and
-// written, or read when they have not moved), imitator offsets, fuzziness, spline expansion and, with a head, the render points' head collision, one invocation per strand, each
-// render point written once. For layouts with no explicit strand. Without a head it binds a
-// one-cell stand-in grid (HeadDistanceBuffers without a field) and does not collide.
+// written, or read when they have not moved), imitator offsets, fuzziness, spline expansion and,
+// with a head, the render points' head collision, one invocation per strand, each render point
+// written once, formed and explicit strands alike. Without a head it binds a one-cell stand-in grid
+// (HeadDistanceBuffers without a field) and does not collide.
 class StrandFormationPass {
 public:
   StrandFormationPass(const engine::Context& context, const HairBuffers& buffers, const HeadDistanceBuffers* head,
@@ -43,6 +44,7 @@ public:
 
 private:
   std::unique_ptr<HeadDistanceBuffers> mNoHead; // before mPass: bound by it when there is no head
+  std::uint32_t mExplicitStrands;               // before mPass: it is specialized with it
   ComputePass mPass;
   std::uint32_t mCount;
   float mMargin;

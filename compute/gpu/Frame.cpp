@@ -122,10 +122,11 @@ void Frame::record(VkCommandBuffer cmd, engine::GpuTimer* timer, std::uint64_t f
     } else if (const Simulation* simulation = b.simulation.get()) {
       const bool forces = field(simulation->field());
       if (forces) engine::computeToCompute(cmd);
-      // Masses, every sub-step; then control points from masses + details, and the skeleton frames.
+      // Masses, every sub-step; then control points from masses + details.
       simulation->dynamics().record(cmd, forces);
       mark(Pass::Dynamics);
       engine::computeToCompute(cmd);
+      formation.recordFrames(cmd, timer);
       // Imitators, fuzziness, render points, collision. The roots never move: keepRestLengths()
       // placed every strand's when the frame was built.
       formation.recordStrands(cmd, timer, false);
@@ -150,7 +151,7 @@ std::vector<Pass> Frame::passes(std::uint64_t frame) const {
     } else if (b.simulation) {
       field(b.simulation->field());
       out.push_back(Pass::Dynamics);
-      b.formation->appendPasses(out, false, false);
+      b.formation->appendPasses(out, true, false);
     } else {
       b.formation->appendPasses(out, true, true);
     }

@@ -34,6 +34,7 @@ HairBuffers::HairBuffers(const engine::Context& context, const HairLayout& layou
                          const HairCapacity& capacity)
     : wispCount(layout.wispCount()), strandCount(layout.strandCount()),
       renderPointCount(atLeast(layout.renderPointCount, capacity.renderPoints)),
+      explicitStrands(!layout.explicitOffsets.empty()),
       patch([&] {
         const gpu::ScalpPatchGpu data = scalp.toGpu();
         return engine::createDeviceBuffer(context, &data, sizeof(data), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,

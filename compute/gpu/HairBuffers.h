@@ -33,6 +33,7 @@ struct HairBuffers {
   std::uint32_t wispCount = 0;
   std::uint32_t strandCount = 0;
   std::uint32_t renderPointCount = 0; // the room in renderPoints
+  bool explicitStrands = false;       // some strand is explicit (imported)
 
   engine::Buffer patch;         // uniform ScalpPatchGpu
   engine::Buffer wisps;         // WispGpu[]

@@ -58,7 +58,7 @@ KeyFramePlayer::Hybrid::Hybrid(const engine::Context& context, const PreparedSce
       buffers(context, withField(model, !prepared.forceSegments.empty())),
       field(context, prepared.forceGrid, prepared.forceSegments, scene.physics.fieldFalloffCells),
       dynamics(context, formation.buffers(), buffers, head, field.buffers(), model.sweeps,
-               prepared.layout.longestSkeleton()) {}
+               prepared.layout.longestSkeleton(), true) {}
 
 KeyFramePlayer::KeyFramePlayer(const engine::Context& context, const PreparedScene& prepared, const Scene& scene,
                                const WispFormation& formation, const HeadDistanceBuffers& head,

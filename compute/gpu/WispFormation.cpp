@@ -23,7 +23,7 @@ WispFormation::WispFormation(const engine::Context& context, const HairLayout& l
       mFuzziness(context, mBuffers, Pass::Fuzziness, head, collisionMargin),
       mSplineExpand(context, mBuffers, Pass::SplineExpand),
       mTimer(context, static_cast<std::uint32_t>(kPasses.size())) {
-  if (method() == FormationMethod::Fused && layout.explicitOffsets.empty()) {
+  if (method() == FormationMethod::Fused) {
     mFused = std::make_unique<StrandFormationPass>(context, mBuffers, head, collisionMargin);
   } else if (head && HeadCollisionPass::method() != CollisionMethod::Control) {
     mCollision.emplace(context, mBuffers, *head, collisionMargin);

@@ -19,7 +19,7 @@ namespace hs::compute {
 // How the strands are formed after the skeleton frames.
 enum class FormationMethod {
   Separate, // imitator offsets -> fuzziness -> spline expand -> head collision, four passes
-  Fused,    // one strand formation pass (the default; layouts with explicit strands stay separate)
+  Fused,    // one strand formation pass (the default)
 };
 
 class WispFormation {

@@ -72,7 +72,8 @@
   HS_BUFFER(kBindingStrandLevelOrder, HS_READ, uint, strandLevelOrder)                             \
   HS_UNIFORM(kBindingFormationSdfGrid, GridGpu, sdfGrid)                                           \
   HS_VEC4S(kBindingFormationSdfCells, sdfCells)                                                    \
-  HS_BUFFER(kBindingStrandRestLengths, HS_READ_WRITE, float, strandRestLengths)
+  HS_BUFFER(kBindingStrandRestLengths, HS_READ_WRITE, float, strandRestLengths)                    \
+  HS_VEC4S(kBindingExplicitOffsets, explicitOffsets)
 
 // ---- Head collision of the render points
 #define HS_HEAD_COLLISION_BUFFERS                                                                  \
@@ -99,7 +100,7 @@
   HS_VEC4S(kBindingDynamicsSdfCells, sdfCells)                                           \
   HS_UNIFORM(kBindingDynamicsFieldGrid, GridGpu, fieldGrid)                                        \
   HS_VEC4S(kBindingDynamicsFieldForces, fieldForces)                                               \
-  HS_BUFFER(kBindingDynamicsControlPoints, HS_WRITE, ControlPointGpu, controlPoints)                \
+  HS_BUFFER(kBindingDynamicsControlPoints, HS_READ_WRITE, ControlPointGpu, controlPoints)           \
   HS_UNIFORM(kBindingDynamicsPatch, ScalpPatchGpu, scalp)                                          \
   HS_BUFFER(kBindingDynamicsFrames, HS_WRITE, FrameGpu, frames)
 

@@ -91,6 +91,21 @@ else
   fail "bench with --max-binding-mib 1 (exit $?)"; cat "$work/split.txt"
 fi
 
+# The control-point collision variant runs and reports its closest render point (which may be
+# nearer than the margin: that is what the variant measures).
+if "$hairsketch" bench --quick --only strands-1k --collision control --no-cpu --json "$work/control.json" > "$work/control.txt" 2>&1; then
+  python3 - "$work/control.json" <<'PY' && pass || fail "the control collision variant is recorded with its closest render point"
+import json, sys
+run = json.load(open(sys.argv[1]))
+assert run["variant"]["collision"] == "control", run["variant"]
+row = run["rows"][0]
+assert row["headDistance"] is not None and row["headDistance"] > -1.0, row.get("headDistance")
+assert [p["name"] for p in row["passes"]] == row["framePasses"], row["passes"]
+PY
+else
+  fail "bench --collision control (exit $?)"; cat "$work/control.txt"
+fi
+
 expect_error "strands 0" "--strands" "$hairsketch" bench --quick --strands 0
 expect_error "absurd strand count" "--strands" "$hairsketch" bench --quick --strands 99999999999 --json "$work/none.json"
 expect_error "sub-steps 0" "--sub-steps" "$hairsketch" bench --quick --sub-steps 0

@@ -90,18 +90,23 @@ TEST_F(DynamicsLockstep, OneFrameOfDynamicsAndReconstructionMatchTheReference) {
   std::vector<gpu::ControlPointGpu> points = layout.controlPoints;
   reference::reconstruct(layout, model.rest, model.rootFrames, expected, points);
 
-  // The kernel specialized for the layout's longest chain, and for the longest the kernel takes:
-  // the masses past a chain's end are never touched.
-  for (const std::uint32_t longest : {layout.longestSkeleton(), gpu::kMaxControlPoints}) {
+  // The kernel specialized for the layout's longest chain, and for the longest the kernel takes
+  // (the masses past a chain's end are never touched), with and without the skeleton frames.
+  const std::vector<std::pair<std::uint32_t, bool>> variants{
+      {layout.longestSkeleton(), false}, {layout.longestSkeleton(), true}, {gpu::kMaxControlPoints, true}};
+  for (const auto& [longest, frames] : variants) {
     compute::DynamicsBuffers dynamics(context(), model);
-    const compute::DynamicsPass pass(context(), hairBuffers, dynamics, headBuffers, fieldBuffers, model.sweeps, longest);
-    SCOPED_TRACE("chains of up to " + std::to_string(pass.chainMasses()) + " masses");
+    const compute::DynamicsPass pass(context(), hairBuffers, dynamics, headBuffers, fieldBuffers, model.sweeps, longest,
+                                     frames);
+    SCOPED_TRACE("chains of up to " + std::to_string(pass.chainMasses()) + " masses" +
+                 (frames ? ", with the skeleton frames" : ""));
     context().submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd); });
     EXPECT_TRUE(closeElements(engine::readBufferAs<gpu::MassGpu>(context(), dynamics.masses), expected, "mass", 2e-5f));
     const auto controlPoints = engine::readBufferAs<gpu::ControlPointGpu>(context(), hairBuffers.controlPoints);
     EXPECT_TRUE(closeElements(controlPoints, points, "control point", 2e-5f));
     // The skeleton frames along the control points the kernel rebuilt, as skeleton_frames.comp's
     // reference takes them (a frame's error grows as a segment's shrinks: from the kernel's own points).
+    if (!frames) continue;
     compute::HairLayout rebuilt = layout;
     rebuilt.controlPoints = controlPoints;
     EXPECT_TRUE(closeElements(engine::readBufferAs<gpu::FrameGpu>(context(), hairBuffers.frames),

@@ -1,7 +1,7 @@
 // Lockstep tests of explicit (imported) strands: spiral roots, imitator offsets and fuzziness run
-// alone on the GPU over a layout that mixes formed and explicit wisps, compared element by element
-// with the CPU reference; at rest the explicit strands come back as given, and when the skeleton
-// moves they follow it.
+// alone on the GPU over a layout that mixes formed and explicit wisps, and the fused strand
+// formation over the same layout, compared element by element with the CPU reference; at rest the
+// explicit strands come back as given, and when the skeleton moves they follow it.
 #include <gtest/gtest.h>
 
 #include "Buffer.h"
@@ -9,6 +9,7 @@
 #include "GpuTest.h"
 #include "HairBuffers.h"
 #include "FormationReference.h"
+#include "CollisionReference.h"
 
 namespace hs::test {
 namespace {
@@ -131,6 +132,57 @@ TEST_F(ExplicitStrandsLockstep, PassesMatchTheReferenceAndKeepTheGivenShapeAtRes
       else formedMoved = formedMoved || gpuFuzzy[i] != points[i];
     }
   EXPECT_TRUE(formedMoved) << "the case must exercise fuzziness";
+}
+
+// The fused strand formation against the reference chain (spiral roots, imitator offsets,
+// fuzziness, the walk, spline expansion, head collision), with and without the head: it places
+// every root itself (its roots buffer starts as garbage), explicit strands as given.
+TEST_F(ExplicitStrandsLockstep, FusedFormationMatchesTheChain) {
+  const compute::ScalpPatch patch = capPatch();
+  MixedHair hair = makeMixedHair(patch);
+  const compute::HairLayout& layout = hair.layout;
+  HairBuffers buffers(context(), layout, patch);
+  const HeadCase headCase(context());
+
+  const auto roots = reference::spiralRoots(layout, patch);
+  const auto frames = reference::skeletonFrames(layout, roots);
+  upload(context(), buffers.frames, frames);
+  auto strandPoints = reference::imitatorOffsets(layout, roots, frames);
+  reference::fuzziness(layout, strandPoints);
+  const auto expanded = reference::splineExpand(layout, strandPoints);
+  auto walked = strandPoints;
+  std::vector<float> noLengths;
+  reference::walkStrands(layout, walked, gpu::kLengthsFree, noLengths, &headCase.field, headCase.margin);
+  auto renderPoints = reference::splineExpand(layout, walked);
+  reference::headCollision(layout.strands, renderPoints, headCase.field, headCase.margin);
+
+  gpu::StrandRootGpu garbage{};
+  garbage.position = garbage.normal = glm::vec4(-7.0f);
+  for (const bool collide : {false, true}) {
+    SCOPED_TRACE(collide ? "with the head" : "without a head");
+    const compute::StrandFormationPass pass(context(), buffers, collide ? &headCase.sdf : nullptr, headCase.margin);
+    upload(context(), buffers.roots, std::vector<gpu::StrandRootGpu>(roots.size(), garbage));
+    context().submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd, true); });
+    EXPECT_TRUE(closeElements(engine::readBufferAs<gpu::StrandRootGpu>(context(), buffers.roots), roots,
+                              "strand root", 2e-6f));
+    const auto gpuPoints = engine::readBufferAs<glm::vec4>(context(), buffers.strandPoints);
+    // With the head the walk pushes the formed strands' points out of it; explicit strands' are
+    // left as given at rest.
+    EXPECT_TRUE(closeElements(gpuPoints, collide ? walked : strandPoints, "strand point", collide ? 3e-5f : 2e-6f));
+    EXPECT_TRUE(closeElements(buffers.readRenderPoints(context()), collide ? renderPoints : expanded, "render point",
+                              collide ? 3e-5f : 5e-6f));
+    float worst = 0.0f;
+    for (const gpu::StrandGpu& s : layout.strands) {
+      if (!(s.flags & gpu::kStrandExplicit)) continue;
+      const std::vector<glm::vec3> given = givenPoints(hair, s);
+      for (std::uint32_t j = 0; j < s.pointCount; ++j)
+        worst = std::max(worst, glm::length(glm::vec3(gpuPoints[s.firstPoint + j]) - given[j]));
+    }
+    EXPECT_LT(worst, 1e-6f) << "explicit strands moved at rest";
+  }
+  std::size_t pushed = 0;
+  for (std::size_t i = 0; i < renderPoints.size(); ++i) pushed += renderPoints[i] != expanded[i] ? 1u : 0u;
+  EXPECT_GT(pushed, 0u) << "the case must push render points out of the head";
 }
 
 TEST_F(ExplicitStrandsLockstep, ExplicitStrandsFollowAMovedSkeleton) {

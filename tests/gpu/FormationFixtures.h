@@ -17,6 +17,9 @@
 #include "FormationPass.h"
 #include "HairBuffers.h"
 #include "HairLayout.h"
+#include "Head.h"
+#include "HeadDistanceBuffers.h"
+#include "HeadDistanceField.h"
 #include "ScalpPatch.h"
 
 namespace hs::test {
@@ -25,6 +28,19 @@ template <typename T>
 void upload(engine::Context& context, engine::Buffer& buffer, const std::vector<T>& data) {
   engine::uploadBuffer(context, buffer, data.data(), data.size() * sizeof(T));
 }
+
+// The built-in head inside the cap patch (capPatch: its skull 1.2 cm inside it) and a wide margin,
+// 2 cm, so that many points of hair on the cap start inside it.
+struct HeadCase {
+  explicit HeadCase(engine::Context& context) : field(head(), 64), sdf(context, field) {}
+  static const compute::Head& head() {
+    static const std::unique_ptr<compute::Head> h = compute::makeProceduralHead();
+    return *h;
+  }
+  const compute::HeadDistanceField field;
+  const compute::HeadDistanceBuffers sdf;
+  const float margin = 0.02f;
+};
 
 // One formation kernel alone, submitted and waited for (its inputs uploaded by the test).
 inline void runAlone(engine::Context& context, const compute::HairBuffers& buffers, compute::Pass pass) {

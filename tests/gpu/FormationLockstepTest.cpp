@@ -43,19 +43,6 @@ protected:
     mHair.emplace(makeTestHair(patch, c.strands, c.points, c.seed));
     mBuffers.emplace(context(), mHair->layout, patch);
   }
-  // The built-in head inside the cap (its skull 1.2 cm inside it) and a wide margin, 2 cm, so that
-  // many points start inside it.
-  struct HeadCase {
-    explicit HeadCase(engine::Context& context) : field(head(), 64), sdf(context, field) {}
-    static const compute::Head& head() {
-      static const std::unique_ptr<compute::Head> h = compute::makeProceduralHead();
-      return *h;
-    }
-    const compute::HeadDistanceField field;
-    const compute::HeadDistanceBuffers sdf;
-    const float margin = 0.02f;
-  };
-
   const compute::ScalpPatch patch = capPatch();
   std::optional<TestHair> mHair;
   std::optional<HairBuffers> mBuffers;

@@ -61,10 +61,12 @@ TEST_F(FramePassesTest, SteadyFramesRecordAtMostFourPassesAndTheFieldOnlyWhileAS
     compute::PreparedScene prepared = compute::prepareScene(scene, "passes test");
     const compute::HeadDistanceBuffers sdf(context(), *prepared.distance);
     const compute::Frame physics(context(), prepared, scene, compute::Frame::Motion::Physics, sdf, 0.001f);
-    EXPECT_EQ(passesOf(physics, 0), (V{"dynamics", "strand formation"}));
-    EXPECT_EQ(passesOf(physics, 6), (V{"dynamics", "strand formation"})); // 0.25 s: before the gust
-    EXPECT_EQ(passesOf(physics, 14), (V{"force field", "dynamics", "strand formation"})); // 0.58 s
-    EXPECT_EQ(passesOf(physics, 30), (V{"dynamics", "strand formation"})); // 1.25 s: the gust is over
+    const V calm{"dynamics", "skeleton frames", "strand formation"};
+    const V gusty{"force field", "dynamics", "skeleton frames", "strand formation"};
+    EXPECT_EQ(passesOf(physics, 0), calm);
+    EXPECT_EQ(passesOf(physics, 6), calm);   // 0.25 s: before the gust
+    EXPECT_EQ(passesOf(physics, 14), gusty); // 0.58 s
+    EXPECT_EQ(passesOf(physics, 30), calm);  // 1.25 s: the gust is over
     const compute::Frame rest(context(), prepared, scene, compute::Frame::Motion::Rest, sdf, 0.001f);
     EXPECT_EQ(passesOf(rest, 0), (V{"skeleton frames", "strand formation"}));
   }
