@@ -147,14 +147,8 @@ TEST_F(ExplicitStrandsLockstep, FusedFormationMatchesTheChain) {
   const auto roots = reference::spiralRoots(layout, patch);
   const auto frames = reference::skeletonFrames(layout, roots);
   upload(context(), buffers.frames, frames);
-  auto strandPoints = reference::imitatorOffsets(layout, roots, frames);
-  reference::fuzziness(layout, strandPoints);
-  const auto expanded = reference::splineExpand(layout, strandPoints);
-  auto walked = strandPoints;
-  std::vector<float> noLengths;
-  reference::walkStrands(layout, walked, gpu::kLengthsFree, noLengths, &headCase.field, headCase.margin);
-  auto renderPoints = reference::splineExpand(layout, walked);
-  reference::headCollision(layout.strands, renderPoints, headCase.field, headCase.margin);
+  const ReferenceChain chain = referenceChain(layout, roots, frames, headCase);
+  const auto& [strandPoints, expanded, walked, renderPoints] = chain;
 
   gpu::StrandRootGpu garbage{};
   garbage.position = garbage.normal = glm::vec4(-7.0f);

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <span>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -16,6 +17,8 @@
 #include "Context.h"
 #include "FormationPass.h"
 #include "HairBuffers.h"
+#include "CollisionReference.h"
+#include "FormationReference.h"
 #include "HairLayout.h"
 #include "Head.h"
 #include "HeadDistanceBuffers.h"
@@ -41,6 +44,27 @@ struct HeadCase {
   const compute::HeadDistanceBuffers sdf;
   const float margin = 0.02f;
 };
+
+// The reference chain the fused strand formation is held to, from the reference roots and frames:
+// the strand points after imitator offsets and fuzziness, the render points they expand to, and the
+// same with the head (the walk pushing control points out of it, then the render points' collision).
+struct ReferenceChain {
+  std::vector<glm::vec4> strandPoints, expanded; // without a head
+  std::vector<glm::vec4> walked, renderPoints;   // with the head case
+};
+inline ReferenceChain referenceChain(const compute::HairLayout& layout, std::span<const gpu::StrandRootGpu> roots,
+                                     std::span<const gpu::FrameGpu> frames, const HeadCase& head) {
+  ReferenceChain c;
+  c.strandPoints = compute::reference::imitatorOffsets(layout, roots, frames);
+  compute::reference::fuzziness(layout, c.strandPoints);
+  c.expanded = compute::reference::splineExpand(layout, c.strandPoints);
+  c.walked = c.strandPoints;
+  std::vector<float> noLengths;
+  compute::reference::walkStrands(layout, c.walked, gpu::kLengthsFree, noLengths, &head.field, head.margin);
+  c.renderPoints = compute::reference::splineExpand(layout, c.walked);
+  compute::reference::headCollision(layout.strands, c.renderPoints, head.field, head.margin);
+  return c;
+}
 
 // One formation kernel alone, submitted and waited for (its inputs uploaded by the test).
 inline void runAlone(engine::Context& context, const compute::HairBuffers& buffers, compute::Pass pass) {

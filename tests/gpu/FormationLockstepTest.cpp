@@ -102,15 +102,9 @@ TEST_P(FormationLockstep, FusedStrandFormationMatchesTheChain) {
   gpu::StrandRootGpu garbage{};
   garbage.position = garbage.normal = glm::vec4(-7.0f);
   upload(context(), buffers.frames, frames);
-  auto strandPoints = reference::imitatorOffsets(layout, roots, frames);
-  reference::fuzziness(layout, strandPoints);
-  const auto expanded = reference::splineExpand(layout, strandPoints);
   // With the head, the walk along each strand first pushes its control points out of it.
-  auto walked = strandPoints;
-  std::vector<float> noLengths;
-  reference::walkStrands(layout, walked, gpu::kLengthsFree, noLengths, &field, margin);
-  auto renderPoints = reference::splineExpand(layout, walked);
-  reference::headCollision(layout.strands, renderPoints, field, margin);
+  const ReferenceChain chain = referenceChain(layout, roots, frames, headCase);
+  const auto& [strandPoints, expanded, walked, renderPoints] = chain;
 
   for (const bool collide : {false, true})
     for (const bool placeRoots : {true, false}) {
