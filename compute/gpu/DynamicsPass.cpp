@@ -28,7 +28,7 @@ std::vector<engine::BoundBuffer> boundBuffers(const HairBuffers& hair, const Dyn
 } // namespace
 
 std::uint32_t DynamicsPass::chainVariant(std::uint32_t longestChain) {
-  for (std::uint32_t size : {8u, 16u, 32u, 64u})
+  for (std::uint32_t size : {8u, 16u, 24u, 32u, 48u, 64u})
     if (longestChain <= size && size <= gpu::kMaxControlPoints) return size;
   throw std::invalid_argument("dynamics: a chain of " + std::to_string(longestChain) + " masses is longer than " +
                               std::to_string(gpu::kMaxControlPoints));

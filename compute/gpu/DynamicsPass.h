@@ -21,7 +21,7 @@ struct HeadDistanceBuffers;
 class DynamicsPass {
 public:
   // `longestChain`: the most masses (control points) of any wisp it runs, in [1,
-  // gpu::kMaxControlPoints]; the kernel is specialized for the smallest of 8, 16, 32 or 64 that
+  // gpu::kMaxControlPoints]; the kernel is specialized for the smallest of 8, 16, 24, 32, 48 or 64 that
   // holds it (std::invalid_argument beyond). `skeletonFrames`: it also writes the skeleton frames
   // along the rebuilt control points (the hybrid, whose frame has no skeleton-frames pass).
   DynamicsPass(const engine::Context& context, const HairBuffers& hair, const DynamicsBuffers& dynamics,
@@ -34,7 +34,7 @@ public:
   std::uint32_t chainMasses() const { return mConstants[0]; }
   bool writesSkeletonFrames() const { return mConstants[1] != 0; }
 
-  // The specialization for chains of up to `longestChain` masses (8, 16, 32 or 64).
+  // The specialization for chains of up to `longestChain` masses (8, 16, 24, 32, 48 or 64).
   static std::uint32_t chainVariant(std::uint32_t longestChain);
 
 private:
