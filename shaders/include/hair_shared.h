@@ -23,7 +23,7 @@ using uint = std::uint32_t;
 // ---------------------------------------------------------------------------------------------
 // Sizes
 HS_CONST uint kWorkgroupSize = 64u;        // 1D compute kernels: one strand (or cell) per invocation
-// The per-wisp kernels (dynamics, key frames, key targets, skeleton frames): a hairstyle has tens to
+// The per-wisp kernels (dynamics, key frames, skeleton frames): a hairstyle has tens to
 // hundreds of wisps, and a workgroup runs on one of lavapipe's threads, so small groups spread them
 // over every core (measured in docs/performance.md); a GPU packs several such groups per unit.
 HS_CONST uint kWispWorkgroupSize = 8u;
