@@ -42,7 +42,7 @@ public:
   void record(VkCommandBuffer cmd, engine::GpuTimer* timer) const;
   // The two steps of record(); animation frames record only what moved:
   // - the skeleton frames, from the skeletons and their roots' (u,v), with the barrier after them
-  //   (physics writes them in the dynamics, from the chain it holds);
+  //   (the hybrid's dynamics write them instead, DynamicsPass);
   void recordFrames(VkCommandBuffer cmd, engine::GpuTimer* timer) const;
   // - the strands: strand points and render points, out of the head. `placeRoots`: the roots moved
   //   (key frames) or were never placed (a first frame): placed again on the patch (by the fused
