@@ -14,7 +14,7 @@
 // of the head and its segment's length recorded or kept as the window reaches it, so the window and
 // the spline see the walked points.
 //
-// The roots (push.placeRoots != 0, when they moved: key frames, or were never placed): each strand
+// The roots (kPlaceRoots, when they moved: key frames, or were never placed): each strand
 // places its own on the scalp patch (spiral_roots.glsl) and writes it, and places its skeleton's
 // root the same way for its offset, so no pass before this one is needed for them. Otherwise
 // both are read from the roots placed before (as texels).
@@ -30,6 +30,10 @@
 // 1 when the layout has explicit strands (StrandFormationPass): without them their path is
 // compiled out, so formed strands pay nothing for it.
 layout(constant_id = 1) const uint kExplicitStrands = 0u;
+// 1 to place (and write) each strand's root on the patch, 0 to read the roots placed before: a
+// specialization (StrandFormationPass builds both), since lavapipe runs a branch's body whether
+// the branch is taken or not.
+layout(constant_id = 2) const uint kPlaceRoots = 1u;
 #include "hash.glsl"
 #include "head_sdf.glsl"
 #include "scalp_patch.glsl"
@@ -128,7 +132,7 @@ void main() {
   s.firstPoint = strand.firstPoint;
   s.rootCloseness = closenessAt(s.first);
   vec3 skeletonRoot;
-  if (push.placeRoots != 0u) {
+  if (kPlaceRoots != 0u) {
     StrandRootGpu root = spiralRoot(wisp, strand.imitatorIndex, s.rootCloseness, s.explicitStrand);
     if (s.explicitStrand) root.position.xyz = texelFetch(explicitOffsets, int(strand.firstPoint)).xyz;
     roots[index] = root;

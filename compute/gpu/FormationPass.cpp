@@ -74,7 +74,7 @@ FormationPass::FormationPass(const engine::Context& context, const HairBuffers& 
 FormationPass::~FormationPass() = default;
 
 void FormationPass::record(VkCommandBuffer cmd, std::uint32_t lengths) const {
-  mPass.dispatch(cmd, mCount, gpu::FormationPush{mCount, mMargin, mCollide ? 1u : 0u, 0u, lengths, 0u});
+  mPass.dispatch(cmd, mCount, gpu::FormationPush{mCount, mMargin, mCollide ? 1u : 0u, 0u, lengths});
 }
 
 namespace {
@@ -92,10 +92,13 @@ std::vector<engine::BoundBuffer> strandFormationBuffers(const HairBuffers& b, co
 StrandFormationPass::StrandFormationPass(const engine::Context& context, const HairBuffers& buffers,
                                          const HeadDistanceBuffers* head, float margin)
     : mNoHead(head ? nullptr : std::make_unique<HeadDistanceBuffers>(context)),
-      mExplicitStrands(buffers.explicitStrands ? 1u : 0u),
-      mPass(context, strand_formation_comp_spv,
-            strandFormationBuffers(buffers, (head ? *head : *mNoHead).grid, (head ? *head : *mNoHead).cells),
-            sizeof(gpu::FormationPush), gpu::kWorkgroupSize, std::span<const std::uint32_t>(&mExplicitStrands, 1)),
+      mPlacing{buffers.explicitStrands ? 1u : 0u, 1u}, mReading{mPlacing[0], 0u},
+      mPlacingPass(context, strand_formation_comp_spv,
+                   strandFormationBuffers(buffers, (head ? *head : *mNoHead).grid, (head ? *head : *mNoHead).cells),
+                   sizeof(gpu::FormationPush), gpu::kWorkgroupSize, mPlacing),
+      mReadingPass(context, strand_formation_comp_spv,
+                   strandFormationBuffers(buffers, (head ? *head : *mNoHead).grid, (head ? *head : *mNoHead).cells),
+                   sizeof(gpu::FormationPush), gpu::kWorkgroupSize, mReading),
       mCount(buffers.strandCount), mMargin(margin),
       mCollide(!head                                                        ? gpu::kCollideNone
                : HeadCollisionPass::method() == CollisionMethod::Control ? gpu::kCollideControlPoints
@@ -107,8 +110,8 @@ void StrandFormationPass::record(VkCommandBuffer cmd, bool placeRoots, std::uint
                                  std::uint32_t lengths) const {
   const std::uint32_t count = std::min(strands, mCount);
   if (count == 0) return;
-  mPass.dispatch(cmd, count,
-                 gpu::FormationPush{count, mMargin, mCollide, count < mCount ? 1u : 0u, lengths, placeRoots ? 1u : 0u});
+  (placeRoots ? mPlacingPass : mReadingPass)
+      .dispatch(cmd, count, gpu::FormationPush{count, mMargin, mCollide, count < mCount ? 1u : 0u, lengths});
 }
 
 } // namespace hs::compute

@@ -9,6 +9,7 @@
 //   spline expand     centripetal Catmull-Rom expansion of every strand into render points
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 
@@ -38,14 +39,17 @@ public:
   // Forms the first `strands` of the level-of-detail order (HairBuffers::levels), all by default,
   // doing `lengths` (kLengthsFree, kLengthsRecord, kLengthsKeep) with their segment lengths;
   // `placeRoots`: places every formed strand's root on the patch (and writes it), else reads the
-  // roots placed before.
+  // roots placed before (one pipeline each: the kernel is specialized for it).
   void record(VkCommandBuffer cmd, bool placeRoots = true, std::uint32_t strands = UINT32_MAX,
               std::uint32_t lengths = gpu::kLengthsFree) const;
 
 private:
-  std::unique_ptr<HeadDistanceBuffers> mNoHead; // before mPass: bound by it when there is no head
-  std::uint32_t mExplicitStrands;               // before mPass: it is specialized with it
-  ComputePass mPass;
+  std::unique_ptr<HeadDistanceBuffers> mNoHead; // before the passes: bound by them when there is no head
+  // The two specializations (kExplicitStrands, kPlaceRoots), before the passes built with them: one
+  // places the roots, the other reads them.
+  std::array<std::uint32_t, 2> mPlacing, mReading;
+  ComputePass mPlacingPass;
+  ComputePass mReadingPass;
   std::uint32_t mCount;
   float mMargin;
   std::uint32_t mCollide; // kCollideNone, kCollideEverything or kCollideControlPoints

@@ -131,9 +131,8 @@ struct FormationPush {
   uint collide;    // strand formation and fuzziness: kCollideNone, kCollideEverything or kCollideControlPoints
   uint levelOrder; // strand formation: 1 when invocation i forms strand strandLevelOrder[i] (a level of detail)
   uint lengths;    // strand formation and fuzziness: kLengthsFree, kLengthsRecord or kLengthsKeep
-  uint placeRoots; // strand formation: 1 to place (and write) each strand's root on the patch, 0 to read it
 };
-HS_SIZE_CHECK(FormationPush, 24);
+HS_SIZE_CHECK(FormationPush, 20);
 
 // What the strand formation does with the head (FormationPush.collide):
 HS_CONST uint kCollideNone = 0u;          // nothing
