@@ -151,8 +151,9 @@ void main() {
   }
 
   // The skeleton frames along the control points just written (read back: this invocation's own
-  // writes), one point behind the walk so that each point's neighbour after it is known. A loop
-  // that is not unrolled: unrolled over the chain it multiplied the kernel's compile time.
+  // writes), one point behind the walk so that each point's neighbour after it is known. Only the
+  // hybrid's few chains take this path, so a loop that is not unrolled, reading the points back,
+  // costs little and keeps the kernel small.
   if (kSkeletonFrames == 0u) return;
   vec3 surfaceNormal = skeletonRootNormal(wisps[wisp].rootUV);
   vec3 c1 = controlPoints[first].position.xyz;

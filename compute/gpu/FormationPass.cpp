@@ -82,10 +82,17 @@ std::vector<engine::BoundBuffer> strandFormationBuffers(const HairBuffers& b, co
                                                         const engine::Buffer& sdfCellsBuffer) {
   const engine::Buffer *scalp = &b.patch, *wisps = &b.wisps, *controlPoints = &b.controlPoints,
                        *strands = &b.strands, *roots = &b.roots, *rootTexels = &b.roots, *frames = &b.frames,
-                       *strandPoints = &b.strandPoints, *renderPoints = &b.renderPoints, *strandLevelOrder = &b.strandLevelOrder, *sdfGrid = &sdfGridBuffer,
-                       *sdfCells = &sdfCellsBuffer, *strandRestLengths = &b.strandRestLengths,
+                       *strandPoints = &b.strandPoints, *renderPoints = &b.renderPoints,
+                       *strandLevelOrder = &b.strandLevelOrder, *sdfGrid = &sdfGridBuffer, *sdfCells = &sdfCellsBuffer, *strandRestLengths = &b.strandRestLengths,
                        *explicitOffsets = &b.explicitOffsets;
   return {HS_STRAND_FORMATION_BUFFERS};
+}
+
+// The strand formation kernel over `b`, specialized with `constants` (kExplicitStrands, kPlaceRoots).
+ComputePass strandFormationKernel(const engine::Context& context, const HairBuffers& b, const HeadDistanceBuffers& head,
+                                  std::span<const std::uint32_t> constants) {
+  return ComputePass(context, strand_formation_comp_spv, strandFormationBuffers(b, head.grid, head.cells),
+                     sizeof(gpu::FormationPush), gpu::kWorkgroupSize, constants);
 }
 } // namespace
 
@@ -93,12 +100,8 @@ StrandFormationPass::StrandFormationPass(const engine::Context& context, const H
                                          const HeadDistanceBuffers* head, float margin)
     : mNoHead(head ? nullptr : std::make_unique<HeadDistanceBuffers>(context)),
       mPlacing{buffers.explicitStrands ? 1u : 0u, 1u}, mReading{mPlacing[0], 0u},
-      mPlacingPass(context, strand_formation_comp_spv,
-                   strandFormationBuffers(buffers, (head ? *head : *mNoHead).grid, (head ? *head : *mNoHead).cells),
-                   sizeof(gpu::FormationPush), gpu::kWorkgroupSize, mPlacing),
-      mReadingPass(context, strand_formation_comp_spv,
-                   strandFormationBuffers(buffers, (head ? *head : *mNoHead).grid, (head ? *head : *mNoHead).cells),
-                   sizeof(gpu::FormationPush), gpu::kWorkgroupSize, mReading),
+      mPlacingPass(strandFormationKernel(context, buffers, head ? *head : *mNoHead, mPlacing)),
+      mReadingPass(strandFormationKernel(context, buffers, head ? *head : *mNoHead, mReading)),
       mCount(buffers.strandCount), mMargin(margin),
       mCollide(!head                                                        ? gpu::kCollideNone
                : HeadCollisionPass::method() == CollisionMethod::Control ? gpu::kCollideControlPoints
