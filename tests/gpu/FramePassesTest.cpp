@@ -1,6 +1,8 @@
 // The frame recorder's lean command buffer: in the steady state every batch of a frame records at
 // most four passes — physics, key frames, the hybrid and the hairstyle at rest — with the force
-// field only while a stroke acts. The list Frame::passes() gives is the one the timer marks.
+// field only while a stroke acts; the list Frame::passes() gives is the one the timer marks. And
+// the held end of a key-frame timeline is formed once.
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -13,6 +15,8 @@
 #include "HeadDistanceBuffers.h"
 #include "PhysicsFixtures.h"
 #include "PreparedScene.h"
+#include "RenderedFrame.h"
+#include "WispFormation.h"
 
 namespace hs::test {
 namespace {
@@ -53,6 +57,17 @@ compute::Scene gustyScene(const compute::Head& head) {
   return scene;
 }
 
+// The gusty scene as two keys of the same hairstyle, 30 in-betweens apart; the hybrid at `weight`.
+compute::Scene keyedScene(const compute::Scene& scene, float weight) {
+  compute::Scene keyed = scene;
+  compute::KeyFrameDesc key1;
+  key1.inbetweens = 30;
+  key1.wisps = scene.wisps;
+  keyed.keyFrames.keys = {key1};
+  keyed.keyFrames.physicsWeight = weight;
+  return keyed;
+}
+
 TEST_F(FramePassesTest, SteadyFramesRecordAtMostFourPassesAndTheFieldOnlyWhileAStrokeActs) {
   const auto head = compute::makeProceduralHead();
   const compute::Scene scene = gustyScene(*head);
@@ -70,14 +85,9 @@ TEST_F(FramePassesTest, SteadyFramesRecordAtMostFourPassesAndTheFieldOnlyWhileAS
     const compute::Frame rest(context(), prepared, scene, compute::Frame::Motion::Rest, sdf, 0.001f);
     EXPECT_EQ(passesOf(rest, 0), (V{"skeleton frames", "strand formation"}));
   }
-  compute::Scene keyed = scene;
-  compute::KeyFrameDesc key1;
-  key1.inbetweens = 30;
-  key1.wisps = scene.wisps;
-  keyed.keyFrames.keys = {key1};
   for (const float weight : {0.0f, 0.5f}) {
     SCOPED_TRACE(weight > 0.0f ? "the hybrid" : "key frames");
-    keyed.keyFrames.physicsWeight = weight;
+    const compute::Scene keyed = keyedScene(scene, weight);
     compute::PreparedScene prepared = compute::prepareScene(keyed, "passes test");
     const compute::HeadDistanceBuffers sdf(context(), *prepared.distance);
     const compute::Frame frame(context(), prepared, keyed, compute::Frame::Motion::KeyFrames, sdf, 0.001f);
@@ -90,6 +100,55 @@ TEST_F(FramePassesTest, SteadyFramesRecordAtMostFourPassesAndTheFieldOnlyWhileAS
       if (weight > 0.0f) EXPECT_EQ(passes, f == 14u ? gusty : calm);
     }
   }
+}
+
+// Past the last key the timeline holds it: every such frame forms the same hair, so after one of
+// them the picture's next frames record no compute pass, and come out the same. Frames before the
+// end and the hybrid are formed every time.
+TEST_F(FramePassesTest, TheHeldEndOfAKeyFrameTimelineIsFormedOnce) {
+  const auto head = compute::makeProceduralHead();
+  const compute::Scene scene = keyedScene(gustyScene(*head), 0.0f);
+  compute::PreparedScene prepared = compute::prepareScene(scene, "passes test");
+  const std::uint64_t end = prepared.keyFrames->keyStarts.back();
+  {
+    const compute::HeadDistanceBuffers sdf(context(), *prepared.distance);
+    const compute::Frame frame(context(), prepared, scene, compute::Frame::Motion::KeyFrames, sdf, 0.001f);
+    const auto play = [&](std::uint64_t f) {
+      context().submitAndWait([&](VkCommandBuffer cmd) { frame.record(cmd, nullptr, f); });
+      return frame.batches().front().formation->buffers().readRenderPoints(context());
+    };
+    const std::vector<glm::vec4> atEnd = play(end);
+    EXPECT_EQ(play(end + 5), atEnd) << "a held frame forms the last key's hair, bit for bit";
+    EXPECT_NE(play(end - 1), atEnd);
+    EXPECT_TRUE(frame.holds(end + 3, end));
+    EXPECT_TRUE(frame.holds(end - 2, end - 2));
+    EXPECT_FALSE(frame.holds(end, end - 1));
+    EXPECT_FALSE(frame.holds(end - 1, end - 2));
+  }
+
+  app::RenderedFrame rendered(context(), prepared, scene, app::PictureOptions{{64, 48}}, true);
+  const auto names = [](const std::vector<engine::PassTime>& times) {
+    std::vector<std::string> out;
+    for (const engine::PassTime& t : times) out.push_back(t.name);
+    return out;
+  };
+  const auto run = [&](std::uint64_t f) {
+    return names(rendered.runAnimationFrame(static_cast<std::uint32_t>(f), scene.render.camera, app::RenderStyle{}));
+  };
+  const std::vector<std::string> formed = run(end);
+  EXPECT_NE(std::find(formed.begin(), formed.end(), "strand formation"), formed.end());
+  const std::vector<std::uint8_t> picture = rendered.readPixels();
+  EXPECT_EQ(run(end + 4), std::vector<std::string>{"render"});
+  EXPECT_EQ(rendered.readPixels(), picture);
+  const std::vector<std::string> before = run(end - 1);
+  EXPECT_NE(std::find(before.begin(), before.end(), "key frames"), before.end());
+
+  const compute::Scene hybridScene = keyedScene(gustyScene(*head), 0.5f);
+  compute::PreparedScene hybridPrepared = compute::prepareScene(hybridScene, "passes test");
+  const compute::HeadDistanceBuffers sdf(context(), *hybridPrepared.distance);
+  const compute::Frame hybrid(context(), hybridPrepared, hybridScene, compute::Frame::Motion::KeyFrames, sdf, 0.001f);
+  EXPECT_FALSE(hybrid.holds(end + 3, end));
+  EXPECT_FALSE(hybrid.holds(end, end));
 }
 
 } // namespace

@@ -1,14 +1,13 @@
 // Key-frame playback end to end on the GPU (KeyFramePlayer): a scene of three keys on the built-in
 // head — key 1 re-sketches a wisp longer (hair that grows), removes one and adds one; key 2 is a
 // whole new hairstyle — prepared like any scene file, then played frame by frame. Every key plays
-// back as sketched, in-betweens move smoothly, the held end of the timeline is formed once, and the
-// hybrid follows the keys while the wind and the head still act.
+// back as sketched, in-betweens move smoothly, and the hybrid follows the keys while the wind and
+// the head still act.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <memory>
-#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -23,7 +22,6 @@
 #include "KeyFramePlayer.h"
 #include "PhysicsFixtures.h"
 #include "PreparedScene.h"
-#include "RenderedFrame.h"
 #include "WispFormation.h"
 
 namespace hs::test {
@@ -468,53 +466,6 @@ TEST_F(KeyFramePlayback, InBetweensStayOutsideTheHead) {
   std::printf("[ measured ] a key pair through the head: the straight path reaches %.3g m inside, the played "
               "nodes stay %.3g m out (margin %.3g m)\n",
               static_cast<double>(-straightDeepest), static_cast<double>(closest), static_cast<double>(margin));
-}
-
-// Past the last key the timeline holds it: every such frame forms the same hair, so after one of
-// them the picture's next frames record no compute pass, and come out the same. Frames before the
-// end, the hybrid and physics are formed every time.
-TEST_F(KeyFramePlayback, TheHeldEndIsFormedOnce) {
-  const compute::Scene scene = makeKeyFrameScene();
-  compute::PreparedScene prepared = compute::prepareScene(scene, "key-frame test");
-  const std::uint64_t end = prepared.keyFrames->keyStarts.back();
-  {
-    KeyFrameRig rig(context(), prepared, scene);
-    rig.play(end);
-    const std::vector<glm::vec4> atEnd = rig.renderPoints();
-    rig.play(end + 5);
-    EXPECT_EQ(rig.renderPoints(), atEnd) << "a held frame forms the last key's hair, bit for bit";
-    rig.play(end - 1);
-    EXPECT_NE(rig.renderPoints(), atEnd);
-  }
-
-  app::RenderedFrame rendered(context(), prepared, scene, app::PictureOptions{{64, 48}}, true);
-  const compute::Frame& frame = rendered.frame();
-  EXPECT_TRUE(frame.holds(end + 3, end));
-  EXPECT_TRUE(frame.holds(end - 2, end - 2));
-  EXPECT_FALSE(frame.holds(end, end - 1));
-  EXPECT_FALSE(frame.holds(end - 1, end - 2));
-  const auto names = [](const std::vector<engine::PassTime>& times) {
-    std::vector<std::string> out;
-    for (const engine::PassTime& t : times) out.push_back(t.name);
-    return out;
-  };
-  const compute::Camera& camera = scene.render.camera;
-  const std::vector<std::string> formed = names(rendered.runAnimationFrame(static_cast<std::uint32_t>(end), camera, app::RenderStyle{}));
-  EXPECT_NE(std::find(formed.begin(), formed.end(), "strand formation"), formed.end());
-  const std::vector<std::uint8_t> picture = rendered.readPixels();
-  EXPECT_EQ(names(rendered.runAnimationFrame(static_cast<std::uint32_t>(end + 4), camera, app::RenderStyle{})),
-            std::vector<std::string>{"render"});
-  EXPECT_EQ(rendered.readPixels(), picture);
-  const std::vector<std::string> before = names(rendered.runAnimationFrame(static_cast<std::uint32_t>(end - 1), camera, app::RenderStyle{}));
-  EXPECT_NE(std::find(before.begin(), before.end(), "key frames"), before.end());
-
-  compute::Scene hybridScene = scene;
-  hybridScene.keyFrames.physicsWeight = 0.5f;
-  compute::PreparedScene hybridPrepared = compute::prepareScene(hybridScene, "hybrid test");
-  const compute::HeadDistanceBuffers head(context(), *hybridPrepared.distance);
-  const compute::Frame hybrid(context(), hybridPrepared, hybridScene, compute::Frame::Motion::KeyFrames, head, 0.0f);
-  EXPECT_FALSE(hybrid.holds(end + 3, end));
-  EXPECT_FALSE(hybrid.holds(end, end));
 }
 
 } // namespace
