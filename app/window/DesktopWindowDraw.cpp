@@ -103,9 +103,15 @@ void DesktopWindow::drawFrame() {
     if (w > 0 && h > 0) mPresenter.resize({static_cast<std::uint32_t>(w), static_cast<std::uint32_t>(h)});
   }
   if (!presented.submitted) return; // the same frame again next time
-  if (mOptions.frameReport)
-    mReport.add({mPhase, 1000.0 * mFrameSeconds, redrawn ? gpuTotal(mFrame3d->passTimes()) : 0.0, mLevel,
-                 mFrame3d->renderer()->drawnStrands()});
+  if (mOptions.frameReport) {
+    FrameSample sample{mPhase, 1000.0 * mFrameSeconds, 0.0, {}, mLevel, mFrame3d->renderer()->drawnStrands()};
+    if (redrawn) {
+      const std::vector<engine::PassTime> times = mFrame3d->passTimes();
+      sample.gpuMs = gpuTotal(times);
+      for (const engine::PassTime& t : times) sample.passMs.emplace_back(t.name, t.milliseconds);
+    }
+    mReport.add(std::move(sample));
+  }
   if (!redrawn) {
     // Nothing moves and nothing was drawn: the next frame refines the picture toward full density
     // (not while a stroke is drawn over the kept picture, which would draw it all again).

@@ -22,6 +22,13 @@ double quantile(std::vector<double> v, double q) {
   return v[i];
 }
 
+// {"pass": ms, ...}
+nlohmann::json passObject(const std::vector<std::pair<std::string, double>>& passes) {
+  nlohmann::json o = nlohmann::json::object();
+  for (const auto& [name, ms] : passes) o[name] = ms;
+  return o;
+}
+
 } // namespace
 
 std::vector<PhaseSummary> FrameReport::summary() const {
@@ -47,6 +54,14 @@ std::vector<PhaseSummary> FrameReport::summary() const {
     p.medianMs = quantile(ms, 0.5);
     p.p95Ms = quantile(ms, 0.95);
     p.medianGpuMs = quantile(gpu, 0.5);
+    std::vector<std::pair<std::string, std::vector<double>>> passes; // in the order they first ran
+    for (const FrameSample* s : in)
+      for (const auto& [name, ms] : s->passMs) {
+        auto it = std::find_if(passes.begin(), passes.end(), [&](const auto& q) { return q.first == name; });
+        if (it == passes.end()) it = passes.insert(passes.end(), {name, {}});
+        it->second.push_back(ms);
+      }
+    for (const auto& [name, values] : passes) p.medianPassMs.emplace_back(name, quantile(values, 0.5));
     p.medianLevel = quantile(level, 0.5);
     p.lowestLevel = quantile(level, 0.0);
     p.medianStrandsDrawn = static_cast<std::uint64_t>(quantile(drawn, 0.5));
@@ -66,6 +81,13 @@ void FrameReport::print(std::ostream& out) const {
                   p.p95Ms > 0 ? 1000.0 / p.p95Ms : 0.0, p.medianGpuMs, 100.0 * p.medianLevel,
                   static_cast<unsigned long long>(p.medianStrandsDrawn));
     out << line;
+    if (p.medianPassMs.empty()) continue;
+    out << "  GPU ms by pass:";
+    for (const auto& [name, ms] : p.medianPassMs) {
+      std::snprintf(line, sizeof(line), " %s %.1f", name.c_str(), ms);
+      out << line;
+    }
+    out << "\n";
   }
 }
 
@@ -82,11 +104,12 @@ void FrameReport::write(const std::filesystem::path& path) const {
                            {"medianGpuMs", p.medianGpuMs},
                            {"medianLevel", p.medianLevel},
                            {"lowestLevel", p.lowestLevel},
-                           {"medianStrandsDrawn", p.medianStrandsDrawn}});
+                           {"medianStrandsDrawn", p.medianStrandsDrawn},
+                           {"medianPassMs", passObject(p.medianPassMs)}});
   j["frames"] = nlohmann::json::array();
   for (const FrameSample& s : mSamples)
-    j["frames"].push_back({{"phase", s.phase}, {"frameMs", s.frameMs}, {"gpuMs", s.gpuMs}, {"level", s.level},
-                           {"strandsDrawn", s.strandsDrawn}});
+    j["frames"].push_back({{"phase", s.phase}, {"frameMs", s.frameMs}, {"gpuMs", s.gpuMs},
+                           {"passMs", passObject(s.passMs)}, {"level", s.level}, {"strandsDrawn", s.strandsDrawn}});
   const std::string text = j.dump(2) + "\n";
   compute::writeFileAtomically(path, std::as_bytes(std::span<const char>(text.data(), text.size())));
 }

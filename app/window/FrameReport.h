@@ -1,7 +1,7 @@
 // The window's frames measured, phase by phase (`sketch --frame-report`, the phases named by a
 // script's "mark" events): for each, the frame time's median and 95th percentile (wall clock, from
-// one frame to the next, presentation included), the GPU time of the frames that drew, and the
-// strand level of detail they were drawn at. scripts/bench_window.sh replays the demo hairstyle
+// one frame to the next, presentation included), the GPU time of the frames that drew and its
+// median per pass, and the strand level of detail they were drawn at. scripts/bench_window.sh replays the demo hairstyle
 // through it.
 #pragma once
 
@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace hs::app {
@@ -17,6 +18,7 @@ struct FrameSample {
   std::string phase;
   double frameMs = 0.0;  // since the frame before
   double gpuMs = 0.0;    // 0 for a frame that only presented the kept picture
+  std::vector<std::pair<std::string, double>> passMs; // the GPU time by pass of a frame that drew
   float level = 1.0f;
   std::uint64_t strandsDrawn = 0;
 };
@@ -26,6 +28,7 @@ struct PhaseSummary {
   std::size_t frames = 0;
   double medianMs = 0.0, p95Ms = 0.0; // frame time
   double medianGpuMs = 0.0;           // of the frames that drew
+  std::vector<std::pair<std::string, double>> medianPassMs; // each pass's median over the frames that ran it
   double medianLevel = 1.0, lowestLevel = 1.0;
   std::uint64_t medianStrandsDrawn = 0;
 };
