@@ -69,6 +69,8 @@ public:
   bool keepable() const { return mKeptColor.has_value(); }
   void keepBackground(VkCommandBuffer cmd);
   bool hasBackground() const { return mHasBackground; }
+  // The picture drawn since is not kept: there is no background until keepBackground() again.
+  void forgetBackground() { mHasBackground = false; }
   void beginRenderingOver(VkCommandBuffer cmd) const;
   // The single-sample image holding the finished picture, in COLOR_ATTACHMENT_OPTIMAL after
   // endRendering() (usable as a transfer source: a window blits it to its swapchain image).

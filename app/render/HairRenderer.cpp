@@ -231,7 +231,8 @@ HairRenderer::HairRenderer(const engine::Context& context, const DrawnHead& draw
                std::initializer_list<engine::BoundBuffer>{{kHeadBindings[0], &mCamera},
                                                           {kHeadBindings[1], &mShading},
                                                           {kHeadBindings[2], &mHeadPositions},
-                                                          {kHeadBindings[3], &mHeadNormals}}) {
+                                                          {kHeadBindings[3], &mHeadNormals}}),
+      mKeepBackground(keepBackground) {
   if (drawn.mesh.normals.size() != drawn.mesh.positions.size())
     throw std::invalid_argument("head mesh has no normals");
   if (primitive == StrandPrimitive::Ribbon)
@@ -378,7 +379,7 @@ void HairRenderer::record(VkCommandBuffer cmd, const compute::Camera& camera, co
     recordComputeStrands(cmd);
   else
     for (const HairSet& hair : mHair) recordHair(cmd, hair, mLevel);
-  if (mTarget.keepable()) {
+  if (mTarget.keepable() && mKeepBackground) {
     // The background without the live hair; the live hair drawn over it as recordLiveOver() will.
     if (overlay) overlay(cmd);
     mTarget.endRendering(cmd);
@@ -389,6 +390,13 @@ void HairRenderer::record(VkCommandBuffer cmd, const compute::Camera& camera, co
   if (mLive) recordHair(cmd, *mLive, 1.0f);
   if (overlay) overlay(cmd);
   mTarget.endRendering(cmd);
+  if (mTarget.keepable()) mTarget.forgetBackground();
+}
+
+void HairRenderer::setKeepBackground(bool keep) {
+  if (keep && !mTarget.keepable())
+    throw std::logic_error("HairRenderer::setKeepBackground: the renderer was not made to keep a background");
+  mKeepBackground = keep;
 }
 
 void HairRenderer::recordHair(VkCommandBuffer cmd, const HairSet& hair, float level) const {

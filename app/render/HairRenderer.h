@@ -105,6 +105,10 @@ public:
   // draw, not the whole head of hair's. Needs `keepBackground` and a record() before.
   void recordLiveOver(VkCommandBuffer cmd);
   bool hasBackground() const { return mTarget.hasBackground(); }
+  // Whether record() keeps its picture as the background (a renderer made with `keepBackground`
+  // keeps it unless told not to: an animation, whose every picture is new, need not copy it aside).
+  // Not keeping it leaves no background until a record() keeps one again.
+  void setKeepBackground(bool keep);
   // Draws a second hairstyle after this one (the wisp growing under the pen, LiveWisp), with the
   // instanced draws of `layout`: in the same pass, or with `keepBackground` in a pass of its own
   // over the kept picture. nullptr draws no more. `hair` must stay alive until the next call. Not
@@ -189,6 +193,7 @@ private:
   std::vector<HairSet> mHair;
   std::optional<HairSet> mLive;
   float mLevel = 1.0f;
+  bool mKeepBackground;
 };
 
 } // namespace hs::app

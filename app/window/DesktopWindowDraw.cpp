@@ -80,7 +80,10 @@ void DesktopWindow::drawFrame() {
   const PictureState state{view.eye, view.target, view.fovYDegrees, mFrameSize, mBuiltRevision, mLiveShown,
                            mLiveSamples, mLevel};
   mFrame3d->setLevel(mLevel);
-  const bool sameHair = state.sameBackground(mPictureState) && !animating && !forming;
+  // An animation's pictures are each new: none is kept aside for strokes.
+  mFrame3d->renderer()->setKeepBackground(!animating);
+  const bool sameHair = state.sameBackground(mPictureState) && !animating && !forming &&
+                        mFrame3d->renderer()->hasBackground();
   const bool redrawn = !sameHair || !(state == mPictureState);
   const auto frame = [&](VkCommandBuffer cmd) {
     if (animating) mFrame3d->recordAnimationFrame(cmd, mPhysicsFrame, view, style, live);
@@ -131,7 +134,10 @@ void DesktopWindow::drawFrame() {
     if (mFrame3d->frame().timeline() && mPhysicsFrame >= mFrame3d->frame().timeline()->frameCount()) mPhysicsFrame = 0;
   }
   const double total = gpuTotal(mTimes);
-  if (mLodAuto && (animating || forming || !sameHair)) mLevel = mBudget.next(mLevel, total, moving);
+  // The budget holds the rate the window shows: it steers by the time from one frame to the next
+  // (the GPU's work, the panels and the presentation), not the GPU's alone.
+  if (mLodAuto && (animating || forming || !sameHair))
+    mLevel = mBudget.next(mLevel, std::max(total, 1000.0 * mFrameSeconds), moving);
   std::ostringstream title;
   title << "hairsketch - " << modeName(mMode) << " - " << scene.wisps.size() << " wisps - GPU " << std::fixed
         << std::setprecision(1) << total << " ms" << (mDocument.dirty() ? " - unsaved" : "");

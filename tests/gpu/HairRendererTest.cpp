@@ -106,6 +106,18 @@ TEST_F(HairRendererTest, LiveHairOverTheKeptPictureIsTheWholePicture) {
     whole.setLiveHair(nullptr, nullptr);
     context().submitAndWait([&](VkCommandBuffer cmd) { whole.record(cmd, camera, style); });
     EXPECT_EQ(kept.readPixels(), whole.readPixels());
+    // Told not to keep it (an animation's frames), the renderer draws the same picture, has no
+    // background to draw over afterwards, and keeps one again once told to.
+    kept.setLiveHair(&formA.buffers(), &liveA.layout);
+    kept.setKeepBackground(false);
+    context().submitAndWait([&](VkCommandBuffer cmd) { kept.record(cmd, camera, style); });
+    EXPECT_FALSE(kept.hasBackground());
+    EXPECT_EQ(kept.readPixels(), pictureA);
+    EXPECT_THROW(context().submitAndWait([&](VkCommandBuffer cmd) { kept.recordLiveOver(cmd); }), std::logic_error);
+    kept.setKeepBackground(true);
+    context().submitAndWait([&](VkCommandBuffer cmd) { kept.record(cmd, camera, style); });
+    EXPECT_TRUE(kept.hasBackground());
+    EXPECT_THROW(whole.setKeepBackground(true), std::logic_error) << "made without a background to keep";
   }
 }
 
