@@ -25,6 +25,7 @@
 #include "Passes.h"
 #include "HeadCollisionPass.h"
 #include "HeadDistanceBuffers.h"
+#include "LineDetail.h"
 #include "RenderedFrame.h"
 #include "PreparedScene.h"
 #include "Simulation.h"
@@ -134,6 +135,7 @@ public:
       if (config.render) {
         picture = PictureOptions{glm::uvec2(kRenderWidth, kRenderHeight)};
         picture->primitive = config.primitive;
+        picture->lineTolerance = mRun.lineTolerance;
         if (config.level < 1.0f)
           picture->lodStrands = static_cast<std::uint64_t>(config.level * static_cast<double>(layout.strandCount()));
       }
@@ -393,6 +395,8 @@ void validateBenchOptions(const BenchOptions& o) {
   if (o.workgroupSize) range("--workgroup-size", *o.workgroupSize, 1, 1024);
   if (o.collision != "sample" && o.collision != "bound" && o.collision != "control")
     throw std::invalid_argument("--collision: expected sample, bound or control, got \"" + o.collision + "\"");
+  if (o.lineTolerance && !(*o.lineTolerance >= 0.0f && *o.lineTolerance <= 16.0f))
+    throw std::invalid_argument("--line-tolerance: expected 0 to 16 pixels, got " + std::to_string(*o.lineTolerance));
   if (o.formation != "separate" && o.formation != "fused")
     throw std::invalid_argument("--formation: expected separate or fused, got \"" + o.formation + "\"");
 }
@@ -414,6 +418,7 @@ int runBench(const BenchOptions& options, const DeviceOptions& device) {
   run.workgroupSize = compute::ComputePass::workgroupSize();
   run.wispWorkgroupSize = options.workgroupSize.value_or(gpu::kWispWorkgroupSize);
   run.collision = options.collision;
+  run.lineTolerance = options.lineTolerance.value_or(kLineTolerancePixels);
   run.quick = options.quick;
   run.device = context.deviceName();
   run.driver = context.driverName();

@@ -37,6 +37,7 @@ struct BenchOptions {
   std::optional<std::uint32_t> workgroupSize;     // compute workgroup size (ComputePass::setWorkgroupSize)
   std::string collision = "sample";               // render-point collision: "sample" or "bound" (HeadCollisionPass)
   std::string formation = "fused";                // strand formation: "separate" or "fused" (WispFormation)
+  std::optional<float> lineTolerance;             // lines: pixels a render point left out may lie off (LineDetail.h)
   // Render rows of this primitive only (none: a row for each, so they compare in one run).
   std::optional<StrandPrimitive> primitive;
 };
@@ -101,6 +102,7 @@ struct BenchRun {
   std::uint32_t workgroupSize = 0, subSteps = 0, iterations = 0, samplesPerSegment = 0; // the variant run
   std::uint32_t wispWorkgroupSize = 0; // of the per-wisp kernels
   std::string collision, formation;
+  float lineTolerance = 0.0f;
   std::uint32_t frames = 0, warmup = 0, cpuFrames = 0;
   bool quick = false;
   std::uint64_t floorBytes = 0;

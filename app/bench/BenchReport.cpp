@@ -63,7 +63,8 @@ void printBenchTable(std::ostream& out, const BenchRun& run) {
       << format("%.0f", mib(run.maxBindingBytes)) << " MiB per binding\n";
   out << "variant: workgroup size " << run.workgroupSize << " (per-wisp kernels " << run.wispWorkgroupSize << "), " << run.subSteps << " sub-steps, " << run.iterations
       << " length iterations, " << run.samplesPerSegment << " render points per segment, collision "
-      << run.collision << ", formation " << run.formation << "\n";
+      << run.collision << ", formation " << run.formation << ", line tolerance "
+      << format("%.2f", run.lineTolerance) << " px\n";
   out << format("bandwidth floor (copy kernel, %.0f MiB moved): %.3f ms median (%.3f-%.3f), %.1f GB/s\n",
                 mib(run.floorBytes), run.floorMs.median, run.floorMs.min, run.floorMs.max, run.floorGBps);
   out << format("host memory (C++ triad, %u threads, %.0f MiB): %.3f ms median (%.3f-%.3f), %.1f GB/s; the copy "
@@ -150,7 +151,8 @@ void writeBenchJson(const std::filesystem::path& path, const BenchRun& run) {
                   {"lengthIterations", run.iterations},
                   {"samplesPerSegment", run.samplesPerSegment},
                   {"collision", run.collision},
-                  {"formation", run.formation}};
+                  {"formation", run.formation},
+                  {"lineTolerancePixels", run.lineTolerance}};
   j["frames"] = run.frames;
   j["warmupFrames"] = run.warmup;
   j["cpuFrames"] = run.cpuFrames;

@@ -9,6 +9,7 @@
 #include "Context.h"
 #include "HairBuffers.h"
 #include "HairLayout.h"
+#include "LineDetail.h"
 #include "Mesh.h"
 #include "Scene.h"
 #include "StrandLevels.h"
@@ -17,6 +18,7 @@
 #include "spirv/hair_line_frag.h"
 #include "spirv/hair_line_vert.h"
 #include "spirv/hair_vert.h"
+#include "spirv/line_indices_comp.h"
 #include "spirv/strand_raster_comp.h"
 #include "spirv/strand_resolve_frag.h"
 #include "spirv/strand_resolve_vert.h"
@@ -88,6 +90,15 @@ const engine::BufferBinding kHairBindings[] = {{gpu::kBindingRenderCamera, kUnif
                                                {gpu::kBindingRenderStrandOrder, kStorage}};
 const engine::BufferBinding kLineBindings[] = {{gpu::kBindingRenderCamera, kUniform},
                                                {gpu::kBindingRenderShading, kUniform}};
+
+// line_indices.comp: the render points read as texels (lavapipe fetches those 8 invocations at a
+// time), the strands, their slots among the strips in level order, the strips it writes.
+const engine::BufferBinding kLineIndexBindings[] = {
+    {gpu::kBindingRenderCamera, kUniform},
+    {gpu::kBindingRenderPointsIn, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, VK_FORMAT_R32G32B32A32_SFLOAT},
+    {gpu::kBindingRenderStrands, kStorage},
+    {gpu::kBindingLineLevelSlots, kStorage},
+    {gpu::kBindingLineIndices, kStorage}};
 
 // The rasterizer reads its inputs as texels: lavapipe fetches those for 8 invocations at once,
 // where a storage buffer read at a per-invocation index is a loop over them.
@@ -232,13 +243,16 @@ HairRenderer::HairRenderer(const engine::Context& context, const DrawnHead& draw
                                                           {kHeadBindings[1], &mShading},
                                                           {kHeadBindings[2], &mHeadPositions},
                                                           {kHeadBindings[3], &mHeadNormals}}),
-      mKeepBackground(keepBackground) {
+      mLineTolerance(kLineTolerancePixels), mKeepBackground(keepBackground) {
   if (drawn.mesh.normals.size() != drawn.mesh.positions.size())
     throw std::invalid_argument("head mesh has no normals");
   if (primitive == StrandPrimitive::Ribbon)
     mRibbonPipeline.emplace(context, hairDesc(context, mTarget.samples(), StrandPrimitive::Ribbon));
   else
     mLinePipeline.emplace(context, hairDesc(context, mTarget.samples(), StrandPrimitive::Line));
+  if (primitive == StrandPrimitive::Line)
+    mLineIndexPipeline.emplace(context, line_indices_comp_spv, kLineIndexBindings,
+                               static_cast<std::uint32_t>(sizeof(gpu::LineIndicesPush)));
   if (primitive == StrandPrimitive::Compute) {
     const std::uint64_t pixels = std::uint64_t{width} * height;
     mHeadDepth.emplace(context, pixels * sizeof(float),
@@ -316,6 +330,9 @@ HairRenderer::HairSet HairRenderer::hairSet(const HairSource& source, StrandPrim
   // A strip per strand, restarted between strands: every strand in the layout's order (full density,
   // the same picture however the hair is split into batches), then in level-of-detail order (a
   // level draws a prefix of that).
+  // Each strand's strip takes a slot of renderPointCount + 1 indices (line_indices.comp rewrites
+  // the strips every picture with the render points it needs; these hold every point, as a
+  // compute renderer's live hair is drawn).
   std::vector<std::uint32_t> indices;
   indices.reserve(2 * (layout.renderPointCount + layout.strands.size()));
   const auto strip = [&](const gpu::StrandGpu& strand) {
@@ -325,13 +342,26 @@ HairRenderer::HairSet HairRenderer::hairSet(const HairSource& source, StrandPrim
   for (const gpu::StrandGpu& strand : layout.strands) strip(strand);
   hair.lineLevelStart = static_cast<std::uint32_t>(indices.size());
   hair.lineIndexEnd.reserve(layout.strands.size());
+  std::vector<std::uint32_t> levelSlots(std::max<std::size_t>(layout.strands.size(), 1));
   for (std::uint32_t s : hair.levels->order) {
+    levelSlots[s] = static_cast<std::uint32_t>(indices.size()) - hair.lineLevelStart;
     strip(layout.strands[s]);
     hair.lineIndexEnd.push_back(static_cast<std::uint32_t>(indices.size()) - hair.lineLevelStart);
   }
   if (indices.empty()) indices.push_back(kRestartIndex); // a bare head still binds a buffer
   hair.lineIndices.emplace(engine::createDeviceBuffer(mContext, std::span<const std::uint32_t>(indices),
-                                                      VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "hair line indices"));
+                                                      VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                                      "hair line indices"));
+  if (mLineIndexPipeline && !layout.strands.empty()) {
+    hair.lineLevelSlots.emplace(engine::createStorageBuffer(mContext, levelSlots, "hair line level slots"));
+    hair.lineIndexSet.emplace(mContext, mLineIndexPipeline->setLayout(),
+                              std::initializer_list<engine::BoundBuffer>{
+                                  {kLineIndexBindings[0], &mCamera},
+                                  {kLineIndexBindings[1], &source.buffers->renderPoints},
+                                  {kLineIndexBindings[2], &source.buffers->strands},
+                                  {kLineIndexBindings[3], &*hair.lineLevelSlots},
+                                  {kLineIndexBindings[4], &*hair.lineIndices}});
+  }
   return hair;
 }
 
@@ -366,6 +396,7 @@ void HairRenderer::record(VkCommandBuffer cmd, const compute::Camera& camera, co
   shading.opacity = style.opacity;
   mShading.write(&shading, sizeof(shading));
 
+  recordLineIndices(cmd, true);
   const float clear[4] = {style.background.r, style.background.g, style.background.b, 1.0f};
   mTarget.beginRendering(cmd, clear);
 
@@ -435,6 +466,42 @@ void HairRenderer::recordHair(VkCommandBuffer cmd, const HairSet& hair, float le
     vkCmdDraw(cmd, draw.vertexCount, compute::drawnInWisp(draw.strandCount, level), 0, draw.firstStrand);
 }
 
+void HairRenderer::recordLineIndices(VkCommandBuffer cmd, bool hairstyle) const {
+  if (!mLineIndexPipeline) return;
+  // The last picture's index reads before this one's writes; this one's writes before its draws.
+  engine::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT, 0, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, 0);
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, mLineIndexPipeline->pipeline());
+  std::vector<const HairSet*> sets;
+  if (hairstyle)
+    for (const HairSet& hair : mHair) sets.push_back(&hair);
+  if (mLive) sets.push_back(&*mLive);
+  for (const HairSet* drawn : sets) {
+    const HairSet& hair = *drawn;
+    if (!hair.lineIndexSet) continue;
+    const VkDescriptorSet set = hair.lineIndexSet->handle();
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, mLineIndexPipeline->layout(), 0, 1, &set, 0,
+                            nullptr);
+    const auto strands = static_cast<std::uint32_t>(hair.levels->order.size());
+    const gpu::LineIndicesPush push{strands, hair.lineLevelStart, mLineTolerance, 0};
+    vkCmdPushConstants(cmd, mLineIndexPipeline->layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
+    vkCmdDispatch(cmd, engine::divideRoundUp(strands, 64), 1, 1);
+  }
+  engine::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                        VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT, VK_ACCESS_2_INDEX_READ_BIT);
+}
+
+std::vector<std::uint32_t> HairRenderer::readLineStrips(std::size_t batch) const {
+  if (batch >= mHair.size() || !mHair[batch].lineIndices)
+    throw std::out_of_range("HairRenderer::readLineStrips: no line batch " + std::to_string(batch));
+  return engine::readBufferAs<std::uint32_t>(mContext, *mHair[batch].lineIndices);
+}
+
+void HairRenderer::setLineTolerance(float pixels) {
+  if (!(pixels >= 0.0f && pixels <= 16.0f))
+    throw std::invalid_argument("line tolerance: expected 0 to 16 pixels, got " + std::to_string(pixels));
+  mLineTolerance = pixels;
+}
+
 float HairRenderer::widthScale(const HairSet& hair, float level) {
   const std::uint32_t drawn = hair.levels->drawnAt(level);
   return drawn > 0 ? static_cast<float>(hair.levels->order.size()) / static_cast<float>(drawn) : 1.0f;
@@ -500,6 +567,7 @@ void HairRenderer::recordComputeStrands(VkCommandBuffer cmd) {
 
 void HairRenderer::recordLiveOver(VkCommandBuffer cmd) {
   if (!mTarget.hasBackground()) throw std::logic_error("HairRenderer::recordLiveOver: no background was kept");
+  recordLineIndices(cmd, false);
   mTarget.beginRenderingOver(cmd);
   if (mLive) recordHair(cmd, *mLive, 1.0f);
   mTarget.endRendering(cmd);

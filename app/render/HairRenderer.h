@@ -126,6 +126,13 @@ public:
   // hair's coverage stays close to the whole hairstyle's. The live hair is always drawn whole.
   void setLevel(float level);
   float level() const { return mLevel; }
+  // Lines: how far, in pixels, a render point left out may lie from the strip drawn instead
+  // (LineDetail.h; kLineTolerancePixels by default); 0 draws every render point.
+  void setLineTolerance(float pixels);
+  float lineTolerance() const { return mLineTolerance; }
+  // Lines: batch `batch`'s index buffer as the last record() wrote it: every strand's strip in the
+  // layout's order, then in level order (waits for the device; for tests and studies).
+  std::vector<std::uint32_t> readLineStrips(std::size_t batch) const;
   std::uint64_t drawnStrands() const; // of the hairstyle at the level
   std::uint64_t strandCount() const;
   // The uniform CameraGpu that record() writes, for overlays to bind.
@@ -164,10 +171,17 @@ private:
     std::uint32_t lineLevelStart = 0;              // lines: where the strips in levels.order start
     std::vector<std::uint32_t> lineIndexEnd;       // lines: their indices through each strand of levels.order
     std::optional<engine::Buffer> lineAttributes;
+    // Lines: where each strand's strip starts among the strips in level order, and
+    // line_indices.comp's descriptor set, which writes the strips for every picture.
+    std::optional<engine::Buffer> lineLevelSlots;
+    std::optional<engine::DescriptorSet> lineIndexSet;
   };
   // The density compensation: the factor on the strands' width when `level` draws fewer of them.
   static float widthScale(const HairSet& hair, float level);
   HairSet hairSet(const HairSource& source, StrandPrimitive drawnAs) const;
+  // Lines: the strips for this picture's camera (line_indices.comp), before the draw: every
+  // batch's with `hairstyle`, and the live hair's.
+  void recordLineIndices(VkCommandBuffer cmd, bool hairstyle) const;
   // Draws a ribbon or line set inside a rendering scope at `level` (the live hair: always 1).
   void recordHair(VkCommandBuffer cmd, const HairSet& hair, float level) const;
   // Compute strands: ends the scope the head was drawn in, splats every batch, and composites the
@@ -183,6 +197,8 @@ private:
   engine::DescriptorSet mHeadSet;
   std::optional<engine::GraphicsPipeline> mRibbonPipeline;
   std::optional<engine::GraphicsPipeline> mLinePipeline; // lines, and the live hair of compute strands
+  std::optional<engine::ComputePipeline> mLineIndexPipeline; // lines: line_indices.comp
+  float mLineTolerance;
   // Compute strands: the head's depth and the per-pixel sums (kRasterPixelWords a pixel), the
   // rasterizer, and the draw that composites the sums.
   std::optional<engine::Buffer> mHeadDepth;

@@ -32,6 +32,8 @@ struct PictureOptions {
   bool showField = false;
   // Each picture kept as the background recordLiveOver() draws the live hair on (the window).
   bool keepBackground = false;
+  // Lines: pixels a render point left out may lie from the strip drawn (HairRenderer::setLineTolerance).
+  std::optional<float> lineTolerance;
 };
 
 class RenderedFrame {

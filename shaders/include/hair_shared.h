@@ -200,6 +200,8 @@ HS_CONST uint kBindingRenderLineAttributes = 6u; // LineAttributesGpu[] per rend
 HS_CONST uint kBindingRasterHeadDepth = 7u;      // float[] per pixel: the head's depth (compute strands)
 HS_CONST uint kBindingRasterPixels = 8u;         // uint[kRasterPixelWords] per pixel (compute strands)
 HS_CONST uint kBindingRenderStrandOrder = 9u;    // uint[] strands in level-of-detail order per wisp (ribbons)
+HS_CONST uint kBindingLineLevelSlots = 10u;      // uint[] per strand: where its strip starts among the strips in level order (lines)
+HS_CONST uint kBindingLineIndices = 11u;         // uint[] the line strips: in layout order, then in level order (lines)
 
 // Per render point, for drawing it: its place along its strand (root 0 .. tip 1), the strand's
 // index in the whole hairstyle and its level-of-detail key (StrandLevels: drawn when the level is
@@ -230,6 +232,16 @@ struct StrandRasterPush {
   uint pad2;
 };
 HS_SIZE_CHECK(StrandRasterPush, 32);
+
+// Push constants of line_indices.comp: the batch's strands, where the strips in level order start
+// in the index buffer, and the pixels a render point left out may lie from the strip drawn.
+struct LineIndicesPush {
+  uint strandCount;
+  uint levelStart;
+  float tolerancePixels;
+  uint pad0;
+};
+HS_SIZE_CHECK(LineIndicesPush, 16);
 
 // Push constants of a draw of hair: the index its strand 0 has in the whole hairstyle (a batch's
 // first strand), so the per-strand colour variation is the same whichever batch draws the strand;

@@ -1,0 +1,80 @@
+#version 460
+#extension GL_GOOGLE_include_directive : require
+// The line strips of a batch as this frame's picture needs them (LineDetail.h has the rule and its
+// CPU twin): one invocation per strand keeps, in each of its control-point segments, every k-th
+// render point for the largest power of two k dividing the segment's render points at which no
+// point left out lies farther than push.tolerancePixels from the strip through the kept ones. It
+// writes the strand's strip twice, at its place among the strips in layout order and among those
+// in level order, each a slot of renderPointCount + 1 indices padded with restart indices.
+#include "render_bindings.glsl"
+
+layout(local_size_x = 64) in;
+layout(set = 0, binding = kBindingRenderPointsIn) uniform samplerBuffer renderPoints;
+layout(std430, set = 0, binding = kBindingRenderStrands) readonly buffer Strands { StrandGpu strands[]; };
+layout(std430, set = 0, binding = kBindingLineLevelSlots) readonly buffer LevelSlots { uint levelSlots[]; };
+layout(std430, set = 0, binding = kBindingLineIndices) writeonly buffer Indices { uint indices[]; };
+layout(push_constant) uniform Push { LineIndicesPush push; };
+
+const uint kMaxSamples = 16u; // LineDetail.h's kLineDetailMaxSamples
+const uint kRestart = 0xFFFFFFFFu;
+
+float distanceToSegment(vec2 p, vec2 a, vec2 b) {
+  vec2 d = b - a;
+  float t = clamp(dot(p - a, d) / max(dot(d, d), 1e-12), 0.0, 1.0);
+  return length(p - a - t * d);
+}
+
+// Every stride-th of the segment's samples + 1 points (`screen`, pixels) stays.
+uint strideOf(vec2 screen[kMaxSamples + 1u], uint samples) {
+  if (!(push.tolerancePixels > 0.0)) return 1u; // every render point
+  for (uint stride = samples; stride > 1u; stride /= 2u) {
+    if (samples % stride != 0u) continue;
+    bool close = true;
+    for (uint j = 1u; j < samples; ++j) {
+      if (j % stride == 0u) continue;
+      uint a = j / stride * stride;
+      close = close && distanceToSegment(screen[j], screen[a], screen[a + stride]) <= push.tolerancePixels;
+    }
+    if (close) return stride;
+  }
+  return 1u;
+}
+
+void main() {
+  uint s = gl_GlobalInvocationID.x;
+  if (s >= push.strandCount) return;
+  StrandGpu strand = strands[s];
+  uint first = strand.firstRenderPoint, n = strand.renderPointCount;
+  uint atLayout = first + s, atLevel = push.levelStart + levelSlots[s];
+  uint written = 0u;
+  if (n > 0u) {
+    indices[atLayout] = first;
+    indices[atLevel] = first;
+    written = 1u;
+  }
+  bool even = strand.pointCount > 1u && n > 1u && (n - 1u) % (strand.pointCount - 1u) == 0u;
+  uint samples = even ? (n - 1u) / (strand.pointCount - 1u) : max(n, 2u) - 1u;
+  bool fits = even && samples <= kMaxSamples;
+  for (uint k = 0u; k + 1u < n; k += samples) {
+    uint stride = 1u;
+    if (fits) {
+      vec2 screen[kMaxSamples + 1u];
+      bool ahead = true; // every point in front of the eye
+      for (uint j = 0u; j <= samples; ++j) {
+        vec4 clip = camera.viewProjection * vec4(texelFetch(renderPoints, int(first + k + j)).xyz, 1.0);
+        ahead = ahead && clip.w > 1e-4;
+        screen[j] = clip.xy / max(clip.w, 1e-4) * 0.5 * camera.viewport;
+      }
+      if (ahead) stride = strideOf(screen, samples);
+    }
+    for (uint j = stride; j <= samples; j += stride) {
+      indices[atLayout + written] = first + k + j;
+      indices[atLevel + written] = first + k + j;
+      ++written;
+    }
+  }
+  for (; written < n + 1u; ++written) {
+    indices[atLayout + written] = kRestart;
+    indices[atLevel + written] = kRestart;
+  }
+}
