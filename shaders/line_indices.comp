@@ -3,15 +3,16 @@
 // The line strips of a batch as this frame's picture needs them (LineDetail.h has the rule and its
 // CPU twin): one invocation per strand keeps, in each of its control-point segments, every k-th
 // render point for the largest power of two k dividing the segment's render points at which no
-// point left out lies farther than push.tolerancePixels from the strip through the kept ones. It
-// writes the strand's strip twice, at its place among the strips in layout order and among those
-// in level order, each a slot of renderPointCount + 1 indices padded with restart indices.
+// point left out lies farther than push.tolerancePixels from the strip through the kept ones. A
+// strip takes a slot of renderPointCount + 1 indices, padded with restart indices, among the
+// strips in layout order (a picture at full density: every strand) or among those in level order
+// (below it: only the strands the level draws, a prefix of that order).
 #include "render_bindings.glsl"
 
 layout(local_size_x = 64) in;
 layout(set = 0, binding = kBindingRenderPointsIn) uniform samplerBuffer renderPoints;
 layout(std430, set = 0, binding = kBindingRenderStrands) readonly buffer Strands { StrandGpu strands[]; };
-layout(std430, set = 0, binding = kBindingLineLevelSlots) readonly buffer LevelSlots { uint levelSlots[]; };
+layout(std430, set = 0, binding = kBindingLineLevelSlots) readonly buffer LevelSlots { uvec2 levelSlots[]; }; // strand, slot
 layout(std430, set = 0, binding = kBindingLineIndices) writeonly buffer Indices { uint indices[]; };
 layout(push_constant) uniform Push { LineIndicesPush push; };
 
@@ -41,17 +42,20 @@ uint strideOf(vec2 screen[kMaxSamples + 1u], uint samples) {
 }
 
 void main() {
-  uint s = gl_GlobalInvocationID.x;
-  if (s >= push.strandCount) return;
+  uint i = gl_GlobalInvocationID.x;
+  if (i >= push.strandCount) return;
+  uint s = i;
+  uint at = 0u;
+  if (push.levelOrder != 0u) {
+    uvec2 slot = levelSlots[i];
+    s = slot.x;
+    at = push.levelStart + slot.y;
+  }
   StrandGpu strand = strands[s];
   uint first = strand.firstRenderPoint, n = strand.renderPointCount;
-  uint atLayout = first + s, atLevel = push.levelStart + levelSlots[s];
+  if (push.levelOrder == 0u) at = first + s;
   uint written = 0u;
-  if (n > 0u) {
-    indices[atLayout] = first;
-    indices[atLevel] = first;
-    written = 1u;
-  }
+  if (n > 0u) indices[at + written++] = first;
   bool even = strand.pointCount > 1u && n > 1u && (n - 1u) % (strand.pointCount - 1u) == 0u;
   uint samples = even ? (n - 1u) / (strand.pointCount - 1u) : max(n, 2u) - 1u;
   bool fits = even && samples <= kMaxSamples;
@@ -67,14 +71,7 @@ void main() {
       }
       if (ahead) stride = strideOf(screen, samples);
     }
-    for (uint j = stride; j <= samples; j += stride) {
-      indices[atLayout + written] = first + k + j;
-      indices[atLevel + written] = first + k + j;
-      ++written;
-    }
+    for (uint j = stride; j <= samples; j += stride) indices[at + written++] = first + k + j;
   }
-  for (; written < n + 1u; ++written) {
-    indices[atLayout + written] = kRestart;
-    indices[atLevel + written] = kRestart;
-  }
+  for (; written < n + 1u; ++written) indices[at + written] = kRestart;
 }

@@ -342,9 +342,10 @@ HairRenderer::HairSet HairRenderer::hairSet(const HairSource& source, StrandPrim
   for (const gpu::StrandGpu& strand : layout.strands) strip(strand);
   hair.lineLevelStart = static_cast<std::uint32_t>(indices.size());
   hair.lineIndexEnd.reserve(layout.strands.size());
-  std::vector<std::uint32_t> levelSlots(std::max<std::size_t>(layout.strands.size(), 1));
+  std::vector<glm::uvec2> levelSlots; // strand, slot: in level order
+  levelSlots.reserve(std::max<std::size_t>(layout.strands.size(), 1));
   for (std::uint32_t s : hair.levels->order) {
-    levelSlots[s] = static_cast<std::uint32_t>(indices.size()) - hair.lineLevelStart;
+    levelSlots.emplace_back(s, static_cast<std::uint32_t>(indices.size()) - hair.lineLevelStart);
     strip(layout.strands[s]);
     hair.lineIndexEnd.push_back(static_cast<std::uint32_t>(indices.size()) - hair.lineLevelStart);
   }
@@ -353,7 +354,8 @@ HairRenderer::HairSet HairRenderer::hairSet(const HairSource& source, StrandPrim
                                                       VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                                       "hair line indices"));
   if (mLineIndexPipeline && !layout.strands.empty()) {
-    hair.lineLevelSlots.emplace(engine::createStorageBuffer(mContext, levelSlots, "hair line level slots"));
+    hair.lineLevelSlots.emplace(engine::createDeviceBuffer(mContext, std::span<const glm::uvec2>(levelSlots),
+                                                           VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "hair line level slots"));
     hair.lineIndexSet.emplace(mContext, mLineIndexPipeline->setLayout(),
                               std::initializer_list<engine::BoundBuffer>{
                                   {kLineIndexBindings[0], &mCamera},
@@ -471,18 +473,23 @@ void HairRenderer::recordLineIndices(VkCommandBuffer cmd, bool hairstyle) const 
   // The last picture's index reads before this one's writes; this one's writes before its draws.
   engine::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT, 0, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, 0);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, mLineIndexPipeline->pipeline());
-  std::vector<const HairSet*> sets;
+  // The strips the draw reads: at full density every strand's in the layout's order, below it the
+  // level's prefix of the level order (the live hair is drawn whole).
+  std::vector<std::pair<const HairSet*, float>> sets;
   if (hairstyle)
-    for (const HairSet& hair : mHair) sets.push_back(&hair);
-  if (mLive) sets.push_back(&*mLive);
-  for (const HairSet* drawn : sets) {
+    for (const HairSet& hair : mHair) sets.emplace_back(&hair, mLevel);
+  if (mLive) sets.emplace_back(&*mLive, 1.0f);
+  for (const auto& [drawn, level] : sets) {
     const HairSet& hair = *drawn;
     if (!hair.lineIndexSet) continue;
     const VkDescriptorSet set = hair.lineIndexSet->handle();
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, mLineIndexPipeline->layout(), 0, 1, &set, 0,
                             nullptr);
-    const auto strands = static_cast<std::uint32_t>(hair.levels->order.size());
-    const gpu::LineIndicesPush push{strands, hair.lineLevelStart, mLineTolerance, 0};
+    const bool whole = level >= 1.0f;
+    const std::uint32_t strands =
+        whole ? static_cast<std::uint32_t>(hair.levels->order.size()) : hair.levels->drawnAt(level);
+    if (strands == 0) continue;
+    const gpu::LineIndicesPush push{strands, hair.lineLevelStart, mLineTolerance, whole ? 0u : 1u};
     vkCmdPushConstants(cmd, mLineIndexPipeline->layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
     vkCmdDispatch(cmd, engine::divideRoundUp(strands, 64), 1, 1);
   }

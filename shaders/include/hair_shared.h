@@ -200,7 +200,7 @@ HS_CONST uint kBindingRenderLineAttributes = 6u; // LineAttributesGpu[] per rend
 HS_CONST uint kBindingRasterHeadDepth = 7u;      // float[] per pixel: the head's depth (compute strands)
 HS_CONST uint kBindingRasterPixels = 8u;         // uint[kRasterPixelWords] per pixel (compute strands)
 HS_CONST uint kBindingRenderStrandOrder = 9u;    // uint[] strands in level-of-detail order per wisp (ribbons)
-HS_CONST uint kBindingLineLevelSlots = 10u;      // uint[] per strand: where its strip starts among the strips in level order (lines)
+HS_CONST uint kBindingLineLevelSlots = 10u;      // uint[] per strand in level order: the strand, where its strip starts among the strips in level order (lines)
 HS_CONST uint kBindingLineIndices = 11u;         // uint[] the line strips: in layout order, then in level order (lines)
 
 // Per render point, for drawing it: its place along its strand (root 0 .. tip 1), the strand's
@@ -233,13 +233,14 @@ struct StrandRasterPush {
 };
 HS_SIZE_CHECK(StrandRasterPush, 32);
 
-// Push constants of line_indices.comp: the batch's strands, where the strips in level order start
-// in the index buffer, and the pixels a render point left out may lie from the strip drawn.
+// Push constants of line_indices.comp: the strands whose strips it writes (the whole batch in the
+// layout's order, or the first of its level order), where the strips in level order start in the
+// index buffer, and the pixels a render point left out may lie from the strip drawn.
 struct LineIndicesPush {
   uint strandCount;
   uint levelStart;
   float tolerancePixels;
-  uint pad0;
+  uint levelOrder; // 1: the strips in level order, 0: in the layout's order
 };
 HS_SIZE_CHECK(LineIndicesPush, 16);
 

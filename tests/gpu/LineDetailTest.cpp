@@ -70,9 +70,10 @@ TEST(LineDetail, AStripKeepsTheControlPointsAndPadsItsSlot) {
 
 class LineDetailGpuTest : public GpuTest {};
 
-// line_indices.comp writes every strand's strip as the CPU rule gives it, in both places of the
-// index buffer, at a distance and close up, and with every point at tolerance 0. A control-point
-// segment whose distances come within a rounding of the tolerance may go either way.
+// line_indices.comp writes every drawn strand's strip as the CPU rule gives it, at a distance and
+// close up, and with every point at tolerance 0: at full density every strand's among the strips
+// in layout order, at half the strands those of the level's prefix among the strips in level order.
+// A control-point segment whose distances come within a rounding of the tolerance may go either way.
 TEST_F(LineDetailGpuTest, StripsMatchTheCpuRule) {
   const auto head = compute::makeProceduralHead();
   const auto patch = compute::ScalpPatch::fit(*head);
@@ -88,46 +89,49 @@ TEST_F(LineDetailGpuTest, StripsMatchTheCpuRule) {
                              VK_SAMPLE_COUNT_1_BIT, false, app::StrandPrimitive::Line);
   const compute::StrandLevels levels = compute::strandLevels(hair.layout);
   std::size_t decimated = 0;
-  for (const float distance : {0.6f, 0.25f})
-    for (const float tolerance : {app::kLineTolerancePixels, 0.0f}) {
-      SCOPED_TRACE("distance " + std::to_string(distance) + ", tolerance " + std::to_string(tolerance));
-      const compute::Camera camera = compute::orbitCamera(head->skull().center, distance, 20.0f, 25.0f,
-                                                          static_cast<int>(width), static_cast<int>(height));
-      renderer.setLineTolerance(tolerance);
-      context().submitAndWait([&](VkCommandBuffer cmd) { renderer.record(cmd, camera, app::RenderStyle{}); });
-      const std::vector<std::uint32_t> gpu = renderer.readLineStrips(0);
-      compute::Camera view = camera;
-      const glm::mat4 viewProjection = view.projection() * view.view();
-      const glm::vec2 viewport(static_cast<float>(width), static_cast<float>(height));
-      // Where each strand's slot starts among the strips in level order.
-      std::vector<std::size_t> levelSlot(hair.layout.strands.size());
-      std::size_t at = hair.layout.renderPointCount + hair.layout.strands.size();
-      for (std::uint32_t s : levels.order) {
-        levelSlot[s] = at;
-        at += hair.layout.strands[s].renderPointCount + 1;
-      }
-      ASSERT_EQ(gpu.size(), at);
-      std::size_t ambiguous = 0;
-      for (std::size_t s = 0; s < hair.layout.strands.size(); ++s) {
-        const gpu::StrandGpu& strand = hair.layout.strands[s];
-        const std::size_t slot = strand.renderPointCount + 1;
-        const std::vector<std::uint32_t> inLayout(gpu.begin() + strand.firstRenderPoint + s,
-                                                  gpu.begin() + strand.firstRenderPoint + s + slot);
-        const std::vector<std::uint32_t> inLevels(gpu.begin() + levelSlot[s], gpu.begin() + levelSlot[s] + slot);
-        ASSERT_EQ(inLayout, inLevels) << "strand " << s;
-        const auto lo = app::lineStrip(strand, points, viewProjection, viewport, std::max(tolerance - 1e-3f, 0.0f));
-        const auto hi = app::lineStrip(strand, points, viewProjection, viewport, tolerance > 0.0f ? tolerance + 1e-3f : 0.0f);
-        if (lo != hi) {
-          ++ambiguous;
-          EXPECT_TRUE(inLayout == lo || inLayout == hi) << "strand " << s;
-        } else {
-          EXPECT_EQ(inLayout, lo) << "strand " << s;
+  for (const float level : {1.0f, 0.5f})
+    for (const float distance : {0.6f, 0.25f})
+      for (const float tolerance : {app::kLineTolerancePixels, 0.0f}) {
+        SCOPED_TRACE("level " + std::to_string(level) + ", distance " + std::to_string(distance) + ", tolerance " +
+                     std::to_string(tolerance));
+        renderer.setLevel(level);
+        const compute::Camera camera = compute::orbitCamera(head->skull().center, distance, 20.0f, 25.0f,
+                                                            static_cast<int>(width), static_cast<int>(height));
+        renderer.setLineTolerance(tolerance);
+        context().submitAndWait([&](VkCommandBuffer cmd) { renderer.record(cmd, camera, app::RenderStyle{}); });
+        const std::vector<std::uint32_t> gpu = renderer.readLineStrips(0);
+        compute::Camera view = camera;
+        const glm::mat4 viewProjection = view.projection() * view.view();
+        const glm::vec2 viewport(static_cast<float>(width), static_cast<float>(height));
+        // Where each strand's slot starts among the strips in level order.
+        std::vector<std::size_t> levelSlot(hair.layout.strands.size());
+        std::size_t at = hair.layout.renderPointCount + hair.layout.strands.size();
+        for (std::uint32_t s : levels.order) {
+          levelSlot[s] = at;
+          at += hair.layout.strands[s].renderPointCount + 1;
         }
-        if (tolerance > 0.0f)
-          decimated += static_cast<std::size_t>(std::count(inLayout.begin(), inLayout.end(), kRestart)) - 1;
+        ASSERT_EQ(gpu.size(), at);
+        std::size_t ambiguous = 0;
+        const std::size_t drawn = levels.drawnAt(level);
+        for (std::size_t rank = 0; rank < drawn; ++rank) {
+          const std::size_t s = level < 1.0f ? levels.order[rank] : rank;
+          const gpu::StrandGpu& strand = hair.layout.strands[s];
+          const std::size_t slot = strand.renderPointCount + 1;
+          const std::size_t at = level < 1.0f ? levelSlot[s] : strand.firstRenderPoint + s;
+          const std::vector<std::uint32_t> strip(gpu.begin() + at, gpu.begin() + at + slot);
+          const auto lo = app::lineStrip(strand, points, viewProjection, viewport, std::max(tolerance - 1e-3f, 0.0f));
+          const auto hi = app::lineStrip(strand, points, viewProjection, viewport, tolerance > 0.0f ? tolerance + 1e-3f : 0.0f);
+          if (lo != hi) {
+            ++ambiguous;
+            EXPECT_TRUE(strip == lo || strip == hi) << "strand " << s;
+          } else {
+            EXPECT_EQ(strip, lo) << "strand " << s;
+          }
+          if (tolerance > 0.0f)
+            decimated += static_cast<std::size_t>(std::count(strip.begin(), strip.end(), kRestart)) - 1;
+        }
+        EXPECT_LE(ambiguous, drawn / 8) << "most strands hold no distance that close";
       }
-      EXPECT_LE(ambiguous, hair.layout.strands.size() / 8) << "most strands hold no distance that close";
-    }
   EXPECT_GT(decimated, hair.layout.renderPointCount / 4) << "the rule must leave points out of this hairstyle";
 }
 
