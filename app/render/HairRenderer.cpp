@@ -329,10 +329,9 @@ HairRenderer::HairSet HairRenderer::hairSet(const HairSource& source, StrandPrim
                                                               {kLineBindings[1], &mShading}});
   // A strip per strand, restarted between strands: every strand in the layout's order (full density,
   // the same picture however the hair is split into batches), then in level-of-detail order (a
-  // level draws a prefix of that).
-  // Each strand's strip takes a slot of renderPointCount + 1 indices (line_indices.comp rewrites
-  // the strips every picture with the render points it needs; these hold every point, as a
-  // compute renderer's live hair is drawn).
+  // level draws a prefix of that). Each strip takes a slot of renderPointCount + 1 indices:
+  // line_indices.comp rewrites the strips a picture draws with the render points it needs; these
+  // hold every point (as a compute renderer's live hair is drawn).
   std::vector<std::uint32_t> indices;
   indices.reserve(2 * (layout.renderPointCount + layout.strands.size()));
   const auto strip = [&](const gpu::StrandGpu& strand) {
