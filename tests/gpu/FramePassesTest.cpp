@@ -94,10 +94,10 @@ TEST_F(FramePassesTest, SteadyFramesRecordAtMostFourPassesAndTheFieldOnlyWhileAS
     for (const std::uint64_t f : {0u, 6u, 14u, 29u}) {
       const V passes = passesOf(frame, f);
       EXPECT_LE(passes.size(), 4u) << "frame " << f;
-      if (weight == 0.0f) EXPECT_EQ(passes, (V{"key frames", "skeleton frames", "strand formation"}));
+      const V pure{"key frames", "skeleton frames", "strand formation"};
       const V gusty{"force field", "key frames", "dynamics", "strand formation"};
       const V calm{"key frames", "dynamics", "strand formation"};
-      if (weight > 0.0f) EXPECT_EQ(passes, f == 14u ? gusty : calm);
+      EXPECT_EQ(passes, weight == 0.0f ? pure : f == 14u ? gusty : calm);
     }
   }
 }
