@@ -203,6 +203,8 @@ private:
   int mCopyKey = 0;                              // the key "copy this key" copies
   VkSampleCountFlagBits mSamples = VK_SAMPLE_COUNT_8_BIT; // per pixel of the picture
   double mFrameSeconds = 0.0;
+  // The frame before drew a moving picture too: mFrameSeconds is then a frame's time, not a wait.
+  bool mWasMoving = false;
   FrameBudget mBudget{30.0};                     // the level of detail that holds --fps ...
   bool mLodAuto = true;                          // ... when --lod is auto
   float mLevel = 1.0f;                           // the level the hairstyle is drawn at (or --lod N's)

@@ -116,6 +116,7 @@ void DesktopWindow::drawFrame() {
     mReport.add(std::move(sample));
   }
   if (!redrawn) {
+    mWasMoving = false;
     // Nothing moves and nothing was drawn: the next frame refines the picture toward full density
     // (not while a stroke is drawn over the kept picture, which would draw it all again).
     if (mLodAuto && mLevel < 1.0f && !animating && !mStroke) mLevel = mBudget.next(mLevel, 0.0, false);
@@ -135,9 +136,11 @@ void DesktopWindow::drawFrame() {
   }
   const double total = gpuTotal(mTimes);
   // The budget holds the rate the window shows: it steers by the time from one frame to the next
-  // (the GPU's work, the panels and the presentation), not the GPU's alone.
-  if (mLodAuto && (animating || forming || !sameHair))
-    mLevel = mBudget.next(mLevel, std::max(total, 1000.0 * mFrameSeconds), moving);
+  // (the GPU's work, the panels and the presentation), not the GPU's alone; the first frame that
+  // moves after a still picture came after a wait, so it steers by the GPU's time.
+  const double shownMs = mWasMoving ? std::max(total, 1000.0 * mFrameSeconds) : total;
+  mWasMoving = moving;
+  if (mLodAuto && (animating || forming || !sameHair)) mLevel = mBudget.next(mLevel, shownMs, moving);
   std::ostringstream title;
   title << "hairsketch - " << modeName(mMode) << " - " << scene.wisps.size() << " wisps - GPU " << std::fixed
         << std::setprecision(1) << total << " ms" << (mDocument.dirty() ? " - unsaved" : "");
