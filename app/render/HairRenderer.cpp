@@ -49,7 +49,7 @@ bool cpuDevice(const engine::Context& context) {
 } // namespace
 
 StrandPrimitive defaultStrandPrimitive(const engine::Context& context) {
-  // On lavapipe lines drew a render point in 0.36-0.46x the ribbons' time, the fastest of the
+  // On lavapipe lines drew a render point in 0.37-0.39x the ribbons' time, the fastest of the
   // three, with the picture closest to the ribbons' in colour (docs/performance.md, "Strand
   // primitives"). A GPU draws ribbons at full quality.
   return cpuDevice(context) ? StrandPrimitive::Line : StrandPrimitive::Ribbon;
