@@ -25,16 +25,38 @@ float distanceToSegment(vec2 p, vec2 a, vec2 b) {
   return length(p - a - t * d);
 }
 
-// Every stride-th of the segment's samples + 1 points (`screen`, pixels) stays.
-uint strideOf(vec2 screen[kMaxSamples + 1u], uint samples) {
+// Render point `index` in pixels (from the picture's centre), and whether it is in front of the eye.
+// Points are projected again where a test needs them rather than kept in a per-invocation array
+// (../shared/LAVAPIPE.md: such an array indexed in a loop that is not unrolled miscompiles there).
+vec2 screenOf(uint index, out bool ahead) {
+  vec4 clip = camera.viewProjection * vec4(texelFetch(renderPoints, int(index)).xyz, 1.0);
+  ahead = clip.w > 1e-4;
+  return clip.xy / max(clip.w, 1e-4) * 0.5 * camera.viewport;
+}
+
+vec2 screenOf(uint index) {
+  bool ahead;
+  return screenOf(index, ahead);
+}
+
+// Every stride-th of the `samples` + 1 points from render point `first` stays.
+uint strideOf(uint first, uint samples) {
   if (!(push.tolerancePixels > 0.0)) return 1u; // every render point
+  bool ahead = true; // every point in front of the eye, or every point is kept
+  for (uint j = 0u; j <= samples; ++j) {
+    bool inFront;
+    screenOf(first + j, inFront);
+    ahead = ahead && inFront;
+  }
+  if (!ahead) return 1u;
   for (uint stride = samples; stride > 1u; stride /= 2u) {
     if (samples % stride != 0u) continue;
     bool close = true;
     for (uint j = 1u; j < samples; ++j) {
       if (j % stride == 0u) continue;
       uint a = j / stride * stride;
-      close = close && distanceToSegment(screen[j], screen[a], screen[a + stride]) <= push.tolerancePixels;
+      close = close && distanceToSegment(screenOf(first + j), screenOf(first + a), screenOf(first + a + stride)) <=
+                           push.tolerancePixels;
     }
     if (close) return stride;
   }
@@ -60,17 +82,7 @@ void main() {
   uint samples = even ? (n - 1u) / (strand.pointCount - 1u) : max(n, 2u) - 1u;
   bool fits = even && samples <= kMaxSamples;
   for (uint k = 0u; k + 1u < n; k += samples) {
-    uint stride = 1u;
-    if (fits) {
-      vec2 screen[kMaxSamples + 1u];
-      bool ahead = true; // every point in front of the eye
-      for (uint j = 0u; j <= samples; ++j) {
-        vec4 clip = camera.viewProjection * vec4(texelFetch(renderPoints, int(first + k + j)).xyz, 1.0);
-        ahead = ahead && clip.w > 1e-4;
-        screen[j] = clip.xy / max(clip.w, 1e-4) * 0.5 * camera.viewport;
-      }
-      if (ahead) stride = strideOf(screen, samples);
-    }
+    uint stride = fits ? strideOf(first + k, samples) : 1u;
     for (uint j = stride; j <= samples; j += stride) indices[at + written++] = first + k + j;
   }
   for (; written < n + 1u; ++written) indices[at + written] = kRestart;

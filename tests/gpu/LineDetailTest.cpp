@@ -1,6 +1,7 @@
 // Lines drawn with the render points the picture needs (LineDetail.h): the CPU rule on strands
 // placed by hand, and line_indices.comp in lockstep with it on a formed hairstyle, at the default
-// tolerance, with every point (tolerance 0) and from a close view.
+// tolerance, with every point (tolerance 0), from a close view, and at 4 and 8 render points a
+// control-point segment.
 #include <algorithm>
 #include <cmath>
 
@@ -68,16 +69,16 @@ TEST(LineDetail, AStripKeepsTheControlPointsAndPadsItsSlot) {
   EXPECT_EQ(strip, expected);
 }
 
-class LineDetailGpuTest : public GpuTest {};
+class LineDetailGpuTest : public GpuTest {
+protected:
+  void checkStrips(std::uint32_t samples);
+};
 
-// line_indices.comp writes every drawn strand's strip as the CPU rule gives it, at a distance and
-// close up, and with every point at tolerance 0: at full density every strand's among the strips
-// in layout order, at half the strands those of the level's prefix among the strips in level order.
-// A control-point segment whose distances come within a rounding of the tolerance may go either way.
-TEST_F(LineDetailGpuTest, StripsMatchTheCpuRule) {
+
+void LineDetailGpuTest::checkStrips(std::uint32_t samples) {
   const auto head = compute::makeProceduralHead();
   const auto patch = compute::ScalpPatch::fit(*head);
-  const TestHair hair = makeTestHair(patch, {30, 30, 30, 30}, {12, 12, 12, 12}, 4u, true);
+  const TestHair hair = makeTestHair(patch, {30, 30, 30, 30}, {12, 12, 12, 12}, 4u, true, samples);
   compute::WispFormation formation(context(), hair.layout, patch);
   context().submitAndWait([&](VkCommandBuffer cmd) {
     formation.record(cmd, nullptr);
@@ -133,6 +134,17 @@ TEST_F(LineDetailGpuTest, StripsMatchTheCpuRule) {
         EXPECT_LE(ambiguous, drawn / 8) << "most strands hold no distance that close";
       }
   EXPECT_GT(decimated, hair.layout.renderPointCount / 4) << "the rule must leave points out of this hairstyle";
+}
+
+// line_indices.comp writes every drawn strand's strip as the CPU rule gives it, at a distance and
+// close up, and with every point at tolerance 0: at full density every strand's among the strips
+// in layout order, at half the strands those of the level's prefix among the strips in level order.
+// A control-point segment whose distances come within a rounding of the tolerance may go either way.
+TEST_F(LineDetailGpuTest, StripsMatchTheCpuRule) {
+  for (const std::uint32_t samples : {4u, 8u}) {
+    SCOPED_TRACE("render points per control-point segment " + std::to_string(samples));
+    checkStrips(samples);
+  }
 }
 
 } // namespace
