@@ -3,10 +3,10 @@
 // Strands as one-pixel lines: an indexed line strip per batch (a primitive restart between
 // strands), the render points read as vertex attributes. Each segment is shaded once, here, with
 // its own direction: the first vertex of a segment provokes its flat colour, and that vertex's
-// `next` is the segment's other end. On a CPU device a line's fragments cost more than its
-// vertices (the rasterizer shades whole 4x4 blocks of pixels a thin line only crosses), so the
-// fragment shader only writes the colour. A strand narrower than the line keeps its true coverage
-// as alpha.
+// `next` is the segment's other end, so the fragment shader only writes the colour: on lavapipe
+// that let the window's frame budget draw about twice the strands at its low levels, where the
+// density compensation's wide lines fill many pixels a segment (docs/performance.md). A strand
+// narrower than the line keeps its true coverage as alpha.
 #include "render_bindings.glsl"
 #include "hash.glsl"
 #include "hair_shading.glsl"

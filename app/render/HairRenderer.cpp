@@ -18,7 +18,6 @@
 #include "spirv/hair_line_frag.h"
 #include "spirv/hair_line_vert.h"
 #include "spirv/hair_vert.h"
-#include "spirv/line_indices_comp.h"
 #include "spirv/strand_raster_comp.h"
 #include "spirv/strand_resolve_frag.h"
 #include "spirv/strand_resolve_vert.h"
@@ -91,15 +90,6 @@ const engine::BufferBinding kHairBindings[] = {{gpu::kBindingRenderCamera, kUnif
 const engine::BufferBinding kLineBindings[] = {{gpu::kBindingRenderCamera, kUniform},
                                                {gpu::kBindingRenderShading, kUniform}};
 
-// line_indices.comp: the render points read as texels (lavapipe fetches those 8 invocations at a
-// time), the strands, their slots among the strips in level order, the strips it writes.
-const engine::BufferBinding kLineIndexBindings[] = {
-    {gpu::kBindingRenderCamera, kUniform},
-    {gpu::kBindingRenderPointsIn, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, VK_FORMAT_R32G32B32A32_SFLOAT},
-    {gpu::kBindingRenderStrands, kStorage},
-    {gpu::kBindingLineLevelSlots, kStorage},
-    {gpu::kBindingLineIndices, kStorage}};
-
 // The rasterizer reads its inputs as texels: lavapipe fetches those for 8 invocations at once,
 // where a storage buffer read at a per-invocation index is a loop over them.
 constexpr VkDescriptorType kTexels = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
@@ -124,7 +114,6 @@ const VkVertexInputAttributeDescription kLineVertexAttributes[] = {
     {1, 1, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
     {2, 2, VK_FORMAT_R32_SFLOAT, offsetof(gpu::LineAttributesGpu, along)},
     {3, 2, VK_FORMAT_R32_UINT, offsetof(gpu::LineAttributesGpu, strand)}};
-constexpr std::uint32_t kRestartIndex = 0xFFFFFFFFu;
 
 // The widest the density compensation draws a strand, pixels: below a quarter of the strands the
 // hair covers less than the whole hairstyle rather than drawing wide bands (docs/performance.md).
@@ -137,22 +126,6 @@ float compensationPixels(float scale) { return std::clamp(std::round(scale), 1.0
 // Compute strands: how far behind the nearest hair in a pixel the strands' weight falls to 1/e
 // (scene units: 4 mm, a few layers of hair).
 constexpr float kRasterDepthFalloff = 0.004f;
-
-// Every render point's place along its strand, the strand's index in the whole hairstyle and its
-// level-of-detail key.
-std::vector<gpu::LineAttributesGpu> lineAttributes(const compute::HairLayout& layout, std::uint32_t firstStrand,
-                                                   const compute::StrandLevels& levels) {
-  std::vector<gpu::LineAttributesGpu> attributes(std::max<std::size_t>(layout.renderPointCount, 1));
-  for (std::size_t s = 0; s < layout.strands.size(); ++s) {
-    const gpu::StrandGpu& strand = layout.strands[s];
-    for (std::uint32_t i = 0; i < strand.renderPointCount; ++i) {
-      // The last point is exactly 1: it starts no segment.
-      const float along = strand.renderPointCount > 1 ? static_cast<float>(i) / static_cast<float>(strand.renderPointCount - 1) : 1.0f;
-      attributes[strand.firstRenderPoint + i] = {along, firstStrand + static_cast<std::uint32_t>(s), levels.key[s], 0};
-    }
-  }
-  return attributes;
-}
 
 std::vector<glm::vec4> toVec4(const std::vector<glm::vec3>& v, float w) {
   std::vector<glm::vec4> out;
@@ -251,8 +224,7 @@ HairRenderer::HairRenderer(const engine::Context& context, const DrawnHead& draw
   else
     mLinePipeline.emplace(context, hairDesc(context, mTarget.samples(), StrandPrimitive::Line));
   if (primitive == StrandPrimitive::Line)
-    mLineIndexPipeline.emplace(context, line_indices_comp_spv, kLineIndexBindings,
-                               static_cast<std::uint32_t>(sizeof(gpu::LineIndicesPush)));
+    mLineIndexPipeline.emplace(lineStripPipeline(context));
   if (primitive == StrandPrimitive::Compute) {
     const std::uint64_t pixels = std::uint64_t{width} * height;
     mHeadDepth.emplace(context, pixels * sizeof(float),
@@ -327,42 +299,8 @@ HairRenderer::HairSet HairRenderer::hairSet(const HairSource& source, StrandPrim
   hair.set.emplace(mContext, mLinePipeline->setLayout(),
                    std::initializer_list<engine::BoundBuffer>{{kLineBindings[0], &mCamera},
                                                               {kLineBindings[1], &mShading}});
-  // A strip per strand, restarted between strands: every strand in the layout's order (full density,
-  // the same picture however the hair is split into batches), then in level-of-detail order (a
-  // level draws a prefix of that). Each strip takes a slot of renderPointCount + 1 indices:
-  // line_indices.comp rewrites the strips a picture draws with the render points it needs; these
-  // hold every point (as a compute renderer's live hair is drawn).
-  std::vector<std::uint32_t> indices;
-  indices.reserve(2 * (layout.renderPointCount + layout.strands.size()));
-  const auto strip = [&](const gpu::StrandGpu& strand) {
-    for (std::uint32_t i = 0; i < strand.renderPointCount; ++i) indices.push_back(strand.firstRenderPoint + i);
-    indices.push_back(kRestartIndex);
-  };
-  for (const gpu::StrandGpu& strand : layout.strands) strip(strand);
-  hair.lineLevelStart = static_cast<std::uint32_t>(indices.size());
-  hair.lineIndexEnd.reserve(layout.strands.size());
-  std::vector<glm::uvec2> levelSlots; // strand, slot: in level order
-  levelSlots.reserve(std::max<std::size_t>(layout.strands.size(), 1));
-  for (std::uint32_t s : hair.levels->order) {
-    levelSlots.emplace_back(s, static_cast<std::uint32_t>(indices.size()) - hair.lineLevelStart);
-    strip(layout.strands[s]);
-    hair.lineIndexEnd.push_back(static_cast<std::uint32_t>(indices.size()) - hair.lineLevelStart);
-  }
-  if (indices.empty()) indices.push_back(kRestartIndex); // a bare head still binds a buffer
-  hair.lineIndices.emplace(engine::createDeviceBuffer(mContext, std::span<const std::uint32_t>(indices),
-                                                      VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
-                                                      "hair line indices"));
-  if (mLineIndexPipeline && !layout.strands.empty()) {
-    hair.lineLevelSlots.emplace(engine::createDeviceBuffer(mContext, std::span<const glm::uvec2>(levelSlots),
-                                                           VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "hair line level slots"));
-    hair.lineIndexSet.emplace(mContext, mLineIndexPipeline->setLayout(),
-                              std::initializer_list<engine::BoundBuffer>{
-                                  {kLineIndexBindings[0], &mCamera},
-                                  {kLineIndexBindings[1], &source.buffers->renderPoints},
-                                  {kLineIndexBindings[2], &source.buffers->strands},
-                                  {kLineIndexBindings[3], &*hair.lineLevelSlots},
-                                  {kLineIndexBindings[4], &*hair.lineIndices}});
-  }
+  hair.lineStrips.emplace(mContext, layout, *hair.levels, *source.buffers, mCamera,
+                          mLineIndexPipeline ? &*mLineIndexPipeline : nullptr);
   return hair;
 }
 
@@ -451,16 +389,11 @@ void HairRenderer::recordHair(VkCommandBuffer cmd, const HairSet& hair, float le
   vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                      sizeof(push), &push);
   if (hair.drawnAs == StrandPrimitive::Line) {
-    const std::uint32_t drawn = hair.levels->drawnAt(level);
-    if (drawn == 0) return;
+    if (hair.levels->drawnAt(level) == 0) return; // a hairstyle of no strands binds no render points
     const VkBuffer buffers[] = {hair.renderPoints->handle(), hair.renderPoints->handle(), hair.lineAttributes->handle()};
     const VkDeviceSize offsets[] = {0, sizeof(glm::vec4), 0};
     vkCmdBindVertexBuffers(cmd, 0, 3, buffers, offsets);
-    vkCmdBindIndexBuffer(cmd, hair.lineIndices->handle(), 0, VK_INDEX_TYPE_UINT32);
-    if (level >= 1.0f)
-      vkCmdDrawIndexed(cmd, hair.lineLevelStart, 1, 0, 0, 0);
-    else
-      vkCmdDrawIndexed(cmd, hair.lineIndexEnd[drawn - 1], 1, hair.lineLevelStart, 0, 0);
+    hair.lineStrips->recordDraw(cmd, level);
     return;
   }
   for (const WispDraw& draw : hair.draws)
@@ -472,34 +405,18 @@ void HairRenderer::recordLineIndices(VkCommandBuffer cmd, bool hairstyle) const 
   // The last picture's index reads before this one's writes; this one's writes before its draws.
   engine::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT, 0, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, 0);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, mLineIndexPipeline->pipeline());
-  // The strips the draw reads: at full density every strand's in the layout's order, below it the
-  // level's prefix of the level order (the live hair is drawn whole).
-  std::vector<std::pair<const HairSet*, float>> sets;
+  // The strips the draw reads, at the hairstyle's level (the live hair is drawn whole).
   if (hairstyle)
-    for (const HairSet& hair : mHair) sets.emplace_back(&hair, mLevel);
-  if (mLive) sets.emplace_back(&*mLive, 1.0f);
-  for (const auto& [drawn, level] : sets) {
-    const HairSet& hair = *drawn;
-    if (!hair.lineIndexSet) continue;
-    const VkDescriptorSet set = hair.lineIndexSet->handle();
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, mLineIndexPipeline->layout(), 0, 1, &set, 0,
-                            nullptr);
-    const bool whole = level >= 1.0f;
-    const std::uint32_t strands =
-        whole ? static_cast<std::uint32_t>(hair.levels->order.size()) : hair.levels->drawnAt(level);
-    if (strands == 0) continue;
-    const gpu::LineIndicesPush push{strands, hair.lineLevelStart, mLineTolerance, whole ? 0u : 1u};
-    vkCmdPushConstants(cmd, mLineIndexPipeline->layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
-    vkCmdDispatch(cmd, engine::divideRoundUp(strands, 64), 1, 1);
-  }
+    for (const HairSet& hair : mHair) hair.lineStrips->recordRewrite(cmd, *mLineIndexPipeline, mLevel, mLineTolerance);
+  if (mLive) mLive->lineStrips->recordRewrite(cmd, *mLineIndexPipeline, 1.0f, mLineTolerance);
   engine::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                         VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT, VK_ACCESS_2_INDEX_READ_BIT);
 }
 
 std::vector<std::uint32_t> HairRenderer::readLineStrips(std::size_t batch) const {
-  if (batch >= mHair.size() || !mHair[batch].lineIndices)
+  if (batch >= mHair.size() || !mHair[batch].lineStrips)
     throw std::out_of_range("HairRenderer::readLineStrips: no line batch " + std::to_string(batch));
-  return engine::readBufferAs<std::uint32_t>(mContext, *mHair[batch].lineIndices);
+  return mHair[batch].lineStrips->read();
 }
 
 void HairRenderer::setLineTolerance(float pixels) {

@@ -20,6 +20,7 @@
 #include "DescriptorSet.h"
 #include "GraphicsPipeline.h"
 #include "Image.h"
+#include "LineStrips.h"
 #include "Mesh.h"
 #include "StrandLevels.h"
 
@@ -167,14 +168,8 @@ private:
     std::optional<engine::DescriptorSet> set;
     std::vector<WispDraw> draws;
     std::optional<engine::Buffer> strandOrder;     // ribbons: each wisp's strands by rank
-    std::optional<engine::Buffer> lineIndices;     // lines: strips in layout order, then in levels.order
-    std::uint32_t lineLevelStart = 0;              // lines: where the strips in levels.order start
-    std::vector<std::uint32_t> lineIndexEnd;       // lines: their indices through each strand of levels.order
+    std::optional<LineStrips> lineStrips;          // lines
     std::optional<engine::Buffer> lineAttributes;
-    // Lines: where each strand's strip starts among the strips in level order, and
-    // line_indices.comp's descriptor set, which writes the strips for every picture.
-    std::optional<engine::Buffer> lineLevelSlots;
-    std::optional<engine::DescriptorSet> lineIndexSet;
   };
   // The density compensation: the factor on the strands' width when `level` draws fewer of them.
   static float widthScale(const HairSet& hair, float level);

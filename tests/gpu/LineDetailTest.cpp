@@ -106,12 +106,12 @@ void LineDetailGpuTest::checkStrips(std::uint32_t samples) {
         const glm::vec2 viewport(static_cast<float>(width), static_cast<float>(height));
         // Where each strand's slot starts among the strips in level order.
         std::vector<std::size_t> levelSlot(hair.layout.strands.size());
-        std::size_t at = hair.layout.renderPointCount + hair.layout.strands.size();
+        std::size_t end = hair.layout.renderPointCount + hair.layout.strands.size();
         for (std::uint32_t s : levels.order) {
-          levelSlot[s] = at;
-          at += hair.layout.strands[s].renderPointCount + 1;
+          levelSlot[s] = end;
+          end += hair.layout.strands[s].renderPointCount + 1;
         }
-        ASSERT_EQ(gpu.size(), at);
+        ASSERT_EQ(gpu.size(), end);
         std::size_t ambiguous = 0;
         const std::size_t drawn = levels.drawnAt(level);
         for (std::size_t rank = 0; rank < drawn; ++rank) {
