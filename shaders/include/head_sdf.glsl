@@ -65,6 +65,31 @@ float headDistance(vec3 p) {
   return headDistanceAndGradient(p, unused);
 }
 
+struct HeadPush {
+  vec3 p;
+  vec3 previous;     // the last step's direction (the rescue's reference)
+  float longestStep; // kHeadMaxStepDepths times the first depth below the margin
+};
+
+HeadPush headPushFrom(vec3 p) { return HeadPush(p, vec3(0.0), 0.0); }
+
+// Step `iteration` of pushOutOfHead, given the sample (d, g) at s.p: false once s.p is outside by
+// `margin` (s unchanged), else s.p moved one step. Kernels whose loop takes other samples too
+// (strand_lengths.glsl) call it with theirs, so each of their iterations takes only one.
+bool headPushStep(inout HeadPush s, int iteration, float d, vec3 g, float margin) {
+  if (d >= margin) return false;
+  if (iteration == 0) s.longestStep = kHeadMaxStepDepths * (margin - d);
+  bool rescue = iteration >= kHeadPushIterations;
+  float slope = length(g);
+  vec3 direction = slope > 0.0 ? g / slope : vec3(0.0, 1.0, 0.0);
+  if (rescue && dot(direction, s.previous) < 0.0) direction = s.previous;
+  s.previous = direction;
+  float step = (margin - d) / max(slope, kHeadMinSlope);
+  if (!rescue) step = min(step, s.longestStep);
+  s.p += (step + 1e-4 * sdfGrid.cellSize.x) * direction;
+  return true;
+}
+
 // While the distance at p is below `margin`: a Newton step along the gradient to the margin, plus
 // 1e-4 of a cell so that a step that lands exactly ends the loop. The slope is taken as at least
 // kHeadMinSlope, so a flat spot cannot throw a point far, and a step is at most kHeadMaxStepDepths
@@ -76,24 +101,13 @@ float headDistance(vec3 p) {
 // replaced by that step's direction, so it goes on out. One sample per iteration: a point already
 // outside costs one sample and is returned unchanged.
 vec3 pushOutOfHead(vec3 p, float margin) {
-  float overshoot = 1e-4 * sdfGrid.cellSize.x;
-  vec3 previous = vec3(0.0);
-  float longestStep = 0.0;
+  HeadPush s = headPushFrom(p);
   for (int iteration = 0; iteration < kHeadPushIterations + kHeadRescueIterations; ++iteration) {
     vec3 g;
-    float d = headDistanceAndGradient(p, g);
-    if (d >= margin) break;
-    if (iteration == 0) longestStep = kHeadMaxStepDepths * (margin - d);
-    bool rescue = iteration >= kHeadPushIterations;
-    float slope = length(g);
-    vec3 direction = slope > 0.0 ? g / slope : vec3(0.0, 1.0, 0.0);
-    if (rescue && dot(direction, previous) < 0.0) direction = previous;
-    previous = direction;
-    float step = (margin - d) / max(slope, kHeadMinSlope);
-    if (!rescue) step = min(step, longestStep);
-    p += (step + overshoot) * direction;
+    float d = headDistanceAndGradient(s.p, g);
+    if (!headPushStep(s, iteration, d, g, margin)) break;
   }
-  return p;
+  return s.p;
 }
 
 #endif

@@ -31,29 +31,49 @@
 vec3 perpendicularTo(vec3 r) { return normalize(cross(r, abs(r.y) < 0.9 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0))); }
 
 // The point `rest` from `previous` toward `toward`, turned about `previous` until it lies outside
-// the head by `margin` (see above).
+// the head by `margin` (see above). Each stage takes its samples in one loop, one sample an
+// iteration: the turns at `kept`, then (caught in a hollow) the point before it and the point
+// straight out from it, then the push of `kept` out of the head. lavapipe runs the body of every
+// branch, taken or not, but leaves a loop once its last lane has, so a point its first sample
+// finds outside costs that one sample, not the five that a call per stage would take.
 vec3 keptOutside(vec3 previous, vec3 toward, float rest) {
+  const uint kAtPrevious = kKeptRounds;      // the sample at the point before
+  const uint kAtOutward = kKeptRounds + 1u;  // the sample straight out from it
+  const uint kPushing = kKeptRounds + 2u;    // pushOutOfHead(kept), from here on
   vec3 r = normalize(toward - previous);
   vec3 kept = previous + rest * r;
-  for (uint round = 0u; round < kKeptRounds; ++round) {
+  vec3 at = kept; // where this iteration samples
+  vec3 outward = kept;
+  HeadPush pushed = headPushFrom(kept);
+  for (uint stage = 0u; stage < kPushing + uint(kHeadPushIterations + kHeadRescueIterations); ++stage) {
     vec3 g;
-    float depth = push.margin - headDistanceAndGradient(kept, g);
-    if (depth <= 0.0) return kept;
-    vec3 t = g - dot(g, r) * r;
-    float slope = length(t);
-    vec3 along = slope > 1e-3 ? t / slope : perpendicularTo(r);
-    // Aimed 1e-4 of a cell past the margin (as pushOutOfHead), so a step that lands ends the turn.
-    float arc = min((depth + 1e-4 * sdfGrid.cellSize.x) / max(slope, kKeptMinSlope), 0.5 * rest);
-    r = normalize(kept + arc * along - previous);
-    kept = previous + rest * r;
+    float distance = headDistanceAndGradient(at, g);
+    if (stage < kKeptRounds) {
+      float depth = push.margin - distance;
+      if (depth <= 0.0) return kept;
+      vec3 t = g - dot(g, r) * r;
+      float slope = length(t);
+      vec3 along = slope > 1e-3 ? t / slope : perpendicularTo(r);
+      // Aimed 1e-4 of a cell past the margin (as pushOutOfHead), so a step that lands ends the turn.
+      float arc = min((depth + 1e-4 * sdfGrid.cellSize.x) / max(slope, kKeptMinSlope), 0.5 * rest);
+      r = normalize(kept + arc * along - previous);
+      kept = previous + rest * r;
+      at = stage + 1u < kKeptRounds ? kept : previous;
+    } else if (stage == kAtPrevious) {
+      // Caught in a hollow of the head (a nostril, the corner of the mouth), where every nearby
+      // turn ends inside: straight out of the head from the point before it, at its length.
+      outward = dot(g, g) > 0.0 ? previous + rest * normalize(g) : kept;
+      at = outward;
+    } else if (stage == kAtOutward) {
+      if (distance >= push.margin) return outward;
+      pushed = headPushFrom(kept);
+      at = kept;
+    } else {
+      if (!headPushStep(pushed, int(stage - kPushing), distance, g, push.margin)) return pushed.p;
+      at = pushed.p;
+    }
   }
-  // Caught in a hollow of the head (a nostril, the corner of the mouth), where every nearby turn
-  // ends inside: straight out of the head from the point before it, at its length.
-  vec3 g;
-  headDistanceAndGradient(previous, g);
-  vec3 outward = dot(g, g) > 0.0 ? previous + rest * normalize(g) : kept;
-  if (headDistance(outward) >= push.margin) return outward;
-  return pushOutOfHead(kept, push.margin);
+  return pushed.p;
 }
 
 // Point `index` (a strand point after the root) as the walk makes it, given the point before it
