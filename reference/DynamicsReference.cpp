@@ -34,6 +34,7 @@ void dynamicsStep(const HairLayout& layout, std::span<const gpu::MassRestGpu> re
                   std::uint32_t sweeps, const DynamicsEnvironment& env, std::vector<gpu::MassGpu>& masses) {
   const float dt2 = params.stepSeconds * params.stepSeconds;
   const vec3 gravity(params.gravity);
+  std::vector<vec4> tangents(masses.size(), vec4(0.0f));
   for (std::uint32_t w = 0; w < layout.wisps.size(); ++w) {
     const std::uint32_t first = layout.wisps[w].firstControlPoint;
     const std::uint32_t count = layout.wisps[w].controlPointCount;
@@ -65,7 +66,18 @@ void dynamicsStep(const HairLayout& layout, std::span<const gpu::MassRestGpu> re
           const float len = glm::length(d);
           p = len > 1e-12f ? parent + (restLength / len) * d : parent + restLength * direction;
           if (params.useCollision != 0u) {
-            vec3 q = env.pushOut(p);
+            // Sampled in the first sweep of a sub-step; the later sweeps, which move a mass far
+            // less, collide with the head as linearized there: one Newton step to the margin.
+            vec3 q = p;
+            vec4& tangent = tangents[first + j];
+            if (sweep == 0) {
+              q = env.pushOut(p, tangent);
+            } else {
+              const float distance = glm::dot(vec3(tangent), p) + tangent.w;
+              const float slope2 = glm::dot(vec3(tangent), vec3(tangent));
+              if (distance < params.collisionMargin && slope2 > 0.0f)
+                q = p + ((params.collisionMargin - distance) / slope2) * vec3(tangent);
+            }
             if (q != p) { // and back at its rest length from the parent, along the line to where it went
               const vec3 e = q - parent;
               const float l = glm::length(e);

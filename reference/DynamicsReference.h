@@ -16,7 +16,9 @@
 namespace hs::compute::reference {
 
 struct DynamicsEnvironment {
-  std::function<glm::vec3(glm::vec3)> pushOut; // collision: a point moved outside the head (or unchanged)
+  // Collision: a point moved outside the head (or unchanged), and the head's distance linearized at
+  // the last point sampled, d(x) ~ dot(tangent.xyz, x) + tangent.w (HeadDistanceField::pushOutside).
+  std::function<glm::vec3(glm::vec3, glm::vec4& tangent)> pushOut;
   std::function<glm::vec3(glm::vec3)> field;   // GSFS acceleration at a point
 };
 

@@ -53,7 +53,7 @@ ours, theirs = row["nsPerPointStep"], taichi["ns_per_vertex_step"]
 cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), platform.machine())
 print(f"device: {run['device']} ({run['driver']}); CPU: {cpu}")
 print(f"hairsketch {row['name']}: {ours:.1f} ns per point per step (Verlet, gravity, GSFS field, rest pulls, "
-      f"{row['iterations']} sweeps, head collision every sweep; {row['strands']:,} strands x 32), "
+      f"{row['iterations']} sweeps, head collision every sweep (sampled in the first of a sub-step, linearized there for the others); {row['strands']:,} strands x 32), "
       f"largest stretch {row['stretchPercent']:.3f} %")
 print(f"taichi {taichi.get('peer', 'taichi')}: {theirs:.1f} ns per point per step (Verlet, gravity, 4 sweeps, "
       f"sphere collision; {taichi.get('n', 0):,} strands x 32)")

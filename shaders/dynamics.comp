@@ -5,7 +5,8 @@
 // GSFS field, then sweeps from the pinned root that pull each segment toward its sketched direction
 // in the wisp's root frame, fixed to the head (root and bend stiffness) and each mass toward its
 // target (shape), restore every rest length exactly (follow the leader) and push masses out of the
-// head with friction. All sub-steps of a frame run in one dispatch; then the skeleton's control
+// head with friction (the head sampled in each sub-step's first sweep, linearized there for the
+// sweeps after it). All sub-steps of a frame run in one dispatch; then the skeleton's control
 // points are rebuilt from the masses (§4.1.1): mass + frame * detail vector, with the frames carried
 // along the current mass chain, so waves and curls ride on the swinging chain; and the skeleton
 // frames the strand formation carries imitator offsets in can be taken along the rebuilt control
@@ -34,15 +35,27 @@ layout(push_constant) uniform Push { DynamicsPush push; };
 #include "scalp_patch.glsl"
 #include "skeleton_frames.glsl"
 
-// A mass out of the head and still at its rest length from its parent: pushed out, then put back
-// at that length along the line from the parent (an outside point) to where the push put it, so a
-// hard gust into the head does not stretch the strand.
-vec3 keptOut(vec3 p, vec3 parent, float restLength) {
-  vec3 q = pushOutOfHead(p, params.collisionMargin);
+// Back at `restLength` from its parent, along the line from the parent (an outside point) to q,
+// where a push put it: a hard gust into the head does not stretch the strand.
+vec3 keptAt(vec3 p, vec3 q, vec3 parent, float restLength) {
   if (q == p) return p;
   vec3 d = q - parent;
   float len = length(d);
   return len > 1e-12 ? parent + (restLength / len) * d : q;
+}
+
+// A mass pushed out of the head (pushOutOfHead) and kept at its length; `tangent` is the head's
+// distance linearized at the last point sampled, d(x) ~ dot(tangent.xyz, x) + tangent.w.
+vec3 keptOut(vec3 p, vec3 parent, float restLength, out vec4 tangent) {
+  HeadPush s = headPushFrom(p);
+  tangent = vec4(0.0);
+  for (int iteration = 0; iteration < kHeadPushIterations + kHeadRescueIterations; ++iteration) {
+    vec3 g;
+    float d = headDistanceAndGradient(s.p, g);
+    tangent = vec4(g, d - dot(g, s.p));
+    if (!headPushStep(s, iteration, d, g, params.collisionMargin)) break;
+  }
+  return keptAt(p, s.p, parent, restLength);
 }
 
 void main() {
@@ -62,6 +75,8 @@ void main() {
   float qx[kChainMasses], qy[kChainMasses], qz[kChainMasses];
   float dx[kChainMasses], dy[kChainMasses], dz[kChainMasses];
   float tx[kChainMasses], ty[kChainMasses], tz[kChainMasses], rl[kChainMasses];
+  // The head's distance linearized where the sub-step's first sweep last sampled it (keptOut).
+  float hx[kChainMasses], hy[kChainMasses], hz[kChainMasses], hw[kChainMasses];
   [[unroll]] for (uint j = 0u; j < kChainMasses; ++j) {
     vec3 p = vec3(0.0), q = vec3(0.0), d = vec3(0.0), t = vec3(0.0);
     float l = 0.0;
@@ -78,6 +93,7 @@ void main() {
     qx[j] = q.x, qy[j] = q.y, qz[j] = q.z;
     dx[j] = d.x, dy[j] = d.y, dz[j] = d.z;
     tx[j] = t.x, ty[j] = t.y, tz[j] = t.z, rl[j] = l;
+    hx[j] = 0.0, hy[j] = 0.0, hz[j] = 0.0, hw[j] = 0.0;
   }
 
   uint steps = push.sweeps > 0u ? params.subSteps : 0u; // no sweep: no step, as the reference
@@ -102,7 +118,9 @@ void main() {
         float len = length(d);
         p = len > 1e-12 ? parent + (rl[j] / len) * d : parent + rl[j] * direction;
         if (collide) {
-          vec3 q = keptOut(p, parent, rl[j]);
+          vec4 tangent;
+          vec3 q = keptOut(p, parent, rl[j], tangent);
+          hx[j] = tangent.x, hy[j] = tangent.y, hz[j] = tangent.z, hw[j] = tangent.w;
           if (q != p) {
             previous = q - slide * (p - previous);
             p = q;
@@ -112,25 +130,33 @@ void main() {
         qx[j] = previous.x, qy[j] = previous.y, qz[j] = previous.z;
       }
     }
-    // The other sweeps: the length and the head.
+    // The other sweeps: the length, and the head as sweep 0 linearized it (one Newton step to the
+    // margin, exact for the linearized distance). They move a mass far less than the sweep that
+    // takes the step, so the head's curvature over that move is left out (the physics invariants
+    // hold: nothing inside the head, lengths kept; PhysicsInvariants). Written without a branch:
+    // lavapipe runs every branch's body, and stores each value it sets through the lanes' mask.
     for (uint sweep = 1u; sweep < push.sweeps; ++sweep) {
       [[unroll]] for (uint j = 1u; j < kChainMasses; ++j) {
-        if (j < count) {
-          vec3 parent = vec3(px[j - 1u], py[j - 1u], pz[j - 1u]);
-          vec3 p = vec3(px[j], py[j], pz[j]);
-          vec3 d = p - parent;
-          float len = length(d);
-          p = len > 1e-12 ? parent + (rl[j] / len) * d : parent + rl[j] * vec3(dx[j], dy[j], dz[j]);
-          if (collide) {
-            vec3 q = keptOut(p, parent, rl[j]);
-            if (q != p) {
-              vec3 previous = q - slide * (p - vec3(qx[j], qy[j], qz[j]));
-              qx[j] = previous.x, qy[j] = previous.y, qz[j] = previous.z;
-              p = q;
-            }
-          }
-          px[j] = p.x, py[j] = p.y, pz[j] = p.z;
-        }
+        vec3 parent = vec3(px[j - 1u], py[j - 1u], pz[j - 1u]);
+        vec3 p = vec3(px[j], py[j], pz[j]);
+        vec3 d = p - parent;
+        float len = length(d);
+        p = mix(parent + rl[j] * vec3(dx[j], dy[j], dz[j]), parent + (rl[j] / len) * d, bvec3(len > 1e-12));
+        vec3 g = vec3(hx[j], hy[j], hz[j]);
+        float distance = dot(g, p) + hw[j];
+        float slope2 = dot(g, g);
+        bool inside = collide && distance < params.collisionMargin && slope2 > 0.0;
+        vec3 q = p + ((params.collisionMargin - distance) / slope2) * g;
+        vec3 e = q - parent;
+        float l = length(e);
+        q = mix(q, parent + (rl[j] / l) * e, bvec3(l > 1e-12));
+        bool moved = inside && q != p;
+        vec3 previous = q - slide * (p - vec3(qx[j], qy[j], qz[j]));
+        bool live = j < count;
+        p = mix(vec3(px[j], py[j], pz[j]), mix(p, q, bvec3(moved)), bvec3(live));
+        bool slid = live && moved;
+        qx[j] = slid ? previous.x : qx[j], qy[j] = slid ? previous.y : qy[j], qz[j] = slid ? previous.z : qz[j];
+        px[j] = p.x, py[j] = p.y, pz[j] = p.z;
       }
     }
   }

@@ -140,7 +140,9 @@ std::vector<engine::PassTime> BenchCpuFrame::run(std::uint32_t frame) {
   if (mPhysics) timed("dynamics", [&](Part& p) {
     const float margin = p.model.params.collisionMargin;
     compute::reference::DynamicsEnvironment environment;
-    if (p.model.params.useCollision) environment.pushOut = [&](glm::vec3 q) { return mField.pushOutside(q, margin); };
+    if (p.model.params.useCollision) environment.pushOut = [&](glm::vec3 q, glm::vec4& tangent) {
+        return mField.pushOutside(q, margin, tangent);
+      };
     environment.field = [&](glm::vec3 q) { return compute::reference::fieldForce(mGrid, mForces, q); };
     compute::reference::dynamicsStep(p.layout, p.model.rest, p.model.rootFrames, p.model.params, p.model.sweeps,
                                      environment, p.model.masses);

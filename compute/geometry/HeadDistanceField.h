@@ -68,6 +68,10 @@ public:
   // kPushIterations times at most, then up to kRescueIterations uncapped steps that never turn
   // back against the last.
   glm::vec3 pushOutside(glm::vec3 p, float margin) const;
+  // The same, also giving the distance linearized at the last point sampled (the point returned,
+  // unless the steps ran out): distance(x) ~ dot(tangent.xyz, x) + tangent.w near it. The dynamics
+  // collide a sub-step's later sweeps with it (dynamics.comp).
+  glm::vec3 pushOutside(glm::vec3 p, float margin, glm::vec4& tangent) const;
 
 private:
   float corner(std::uint32_t x, std::uint32_t y, std::uint32_t z) const;
