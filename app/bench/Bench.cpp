@@ -149,7 +149,7 @@ public:
       row.headDistance = smallestHeadDistance(mContext, rendered.frame(), *prepared.distance);
       if (config.render) pictureQuality(row, rendered, prepared, scene);
       fillPasses(row, order, samples, passBytes(rendered.frame(), prepared));
-      row.framePasses = passNames(rendered.frame(), warmup + 1, warmup + frames, config.render);
+      row.framePasses = passNames(rendered.frame(), warmup + 1, warmup + frames, rendered.picturePasses());
       if (config.keyFrames && !mOptions.noCpu) {
         BenchCpuFrame cpu(prepared, scene, RenderedFrame::renderCollisionMargin(prepared), mRun.cpuThreads);
         cpuFrames(row, cpu);
@@ -176,13 +176,16 @@ public:
       row.renderMargin = margin;
       row.headDistance = smallestHeadDistance(mContext, frame, *prepared.distance);
       fillPasses(row, order, samples, passBytes(frame, prepared));
-      row.framePasses = passNames(frame, warmup + 1, warmup + frames, false);
+      row.framePasses = passNames(frame, warmup + 1, warmup + frames, {});
       if (!mOptions.noCpu) cpuBaseline(row, frame, prepared, scene, margin);
     }
     row.frame = statOf(totals);
+    // A picture's cost per render point: its render and, for lines, the strips it draws.
+    double pictureMs = 0.0;
     for (const BenchPass& p : row.passes)
-      if (p.name == "render" && row.renderPoints > 0)
-        row.renderNsPerPoint = p.gpu.median * 1e6 / static_cast<double>(row.renderPoints);
+      if (p.name == compute::passName(compute::Pass::Render) || p.name == compute::passName(compute::Pass::LineStrips))
+        pictureMs += p.gpu.median;
+    if (pictureMs > 0.0 && row.renderPoints > 0) row.renderNsPerPoint = pictureMs * 1e6 / static_cast<double>(row.renderPoints);
     for (const BenchPass& p : row.passes)
       if (p.name == "dynamics" && row.masses > 0)
         row.nsPerPointStep = p.gpu.median * 1e6 / (static_cast<double>(row.masses) * row.subSteps);

@@ -58,14 +58,15 @@ std::map<std::string, std::uint64_t> passBytes(const compute::Frame& frame, cons
   return bytes;
 }
 
-std::vector<std::string> passNames(const compute::Frame& frame, std::uint64_t first, std::uint64_t last, bool render) {
+std::vector<std::string> passNames(const compute::Frame& frame, std::uint64_t first, std::uint64_t last,
+                                   std::span<const compute::Pass> picture) {
   std::vector<std::string> order;
   for (std::uint64_t f = first; f <= last; ++f) {
     std::vector<std::string> names;
     for (compute::Pass p : frame.passes(f)) names.emplace_back(compute::passName(p));
     mergePassOrder(names, order);
   }
-  if (render) order.emplace_back(compute::passName(compute::Pass::Render));
+  for (compute::Pass p : picture) order.emplace_back(compute::passName(p));
   return order;
 }
 

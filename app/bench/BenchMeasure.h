@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -36,9 +37,9 @@ void accumulate(const std::vector<engine::PassTime>& times, std::vector<std::str
 // Compulsory bytes of each pass over every batch of `frame`.
 std::map<std::string, std::uint64_t> passBytes(const compute::Frame& frame, const compute::PreparedScene& prepared);
 // The names of the passes the measured frames `first`..`last` of `frame` record, each once in
-// their frames' order (batches repeat them), with the render after them when the frame draws a
-// picture.
-std::vector<std::string> passNames(const compute::Frame& frame, std::uint64_t first, std::uint64_t last, bool render);
+// their frames' order (batches repeat them), then the picture's passes (RenderedFrame::picturePasses).
+std::vector<std::string> passNames(const compute::Frame& frame, std::uint64_t first, std::uint64_t last,
+                                   std::span<const compute::Pass> picture);
 // Largest |segment / rest length - 1| over every simulated segment, in percent (reads the masses).
 double stretchPercent(const engine::Context& context, const compute::Frame& frame);
 // Largest |length / rest length - 1| of a formed strand's control points, in percent, over the

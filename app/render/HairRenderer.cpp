@@ -312,7 +312,8 @@ void HairRenderer::setLiveHair(const compute::HairBuffers* hair, const compute::
 }
 
 void HairRenderer::record(VkCommandBuffer cmd, const compute::Camera& camera, const RenderStyle& style,
-                          const std::function<void(VkCommandBuffer)>& overlay) {
+                          const std::function<void(VkCommandBuffer)>& overlay,
+                          const std::function<void(VkCommandBuffer)>& stripsDone) {
   compute::Camera view = camera;
   view.width = static_cast<int>(mTarget.width());
   view.height = static_cast<int>(mTarget.height());
@@ -336,6 +337,7 @@ void HairRenderer::record(VkCommandBuffer cmd, const compute::Camera& camera, co
   mShading.write(&shading, sizeof(shading));
 
   recordLineIndices(cmd, true);
+  if (stripsDone && rewritesLineStrips()) stripsDone(cmd);
   const float clear[4] = {style.background.r, style.background.g, style.background.b, 1.0f};
   mTarget.beginRendering(cmd, clear);
 
@@ -488,9 +490,10 @@ void HairRenderer::recordComputeStrands(VkCommandBuffer cmd) {
   vkCmdDraw(cmd, 3, 1, 0, 0);
 }
 
-void HairRenderer::recordLiveOver(VkCommandBuffer cmd) {
+void HairRenderer::recordLiveOver(VkCommandBuffer cmd, const std::function<void(VkCommandBuffer)>& stripsDone) {
   if (!mTarget.hasBackground()) throw std::logic_error("HairRenderer::recordLiveOver: no background was kept");
   recordLineIndices(cmd, false);
+  if (stripsDone && rewritesLineStrips()) stripsDone(cmd);
   mTarget.beginRenderingOver(cmd);
   if (mLive) recordHair(cmd, *mLive, 1.0f);
   mTarget.endRendering(cmd);

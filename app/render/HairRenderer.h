@@ -99,12 +99,17 @@ public:
   // previous frame using them is in flight) and records the draw. `overlay`, when given, records
   // more draws into the same rendering scope after the hair (debug views such as
   // FieldArrowRenderer), with the target's viewport and depth and cameraBuffer() already current.
+  // `stripsDone`, when given, is recorded after the line strips are rewritten and before the draw
+  // (a timestamp: the strips' own pass); lines only.
   void record(VkCommandBuffer cmd, const compute::Camera& camera, const RenderStyle& style,
-              const std::function<void(VkCommandBuffer)>& overlay = {});
+              const std::function<void(VkCommandBuffer)>& overlay = {},
+              const std::function<void(VkCommandBuffer)>& stripsDone = {});
   // Draws the live hair alone over the background the last record() kept (same camera: the
   // hairstyle and the view have not changed since), so a stroke being drawn costs its own wisp's
   // draw, not the whole head of hair's. Needs `keepBackground` and a record() before.
-  void recordLiveOver(VkCommandBuffer cmd);
+  void recordLiveOver(VkCommandBuffer cmd, const std::function<void(VkCommandBuffer)>& stripsDone = {});
+  // Whether a picture rewrites line strips before it draws (lines): the pass `stripsDone` follows.
+  bool rewritesLineStrips() const { return mLineIndexPipeline.has_value(); }
   bool hasBackground() const { return mTarget.hasBackground(); }
   // Whether record() keeps its picture as the background (a renderer made with `keepBackground`
   // keeps it unless told not to: an animation, whose every picture is new, need not copy it aside).

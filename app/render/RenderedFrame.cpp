@@ -33,8 +33,8 @@ RenderedFrame::RenderedFrame(const engine::Context& context, compute::PreparedSc
     : mContext(context), mHeadDistance(context, *prepared.distance),
       mFrame(context, prepared, scene, motionOf(prepared, animate), mHeadDistance, renderCollisionMargin(prepared),
              maxBindingBytes),
-      // The hair's passes, the extra passes' one mark, the render.
-      mTimer(context, mFrame.timerSlots(2)) {
+      // The hair's passes, the extra passes' one mark, the line strips, the render.
+      mTimer(context, mFrame.timerSlots(3)) {
   const bool showField = picture && picture->showField;
   if (showField && mFrame.motion() != compute::Frame::Motion::Physics)
     throw std::invalid_argument("showing the force field needs an animated, rendered physics scene");
@@ -61,10 +61,13 @@ void RenderedFrame::record(VkCommandBuffer cmd, std::optional<std::uint64_t> fra
   if (extra) extra(cmd, &mTimer);
   if (mRenderer) {
     engine::computeToRender(cmd);
+    const auto stripsDone = [this](VkCommandBuffer c) {
+      mTimer.mark(c, std::string(compute::passName(compute::Pass::LineStrips)));
+    };
     if (mFieldArrows && mFieldActs)
-      mRenderer->record(cmd, camera, style, [this](VkCommandBuffer c) { mFieldArrows->record(c); });
+      mRenderer->record(cmd, camera, style, [this](VkCommandBuffer c) { mFieldArrows->record(c); }, stripsDone);
     else
-      mRenderer->record(cmd, camera, style);
+      mRenderer->record(cmd, camera, style, {}, stripsDone);
     mTimer.mark(cmd, std::string(compute::passName(compute::Pass::Render)));
   }
 }
@@ -74,7 +77,8 @@ void RenderedFrame::recordLiveOver(VkCommandBuffer cmd, const ExtraPasses& extra
   mTimer.begin(cmd);
   if (extra) extra(cmd, &mTimer);
   engine::computeToRender(cmd);
-  mRenderer->recordLiveOver(cmd);
+  mRenderer->recordLiveOver(
+      cmd, [this](VkCommandBuffer c) { mTimer.mark(c, std::string(compute::passName(compute::Pass::LineStrips))); });
   mTimer.mark(cmd, std::string(compute::passName(compute::Pass::Render)));
 }
 
@@ -142,6 +146,12 @@ float RenderedFrame::frameSeconds() const {
 std::vector<std::uint8_t> RenderedFrame::readPixels() const {
   if (!mRenderer) throw std::logic_error("RenderedFrame has no renderer");
   return mRenderer->readPixels();
+}
+
+std::vector<compute::Pass> RenderedFrame::picturePasses() const {
+  if (!mRenderer) return {};
+  if (mRenderer->rewritesLineStrips()) return {compute::Pass::LineStrips, compute::Pass::Render};
+  return {compute::Pass::Render};
 }
 
 compute::StrandSet RenderedFrame::readPoints(bool render) const {

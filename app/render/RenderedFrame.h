@@ -87,6 +87,9 @@ public:
   // Seconds between animation frames (needs `animate`).
   float frameSeconds() const;
   const HairRenderer* renderer() const { return mRenderer ? &*mRenderer : nullptr; }
+  // The passes the picture records, in order, each with its timestamp: the line strips (lines
+  // only), then the render; none without a picture.
+  std::vector<compute::Pass> picturePasses() const;
   // The strand level of detail the next frames draw (HairRenderer::setLevel) and, when animating,
   // form: a frame at rest forms every strand once, and later redraws draw them at any level.
   void setLevel(float level);

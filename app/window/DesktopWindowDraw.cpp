@@ -186,7 +186,7 @@ void DesktopWindow::panels() {
     if (mFormed && mFrame3d->frame().motion() == compute::Frame::Motion::Rest) {
       ImGui::TextDisabled("the hairstyle, when last formed:");
       for (const auto& t : mFormationTimes)
-        if (t.name != "render") ImGui::TextDisabled("%-18s %8.3f ms", t.name.c_str(), t.milliseconds);
+        if (t.name != "render" && t.name != "line strips") ImGui::TextDisabled("%-18s %8.3f ms", t.name.c_str(), t.milliseconds);
     }
   }
   if (ImGui::CollapsingHeader("Sketch", ImGuiTreeNodeFlags_DefaultOpen)) {

@@ -61,6 +61,7 @@ std::uint64_t passBytes(Pass pass, const HairLayout& l, const PreparedScene& pre
   case Pass::StrandFormation: // the skeletons read; roots, strand and render points written once
     return S * (sizeof(gpu::StrandGpu) + sizeof(gpu::StrandRootGpu)) +
            CP * (sizeof(gpu::ControlPointGpu) + sizeof(gpu::FrameGpu)) + SP * 16 + RP * 16;
+  case Pass::LineStrips:
   case Pass::Render: return 0;
   }
   return 0;

@@ -25,6 +25,7 @@ enum class Pass : std::uint8_t {
   SplineExpand,    // render points
   HeadCollision,   // render points pushed out of the head
   StrandFormation, // spiral roots, imitator offsets, fuzziness, spline expansion and head collision in one pass
+  LineStrips,      // the picture's line strips: each strand's render points that the view needs (app/render)
   Render,          // the picture (app/render)
 };
 
@@ -45,6 +46,7 @@ inline constexpr std::array kPasses{
     PassInfo{Pass::SplineExpand, "spline expand", "spline_expand.comp"},
     PassInfo{Pass::HeadCollision, "head collision", "head_collision.comp"},
     PassInfo{Pass::StrandFormation, "strand formation", "strand_formation.comp"},
+    PassInfo{Pass::LineStrips, "line strips", "line_indices.comp"},
     PassInfo{Pass::Render, "render", "hair.vert, hair.frag, head.vert, head.frag"},
 };
 
@@ -52,8 +54,8 @@ constexpr const PassInfo& passInfo(Pass pass) { return kPasses[static_cast<std::
 constexpr std::string_view passName(Pass pass) { return passInfo(pass).name; }
 
 // The bytes `pass` must move over one batch of hair (`layout`; the force field's grid and strokes
-// from `prepared`), `hybrid` when the key frames drive the hybrid's physics. 0 for the render, whose
-// cost is not in its bytes.
+// from `prepared`), `hybrid` when the key frames drive the hybrid's physics. 0 for the picture's
+// passes (line strips, render), whose cost is not in their bytes.
 std::uint64_t passBytes(Pass pass, const HairLayout& layout, const PreparedScene& prepared, bool hybrid = false);
 
 } // namespace hs::compute

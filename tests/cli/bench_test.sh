@@ -52,7 +52,7 @@ for row in run["rows"]:
     if names != expected: errors.append(f"{name}: timed passes {names}, the frame records {expected}")
     for p in expected:
         if p not in table: errors.append(f"{name}: pass '{p}' is not in the pass table")
-    compute = [p for p in expected if p != "render"]
+    compute = [p for p in expected if p not in ("line strips", "render")]
     if len(compute) > 4 * row["batches"]: errors.append(f"{name}: {len(compute)} passes: {compute}")
     if name.endswith("-keyframes") and compute != ["key frames", "skeleton frames", "strand formation"] * row["batches"]:
         errors.append(f"{name}: {compute}")
@@ -60,10 +60,13 @@ for row in run["rows"]:
                                                     ["key frames", "dynamics", "strand formation"]):
         errors.append(f"{name}: {compute}")
     if row["group"] == "render" and expected[-1:] != ["render"]: errors.append(f"{name}: no render pass")
+    # Lines rewrite their strips before each picture, timed as a pass of its own.
+    if row["group"] == "render" and name.endswith("-line") and expected[-2:] != ["line strips", "render"]:
+        errors.append(f"{name}: no line strips pass before the render: {expected}")
     for p in row["passes"]:
         for key in ("medianMs", "minMs", "maxMs"):
             if not p["gpu"][key] > 0: errors.append(f"{name}/{p['name']}: {key} = {p['gpu'][key]}")
-        if p["name"] != "render" and not p["bytes"] > 0: errors.append(f"{name}/{p['name']}: no bytes")
+        if p["name"] not in ("line strips", "render") and not p["bytes"] > 0: errors.append(f"{name}/{p['name']}: no bytes")
         if row["group"] != "render" and not (p["cpuMs"] or 0) > 0: errors.append(f"{name}/{p['name']}: no CPU time")
 for e in errors: print(e)
 sys.exit(1 if errors else 0)

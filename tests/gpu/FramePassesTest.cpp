@@ -138,7 +138,12 @@ TEST_F(FramePassesTest, TheHeldEndOfAKeyFrameTimelineIsFormedOnce) {
   const std::vector<std::string> formed = run(end);
   EXPECT_NE(std::find(formed.begin(), formed.end(), "strand formation"), formed.end());
   const std::vector<std::uint8_t> picture = rendered.readPixels();
-  EXPECT_EQ(run(end + 4), std::vector<std::string>{"render"});
+  // Only the picture's passes (the line strips where lines are drawn, then the render).
+  std::vector<std::string> picturePasses;
+  for (compute::Pass p : rendered.picturePasses()) picturePasses.emplace_back(compute::passName(p));
+  ASSERT_FALSE(picturePasses.empty());
+  EXPECT_EQ(picturePasses.back(), "render");
+  EXPECT_EQ(run(end + 4), picturePasses);
   EXPECT_EQ(rendered.readPixels(), picture);
   const std::vector<std::string> before = run(end - 1);
   EXPECT_NE(std::find(before.begin(), before.end(), "key frames"), before.end());
