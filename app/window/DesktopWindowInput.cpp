@@ -321,7 +321,7 @@ void DesktopWindow::pick(glm::vec2 pixel) {
     std::vector<glm::vec3>& points = skeletons.emplace_back();
     for (const compute::CapturedPoint& p : w.points) points.push_back(p.position);
   }
-  const auto picked = pickWisp(skeletons, camera(), mHead->mesh(), pixel);
+  const auto picked = pickWisp(skeletons, camera(), *mHead, pixel);
   if (!picked) {
     mSelected = -1; // nothing selected: Delete deletes nothing
     std::cout << "no wisp at (" << pixel.x << ", " << pixel.y << ")\n";

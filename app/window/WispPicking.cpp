@@ -16,7 +16,7 @@ std::pair<float, float> toSegment(glm::vec2 p, glm::vec2 a, glm::vec2 b) {
 }
 
 // Whether the head hides `point` from the camera.
-bool hidden(const compute::Camera& camera, const compute::Mesh& head, glm::vec3 point) {
+bool hidden(const compute::Camera& camera, const compute::Head& head, glm::vec3 point) {
   const glm::vec3 toPoint = point - camera.eye;
   const float distance = glm::length(toPoint);
   if (distance <= 0.0f) return false;
@@ -28,7 +28,7 @@ bool hidden(const compute::Camera& camera, const compute::Mesh& head, glm::vec3 
 } // namespace
 
 std::optional<std::size_t> pickWisp(std::span<const std::vector<glm::vec3>> skeletons, const compute::Camera& camera,
-                                    const compute::Mesh& head, glm::vec2 pixel, float maxPixels) {
+                                    const compute::Head& head, glm::vec2 pixel, float maxPixels) {
   std::optional<std::size_t> best;
   float bestDistance = std::numeric_limits<float>::infinity();
   for (std::size_t w = 0; w < skeletons.size(); ++w) {

@@ -160,7 +160,7 @@ CapturedWisp StrokeCapture::capture(const Stroke& stroke) const {
   if (!patchHit) {
     throw CaptureError("stroke starts off the scalp at pixel " + pixelText(rootPixel));
   }
-  if (const auto headHit = mHead.mesh().raycast(rootRay.origin, rootRay.direction)) {
+  if (const auto headHit = mHead.raycast(rootRay.origin, rootRay.direction)) {
     if (patchHit->t > headHit->t + kRootHiddenTolerance * mHead.skull().radius) {
       throw CaptureError("stroke starts off the scalp at pixel " + pixelText(rootPixel) +
                          ": the scalp under it is hidden behind the head");
@@ -194,7 +194,7 @@ CapturedWisp StrokeCapture::capture(const Stroke& stroke) const {
     // against the head, the hair lies on that surface, under the pen: pushing the plane point
     // out along the gradient instead could move it far from where it was drawn.
     if (mHead.signedDistance(p) < margin) {
-      const auto headHit = mHead.mesh().raycast(ray.origin, ray.direction);
+      const auto headHit = mHead.raycast(ray.origin, ray.direction);
       if (headHit && headHit->t < t) p = headHit->position;
     }
     positions[k] = mHead.pushOutside(p, margin);

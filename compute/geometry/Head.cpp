@@ -1,5 +1,5 @@
-// The parts of Head shared by every kind of head: the numerical gradient of the signed distance
-// and pushing a point out of the head along it.
+// The parts of Head shared by every kind of head: the numerical gradient of the signed distance,
+// pushing a point out of the head along it, and ray casts into its mesh.
 #include "Head.h"
 
 #include <algorithm>
@@ -23,6 +23,11 @@ glm::vec3 Head::gradient(glm::vec3 p) const {
     return awayLength > 0.0f ? away / awayLength : mSkull.up;
   }
   return g / len;
+}
+
+std::optional<RayHit> Head::raycast(glm::vec3 origin, glm::vec3 direction) const {
+  std::call_once(mBvhBuilt, [this] { mBvh = std::make_unique<MeshBvh>(mMesh); });
+  return mBvh->raycast(origin, direction);
 }
 
 glm::vec3 Head::pushOutside(glm::vec3 p, float margin) const {

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -12,6 +13,7 @@
 #include <glm/glm.hpp>
 
 #include "Mesh.h"
+#include "MeshBvh.h"
 
 namespace hs::compute {
 
@@ -44,6 +46,9 @@ public:
   virtual glm::vec3 gradient(glm::vec3 p) const;
 
   const Mesh& mesh() const { return mMesh; }
+  // Nearest hit of a ray with the mesh: mesh().raycast's hit, through a MeshBvh built on the first
+  // cast (from any thread).
+  std::optional<RayHit> raycast(glm::vec3 origin, glm::vec3 direction) const;
   const SkullFrame& skull() const { return mSkull; }
   // Short human-readable description ("built-in head", "head.obj (8394 vertices)").
   const std::string& description() const { return mDescription; }
@@ -55,6 +60,10 @@ protected:
   Mesh mMesh;
   SkullFrame mSkull;
   std::string mDescription;
+
+private:
+  mutable std::once_flag mBvhBuilt;
+  mutable std::unique_ptr<MeshBvh> mBvh;
 };
 
 // The built-in procedural head: cranium, brow, eye sockets, nose, cheeks, jaw and chin, ears and

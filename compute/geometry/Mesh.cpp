@@ -1,5 +1,5 @@
-// Mesh queries: bounds, area-weighted vertex normals and a brute-force ray cast. Capture casts a
-// handful of rays per stroke, so a acceleration structure would buy nothing measurable.
+// Mesh queries: bounds, area-weighted vertex normals, a brute-force ray cast and its triangle test
+// (MeshBvh casts the same test through a hierarchy).
 #include "Mesh.h"
 
 #include <algorithm>
@@ -44,58 +44,52 @@ void Mesh::computeNormals() {
   }
 }
 
-std::optional<RayHit> Mesh::raycast(glm::vec3 origin, glm::vec3 direction) const {
-  const float dirLength = glm::length(direction);
-  if (!(dirLength > 0.0f)) {
-    return std::nullopt;
-  }
-  const glm::vec3 dir = direction / dirLength;
-  float bestT = std::numeric_limits<float>::infinity();
-  std::size_t bestTriangle = 0;
-  bool found = false;
-  for (std::size_t i = 0; i + 2 < indices.size(); i += 3) {
-    // Möller–Trumbore, two-sided: heads from files are not reliably wound.
-    const glm::vec3 p0 = positions[indices[i]];
-    const glm::vec3 e1 = positions[indices[i + 1]] - p0;
-    const glm::vec3 e2 = positions[indices[i + 2]] - p0;
-    const glm::vec3 pv = glm::cross(dir, e2);
-    const float det = glm::dot(e1, pv);
-    if (std::abs(det) < 1e-20f) {
-      continue;
-    }
-    const float invDet = 1.0f / det;
-    const glm::vec3 tv = origin - p0;
-    const float u = glm::dot(tv, pv) * invDet;
-    if (u < 0.0f || u > 1.0f) {
-      continue;
-    }
-    const glm::vec3 qv = glm::cross(tv, e1);
-    const float v = glm::dot(dir, qv) * invDet;
-    if (v < 0.0f || u + v > 1.0f) {
-      continue;
-    }
-    const float t = glm::dot(e2, qv) * invDet;
-    if (t > 0.0f && t < bestT) {
-      bestT = t;
-      bestTriangle = i;
-      found = true;
-    }
-  }
-  if (!found) {
-    return std::nullopt;
-  }
-  const glm::vec3 p0 = positions[indices[bestTriangle]];
-  const glm::vec3 p1 = positions[indices[bestTriangle + 1]];
-  const glm::vec3 p2 = positions[indices[bestTriangle + 2]];
+std::optional<float> Mesh::rayTriangle(std::size_t triangle, glm::vec3 origin, glm::vec3 dir) const {
+  const std::size_t i = 3 * triangle;
+  const glm::vec3 p0 = positions[indices[i]];
+  const glm::vec3 e1 = positions[indices[i + 1]] - p0;
+  const glm::vec3 e2 = positions[indices[i + 2]] - p0;
+  const glm::vec3 pv = glm::cross(dir, e2);
+  const float det = glm::dot(e1, pv);
+  if (std::abs(det) < 1e-20f) return std::nullopt;
+  const float invDet = 1.0f / det;
+  const glm::vec3 tv = origin - p0;
+  const float u = glm::dot(tv, pv) * invDet;
+  if (u < 0.0f || u > 1.0f) return std::nullopt;
+  const glm::vec3 qv = glm::cross(tv, e1);
+  const float v = glm::dot(dir, qv) * invDet;
+  if (v < 0.0f || u + v > 1.0f) return std::nullopt;
+  const float t = glm::dot(e2, qv) * invDet;
+  if (!(t > 0.0f)) return std::nullopt;
+  return t;
+}
+
+RayHit Mesh::hitOn(std::size_t triangle, glm::vec3 origin, glm::vec3 dir, float t) const {
+  const std::size_t i = 3 * triangle;
+  const glm::vec3 p0 = positions[indices[i]];
+  const glm::vec3 p1 = positions[indices[i + 1]];
+  const glm::vec3 p2 = positions[indices[i + 2]];
   glm::vec3 n = glm::normalize(glm::cross(p1 - p0, p2 - p0));
-  if (glm::dot(n, dir) > 0.0f) {
-    n = -n;
-  }
+  if (glm::dot(n, dir) > 0.0f) n = -n;
   RayHit hit;
-  hit.t = bestT;
-  hit.position = origin + bestT * dir;
+  hit.t = t;
+  hit.position = origin + t * dir;
   hit.normal = n;
   return hit;
+}
+
+std::optional<RayHit> Mesh::raycast(glm::vec3 origin, glm::vec3 direction) const {
+  const float dirLength = glm::length(direction);
+  if (!(dirLength > 0.0f)) return std::nullopt;
+  const glm::vec3 dir = direction / dirLength;
+  float bestT = std::numeric_limits<float>::infinity();
+  std::optional<std::size_t> best;
+  for (std::size_t triangle = 0; triangle < triangleCount(); ++triangle) {
+    const std::optional<float> t = rayTriangle(triangle, origin, dir);
+    if (t && *t < bestT) bestT = *t, best = triangle;
+  }
+  if (!best) return std::nullopt;
+  return hitOn(*best, origin, dir, bestT);
 }
 
 } // namespace hs::compute

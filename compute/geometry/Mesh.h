@@ -32,8 +32,14 @@ struct Mesh {
   Bounds bounds() const;
   // Smooth per-vertex normals from the triangles (area weighted); replaces `normals`.
   void computeNormals();
-  // Nearest hit of a ray with the triangles (brute force; capture-time only).
+  // Nearest hit of a ray with the triangles, the lowest-numbered triangle among equally near ones
+  // (brute force: the statement MeshBvh is tested against; Head::raycast is the fast one).
   std::optional<RayHit> raycast(glm::vec3 origin, glm::vec3 direction) const;
+  // Distance along the unit direction `dir` to triangle `triangle` (Möller–Trumbore, two-sided:
+  // heads from files are not reliably wound), when the ray hits it ahead of its origin.
+  std::optional<float> rayTriangle(std::size_t triangle, glm::vec3 origin, glm::vec3 dir) const;
+  // The hit at distance t along the unit direction `dir` on triangle `triangle`.
+  RayHit hitOn(std::size_t triangle, glm::vec3 origin, glm::vec3 dir, float t) const;
   // The same surface in at most `maxTriangles` triangles, for drawing: vertex clustering on the
   // finest cubic grid over the bounds that gets under the count. Each cell's vertices merge into
   // their mean, with the mean of their normals; triangles keep their winding, and those whose
