@@ -1,7 +1,10 @@
 // CPU twin of dynamics.comp (the step and the control points rebuilt); see DynamicsReference.h.
 #include "DynamicsReference.h"
 
+#include <algorithm>
 #include <cmath>
+
+#include "HeadDistanceField.h" // kMinSlope
 
 namespace hs::compute::reference {
 
@@ -75,8 +78,11 @@ void dynamicsStep(const HairLayout& layout, std::span<const gpu::MassRestGpu> re
             } else {
               const float distance = glm::dot(vec3(tangent), p) + tangent.w;
               const float slope2 = glm::dot(vec3(tangent), vec3(tangent));
+              // Aimed 1e-4 of the margin past it, the slope taken as at least the push's least.
               if (distance < params.collisionMargin && slope2 > 0.0f)
-                q = p + ((params.collisionMargin - distance) / slope2) * vec3(tangent);
+                q = p + ((1.0001f * params.collisionMargin - distance) /
+                         std::max(slope2, HeadDistanceField::kMinSlope * HeadDistanceField::kMinSlope)) *
+                            vec3(tangent);
             }
             if (q != p) { // and back at its rest length from the parent, along the line to where it went
               const vec3 e = q - parent;

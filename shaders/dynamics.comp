@@ -58,6 +58,14 @@ vec3 keptOut(vec3 p, vec3 parent, float restLength, out vec4 tangent) {
   return keptAt(p, s.p, parent, restLength);
 }
 
+// The step along the stored gradient g that takes the linearized distance from `distance` to the
+// margin, aimed 1e-4 of the margin past it so that a mass that landed is not pushed again by the
+// next sweep's rounding; the slope taken as at least kHeadMinSlope (pushOutOfHead), so a flat
+// spot cannot throw a mass far. `slope2` is |g|^2.
+float planeStep(float distance, float slope2) {
+  return (1.0001 * params.collisionMargin - distance) / max(slope2, kHeadMinSlope * kHeadMinSlope);
+}
+
 void main() {
   uint wisp = gl_GlobalInvocationID.x;
   if (wisp >= params.wispCount) return;
@@ -146,11 +154,11 @@ void main() {
         float distance = dot(g, p) + hw[j];
         float slope2 = dot(g, g);
         bool inside = collide && distance < params.collisionMargin && slope2 > 0.0;
-        vec3 q = p + ((params.collisionMargin - distance) / slope2) * g;
+        vec3 q = mix(p, p + planeStep(distance, slope2) * g, bvec3(inside));
         vec3 e = q - parent;
         float l = length(e);
-        q = mix(q, parent + (rl[j] / l) * e, bvec3(l > 1e-12));
-        bool moved = inside && q != p;
+        q = mix(q, parent + (rl[j] / l) * e, bvec3(q != p && l > 1e-12));
+        bool moved = q != p;
         vec3 previous = q - slide * (p - vec3(qx[j], qy[j], qz[j]));
         bool live = j < count;
         p = mix(vec3(px[j], py[j], pz[j]), mix(p, q, bvec3(moved)), bvec3(live));

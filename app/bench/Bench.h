@@ -84,7 +84,8 @@ struct BenchRow {
   std::optional<double> strandStretchPercent; // largest |formed strand length / its rest length - 1| after the frames
   std::optional<double> headDistance;   // smallest head distance of a render point (not a root) after the frames
   double renderMargin = 0.0;            // the render points' collision margin
-  // Render rows: how the strands were drawn, the render pass per render point, and the picture of
+  // Render rows: how the strands were drawn, the picture's passes (line strips and render) per
+  // render point, and the picture of
   // the last frame against the ribbons' picture of the same frame (PictureQuality).
   std::string picture;
   std::optional<double> renderNsPerPoint;

@@ -20,7 +20,7 @@ MeshBvh::MeshBvh(const Mesh& mesh) : mMesh(mesh) {
     centroids[t] = (mesh.positions[corner[0]] + mesh.positions[corner[1]] + mesh.positions[corner[2]]) / 3.0f;
     mTriangles[t] = t;
   }
-  mNodes.reserve(2 * triangles / kLeafTriangles + 1);
+  mNodes.reserve(2 * triangles);
   build(0, static_cast<std::uint32_t>(triangles), centroids);
 }
 
@@ -38,8 +38,11 @@ std::uint32_t MeshBvh::build(std::uint32_t begin, std::uint32_t end, const std::
     centreLo = glm::min(centreLo, centroids[mTriangles[i]]);
     centreHi = glm::max(centreHi, centroids[mTriangles[i]]);
   }
-  mNodes[index].min = lo;
-  mNodes[index].max = hi;
+  // Padded by a little of its size: a ray through a triangle on the box's face enters the box
+  // however the slab test rounds.
+  const glm::vec3 pad = 1e-5f * (hi - lo) + glm::vec3(1e-7f);
+  mNodes[index].min = lo - pad;
+  mNodes[index].max = hi + pad;
   const glm::vec3 spread = centreHi - centreLo;
   if (end - begin <= kLeafTriangles || !(std::max({spread.x, spread.y, spread.z}) > 0.0f)) {
     mNodes[index].first = begin;

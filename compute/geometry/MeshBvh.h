@@ -18,7 +18,8 @@ public:
   // Leaves hold at most this many triangles.
   static constexpr std::uint32_t kLeafTriangles = 4;
 
-  // Over `mesh`'s triangles; keeps a reference to it, which must outlive the hierarchy.
+  // Over `mesh`'s triangles (finite positions); keeps a reference to the mesh, which must outlive
+  // the hierarchy.
   explicit MeshBvh(const Mesh& mesh);
 
   // Exactly Mesh::raycast: the nearest hit, the lowest-numbered triangle among equally near ones,

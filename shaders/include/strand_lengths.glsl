@@ -35,7 +35,7 @@ vec3 perpendicularTo(vec3 r) { return normalize(cross(r, abs(r.y) < 0.9 ? vec3(0
 // iteration: the turns at `kept`, then (caught in a hollow) the point before it and the point
 // straight out from it, then the push of `kept` out of the head. lavapipe runs the body of every
 // branch, taken or not, but leaves a loop once its last lane has, so a point its first sample
-// finds outside costs that one sample, not the five that a call per stage would take.
+// finds outside costs that one sample, not the four that a call per stage would take.
 vec3 keptOutside(vec3 previous, vec3 toward, float rest) {
   const uint kAtPrevious = kKeptRounds;      // the sample at the point before
   const uint kAtOutward = kKeptRounds + 1u;  // the sample straight out from it

@@ -61,7 +61,7 @@ for row in run["rows"]:
         errors.append(f"{name}: {compute}")
     if row["group"] == "render" and expected[-1:] != ["render"]: errors.append(f"{name}: no render pass")
     # Lines rewrite their strips before each picture, timed as a pass of its own.
-    if row["group"] == "render" and name.endswith("-line") and expected[-2:] != ["line strips", "render"]:
+    if row["group"] == "render" and "-line" in name and expected[-2:] != ["line strips", "render"]:
         errors.append(f"{name}: no line strips pass before the render: {expected}")
     for p in row["passes"]:
         for key in ("medianMs", "minMs", "maxMs"):

@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <random>
+#include <thread>
+#include <vector>
 
 #include "Head.h"
 #include "MeshBvh.h"
@@ -48,21 +50,71 @@ TEST(MeshBvh, CastsAsTheBruteForceCastOverTheBuiltInHead) {
   EXPECT_GT(misses, 50);
 }
 
-TEST(MeshBvh, ThroughASharedEdgeTheLowerTriangleAsTheBruteForceCast) {
-  // Two triangles of a square sharing the diagonal: a ray through the diagonal hits both at the same
-  // distance, and the brute-force cast keeps the first.
-  compute::Mesh mesh;
-  mesh.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
-  mesh.indices = {0, 1, 2, 0, 2, 3};
-  const compute::MeshBvh bvh(mesh);
-  for (const glm::vec3 origin : {glm::vec3(0.5f, 0.5f, 2.0f), glm::vec3(0.25f, 0.25f, -1.0f), glm::vec3(0.8f, 0.3f, 1.0f)}) {
-    const glm::vec3 down(0.0f, 0.0f, origin.z > 0.0f ? -1.0f : 1.0f);
-    expectSameHit(bvh.raycast(origin, down), mesh.raycast(origin, down), "square");
+TEST(MeshBvh, ThroughARidgeTheLowerTriangleAsTheBruteForceCast) {
+  // Two faces of a ridge share the edge along x at y = z = 0; a ray straight down onto the edge
+  // hits both at the same distance, and the brute-force cast keeps the first face (its normal
+  // tells which). Small triangles below the ridge, between the two faces' centroids, put the faces
+  // in different leaves, so the tie is decided across the hierarchy.
+  for (const bool firstIsPlusY : {true, false}) {
+    compute::Mesh mesh;
+    const float side = firstIsPlusY ? 1.0f : -1.0f;
+    mesh.positions = {{0, 0, 0}, {1, 0, 0}, {0.5f, 10.0f * side, -1.0f}, {0.5f, -10.0f * side, -1.0f}};
+    mesh.indices = {0, 1, 2};
+    for (int k = 0; k < 32; ++k) { // fillers at z = -5, y from -3 to 3
+      const auto base = static_cast<std::uint32_t>(mesh.positions.size());
+      const float y = -3.0f + 6.0f * static_cast<float>(k) / 31.0f;
+      mesh.positions.insert(mesh.positions.end(), {{0.4f, y, -5.0f}, {0.6f, y, -5.0f}, {0.5f, y + 0.1f, -5.0f}});
+      mesh.indices.insert(mesh.indices.end(), {base, base + 1, base + 2});
+    }
+    mesh.indices.insert(mesh.indices.end(), {0, 1, 3}); // the second face, last
+    const compute::MeshBvh bvh(mesh);
+    ASSERT_GT(bvh.nodeCount(), 3u);
+    const glm::vec3 origin(0.5f, 0.0f, 2.0f), down(0.0f, 0.0f, -1.0f);
+    const auto expected = mesh.raycast(origin, down);
+    ASSERT_TRUE(expected);
+    EXPECT_EQ(expected->t, 2.0f);
+    EXPECT_GT(expected->normal.y * side, 0.0f) << "the brute-force cast keeps the first face";
+    expectSameHit(bvh.raycast(origin, down), expected, firstIsPlusY ? "first face toward +y" : "first face toward -y");
   }
+}
+
+TEST(MeshBvh, DegenerateInputs) {
+  compute::Mesh square;
+  square.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  square.indices = {0, 1, 2, 0, 2, 3};
+  const compute::MeshBvh bvh(square);
   EXPECT_FALSE(bvh.raycast({2.0f, 2.0f, 1.0f}, {0.0f, 0.0f, -1.0f}));
   EXPECT_FALSE(bvh.raycast({0.5f, 0.5f, 1.0f}, {0.0f, 0.0f, 0.0f})) << "zero direction";
+  EXPECT_FALSE(bvh.raycast({0.5f, 0.5f, 1.0f}, {0.0f, 0.0f, 1.0f})) << "the square is behind the ray";
+  expectSameHit(bvh.raycast({0.3f, 0.6f, 1.0f}, {0.0f, 0.0f, -3.0f}), square.raycast({0.3f, 0.6f, 1.0f}, {0.0f, 0.0f, -3.0f}),
+                "not a unit direction");
   const compute::Mesh empty;
   EXPECT_FALSE(compute::MeshBvh(empty).raycast({0.0f, 0.0f, 1.0f}, {0.0f, 0.0f, -1.0f}));
+  // Every centroid in one place: one leaf, however many triangles.
+  compute::Mesh stacked;
+  for (std::uint32_t k = 0; k < 12; ++k) {
+    stacked.positions.insert(stacked.positions.end(), {{-1, -1, 0}, {1, -1, 0}, {0, 2, 0}});
+    stacked.indices.insert(stacked.indices.end(), {3 * k, 3 * k + 1, 3 * k + 2});
+  }
+  const compute::MeshBvh one(stacked);
+  EXPECT_EQ(one.nodeCount(), 1u);
+  expectSameHit(one.raycast({0.1f, 0.1f, 1.0f}, {0.0f, 0.0f, -1.0f}), stacked.raycast({0.1f, 0.1f, 1.0f}, {0.0f, 0.0f, -1.0f}),
+                "stacked");
+}
+
+TEST(MeshBvh, TheHeadsCastFromManyThreadsAtOnce) {
+  // Head::raycast builds its hierarchy on the first cast, whichever thread makes it.
+  const auto head = compute::makeProceduralHead();
+  const glm::vec3 centre = head->mesh().bounds().center();
+  const glm::vec3 origin = centre + glm::vec3(0.0f, 0.0f, 1.0f);
+  const auto expected = head->mesh().raycast(origin, centre - origin);
+  ASSERT_TRUE(expected);
+  std::vector<std::optional<compute::RayHit>> got(4);
+  std::vector<std::thread> threads;
+  for (std::size_t i = 0; i < got.size(); ++i)
+    threads.emplace_back([&, i] { got[i] = head->raycast(origin, centre - origin); });
+  for (std::thread& t : threads) t.join();
+  for (const auto& hit : got) expectSameHit(hit, expected, "a thread's cast");
 }
 
 } // namespace
