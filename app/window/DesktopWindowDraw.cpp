@@ -97,9 +97,12 @@ void DesktopWindow::drawFrame() {
   mPanels.newFrame();
   panels(); // shows the previous frame's times
   ImGui::Render();
+  const double panelsMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - now).count();
   const HairRenderer& renderer = *mFrame3d->renderer();
   const engine::Presenter::Presented presented =
       mPresenter.present(frame, renderer.pictureImage(), renderer.width(), renderer.height(), &Panels::record);
+  const double presentMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - now).count() -
+                           panelsMs;
   if (presented.resize) {
     int w = 0, h = 0;
     glfwGetFramebufferSize(mWindow, &w, &h);
@@ -107,7 +110,7 @@ void DesktopWindow::drawFrame() {
   }
   if (!presented.submitted) return; // the same frame again next time
   if (mOptions.frameReport) {
-    FrameSample sample{mPhase, 1000.0 * mFrameSeconds, 0.0, {}, mLevel, mFrame3d->renderer()->drawnStrands()};
+    FrameSample sample{mPhase, 1000.0 * mFrameSeconds, 0.0, {}, mLevel, mFrame3d->renderer()->drawnStrands(), presentMs};
     if (redrawn) {
       const std::vector<engine::PassTime> times = mFrame3d->passTimes();
       sample.gpuMs = gpuTotal(times);

@@ -41,9 +41,11 @@ std::vector<PhaseSummary> FrameReport::summary() const {
     for (const FrameSample& s : mSamples)
       if (s.phase == phase) in.push_back(&s);
     if (in.size() > 1) in.erase(in.begin());
-    std::vector<double> ms, gpu, level, drawn;
+    std::vector<double> ms, gpu, level, drawn, present, rest;
     for (const FrameSample* s : in) {
       ms.push_back(s->frameMs);
+      present.push_back(s->presentMs);
+      rest.push_back(s->frameMs - s->presentMs);
       if (s->gpuMs > 0.0) gpu.push_back(s->gpuMs);
       level.push_back(s->level);
       drawn.push_back(static_cast<double>(s->strandsDrawn));
@@ -54,6 +56,8 @@ std::vector<PhaseSummary> FrameReport::summary() const {
     p.medianMs = quantile(ms, 0.5);
     p.p95Ms = quantile(ms, 0.95);
     p.medianGpuMs = quantile(gpu, 0.5);
+    p.medianPresentMs = quantile(present, 0.5);
+    p.medianRestMs = quantile(rest, 0.5);
     std::vector<std::pair<std::string, std::vector<double>>> passes; // in the order they first ran
     for (const FrameSample* s : in)
       for (const auto& [name, ms] : s->passMs) {
@@ -81,6 +85,9 @@ void FrameReport::print(std::ostream& out) const {
                   p.p95Ms > 0 ? 1000.0 / p.p95Ms : 0.0, p.medianGpuMs, 100.0 * p.medianLevel,
                   static_cast<unsigned long long>(p.medianStrandsDrawn));
     out << line;
+    std::snprintf(line, sizeof(line), "  wall ms: present %.1f (GPU passes, copy, panels, presentation), the rest %.1f\n",
+                  p.medianPresentMs, p.medianRestMs);
+    out << line;
     if (p.medianPassMs.empty()) continue;
     out << "  GPU ms by pass:";
     for (const auto& [name, ms] : p.medianPassMs) {
@@ -102,6 +109,8 @@ void FrameReport::write(const std::filesystem::path& path) const {
                            {"medianFps", p.medianMs > 0 ? 1000.0 / p.medianMs : 0.0},
                            {"p95Fps", p.p95Ms > 0 ? 1000.0 / p.p95Ms : 0.0},
                            {"medianGpuMs", p.medianGpuMs},
+                           {"medianPresentMs", p.medianPresentMs},
+                           {"medianRestMs", p.medianRestMs},
                            {"medianLevel", p.medianLevel},
                            {"lowestLevel", p.lowestLevel},
                            {"medianStrandsDrawn", p.medianStrandsDrawn},
@@ -109,7 +118,8 @@ void FrameReport::write(const std::filesystem::path& path) const {
   j["frames"] = nlohmann::json::array();
   for (const FrameSample& s : mSamples)
     j["frames"].push_back({{"phase", s.phase}, {"frameMs", s.frameMs}, {"gpuMs", s.gpuMs},
-                           {"passMs", passObject(s.passMs)}, {"level", s.level}, {"strandsDrawn", s.strandsDrawn}});
+                           {"passMs", passObject(s.passMs)}, {"level", s.level}, {"strandsDrawn", s.strandsDrawn},
+                           {"presentMs", s.presentMs}});
   const std::string text = j.dump(2) + "\n";
   compute::writeFileAtomically(path, std::as_bytes(std::span<const char>(text.data(), text.size())));
 }

@@ -21,6 +21,10 @@ struct FrameSample {
   std::vector<std::pair<std::string, double>> passMs; // the GPU time by pass of a frame that drew
   float level = 1.0f;
   std::uint64_t strandsDrawn = 0;
+  // Wall clock of the present (recording, submitting and waiting for the frame's GPU work, the
+  // copy into the swapchain image, the panels' draw and the presentation); the rest of the frame
+  // (input, the live wisp, the panels' layout) is frameMs - presentMs.
+  double presentMs = 0.0;
 };
 
 struct PhaseSummary {
@@ -28,6 +32,8 @@ struct PhaseSummary {
   std::size_t frames = 0;
   double medianMs = 0.0, p95Ms = 0.0; // frame time
   double medianGpuMs = 0.0;           // of the frames that drew
+  double medianPresentMs = 0.0;       // FrameSample::presentMs
+  double medianRestMs = 0.0;          // frameMs - presentMs
   std::vector<std::pair<std::string, double>> medianPassMs; // each pass's median over the frames that ran it
   double medianLevel = 1.0, lowestLevel = 1.0;
   std::uint64_t medianStrandsDrawn = 0;

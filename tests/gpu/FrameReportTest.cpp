@@ -9,7 +9,7 @@ TEST(FrameReport, MedianAndPercentileOfEachPhaseWithoutItsFirstFrame) {
   hs::app::FrameReport report;
   report.add({"orbit", 1000.0, 900.0, {{"render", 900.0}}, 1.0f, 100}); // the switch to the phase: left out
   for (int i = 1; i <= 20; ++i) {
-    hs::app::FrameSample sample{"orbit", static_cast<double>(i), 0.0, {}, 0.5f, 50};
+    hs::app::FrameSample sample{"orbit", static_cast<double>(i), 0.0, {}, 0.5f, 50, 0.25 * i};
     if (i % 2) {
       // Every drawing frame renders; every third of them also forms strands.
       sample.gpuMs = 5.0;
@@ -26,6 +26,8 @@ TEST(FrameReport, MedianAndPercentileOfEachPhaseWithoutItsFirstFrame) {
   EXPECT_EQ(phases[0].medianMs, 10.0);
   EXPECT_EQ(phases[0].p95Ms, 19.0);
   EXPECT_EQ(phases[0].medianGpuMs, 5.0) << "only the frames that drew";
+  EXPECT_EQ(phases[0].medianPresentMs, 2.5) << "a quarter of each frame presenting";
+  EXPECT_EQ(phases[0].medianRestMs, 7.5);
   EXPECT_EQ(phases[0].medianLevel, 0.5);
   EXPECT_EQ(phases[0].medianStrandsDrawn, 50u);
   // Each pass's median over the frames that ran it, in the order the passes first came: render in
