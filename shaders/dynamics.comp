@@ -47,15 +47,7 @@ vec3 keptAt(vec3 p, vec3 q, vec3 parent, float restLength) {
 // A mass pushed out of the head (pushOutOfHead) and kept at its length; `tangent` is the head's
 // distance linearized at the last point sampled, d(x) ~ dot(tangent.xyz, x) + tangent.w.
 vec3 keptOut(vec3 p, vec3 parent, float restLength, out vec4 tangent) {
-  HeadPush s = headPushFrom(p);
-  tangent = vec4(0.0);
-  for (int iteration = 0; iteration < kHeadPushIterations + kHeadRescueIterations; ++iteration) {
-    vec3 g;
-    float d = headDistanceAndGradient(s.p, g);
-    tangent = vec4(g, d - dot(g, s.p));
-    if (!headPushStep(s, iteration, d, g, params.collisionMargin)) break;
-  }
-  return keptAt(p, s.p, parent, restLength);
+  return keptAt(p, pushOutOfHead(p, params.collisionMargin, tangent), parent, restLength);
 }
 
 // The step along the stored gradient g that takes the linearized distance from `distance` to the

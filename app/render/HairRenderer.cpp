@@ -103,18 +103,6 @@ const engine::BufferBinding kRasterBindings[] = {
 const engine::BufferBinding kResolveBindings[] = {{gpu::kBindingRenderCamera, kUniform},
                                                   {gpu::kBindingRasterPixels, kStorage}};
 
-// Line vertices: the render point, its successor in the same buffer (binding 1 starts one point
-// later), and the point's LineAttributesGpu.
-const VkVertexInputBindingDescription kLineVertexBindings[] = {
-    {0, sizeof(glm::vec4), VK_VERTEX_INPUT_RATE_VERTEX},
-    {1, sizeof(glm::vec4), VK_VERTEX_INPUT_RATE_VERTEX},
-    {2, sizeof(gpu::LineAttributesGpu), VK_VERTEX_INPUT_RATE_VERTEX}};
-const VkVertexInputAttributeDescription kLineVertexAttributes[] = {
-    {0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
-    {1, 1, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
-    {2, 2, VK_FORMAT_R32_SFLOAT, offsetof(gpu::LineAttributesGpu, along)},
-    {3, 2, VK_FORMAT_R32_UINT, offsetof(gpu::LineAttributesGpu, strand)}};
-
 // The widest the density compensation draws a strand, pixels: below a quarter of the strands the
 // hair covers less than the whole hairstyle rather than drawing wide bands (docs/performance.md).
 constexpr float kMaxCompensationPixels = 4.0f;
@@ -166,8 +154,8 @@ engine::GraphicsPipelineDesc hairDesc(const engine::Context& context, VkSampleCo
     desc.dynamicLineWidth = wide;
     desc.topology = VK_PRIMITIVE_TOPOLOGY_LINE_STRIP;
     desc.primitiveRestart = true;
-    desc.vertexBindings = kLineVertexBindings;
-    desc.vertexAttributes = kLineVertexAttributes;
+    desc.vertexBindings = lineVertexBindings();
+    desc.vertexAttributes = lineVertexAttributes();
   } else {
     desc = pipelineDesc(hair_vert_spv, hair_frag_spv, kHairBindings, samples);
     desc.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP;
@@ -336,8 +324,7 @@ void HairRenderer::record(VkCommandBuffer cmd, const compute::Camera& camera, co
   shading.opacity = style.opacity;
   mShading.write(&shading, sizeof(shading));
 
-  recordLineIndices(cmd, true);
-  if (stripsDone && rewritesLineStrips()) stripsDone(cmd);
+  recordLineIndices(cmd, true, stripsDone);
   const float clear[4] = {style.background.r, style.background.g, style.background.b, 1.0f};
   mTarget.beginRendering(cmd, clear);
 
@@ -402,7 +389,8 @@ void HairRenderer::recordHair(VkCommandBuffer cmd, const HairSet& hair, float le
     vkCmdDraw(cmd, draw.vertexCount, compute::drawnInWisp(draw.strandCount, level), 0, draw.firstStrand);
 }
 
-void HairRenderer::recordLineIndices(VkCommandBuffer cmd, bool hairstyle) const {
+void HairRenderer::recordLineIndices(VkCommandBuffer cmd, bool hairstyle,
+                                     const std::function<void(VkCommandBuffer)>& stripsDone) const {
   if (!mLineIndexPipeline) return;
   // The last picture's index reads before this one's writes; this one's writes before its draws.
   engine::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT, 0, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, 0);
@@ -413,6 +401,7 @@ void HairRenderer::recordLineIndices(VkCommandBuffer cmd, bool hairstyle) const 
   if (mLive) mLive->lineStrips->recordRewrite(cmd, *mLineIndexPipeline, 1.0f, mLineTolerance);
   engine::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                         VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT, VK_ACCESS_2_INDEX_READ_BIT);
+  if (stripsDone) stripsDone(cmd);
 }
 
 std::vector<std::uint32_t> HairRenderer::readLineStrips(std::size_t batch) const {
@@ -492,8 +481,7 @@ void HairRenderer::recordComputeStrands(VkCommandBuffer cmd) {
 
 void HairRenderer::recordLiveOver(VkCommandBuffer cmd, const std::function<void(VkCommandBuffer)>& stripsDone) {
   if (!mTarget.hasBackground()) throw std::logic_error("HairRenderer::recordLiveOver: no background was kept");
-  recordLineIndices(cmd, false);
-  if (stripsDone && rewritesLineStrips()) stripsDone(cmd);
+  recordLineIndices(cmd, false, stripsDone);
   mTarget.beginRenderingOver(cmd);
   if (mLive) recordHair(cmd, *mLive, 1.0f);
   mTarget.endRendering(cmd);

@@ -181,7 +181,9 @@ private:
   HairSet hairSet(const HairSource& source, StrandPrimitive drawnAs) const;
   // Lines: the strips for this picture's camera (line_indices.comp), before the draw: every
   // batch's with `hairstyle`, and the live hair's.
-  void recordLineIndices(VkCommandBuffer cmd, bool hairstyle) const;
+  // Then `stripsDone`, when given (record()'s timestamp of the strips' pass).
+  void recordLineIndices(VkCommandBuffer cmd, bool hairstyle,
+                         const std::function<void(VkCommandBuffer)>& stripsDone = {}) const;
   // Draws a ribbon or line set inside a rendering scope at `level` (the live hair: always 1).
   void recordHair(VkCommandBuffer cmd, const HairSet& hair, float level) const;
   // Compute strands: ends the scope the head was drawn in, splats every batch, and composites the

@@ -1,6 +1,7 @@
 #include "LineStrips.h"
 
 #include <algorithm>
+#include <cstddef>
 
 #include <glm/glm.hpp>
 
@@ -11,6 +12,23 @@
 #include "spirv/line_indices_comp.h"
 
 namespace hs::app {
+
+namespace {
+// Line vertices: the render point, its successor in the same buffer (binding 1 starts one point
+// later), and the point's LineAttributesGpu.
+const VkVertexInputBindingDescription kVertexBindings[] = {
+    {0, sizeof(glm::vec4), VK_VERTEX_INPUT_RATE_VERTEX},
+    {1, sizeof(glm::vec4), VK_VERTEX_INPUT_RATE_VERTEX},
+    {2, sizeof(gpu::LineAttributesGpu), VK_VERTEX_INPUT_RATE_VERTEX}};
+const VkVertexInputAttributeDescription kVertexAttributes[] = {
+    {0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
+    {1, 1, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
+    {2, 2, VK_FORMAT_R32_SFLOAT, offsetof(gpu::LineAttributesGpu, along)},
+    {3, 2, VK_FORMAT_R32_UINT, offsetof(gpu::LineAttributesGpu, strand)}};
+} // namespace
+
+std::span<const VkVertexInputBindingDescription> lineVertexBindings() { return kVertexBindings; }
+std::span<const VkVertexInputAttributeDescription> lineVertexAttributes() { return kVertexAttributes; }
 
 namespace {
 

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include <vulkan/vulkan.h>
@@ -30,6 +31,11 @@ namespace hs::app {
 // which the compute rasterizer reads too.
 std::vector<gpu::LineAttributesGpu> lineAttributes(const compute::HairLayout& layout, std::uint32_t firstStrand,
                                                    const compute::StrandLevels& levels);
+
+// The line pipeline's vertex input: the render point, its successor in the same buffer (binding 1
+// bound one point later) and the point's LineAttributesGpu.
+std::span<const VkVertexInputBindingDescription> lineVertexBindings();
+std::span<const VkVertexInputAttributeDescription> lineVertexAttributes();
 
 // line_indices.comp's pipeline, built once per renderer and shared by its batches' strips.
 engine::ComputePipeline lineStripPipeline(const engine::Context& context);

@@ -100,14 +100,23 @@ bool headPushStep(inout HeadPush s, int iteration, float d, vec3 g, float margin
 // kHeadRescueIterations uncapped steps, a gradient that turns back against the previous step
 // replaced by that step's direction, so it goes on out. One sample per iteration: a point already
 // outside costs one sample and is returned unchanged.
-vec3 pushOutOfHead(vec3 p, float margin) {
+// `tangent`: the distance linearized at the last point sampled (the point returned, unless the
+// steps ran out), d(x) ~ dot(tangent.xyz, x) + tangent.w (HeadDistanceField::pushOutside).
+vec3 pushOutOfHead(vec3 p, float margin, out vec4 tangent) {
   HeadPush s = headPushFrom(p);
+  tangent = vec4(0.0);
   for (int iteration = 0; iteration < kHeadPushIterations + kHeadRescueIterations; ++iteration) {
     vec3 g;
     float d = headDistanceAndGradient(s.p, g);
+    tangent = vec4(g, d - dot(g, s.p));
     if (!headPushStep(s, iteration, d, g, margin)) break;
   }
   return s.p;
+}
+
+vec3 pushOutOfHead(vec3 p, float margin) {
+  vec4 unused;
+  return pushOutOfHead(p, margin, unused);
 }
 
 #endif
