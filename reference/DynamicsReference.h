@@ -16,8 +16,9 @@
 namespace hs::compute::reference {
 
 struct DynamicsEnvironment {
-  // Collision: a point moved outside the head (or unchanged), and the head's distance linearized at
-  // the last point sampled, d(x) ~ dot(tangent.xyz, x) + tangent.w (HeadDistanceField::pushOutside).
+  // Collision in a sub-step's first sweep: a point stepped toward outside the head (or unchanged),
+  // and the head's distance linearized at the point sampled, d(x) ~ dot(tangent.xyz, x) + tangent.w
+  // (the kernel's: HeadDistanceField::stepOutside).
   std::function<glm::vec3(glm::vec3, glm::vec4& tangent)> pushOut;
   std::function<glm::vec3(glm::vec3)> field;   // GSFS acceleration at a point
 };

@@ -5,8 +5,8 @@
 // GSFS field, then sweeps from the pinned root that pull each segment toward its sketched direction
 // in the wisp's root frame, fixed to the head (root and bend stiffness) and each mass toward its
 // target (shape), restore every rest length exactly (follow the leader) and push masses out of the
-// head with friction (the head sampled in each sub-step's first sweep, linearized there for the
-// sweeps after it). All sub-steps of a frame run in one dispatch; then the skeleton's control
+// head with friction (the head sampled once a sub-step, in its first sweep: one Newton step toward
+// the margin, and the distance linearized there for the sweeps after it). All sub-steps of a frame run in one dispatch; then the skeleton's control
 // points are rebuilt from the masses (§4.1.1): mass + frame * detail vector, with the frames carried
 // along the current mass chain, so waves and curls ride on the swinging chain; and the skeleton
 // frames the strand formation carries imitator offsets in can be taken along the rebuilt control
@@ -44,10 +44,10 @@ vec3 keptAt(vec3 p, vec3 q, vec3 parent, float restLength) {
   return len > 1e-12 ? parent + (restLength / len) * d : q;
 }
 
-// A mass pushed out of the head (pushOutOfHead) and kept at its length; `tangent` is the head's
-// distance linearized at the last point sampled, d(x) ~ dot(tangent.xyz, x) + tangent.w.
+// A mass stepped out of the head (stepOutOfHead: one sample, one Newton step at most) and kept at
+// its length; `tangent` is the head's distance linearized at p, d(x) ~ dot(tangent.xyz, x) + tangent.w.
 vec3 keptOut(vec3 p, vec3 parent, float restLength, out vec4 tangent) {
-  return keptAt(p, pushOutOfHead(p, params.collisionMargin, tangent), parent, restLength);
+  return keptAt(p, stepOutOfHead(p, params.collisionMargin, tangent), parent, restLength);
 }
 
 // The step along the stored gradient g that takes the linearized distance from `distance` to the

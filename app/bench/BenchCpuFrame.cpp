@@ -141,7 +141,7 @@ std::vector<engine::PassTime> BenchCpuFrame::run(std::uint32_t frame) {
     const float margin = p.model.params.collisionMargin;
     compute::reference::DynamicsEnvironment environment;
     if (p.model.params.useCollision) environment.pushOut = [&](glm::vec3 q, glm::vec4& tangent) {
-        return mField.pushOutside(q, margin, tangent);
+        return mField.stepOutside(q, margin, tangent);
       };
     environment.field = [&](glm::vec3 q) { return compute::reference::fieldForce(mGrid, mForces, q); };
     compute::reference::dynamicsStep(p.layout, p.model.rest, p.model.rootFrames, p.model.params, p.model.sweeps,

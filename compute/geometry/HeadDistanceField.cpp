@@ -121,17 +121,11 @@ glm::vec3 HeadDistanceField::gradient(glm::vec3 p) const {
 }
 
 glm::vec3 HeadDistanceField::pushOutside(glm::vec3 p, float margin) const {
-  glm::vec4 tangent;
-  return pushOutside(p, margin, tangent);
-}
-
-glm::vec3 HeadDistanceField::pushOutside(glm::vec3 p, float margin, glm::vec4& tangent) const {
   const float overshoot = 1e-4f * mGrid.cellSize.x;
   float longestStep = 0.0f;
   glm::vec3 previous(0.0f);
   for (int iteration = 0; iteration < kPushIterations + kRescueIterations; ++iteration) {
     const Sample s = sample(p);
-    tangent = glm::vec4(s.gradient, s.distance - glm::dot(s.gradient, p));
     if (s.distance >= margin) break;
     if (iteration == 0) longestStep = kMaxStepDepths * (margin - s.distance);
     const bool rescue = iteration >= kPushIterations;
@@ -144,6 +138,16 @@ glm::vec3 HeadDistanceField::pushOutside(glm::vec3 p, float margin, glm::vec4& t
     p += (step + overshoot) * direction;
   }
   return p;
+}
+
+glm::vec3 HeadDistanceField::stepOutside(glm::vec3 p, float margin, glm::vec4& tangent) const {
+  const Sample s = sample(p);
+  tangent = glm::vec4(s.gradient, s.distance - glm::dot(s.gradient, p));
+  if (s.distance >= margin) return p;
+  const float slope = glm::length(s.gradient);
+  const glm::vec3 direction = slope > 0.0f ? s.gradient / slope : glm::vec3(0.0f, 1.0f, 0.0f);
+  const float step = std::min((margin - s.distance) / std::max(slope, kMinSlope), kMaxStepDepths * (margin - s.distance));
+  return p + (step + 1e-4f * mGrid.cellSize.x) * direction;
 }
 
 } // namespace hs::compute

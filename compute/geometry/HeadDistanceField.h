@@ -68,10 +68,13 @@ public:
   // kPushIterations times at most, then up to kRescueIterations uncapped steps that never turn
   // back against the last.
   glm::vec3 pushOutside(glm::vec3 p, float margin) const;
-  // The same, also giving the distance linearized at the last point sampled (the point returned,
-  // unless the steps ran out): distance(x) ~ dot(tangent.xyz, x) + tangent.w near it. The dynamics
-  // collide a sub-step's later sweeps with it (dynamics.comp).
-  glm::vec3 pushOutside(glm::vec3 p, float margin, glm::vec4& tangent) const;
+  // One sample and at most one step: pushOutside()'s first iteration, the point moved one capped
+  // Newton step toward the margin if it is inside, and `tangent` the distance linearized at p,
+  // distance(x) ~ dot(tangent.xyz, x) + tangent.w near it. The
+  // dynamics push each mass this way once a sub-step (dynamics.comp): the later sweeps collide with
+  // the tangent and the next sub-step samples again, so a mass still inside after one step goes on
+  // out over the following ones, without a loop whose every group pays for its deepest mass.
+  glm::vec3 stepOutside(glm::vec3 p, float margin, glm::vec4& tangent) const;
 
 private:
   float corner(std::uint32_t x, std::uint32_t y, std::uint32_t z) const;

@@ -100,23 +100,29 @@ bool headPushStep(inout HeadPush s, int iteration, float d, vec3 g, float margin
 // kHeadRescueIterations uncapped steps, a gradient that turns back against the previous step
 // replaced by that step's direction, so it goes on out. One sample per iteration: a point already
 // outside costs one sample and is returned unchanged.
-// `tangent`: the distance linearized at the last point sampled (the point returned, unless the
-// steps ran out), d(x) ~ dot(tangent.xyz, x) + tangent.w (HeadDistanceField::pushOutside).
-vec3 pushOutOfHead(vec3 p, float margin, out vec4 tangent) {
+vec3 pushOutOfHead(vec3 p, float margin) {
   HeadPush s = headPushFrom(p);
-  tangent = vec4(0.0);
   for (int iteration = 0; iteration < kHeadPushIterations + kHeadRescueIterations; ++iteration) {
     vec3 g;
     float d = headDistanceAndGradient(s.p, g);
-    tangent = vec4(g, d - dot(g, s.p));
     if (!headPushStep(s, iteration, d, g, margin)) break;
   }
   return s.p;
 }
 
-vec3 pushOutOfHead(vec3 p, float margin) {
-  vec4 unused;
-  return pushOutOfHead(p, margin, unused);
+// One sample and at most one step (HeadDistanceField::stepOutside): pushOutOfHead's first
+// iteration, written without a branch, `tangent` the distance linearized at p. The dynamics push a
+// mass this way once a sub-step; the loop above would make every group of 8 lanes pay for the
+// samples of its deepest mass.
+vec3 stepOutOfHead(vec3 p, float margin, out vec4 tangent) {
+  vec3 g;
+  float d = headDistanceAndGradient(p, g);
+  tangent = vec4(g, d - dot(g, p));
+  float slope = length(g);
+  vec3 direction = mix(vec3(0.0, 1.0, 0.0), g / slope, bvec3(slope > 0.0));
+  float step = min((margin - d) / max(slope, kHeadMinSlope), kHeadMaxStepDepths * (margin - d));
+  return mix(p, p + (step + 1e-4 * sdfGrid.cellSize.x) * direction, bvec3(d < margin));
 }
+
 
 #endif

@@ -85,7 +85,7 @@ TEST_F(DynamicsLockstep, OneFrameOfDynamicsAndReconstructionMatchTheReference) {
   engine::uploadBuffer(context(), fieldBuffers.forces, forces.data(), forces.size() * sizeof(glm::vec4));
   std::vector<gpu::MassGpu> expected = model.masses;
   const reference::DynamicsEnvironment environment{
-      [&](glm::vec3 p, glm::vec4& tangent) { return sField->pushOutside(p, margin, tangent); },
+      [&](glm::vec3 p, glm::vec4& tangent) { return sField->stepOutside(p, margin, tangent); },
       [&](glm::vec3 p) { return reference::fieldForce(grid, forces, p); }};
   reference::dynamicsStep(layout, model.rest, model.rootFrames, model.params, model.sweeps, environment, expected);
   std::vector<gpu::ControlPointGpu> points = layout.controlPoints;
