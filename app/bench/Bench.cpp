@@ -140,6 +140,7 @@ public:
           picture->lodStrands = static_cast<std::uint64_t>(config.level * static_cast<double>(layout.strandCount()));
       }
       RenderedFrame rendered(mContext, prepared, scene, picture, true, mRun.maxBindingBytes);
+      rendered.setPassTimes(true);
       row.batches = static_cast<std::uint32_t>(rendered.frame().batches().size());
       row.gpuBytes = rendered.frame().deviceBytes();
       row.masses = rendered.frame().massCount();

@@ -43,7 +43,14 @@ void printBatches(const RenderedFrame& frame) {
   if (batches > 1) std::cout << "batches: " << batches << " (the hair is split to fit the storage binding limit)\n";
 }
 
+// Each pass's GPU time with their total, or (without --pass-times) the frame's alone.
 void printPassTimes(const std::vector<engine::PassTime>& times) {
+  if (times.size() == 1 && times.front().name == RenderedFrame::kFrameTime) {
+    std::cout << "GPU time: " << std::fixed << std::setprecision(3) << times.front().milliseconds
+              << " ms a frame (--pass-times: each pass's)\n";
+    std::cout.unsetf(std::ios::floatfield);
+    return;
+  }
   double total = 0.0;
   std::cout << "GPU time per pass:\n";
   for (const auto& t : times) {
@@ -100,6 +107,7 @@ int renderViews(const engine::Context& context, compute::PreparedScene& prepared
   const PictureOptions options = pictureOptions(picture, scene);
   const glm::uvec2 pictureSize = options.size;
   RenderedFrame frame(context, prepared, scene, options, false, maxBindingBytes);
+  frame.setPassTimes(picture.passTimes);
   printBatches(frame);
   for (const RenderView& view : views) {
     const auto times = frame.run(view.camera, styleOf(scene));
@@ -131,6 +139,7 @@ int runExport(const ExportOptions& options, const DeviceOptions& device) {
                                             : compute::prepareScene(scene, options.scene.string());
   printSummary(context, prepared);
   RenderedFrame frame(context, prepared, scene, std::nullopt, animate, device.maxBindingBytes());
+  frame.setPassTimes(options.passTimes);
   printBatches(frame);
   std::vector<engine::PassTime> times;
   if (!animate) {
@@ -195,6 +204,7 @@ int playScene(const engine::Context& context, compute::PreparedScene& prepared, 
   if (error) throw std::runtime_error(options.outDir.string() + ": cannot create folder: " + error.message());
 
   RenderedFrame frame(context, prepared, scene, picture, true, maxBindingBytes);
+  frame.setPassTimes(options.picture.passTimes);
   printBatches(frame);
   std::cout << "pictures: " << pictureSize.x << "x" << pictureSize.y << ", " << pictureDescription(*frame.renderer())
             << "\n";

@@ -31,6 +31,7 @@ struct PictureChoice {
   std::optional<glm::uvec2> size;
   std::optional<StrandPrimitive> primitive;
   std::optional<std::uint64_t> lodStrands; // `--lod N`: draw N strands of the hairstyle; none: all
+  bool passTimes = false; // `--pass-times`: a timestamp after every pass, each pass's GPU time printed
 };
 
 struct RenderOptions {
@@ -43,6 +44,7 @@ struct ExportOptions {
   std::filesystem::path scene;
   std::filesystem::path out;
   std::string format = "hair";          // "hair" (cyHair) or "usd" (USD text, .usda)
+  bool passTimes = false;               // `--pass-times`, as PictureChoice's
   std::optional<std::uint32_t> frame; // animation frame to export (simulated from rest); none: at rest
   std::optional<std::uint32_t> frames; // USD only: frames 0 .. frames-1 as time samples
   std::string points = "render";       // "render" (spline-expanded) or "control" (every strand's control points)

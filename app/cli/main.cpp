@@ -205,6 +205,12 @@ int main(int argc, char** argv) {
                     "Strands drawn: full (default) or N, a prefix of every wisp's level-of-detail order drawn wider "
                     "so the hair covers what the whole hairstyle would");
 
+  // Per-pass GPU times of the commands that print GPU times (bench and the window have their own).
+  bool passTimes = false;
+  for (CLI::App* cmd : {renderCmd, exportCmd, playCmd, demoCmd})
+    cmd->add_flag("--pass-times", passTimes,
+                  "A GPU timestamp after every pass, each pass's time printed (default: the frame's only)");
+
   // Hair past one storage binding is split into batches; a smaller limit forces batches (tests).
   const std::array batchedCommands{renderCmd, exportCmd, playCmd, sketchCmd};
   std::int64_t maxBindingMiB = 0;
@@ -229,6 +235,7 @@ int main(int argc, char** argv) {
       if (!primitive)
         throw std::invalid_argument("--strand-primitive: expected ribbon, line or compute, got \"" + primitiveName + "\"");
     }
+    render.picture.passTimes = play.picture.passTimes = demo.picture.passTimes = exportOptions.passTimes = passTimes;
     render.picture.primitive = play.picture.primitive = demo.picture.primitive = desktop.primitive =
         bench.primitive = primitive;
     if (!lod.empty() && lod != "full")

@@ -49,37 +49,45 @@ RenderedFrame::RenderedFrame(const engine::Context& context, compute::PreparedSc
                          FieldArrowRenderer::maxStrength(prepared.forceSegments));
 }
 
+engine::GpuTimer* RenderedFrame::passTimer() { return mPassTimes ? &mTimer : nullptr; }
+
+std::function<void(VkCommandBuffer)> RenderedFrame::stripsDone() {
+  if (!mPassTimes) return {};
+  return [this](VkCommandBuffer c) { mTimer.mark(c, std::string(compute::passName(compute::Pass::LineStrips))); };
+}
+
+void RenderedFrame::endTiming(VkCommandBuffer cmd) {
+  if (mPassTimes && mRenderer) mTimer.mark(cmd, std::string(compute::passName(compute::Pass::Render)));
+  if (!mPassTimes) mTimer.mark(cmd, kFrameTime);
+}
+
 void RenderedFrame::record(VkCommandBuffer cmd, std::optional<std::uint64_t> frame, const ExtraPasses& extra,
                           const compute::Camera& camera, const RenderStyle& style) {
   mTimer.begin(cmd);
   if (frame && !(mFormedFrame && mFrame.holds(*frame, *mFormedFrame))) {
-    mFrame.record(cmd, &mTimer, *frame);
+    mFrame.record(cmd, passTimer(), *frame);
     mFormedFrame = frame;
   }
   if (frame && mFieldArrows)
     mFieldActs = mFrame.batches().front().simulation->field().acts(mFrame.secondsAt(*frame));
-  if (extra) extra(cmd, &mTimer);
+  if (extra) extra(cmd, passTimer());
   if (mRenderer) {
     engine::computeToRender(cmd);
-    const auto stripsDone = [this](VkCommandBuffer c) {
-      mTimer.mark(c, std::string(compute::passName(compute::Pass::LineStrips)));
-    };
     if (mFieldArrows && mFieldActs)
-      mRenderer->record(cmd, camera, style, [this](VkCommandBuffer c) { mFieldArrows->record(c); }, stripsDone);
+      mRenderer->record(cmd, camera, style, [this](VkCommandBuffer c) { mFieldArrows->record(c); }, stripsDone());
     else
-      mRenderer->record(cmd, camera, style, {}, stripsDone);
-    mTimer.mark(cmd, std::string(compute::passName(compute::Pass::Render)));
+      mRenderer->record(cmd, camera, style, {}, stripsDone());
   }
+  endTiming(cmd);
 }
 
 void RenderedFrame::recordLiveOver(VkCommandBuffer cmd, const ExtraPasses& extra) {
   if (!mRenderer) throw std::logic_error("RenderedFrame has no renderer");
   mTimer.begin(cmd);
-  if (extra) extra(cmd, &mTimer);
+  if (extra) extra(cmd, passTimer());
   engine::computeToRender(cmd);
-  mRenderer->recordLiveOver(
-      cmd, [this](VkCommandBuffer c) { mTimer.mark(c, std::string(compute::passName(compute::Pass::LineStrips))); });
-  mTimer.mark(cmd, std::string(compute::passName(compute::Pass::Render)));
+  mRenderer->recordLiveOver(cmd, stripsDone());
+  endTiming(cmd);
 }
 
 void RenderedFrame::recordRun(VkCommandBuffer cmd, const compute::Camera& camera, const RenderStyle& style,

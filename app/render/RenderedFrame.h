@@ -1,7 +1,8 @@
 // Frames of a prepared scene with their picture: the hair's passes (compute::Frame: the physics or
 // the key frames when animating, the formation, every batch of a hairstyle larger than one storage
-// binding) and the render, recorded into one command buffer with a GPU timestamp after each pass,
-// then submitted once (or recorded into a window's command buffer). Pictures and strands are read
+// binding) and the render, recorded into one command buffer, then submitted once (or recorded into
+// a window's command buffer); GPU timestamps around the frame, or after each pass when asked
+// (setPassTimes). Pictures and strands are read
 // back only after the frame has finished.
 #pragma once
 
@@ -73,6 +74,13 @@ public:
   // hairstyle and the camera as they were): the picture of a stroke being drawn.
   void recordLiveOver(VkCommandBuffer cmd, const ExtraPasses& extra);
   std::vector<engine::PassTime> passTimes() const { return mTimer.passTimes(); }
+  // With pass times, a timestamp follows every pass and passTimes() gives each pass's time (bench,
+  // the window's pass panel, --pass-times); without (the default), the frame records two
+  // timestamps, and passTimes() gives one time, named kFrameTime: the GPU's time for the whole
+  // frame. Takes effect from the next frame recorded.
+  void setPassTimes(bool on) { mPassTimes = on; }
+  bool passTimesOn() const { return mPassTimes; }
+  static constexpr const char* kFrameTime = "frame";
 
   // How far render points are pushed out of the head (the same for any hair drawn with the scene).
   static float renderCollisionMargin(const compute::PreparedScene& prepared);
@@ -104,6 +112,10 @@ private:
   // The hair's passes of `frame` (none: draw the hair already formed), the extra passes, the render.
   void record(VkCommandBuffer cmd, std::optional<std::uint64_t> frame, const ExtraPasses& extra,
               const compute::Camera& camera, const RenderStyle& style);
+  // The timer the passes mark (none without pass times), the line strips' mark, the frame's last mark.
+  engine::GpuTimer* passTimer();
+  std::function<void(VkCommandBuffer)> stripsDone();
+  void endTiming(VkCommandBuffer cmd);
   // Every strand of every batch, with the points of one of the formation's buffers.
   compute::StrandSet readPoints(bool render) const;
 
@@ -118,6 +130,7 @@ private:
   std::optional<std::uint64_t> mFormedFrame;
   float mLevel = 1.0f; // the level of detail last set
   engine::GpuTimer mTimer;
+  bool mPassTimes = false;
 };
 
 } // namespace hs::app

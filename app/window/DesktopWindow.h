@@ -186,6 +186,7 @@ private:
   std::unique_ptr<RenderedFrame> mFrame3d;
   std::vector<engine::PassTime> mTimes;
   std::vector<engine::PassTime> mFormationTimes; // of the last frame that formed the hairstyle at rest
+  bool mPassPanelOpen = false; // the panel of GPU times per pass, as last drawn
   bool mFormed = false;                          // the render points hold the current hairstyle at rest
   PictureState mPictureState;                    // of the picture last drawn
   struct Built {

@@ -80,6 +80,9 @@ void DesktopWindow::drawFrame() {
   const PictureState state{view.eye, view.target, view.fovYDegrees, mFrameSize, mBuiltRevision, mLiveShown,
                            mLiveSamples, mLevel};
   mFrame3d->setLevel(mLevel);
+  // A timestamp after every pass only while the pass panel is open or a frame report records them;
+  // otherwise the frame's GPU time alone (the title bar's, the frame budget's).
+  mFrame3d->setPassTimes(mPassPanelOpen || mOptions.frameReport);
   // An animation's pictures are each new: none is kept aside for strokes.
   mFrame3d->renderer()->setKeepBackground(!animating);
   const bool sameHair = state.sameBackground(mPictureState) && !animating && !forming &&
@@ -184,8 +187,12 @@ void DesktopWindow::panels() {
   if (const HairRenderer* renderer = mFrame3d ? mFrame3d->renderer() : nullptr)
     ImGui::Text("level of detail %.0f %% (%s): %llu strands drawn", 100.0 * renderer->level(),
                 mLodAuto ? "auto" : "fixed", static_cast<unsigned long long>(renderer->drawnStrands()));
-  if (ImGui::CollapsingHeader("GPU time per pass")) {
+  mPassPanelOpen = ImGui::CollapsingHeader("GPU time per pass");
+  if (mPassPanelOpen) {
     for (const auto& t : mTimes) ImGui::Text("%-18s %8.3f ms", t.name.c_str(), t.milliseconds);
+    // The frame's own time until the next picture drawn records one per pass.
+    if (mTimes.size() == 1 && mTimes.front().name == RenderedFrame::kFrameTime)
+      ImGui::TextDisabled("each pass's time from the next picture drawn");
     if (mFormed && mFrame3d->frame().motion() == compute::Frame::Motion::Rest) {
       ImGui::TextDisabled("the hairstyle, when last formed:");
       for (const auto& t : mFormationTimes)

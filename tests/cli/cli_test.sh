@@ -18,10 +18,9 @@ expect_ok "demo" "$hairsketch" demo --out "$work/demo" --scene-out "$work/demo/d
 for view in front left back right; do
   [ -s "$work/demo/demo-$view.png" ] && pass || fail "demo wrote demo-$view.png"
 done
-grep -q "GPU time per pass" "$work/out.txt" && pass || fail "demo prints pass times"
-grep -q "strand formation" "$work/out.txt" && pass || fail "demo prints the strand formation pass"
+grep -q "^GPU time: [0-9.]* ms a frame" "$work/out.txt" && pass || fail "demo prints the frame's GPU time"
+grep -q "strand formation" "$work/out.txt" && fail "demo times each pass without --pass-times" || pass
 [ -s "$work/demo/animation/frame-00001.png" ] && pass || fail "demo wrote its animation"
-grep -q "dynamics" "$work/out.txt" && pass || fail "demo prints the dynamics pass"
 [ -s "$work/demo/keyframes/frame-00001.png" ] && pass || fail "demo wrote its key-frame animation"
 grep -q "key frames: 4 keys" "$work/out.txt" && pass || fail "demo plays four key frames"
 [ -s "$work/demo/demo-keyframes.json" ] && pass || fail "demo wrote its key-frame scene"
@@ -58,9 +57,13 @@ expect_ok "render" "$hairsketch" render "$scene" --out "$work/small.png" --size 
 expect_ok "export" "$hairsketch" export "$scene" --format hair --out "$work/small.hair"
 [ "$(head -c 4 "$work/small.hair")" = "HAIR" ] && pass || fail "export wrote a cyHair file"
 
-expect_ok "play" "$hairsketch" play "$scene" --frames 3 --out "$work/play" --size 160x90
+expect_ok "play" "$hairsketch" play "$scene" --frames 3 --out "$work/play" --size 160x90 --pass-times
 [ -s "$work/play/frame-00002.png" ] && pass || fail "play wrote frame-00002.png"
-grep -q "median over frames" "$work/out.txt" && pass || fail "play prints median pass times"
+grep -q "median over frames, GPU time per pass" "$work/out.txt" && pass || fail "play --pass-times prints median pass times"
+grep -q "^  strand formation  *[0-9.]* ms" "$work/out.txt" && pass || fail "play --pass-times prints the strand formation pass"
+grep -q "^  dynamics  *[0-9.]* ms" "$work/out.txt" && pass || fail "play --pass-times prints the dynamics pass"
+expect_ok "render --pass-times" "$hairsketch" render "$scene" --out "$work/small-timed.png" --size 200x120 --pass-times
+grep -q "^  render  *[0-9.]* ms" "$work/out.txt" && pass || fail "render --pass-times prints the render pass"
 expect_ok "export --frame" "$hairsketch" export "$scene" --format hair --frame 5 --out "$work/frame5.hair"
 [ "$(head -c 4 "$work/frame5.hair")" = "HAIR" ] && pass || fail "export --frame wrote a cyHair file"
 expect_error "play without frames" "--frames" "$hairsketch" play "$scene" --frames 0 --out "$work/play"

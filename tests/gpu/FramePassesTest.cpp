@@ -127,6 +127,12 @@ TEST_F(FramePassesTest, TheHeldEndOfAKeyFrameTimelineIsFormedOnce) {
   }
 
   app::RenderedFrame rendered(context(), prepared, scene, app::PictureOptions{{64, 48}}, true);
+  // By default a frame is timed as a whole: two timestamps, one time.
+  const std::vector<engine::PassTime> whole = rendered.runAnimationFrame(0, scene.render.camera, app::RenderStyle{});
+  ASSERT_EQ(whole.size(), 1u);
+  EXPECT_EQ(whole.front().name, app::RenderedFrame::kFrameTime);
+  EXPECT_GT(whole.front().milliseconds, 0.0);
+  rendered.setPassTimes(true);
   const auto names = [](const std::vector<engine::PassTime>& times) {
     std::vector<std::string> out;
     for (const engine::PassTime& t : times) out.push_back(t.name);
