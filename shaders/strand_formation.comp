@@ -34,6 +34,11 @@ layout(constant_id = 1) const uint kExplicitStrands = 0u;
 // specialization (StrandFormationPass builds both), since lavapipe runs a branch's body whether
 // the branch is taken or not.
 layout(constant_id = 2) const uint kPlaceRoots = 1u;
+// What the walk does with the segments' lengths (kLengthsFree, kLengthsRecord, kLengthsKeep; the
+// push's `lengths` is the same): a specialization, so that the key frames and the hairstyle at rest,
+// which keep no lengths, pay nothing for the turns that keeping them takes.
+layout(constant_id = 3) const uint kLengths = 0u; // kLengthsFree
+#define HS_LENGTHS kLengths
 #include "hash.glsl"
 #include "head_sdf.glsl"
 #include "scalp_patch.glsl"

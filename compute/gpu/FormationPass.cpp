@@ -88,32 +88,38 @@ std::vector<engine::BoundBuffer> strandFormationBuffers(const HairBuffers& b, co
   return {HS_STRAND_FORMATION_BUFFERS};
 }
 
-// The strand formation kernel over `b`, specialized with `constants` (kExplicitStrands, kPlaceRoots).
-ComputePass strandFormationKernel(const engine::Context& context, const HairBuffers& b, const HeadDistanceBuffers& head,
-                                  std::span<const std::uint32_t> constants) {
-  return ComputePass(context, strand_formation_comp_spv, strandFormationBuffers(b, head.grid, head.cells),
-                     sizeof(gpu::FormationPush), gpu::kWorkgroupSize, constants);
-}
 } // namespace
 
 StrandFormationPass::StrandFormationPass(const engine::Context& context, const HairBuffers& buffers,
                                          const HeadDistanceBuffers* head, float margin)
-    : mNoHead(head ? nullptr : std::make_unique<HeadDistanceBuffers>(context)),
-      mPlacing{buffers.explicitStrands ? 1u : 0u, 1u}, mReading{mPlacing[0], 0u},
-      mPlacingPass(strandFormationKernel(context, buffers, head ? *head : *mNoHead, mPlacing)),
-      mReadingPass(strandFormationKernel(context, buffers, head ? *head : *mNoHead, mReading)),
-      mCount(buffers.strandCount), mMargin(margin),
+    : mContext(context), mBuffers(buffers), mNoHead(head ? nullptr : std::make_unique<HeadDistanceBuffers>(context)),
+      mHead(head ? *head : *mNoHead), mCount(buffers.strandCount), mMargin(margin),
       mCollide(!head                                                        ? gpu::kCollideNone
                : HeadCollisionPass::method() == CollisionMethod::Control ? gpu::kCollideControlPoints
                                                                           : gpu::kCollideEverything) {}
 
 StrandFormationPass::~StrandFormationPass() = default;
 
+const ComputePass& StrandFormationPass::variant(bool placeRoots, std::uint32_t lengths) const {
+  if (lengths > gpu::kLengthsKeep)
+    throw std::invalid_argument("StrandFormationPass: lengths must be kLengthsFree, kLengthsRecord or kLengthsKeep, got " +
+                                std::to_string(lengths));
+  std::unique_ptr<ComputePass>& pass = mVariants[(placeRoots ? 3u : 0u) + lengths];
+  if (!pass) {
+    const std::array<std::uint32_t, 3> constants{mBuffers.explicitStrands ? 1u : 0u, placeRoots ? 1u : 0u, lengths};
+    pass = std::make_unique<ComputePass>(mContext, strand_formation_comp_spv,
+                                         strandFormationBuffers(mBuffers, mHead.grid, mHead.cells),
+                                         static_cast<std::uint32_t>(sizeof(gpu::FormationPush)), gpu::kWorkgroupSize,
+                                         constants);
+  }
+  return *pass;
+}
+
 void StrandFormationPass::record(VkCommandBuffer cmd, bool placeRoots, std::uint32_t strands,
                                  std::uint32_t lengths) const {
   const std::uint32_t count = std::min(strands, mCount);
   if (count == 0) return;
-  (placeRoots ? mPlacingPass : mReadingPass)
+  variant(placeRoots, lengths)
       .dispatch(cmd, count, gpu::FormationPush{count, mMargin, mCollide, count < mCount ? 1u : 0u, lengths});
 }
 

@@ -44,12 +44,16 @@ public:
               std::uint32_t lengths = gpu::kLengthsFree) const;
 
 private:
-  std::unique_ptr<HeadDistanceBuffers> mNoHead; // before the passes: bound by them when there is no head
-  // The two specializations (kExplicitStrands, kPlaceRoots), before the passes built with them: one
-  // places the roots, the other reads them.
-  std::array<std::uint32_t, 2> mPlacing, mReading;
-  ComputePass mPlacingPass;
-  ComputePass mReadingPass;
+  // The kernel specialized for one way of forming (kExplicitStrands, kPlaceRoots, kLengths): lavapipe
+  // runs a branch's body whether it is taken or not, so each variant compiles out what it does not
+  // do. Built the first time it is recorded: a hairstyle at rest never builds the physics' variants.
+  const ComputePass& variant(bool placeRoots, std::uint32_t lengths) const;
+
+  const engine::Context& mContext;
+  const HairBuffers& mBuffers;
+  std::unique_ptr<HeadDistanceBuffers> mNoHead; // bound when there is no head
+  const HeadDistanceBuffers& mHead;
+  mutable std::array<std::unique_ptr<ComputePass>, 6> mVariants; // [placeRoots][lengths]
   std::uint32_t mCount;
   float mMargin;
   std::uint32_t mCollide; // kCollideNone, kCollideEverything or kCollideControlPoints

@@ -8,7 +8,7 @@
 // (imported) strands keep their exact points at rest and are pushed only while their lengths are
 // kept.
 //
-// The lengths (push.lengths): real hair does not stretch, but offsets carried in the frames of a
+// The lengths (HS_LENGTHS): real hair does not stretch, but offsets carried in the frames of a
 // bending skeleton lengthen the outside of the bend, and a skeleton rebuilt from masses and detail
 // vectors is not the length it was drawn. So the hairstyle is formed once at rest with
 // kLengthsRecord (each segment's length written), and from then on kLengthsKeep puts every point
@@ -26,6 +26,12 @@
 // deep in a thin part of the head, where it could fail (the soak, docs/performance.md).
 #ifndef HAIRSKETCH_STRAND_LENGTHS_GLSL
 #define HAIRSKETCH_STRAND_LENGTHS_GLSL
+
+// The lengths' mode: a kernel that specializes it defines HS_LENGTHS as its constant; otherwise the
+// push constant's.
+#ifndef HS_LENGTHS
+#define HS_LENGTHS push.lengths
+#endif
 
 // A direction perpendicular to the unit vector r.
 vec3 perpendicularTo(vec3 r) { return normalize(cross(r, abs(r.y) < 0.9 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0))); }
@@ -81,10 +87,10 @@ vec3 keptOutside(vec3 previous, vec3 toward, float rest) {
 vec3 keptLength(vec3 point, vec3 previous, uint index, bool explicitStrand) {
   // A strand collapsed on its root (key frames: not drawn at this key) stays there.
   bool collapsed = point == previous;
-  bool collide = push.collide != 0u && !collapsed && (!explicitStrand || push.lengths == kLengthsKeep);
+  bool collide = push.collide != 0u && !collapsed && (!explicitStrand || HS_LENGTHS == kLengthsKeep);
   if (collide) point = pushOutOfHead(point, push.margin);
-  if (push.lengths == kLengthsRecord) strandRestLengths[index] = distance(point, previous);
-  if (push.lengths != kLengthsKeep) return point;
+  if (HS_LENGTHS == kLengthsRecord) strandRestLengths[index] = distance(point, previous);
+  if (HS_LENGTHS != kLengthsKeep) return point;
   vec3 d = point - previous;
   if (!(dot(d, d) > 0.0)) return point;
   if (collide) return keptOutside(previous, point, strandRestLengths[index]);
