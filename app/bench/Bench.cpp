@@ -408,7 +408,9 @@ void validateBenchOptions(const BenchOptions& o) {
 int runBench(const BenchOptions& options, const DeviceOptions& device) {
   validateBenchOptions(options);
   const std::vector<BenchConfig> configs = configurations(options);
-  if (configs.empty()) throw std::invalid_argument("--only: no row is named like \"" + options.only + "\"");
+  const bool windowRows = wantsWindowRows(options);
+  if (configs.empty() && !windowRows)
+    throw std::invalid_argument("--only: no row is named like \"" + options.only + "\"");
   engine::Context context = makeContext(device);
   // Every pass is built after this, so all of them take the variant's workgroup size.
   compute::ComputePass::setWorkgroupSize(options.workgroupSize.value_or(0));
@@ -448,10 +450,14 @@ int runBench(const BenchOptions& options, const DeviceOptions& device) {
   measureFloor(context, run);
   measureTriad(run);
   measureDispatches(context, run);
-  BenchRunner runner(context, options, run);
-  const Progress progress(configs.size());
-  for (std::size_t i = 0; i < configs.size(); ++i) run.rows.push_back(runner.measure(configs[i], i, progress));
-  progress.finish();
+  if (!configs.empty()) {
+    BenchRunner runner(context, options, run);
+    const Progress progress(configs.size());
+    for (std::size_t i = 0; i < configs.size(); ++i) run.rows.push_back(runner.measure(configs[i], i, progress));
+    progress.finish();
+  }
+  // The window makes its own device (DesktopWindow), as `sketch` does.
+  if (windowRows) run.window = measureWindowRows(options, device);
 
   printBenchTable(std::cout, run);
   if (options.json) writeBenchJson(*options.json, run);

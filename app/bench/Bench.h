@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "BenchWindow.h"
 #include "HairRenderer.h"
 #include "PictureQuality.h"
 
@@ -120,6 +121,8 @@ struct BenchRun {
   std::uint32_t dispatchCount = 0;
   double dispatchMs = 0.0, dispatchBarrierMs = 0.0, dispatchTimestampMs = 0.0;
   std::vector<BenchRow> rows;
+  // The window's sessions (BenchWindow.h): none unless the run asked for them (wantsWindowRows).
+  std::optional<WindowRows> window;
 };
 
 } // namespace hs::app

@@ -54,6 +54,38 @@ std::uint64_t strandsAt60Hz(const BenchRow& row) {
 
 } // namespace
 
+nlohmann::json passMs(const std::vector<std::pair<std::string, double>>& passes) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [name, ms] : passes) j[name] = ms;
+  return j;
+}
+
+// The window's rows: frame times on the wall clock, the level of detail the budget chose.
+void printWindowRows(std::ostream& out, const WindowRows& window) {
+  out << "\nwindow: the demo hairstyle at 1280x720, --lod auto --fps 30, no vsync";
+  if (!window.skipped.empty()) {
+    out << ": skipped: " << window.skipped << "\n";
+    return;
+  }
+  out << ", on " << window.display << "\n";
+  out << format("  %-17s %6s %9s %7s %9s %7s %8s %11s %6s %9s  %s\n", "row", "frames", "median ms", "fps", "p95 ms",
+                "p95 fps", "GPU ms", "present ms", "level", "strands", "target");
+  for (const WindowRow& r : window.rows) {
+    out << format("  %-17s %6llu %9.1f %7.1f %9.1f %7.1f %8.1f %11.1f %5.0f%% %9s  ", r.name.c_str(),
+                  static_cast<unsigned long long>(r.frames), r.medianMs, r.medianMs > 0 ? 1000.0 / r.medianMs : 0.0,
+                  r.p95Ms, r.p95Ms > 0 ? 1000.0 / r.p95Ms : 0.0, r.medianGpuMs, r.medianPresentMs,
+                  100.0 * r.medianLevel, withThousands(r.strandsDrawn).c_str());
+    out << r.target << ": " << (r.met ? (*r.met ? "met" : "NOT met") : "n/a");
+    if (r.secondsToFullDensity) out << format(" (%.2f s)", *r.secondsToFullDensity);
+    else if (r.phase == "settle") out << " (never reached)";
+    out << "\n";
+    if (r.medianPassMs.empty()) continue;
+    out << "    GPU ms by pass:";
+    for (const auto& [name, ms] : r.medianPassMs) out << format(" %s %.1f", name.c_str(), ms);
+    out << "\n";
+  }
+}
+
 void printBenchTable(std::ostream& out, const BenchRun& run) {
   out << "device: " << run.device << " (" << run.driver << "), Vulkan " << run.vulkanApi << ", subgroup "
       << run.subgroupSize << ", maxStorageBufferRange " << format("%.0f", mib(run.maxStorageBufferRange))
@@ -127,6 +159,7 @@ void printBenchTable(std::ostream& out, const BenchRun& run) {
     out << format("real-time budget: %s full strands of %u points at 60 Hz (from %s: %.1f ms a frame for %s)\n",
                   withThousands(strandsAt60Hz(*largest)).c_str(), largest->pointsPerStrand, largest->name.c_str(),
                   largest->frame.median, withThousands(largest->strands).c_str());
+  if (run.window) printWindowRows(out, *run.window);
 }
 
 void writeBenchJson(const std::filesystem::path& path, const BenchRun& run) {
@@ -211,6 +244,30 @@ void writeBenchJson(const std::filesystem::path& path, const BenchRun& run) {
                                {"cpuMs", optional(p.cpuMs)},
                                {"limit", p.limit}});
     j["rows"].push_back(row);
+  }
+  if (run.window) {
+    nlohmann::json window = {{"display", run.window->display},
+                             {"skipped", run.window->skipped.empty() ? nlohmann::json(nullptr)
+                                                                     : nlohmann::json(run.window->skipped)}};
+    window["rows"] = nlohmann::json::array();
+    for (const WindowRow& r : run.window->rows)
+      window["rows"].push_back({{"name", r.name},
+                                {"phase", r.phase},
+                                {"frames", r.frames},
+                                {"medianMs", r.medianMs},
+                                {"p95Ms", r.p95Ms},
+                                {"medianFps", r.medianMs > 0 ? 1000.0 / r.medianMs : 0.0},
+                                {"p95Fps", r.p95Ms > 0 ? 1000.0 / r.p95Ms : 0.0},
+                                {"medianGpuMs", r.medianGpuMs},
+                                {"medianPresentMs", r.medianPresentMs},
+                                {"medianPassMs", passMs(r.medianPassMs)},
+                                {"medianLevel", r.medianLevel},
+                                {"lowestLevel", r.lowestLevel},
+                                {"medianStrandsDrawn", r.strandsDrawn},
+                                {"secondsToFullDensity", optional(r.secondsToFullDensity)},
+                                {"target", r.target},
+                                {"met", optional(r.met)}});
+    j["window"] = window;
   }
   write(path, j.dump(2) + "\n");
 }

@@ -175,7 +175,7 @@ int main(int argc, char** argv) {
   benchCmd->add_option("--cpu-frames", bench.cpuFrames, "CPU reference frames per row (default 3, quick 1)");
   benchCmd->add_option("--threads", bench.threads, "CPU reference threads (default: every hardware thread)");
   benchCmd->add_flag("--no-cpu", bench.noCpu, "Skip the CPU reference baseline");
-  benchCmd->add_option("--only", bench.only, "Only rows whose name contains this (table1, render, strands, points, full, ...)");
+  benchCmd->add_option("--only", bench.only, "Only rows whose name contains this (table1, render, strands, points, full, window, ...)");
   benchCmd->add_option("--strands", bench.strands, "Strand counts of the strand sweep (default 1000 10000 100000 1000000)")
       ->delimiter(',');
   benchCmd->add_option("--sub-steps", benchSubSteps, "Variant: physics sub-steps per frame (default: the scene's 4)");

@@ -109,6 +109,36 @@ else
   fail "bench --collision control (exit $?)"; cat "$work/control.txt"
 fi
 
+# Window rows: the scripted sessions through the real window, under an Xvfb that bench starts
+# itself when no display is set; without Xvfb either, the rows say why they were skipped.
+grep -q "^window" "$work/table.txt" && fail "bench --quick has window rows" || pass
+if command -v Xvfb > /dev/null; then
+  if env -u DISPLAY -u WAYLAND_DISPLAY "$hairsketch" --validation bench --only window --json "$work/window.json" \
+      > "$work/window.txt" 2> "$work/window.err"; then pass; else fail "bench --only window (exit $?)"; cat "$work/window.err"; fi
+  grep -q "\[vulkan" "$work/window.err" && fail "validation messages: $(grep -m3 '\[vulkan' "$work/window.err")" || pass
+  python3 - "$work/window.json" <<'PY' && pass || fail "the window rows are well formed"
+import json, sys
+run = json.load(open(sys.argv[1]))
+assert run["rows"] == [], "window rows only"
+w = run["window"]
+assert w["skipped"] is None and "Xvfb" in w["display"], w
+names = [r["name"] for r in w["rows"]]
+assert names == ["window-idle", "window-stroke", "window-orbit", "window-settle", "window-physics", "window-keyframes"], names
+for r in w["rows"]:
+    assert r["frames"] >= 20 and 0 < r["medianMs"] <= r["p95Ms"], r
+    assert 0 < r["lowestLevel"] <= r["medianLevel"] <= 1 and r["medianStrandsDrawn"] > 0, r
+    assert isinstance(r["met"], bool) and r["target"], r
+idle = w["rows"][0]
+assert idle["medianLevel"] == 1 and idle["met"] is True, idle  # nothing moves: full density
+PY
+  grep -q "window-settle .*full density within 2 s" "$work/window.txt" && pass || fail "the table shows the window rows"
+fi
+if env -u DISPLAY -u WAYLAND_DISPLAY PATH=/nonexistent "$hairsketch" bench --only window-idle > "$work/nox.txt" 2>&1; then
+  grep -q "skipped: no display is set and Xvfb is not installed" "$work/nox.txt" && pass || fail "window rows without a display say why"
+else
+  fail "bench --only window without a display (exit $?)"; cat "$work/nox.txt"
+fi
+
 expect_error "strands 0" "--strands" "$hairsketch" bench --quick --strands 0
 expect_error "absurd strand count" "--strands" "$hairsketch" bench --quick --strands 99999999999 --json "$work/none.json"
 expect_error "sub-steps 0" "--sub-steps" "$hairsketch" bench --quick --sub-steps 0
