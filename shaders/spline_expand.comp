@@ -3,12 +3,12 @@
 // Catmull-Rom expansion of every strand into render points (§3.5). Centripetal parameterisation
 // (knot spacing |P_i+1 - P_i|^0.5) gives no cusps and no overshoot loops; each segment between
 // control points gets samplesPerSegment points, the first of which is the control point itself,
-// and the strand ends on its last control point. Width is interpolated linearly. One strand per
-// invocation.
+// and the strand ends on its last control point, each on the segment's cubic (catmull_rom.glsl).
+// Width is interpolated linearly. One strand per invocation.
 #define HS_KERNEL_BUFFERS HS_SPLINE_EXPAND_BUFFERS
 #include "formation_bindings.glsl"
 
-float knotInterval(vec3 a, vec3 b) { return max(sqrt(length(b - a)), 1e-6); }
+#include "catmull_rom.glsl"
 
 void main() {
   uint index = gl_GlobalInvocationID.x;
@@ -28,22 +28,12 @@ void main() {
     // Missing neighbours at the ends are reflections: P[-1] = 2 P[0] - P[1].
     vec3 p0 = k > 0u ? strandPoints[base + k - 1u].xyz : 2.0 * p1 - p2;
     vec3 p3 = k + 2u < count ? strandPoints[base + k + 2u].xyz : 2.0 * p2 - p1;
-    float t1 = knotInterval(p0, p1);
-    float t2 = t1 + knotInterval(p1, p2);
-    float t3 = t2 + knotInterval(p2, p3);
-
+    CubicSegment segment =
+        catmullRomSegment(p0, p1, p2, p3, knotInterval(p0, p1), knotInterval(p1, p2), knotInterval(p2, p3));
     renderPoints[out0 + k * samples] = q1;
     for (uint m = 1u; m < samples; ++m) {
       float f = float(m) / float(samples);
-      float t = t1 + (t2 - t1) * f;
-      // Barry-Goldman pyramid with t0 = 0.
-      vec3 a1 = ((t1 - t) / t1) * p0 + (t / t1) * p1;
-      vec3 a2 = ((t2 - t) / (t2 - t1)) * p1 + ((t - t1) / (t2 - t1)) * p2;
-      vec3 a3 = ((t3 - t) / (t3 - t2)) * p2 + ((t - t2) / (t3 - t2)) * p3;
-      vec3 b1 = ((t2 - t) / t2) * a1 + (t / t2) * a2;
-      vec3 b2 = ((t3 - t) / (t3 - t1)) * a2 + ((t - t1) / (t3 - t1)) * a3;
-      vec3 c = ((t2 - t) / (t2 - t1)) * b1 + ((t - t1) / (t2 - t1)) * b2;
-      renderPoints[out0 + k * samples + m] = vec4(c, mix(q1.w, q2.w, f));
+      renderPoints[out0 + k * samples + m] = vec4(pointOn(segment, f), mix(q1.w, q2.w, f));
     }
   }
   renderPoints[out0 + (count - 1u) * samples] = strandPoints[base + count - 1u];

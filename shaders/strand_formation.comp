@@ -39,6 +39,7 @@ layout(constant_id = 2) const uint kPlaceRoots = 1u;
 // which keep no lengths, pay nothing for the turns that keeping them takes.
 layout(constant_id = 3) const uint kLengths = 0u; // kLengthsFree
 #define HS_LENGTHS kLengths
+#include "catmull_rom.glsl"
 #include "hash.glsl"
 #include "head_sdf.glsl"
 #include "scalp_patch.glsl"
@@ -46,7 +47,6 @@ layout(constant_id = 3) const uint kLengths = 0u; // kLengthsFree
 #include "strand_lengths.glsl"
 #include "strand_streams.glsl"
 
-float knotInterval(vec3 a, vec3 b) { return max(sqrt(length(b - a)), 1e-6); }
 
 // What every control point of the strand shares: the wisp's skeleton, the strand's offset from the
 // skeleton root in the root frame, its width taper and its fuzziness stream.
@@ -173,33 +173,26 @@ void main() {
   strandPoints[strand.firstPoint] = q1;
   vec4 q2 = s.count > 1u ? keptPoint(s, 1u, q1.xyz, strand.firstPoint) : q1;
   vec3 p0 = 2.0 * q1.xyz - q2.xyz;
+  // The knot intervals d01 = |p1 - p0|^0.5 and d12 = |p2 - p1|^0.5, carried along with the window.
+  float d12 = knotInterval(q1.xyz, q2.xyz);
+  float d01 = d12; // the reflected neighbour
   for (uint k = 0u; k + 1u < s.count; ++k) {
     strandPoints[strand.firstPoint + k + 1u] = q2;
     vec4 q3 = k + 2u < s.count ? keptPoint(s, k + 2u, q2.xyz, strand.firstPoint) : vec4(2.0 * q2.xyz - q1.xyz, 0.0);
-    vec3 p1 = q1.xyz;
-    vec3 p2 = q2.xyz;
-    vec3 p3 = q3.xyz;
-    float t1 = knotInterval(p0, p1);
-    float t2 = t1 + knotInterval(p1, p2);
-    float t3 = t2 + knotInterval(p2, p3);
+    float d23 = knotInterval(q2.xyz, q3.xyz);
+    CubicSegment segment = catmullRomSegment(p0, q1.xyz, q2.xyz, q3.xyz, d01, d12, d23);
 
     // The segment's first render point is control point k; the root (k = 0) never moves.
     emit(out0 + k * samples, q1, collide && k > 0u);
     for (uint m = 1u; m < samples; ++m) {
       float f = float(m) / float(samples);
-      float t = t1 + (t2 - t1) * f;
-      // Barry-Goldman pyramid with t0 = 0.
-      vec3 a1 = ((t1 - t) / t1) * p0 + (t / t1) * p1;
-      vec3 a2 = ((t2 - t) / (t2 - t1)) * p1 + ((t - t1) / (t2 - t1)) * p2;
-      vec3 a3 = ((t3 - t) / (t3 - t2)) * p2 + ((t - t2) / (t3 - t2)) * p3;
-      vec3 b1 = ((t2 - t) / t2) * a1 + (t / t2) * a2;
-      vec3 b2 = ((t3 - t) / (t3 - t1)) * a2 + ((t - t1) / (t3 - t1)) * a3;
-      vec3 c = ((t2 - t) / (t2 - t1)) * b1 + ((t - t1) / (t2 - t1)) * b2;
-      emit(out0 + k * samples + m, vec4(c, mix(q1.w, q2.w, f)), collide);
+      emit(out0 + k * samples + m, vec4(pointOn(segment, f), mix(q1.w, q2.w, f)), collide);
     }
-    p0 = p1;
+    p0 = q1.xyz;
     q1 = q2;
     q2 = q3;
+    d01 = d12;
+    d12 = d23;
   }
   // The strand ends on its last control point (q1 after the loop).
   emit(out0 + (s.count - 1u) * samples, q1, collide && s.count > 1u);
