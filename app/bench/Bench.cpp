@@ -260,22 +260,10 @@ private:
   // The last frame's picture against the ribbons' picture of the same hair and the bare head's.
   void pictureQuality(BenchRow& row, RenderedFrame& rendered, const compute::PreparedScene& prepared,
                       const compute::Scene& scene) {
-    const std::vector<std::uint8_t> picture = rendered.readPixels();
-    rendered.formAllStrands(); // the reference draws every strand
     const HairRenderer& drawn = *rendered.renderer();
     row.picture = pictureDescription(drawn) + ", " + withThousands(drawn.drawnStrands()) + " of " +
                   withThousands(drawn.strandCount()) + " strands drawn";
-    const std::vector<HairSource> sources = rendered.hairSources();
-    HairRenderer reference(mContext, prepared.head->mesh(), sources, drawn.width(), drawn.height(), drawn.samples(),
-                           false, StrandPrimitive::Ribbon);
-    HairRenderer bare(mContext, prepared.head->mesh(), std::span<const HairSource>(), drawn.width(), drawn.height(),
-                      drawn.samples(), false, StrandPrimitive::Ribbon);
-    const RenderStyle style = styleOf(scene);
-    mContext.submitAndWait([&](VkCommandBuffer cmd) {
-      reference.record(cmd, scene.render.camera, style);
-      bare.record(cmd, scene.render.camera, style);
-    });
-    row.quality = comparePictures(bare.readPixels(), reference.readPixels(), picture);
+    row.quality = rendered.qualityAgainstRibbons(prepared, scene.render.camera, styleOf(scene));
   }
 
   static void judge(BenchRow& row, const BenchConfig& config) {
@@ -457,7 +445,7 @@ int runBench(const BenchOptions& options, const DeviceOptions& device) {
     progress.finish();
   }
   // The window makes its own device (DesktopWindow), as `sketch` does.
-  if (windowRows) run.window = measureWindowRows(options, device);
+  if (windowRows) run.window = measureWindowRows(options, device, context);
 
   printBenchTable(std::cout, run);
   if (options.json) writeBenchJson(*options.json, run);

@@ -62,19 +62,23 @@ nlohmann::json passMs(const std::vector<std::pair<std::string, double>>& passes)
 
 // The window's rows: frame times on the wall clock, the level of detail the budget chose.
 void printWindowRows(std::ostream& out, const WindowRows& window) {
-  out << "\nwindow: the demo hairstyle at 1280x720, --lod auto --fps 30, no vsync";
+  out << "\nwindow: the demo hairstyle at 1280x720, --lod auto --fps 30, no vsync (coverage and colour: the level's picture of the hairstyle at rest against the full ribbons')";
   if (!window.skipped.empty()) {
     out << ": skipped: " << window.skipped << "\n";
     return;
   }
   out << ", on " << window.display << "\n";
-  out << format("  %-17s %6s %9s %7s %9s %7s %8s %11s %6s %9s  %s\n", "row", "frames", "median ms", "fps", "p95 ms",
-                "p95 fps", "GPU ms", "present ms", "level", "strands", "target");
+  out << format("  %-17s %6s %9s %7s %9s %7s %8s %11s %6s %9s %9s %7s  %s\n", "row", "frames", "median ms", "fps",
+                "p95 ms", "p95 fps", "GPU ms", "present ms", "level", "strands", "coverage", "colour", "target");
   for (const WindowRow& r : window.rows) {
-    out << format("  %-17s %6llu %9.1f %7.1f %9.1f %7.1f %8.1f %11.1f %5.0f%% %9s  ", r.name.c_str(),
+    out << format("  %-17s %6llu %9.1f %7.1f %9.1f %7.1f %8.1f %11.1f %5.0f%% %9s ", r.name.c_str(),
                   static_cast<unsigned long long>(r.frames), r.medianMs, r.medianMs > 0 ? 1000.0 / r.medianMs : 0.0,
                   r.p95Ms, r.p95Ms > 0 ? 1000.0 / r.p95Ms : 0.0, r.medianGpuMs, r.medianPresentMs,
                   100.0 * r.medianLevel, withThousands(r.strandsDrawn).c_str());
+    if (r.quality)
+      out << format("%+8.1f%% %7.3f  ", 100.0 * r.quality->coverageError(), r.quality->meanColorDifference);
+    else
+      out << format("%9s %7s  ", "-", "-");
     out << r.target << ": " << (r.met ? (*r.met ? "met" : "NOT met") : "n/a");
     if (r.secondsToFullDensity) out << format(" (%.2f s)", *r.secondsToFullDensity);
     else if (r.phase == "settle") out << " (never reached)";
@@ -265,6 +269,11 @@ void writeBenchJson(const std::filesystem::path& path, const BenchRun& run) {
                                 {"lowestLevel", r.lowestLevel},
                                 {"medianStrandsDrawn", r.strandsDrawn},
                                 {"secondsToFullDensity", optional(r.secondsToFullDensity)},
+                                {"quality", r.quality ? nlohmann::json{{"coverage", r.quality->coverage},
+                                                                       {"ribbonCoverage", r.quality->referenceCoverage},
+                                                                       {"coverageError", r.quality->coverageError()},
+                                                                       {"meanColorDifference", r.quality->meanColorDifference}}
+                                                      : nlohmann::json(nullptr)},
                                 {"target", r.target},
                                 {"met", optional(r.met)}});
     j["window"] = window;

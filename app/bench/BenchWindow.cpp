@@ -11,6 +11,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
+#include <cmath>
 #include <span>
 #include <sstream>
 #include <stdexcept>
@@ -19,11 +21,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "AtomicFile.h"
 #include "Bench.h"
 #include "DemoScene.h"
 #include "DesktopApp.h"
 #include "DeviceChoice.h"
-#include "AtomicFile.h"
+#include "PreparedScene.h"
+#include "RenderedFrame.h"
 #include "SceneFile.h"
 
 extern char** environ;
@@ -43,7 +47,8 @@ constexpr Phase kSketchPhases[] = {
     {"settle", "window-settle"}, {"physics", "window-physics"}};
 constexpr Phase kKeyFramePhases[] = {{"keyframes", "window-keyframes"}};
 
-constexpr double kTargetFps = 30.0, kTargetP95Fps = 20.0, kSettleSeconds = 2.0;
+constexpr double kTargetFps = 30.0, kTargetP95Fps = 20.0, kSettleSeconds = 2.0, kCoverageBound = 0.05;
+constexpr glm::uvec2 kWindowSize{1280, 720};
 
 bool selects(const std::string& only, std::span<const Phase> phases) {
   for (const Phase& p : phases)
@@ -230,10 +235,44 @@ void readReport(const fs::path& report, std::span<const Phase> phases, const std
       row.target = "full density within 2 s";
       row.met = row.secondsToFullDensity && *row.secondsToFullDensity <= kSettleSeconds;
     } else {
-      row.target = ">= 30 fps median, >= 20 fps 95th percentile";
-      row.met = row.medianMs <= 1000.0 / kTargetFps && row.p95Ms <= 1000.0 / kTargetP95Fps;
+      row.target = ">= 30 fps median, >= 20 fps 95th percentile, coverage within 5 % of the full ribbons'";
+      row.met = row.medianMs <= 1000.0 / kTargetFps && row.p95Ms <= 1000.0 / kTargetP95Fps; // and the quality, below
     }
     out.push_back(row);
+  }
+}
+
+// `strands` of `scene`'s hairstyle at rest drawn as the window draws them, from the scene's camera,
+// against the ribbons at full density.
+PictureQuality qualityAt(const engine::Context& context, const compute::Scene& scene, std::uint64_t strands,
+                         std::optional<StrandPrimitive> primitive) {
+  compute::PreparedScene prepared = compute::prepareScene(scene, "the window rows' scene");
+  PictureOptions picture{kWindowSize};
+  picture.primitive = primitive;
+  if (strands < prepared.layout.strandCount()) picture.lodStrands = strands;
+  RenderedFrame frame(context, prepared, scene, picture, false);
+  const RenderStyle style = styleOf(scene);
+  frame.run(scene.render.camera, style);
+  return frame.qualityAgainstRibbons(prepared, scene.render.camera, style);
+}
+
+// Each row's picture quality at its level, and the moving rows' targets with it.
+void judgeQuality(const engine::Context& context, std::optional<StrandPrimitive> primitive,
+                  std::vector<WindowRow>& rows) {
+  std::optional<compute::Scene> sketch, keys;
+  std::map<std::pair<bool, std::uint64_t>, PictureQuality> drawn; // (key frames, strands)
+  for (WindowRow& row : rows) {
+    if (row.phase == "settle") continue;
+    const bool keyFrames = row.phase == "keyframes";
+    std::optional<compute::Scene>& scene = keyFrames ? keys : sketch;
+    if (!scene) scene = keyFrames ? compute::makeDemoKeyFrameScene() : compute::makeDemoScene();
+    const auto key = std::make_pair(keyFrames, row.strandsDrawn);
+    if (!drawn.count(key)) {
+      std::cerr << "bench: the picture at " << row.strandsDrawn << " strands (" << row.name << ")\n";
+      drawn.emplace(key, qualityAt(context, *scene, row.strandsDrawn, primitive));
+    }
+    row.quality = drawn.at(key);
+    if (row.phase != "idle" && row.met) *row.met = *row.met && std::abs(row.quality->coverageError()) <= kCoverageBound;
   }
 }
 
@@ -251,7 +290,7 @@ bool wantsWindowRows(const BenchOptions& options) {
   return selects(options.only, kSketchPhases) || selects(options.only, kKeyFramePhases);
 }
 
-WindowRows measureWindowRows(const BenchOptions& options, const DeviceOptions& device) {
+WindowRows measureWindowRows(const BenchOptions& options, const DeviceOptions& device, const engine::Context& context) {
   WindowRows result;
   const SessionDisplay display;
   if (!display.skipped().empty()) {
@@ -291,6 +330,7 @@ WindowRows measureWindowRows(const BenchOptions& options, const DeviceOptions& d
     compute::saveScene(compute::makeDemoKeyFrameScene(), keys);
     session("keyframes", keys, keyFrameSession(), kKeyFramePhases);
   }
+  judgeQuality(context, options.primitive, result.rows);
   return result;
 }
 

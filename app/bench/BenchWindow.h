@@ -13,6 +13,12 @@
 #include <utility>
 #include <vector>
 
+#include "PictureQuality.h"
+
+namespace hs::engine {
+class Context;
+}
+
 namespace hs::app {
 
 struct BenchOptions;
@@ -30,6 +36,10 @@ struct WindowRow {
   std::uint64_t strandsDrawn = 0; // median
   // Settling: seconds from the phase's first frame to its first at full density (none: never).
   std::optional<double> secondsToFullDensity;
+  // The picture at the row's median level against the ribbons at full density: the session's
+  // hairstyle at rest from its scene's camera at 1280x720, as many strands drawn, the window's
+  // primitive (RenderedFrame::qualityAgainstRibbons). Not for settling, which ends at full density.
+  std::optional<PictureQuality> quality;
   std::string target; // what the row is held to
   std::optional<bool> met;
 };
@@ -44,7 +54,9 @@ struct WindowRows {
 std::vector<std::string> windowRowNames();
 // Whether the run has window rows: `--only` names one, or the full run (not --quick) with no --only.
 bool wantsWindowRows(const BenchOptions& options);
-// Replays the sessions whose rows `options.only` selects; prints what it does on stderr.
-WindowRows measureWindowRows(const BenchOptions& options, const DeviceOptions& device);
+// Replays the sessions whose rows `options.only` selects (the window makes its own device from
+// `device`), then draws each row's level on `context` for its picture quality; prints what it does
+// on stderr.
+WindowRows measureWindowRows(const BenchOptions& options, const DeviceOptions& device, const engine::Context& context);
 
 } // namespace hs::app

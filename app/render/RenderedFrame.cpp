@@ -136,6 +136,23 @@ void RenderedFrame::formAllStrands() {
   if (mRenderer && mFrame.motion() != compute::Frame::Motion::Rest) mFrame.setLevel(mRenderer->level());
 }
 
+PictureQuality RenderedFrame::qualityAgainstRibbons(const compute::PreparedScene& prepared,
+                                                   const compute::Camera& camera, const RenderStyle& style) {
+  const std::vector<std::uint8_t> picture = readPixels();
+  formAllStrands(); // the reference draws every strand
+  const HairRenderer& drawn = *mRenderer;
+  const std::vector<HairSource> sources = hairSources();
+  HairRenderer reference(mContext, prepared.head->mesh(), sources, drawn.width(), drawn.height(), drawn.samples(), false,
+                         StrandPrimitive::Ribbon);
+  HairRenderer bare(mContext, prepared.head->mesh(), std::span<const HairSource>(), drawn.width(), drawn.height(),
+                    drawn.samples(), false, StrandPrimitive::Ribbon);
+  mContext.submitAndWait([&](VkCommandBuffer cmd) {
+    reference.record(cmd, camera, style);
+    bare.record(cmd, camera, style);
+  });
+  return comparePictures(bare.readPixels(), reference.readPixels(), picture);
+}
+
 std::vector<HairSource> RenderedFrame::hairSources() const {
   std::vector<HairSource> sources;
   std::uint32_t firstStrand = 0;

@@ -17,6 +17,7 @@
 #include "GpuTimer.h"
 #include "HairRenderer.h"
 #include "HeadDistanceBuffers.h"
+#include "PictureQuality.h"
 #include "PreparedScene.h"
 
 namespace hs::app {
@@ -106,6 +107,11 @@ public:
   void formAllStrands();
   // The batches as a renderer draws them (another renderer may draw the same hair).
   std::vector<HairSource> hairSources() const;
+  // The picture last drawn against the ribbons' picture of the same hair with every strand formed
+  // and drawn, and the bare head's (PictureQuality), from `camera` at the picture's size; forms
+  // every strand (formAllStrands). `prepared` is the scene the frame was made from.
+  PictureQuality qualityAgainstRibbons(const compute::PreparedScene& prepared, const compute::Camera& camera,
+                                       const RenderStyle& style);
   HairRenderer* renderer() { return mRenderer ? &*mRenderer : nullptr; }
 
 private:

@@ -128,6 +128,11 @@ for r in w["rows"]:
     assert r["frames"] >= 20 and 0 < r["medianMs"] <= r["p95Ms"], r
     assert 0 < r["lowestLevel"] <= r["medianLevel"] <= 1 and r["medianStrandsDrawn"] > 0, r
     assert isinstance(r["met"], bool) and r["target"], r
+    # The level's picture against the full ribbons': every row but settling, which ends at full density.
+    q = r["quality"]
+    assert (q is None) == (r["phase"] == "settle"), r
+    assert q is None or (0 < q["coverage"] and 0 < q["ribbonCoverage"] and 0 <= q["meanColorDifference"] <= 1), q
+    if q is not None and abs(q["coverageError"]) > 0.05 and r["phase"] != "idle": assert r["met"] is False, r
 idle = w["rows"][0]
 assert idle["medianLevel"] == 1 and idle["met"] is True, idle  # nothing moves: full density
 PY
