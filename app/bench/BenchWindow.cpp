@@ -7,12 +7,12 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <cmath>
 #include <span>
 #include <sstream>
 #include <stdexcept>
