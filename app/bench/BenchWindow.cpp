@@ -1,12 +1,12 @@
 #include "BenchWindow.h"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -16,7 +16,6 @@
 #include <span>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -78,33 +77,47 @@ public:
       mSkipped = "no display is set and Xvfb is not installed (Debian: apt-get install xvfb)";
       return;
     }
-    int number = 90 + static_cast<int>(::getpid() % 400);
-    while (fs::exists("/tmp/.X11-unix/X" + std::to_string(number)) || fs::exists("/tmp/.X" + std::to_string(number) + "-lock"))
-      ++number;
-    const std::string display = ":" + std::to_string(number);
+    // Xvfb picks a free display itself and writes its number to the pipe (-displayfd): no race
+    // with another server starting beside it.
+    int ready[2];
+    if (::pipe(ready) != 0) {
+      mSkipped = "no display is set and no pipe could be made to start Xvfb";
+      return;
+    }
     posix_spawn_file_actions_t files;
     posix_spawn_file_actions_init(&files);
     posix_spawn_file_actions_addopen(&files, 1, "/dev/null", O_WRONLY, 0);
     posix_spawn_file_actions_addopen(&files, 2, "/dev/null", O_WRONLY, 0);
-    std::vector<std::string> args{*xvfb, display, "-screen", "0", "1920x1080x24", "-nolisten", "tcp"};
+    posix_spawn_file_actions_addclose(&files, ready[0]);
+    std::vector<std::string> args{*xvfb, "-displayfd", std::to_string(ready[1]), "-screen", "0", "1920x1080x24",
+                                  "-nolisten", "tcp"};
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
     const int spawned = posix_spawn(&mServer, xvfb->c_str(), &files, nullptr, argv.data(), environ);
     posix_spawn_file_actions_destroy(&files);
+    ::close(ready[1]);
     if (spawned != 0) {
+      ::close(ready[0]);
       mServer = 0;
       mSkipped = "no display is set and " + *xvfb + " could not be started";
       return;
     }
-    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-    while (!fs::exists("/tmp/.X11-unix/X" + std::to_string(number)) && std::chrono::steady_clock::now() < until)
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    std::string number;
+    pollfd wait{ready[0], POLLIN, 0};
+    char c = 0;
+    while (::poll(&wait, 1, 10000) == 1 && ::read(ready[0], &c, 1) == 1 && c != '\n') number += c;
+    ::close(ready[0]);
+    if (number.empty()) {
+      mSkipped = "no display is set and Xvfb gave no display within 10 s";
+      return;
+    }
+    const std::string display = ":" + number;
     const char* before = std::getenv("DISPLAY");
     if (before) mPrevious = before;
     ::setenv("DISPLAY", display.c_str(), 1);
     if (!displayAvailable()) {
-      mSkipped = "Xvfb on " + display + " did not come up within 10 s";
+      mSkipped = "Xvfb on " + display + " accepts no window with Vulkan";
       return;
     }
     mDescription = display + " (Xvfb, started for the window rows)";
