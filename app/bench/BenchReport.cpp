@@ -54,6 +54,14 @@ std::uint64_t strandsAt60Hz(const BenchRow& row) {
 
 } // namespace
 
+nlohmann::json qualityJson(const std::optional<PictureQuality>& q) {
+  if (!q) return nullptr;
+  return {{"coverage", q->coverage},
+          {"ribbonCoverage", q->referenceCoverage},
+          {"coverageError", q->coverageError()},
+          {"meanColorDifference", q->meanColorDifference}};
+}
+
 nlohmann::json passMs(const std::vector<std::pair<std::string, double>>& passes) {
   nlohmann::json j = nlohmann::json::object();
   for (const auto& [name, ms] : passes) j[name] = ms;
@@ -231,11 +239,7 @@ void writeBenchJson(const std::filesystem::path& path, const BenchRun& run) {
                           {"renderMargin", r.renderMargin},
                           {"picture", r.picture.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.picture)},
                           {"renderNsPerPoint", optional(r.renderNsPerPoint)},
-                          {"quality", r.quality ? nlohmann::json{{"coverage", r.quality->coverage},
-                                                                 {"ribbonCoverage", r.quality->referenceCoverage},
-                                                                 {"coverageError", r.quality->coverageError()},
-                                                                 {"meanColorDifference", r.quality->meanColorDifference}}
-                                                : nlohmann::json(nullptr)},
+                          {"quality", qualityJson(r.quality)},
                           {"target", r.target},
                           {"met", optional(r.met)}};
     row["framePasses"] = r.framePasses;
@@ -269,11 +273,7 @@ void writeBenchJson(const std::filesystem::path& path, const BenchRun& run) {
                                 {"lowestLevel", r.lowestLevel},
                                 {"medianStrandsDrawn", r.strandsDrawn},
                                 {"secondsToFullDensity", optional(r.secondsToFullDensity)},
-                                {"quality", r.quality ? nlohmann::json{{"coverage", r.quality->coverage},
-                                                                       {"ribbonCoverage", r.quality->referenceCoverage},
-                                                                       {"coverageError", r.quality->coverageError()},
-                                                                       {"meanColorDifference", r.quality->meanColorDifference}}
-                                                      : nlohmann::json(nullptr)},
+                                {"quality", qualityJson(r.quality)},
                                 {"target", r.target},
                                 {"met", optional(r.met)}});
     j["window"] = window;
