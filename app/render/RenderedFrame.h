@@ -2,8 +2,7 @@
 // the key frames when animating, the formation, every batch of a hairstyle larger than one storage
 // binding) and the render, recorded into one command buffer, then submitted once (or recorded into
 // a window's command buffer); GPU timestamps around the frame, or after each pass when asked
-// (setPassTimes). Pictures and strands are read
-// back only after the frame has finished.
+// (setPassTimes). Pictures and strands are read back only after the frame has finished.
 #pragma once
 
 #include <cstdint>
