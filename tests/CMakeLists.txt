@@ -79,7 +79,7 @@ add_test(NAME cli.desktop
 set_tests_properties(cli.desktop PROPERTIES LABELS cli TIMEOUT 900)
 # Relative costs (seconds under the sanitizers here): ctest starts the longest first on a run with
 # no timings of its own yet (CI's), so the command-line tests do not end the run on one core.
-foreach(cost IN ITEMS commands:300 desktop:210 bench:120 soak:80 batches:70 import:30)
+foreach(cost IN ITEMS commands:300 desktop:210 bench:200 soak:80 batches:70 import:30)
   string(REPLACE ":" ";" cost ${cost})
   list(GET cost 0 test)
   list(GET cost 1 seconds)
