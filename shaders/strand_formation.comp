@@ -19,11 +19,12 @@
 // root the same way for its offset, so no pass before this one is needed for them. Otherwise
 // both are read from the roots placed before (as texels).
 //
-// Head collision (push.collide == kCollideEverything) pushes every render point but the root, each
-// from its own sample: with the grid fetched as texels, the slope bound of head_collision.comp
-// saved nothing measurable here (docs/performance.md), so the kernel does without it.
-// kCollideControlPoints leaves the render points where the spline through the walked control
-// points puts them.
+// Head collision (push.collide == kCollideEverything) leaves every render point but the root where
+// a push of its own out of the head would (the reference pushes each: CollisionReference.cpp), but
+// pushes only those that may be inside: not a control point the walk found outside, not a point
+// the slope bound clears from its segment's walked ends. Those left are pushed together, one loop
+// per segment (emitSegment). kCollideControlPoints leaves the render points where the spline
+// through the walked control points puts them.
 #define HS_KERNEL_BUFFERS HS_STRAND_FORMATION_BUFFERS
 #include "formation_bindings.glsl"
 
@@ -110,16 +111,62 @@ vec4 strandPoint(StrandFrame s, uint j) {
   return vec4(position, width);
 }
 
-// Control point j > 0 of the strand after the walk (out of the head, lengths), given point j - 1 as walked.
-vec4 keptPoint(StrandFrame s, uint j, vec3 previous, uint firstPoint) {
+// Control point j > 0 of the strand after the walk (out of the head, lengths), given point j - 1 as
+// walked; `sampled` is the head's distance the walk found there (kHeadUnknownDistance: none).
+vec4 keptPoint(StrandFrame s, uint j, vec3 previous, uint firstPoint, out float sampled) {
   vec4 point = strandPoint(s, j);
-  return vec4(keptLength(point.xyz, previous, firstPoint + j, s.explicitStrand), point.w);
+  return vec4(keptLength(point.xyz, previous, firstPoint + j, s.explicitStrand, sampled), point.w);
 }
 
-// Writes render point `index`, pushed out of the head first when `collide`.
-void emit(uint index, vec4 point, bool collide) {
-  if (collide) point.xyz = pushOutOfHead(point.xyz, push.margin);
-  renderPoints[index] = point;
+// Render point m of the segment from q1 to q2: control point q1 itself for m = 0.
+vec4 segmentPoint(CubicSegment segment, vec4 q1, vec4 q2, uint m, uint samples) {
+  float f = float(m) / float(samples);
+  return m == 0u ? q1 : vec4(pointOn(segment, f), mix(q1.w, q2.w, f));
+}
+
+// The head collision of a segment's render points: the points of `pending` (bit m: point m) pushed
+// out of the head one after another in one loop, each exactly as pushOutOfHead would (the same
+// samples and steps), and written again. lavapipe leaves a loop once its last lane has, but runs a
+// loop's first iteration and every branch's body whatever the lanes need: one loop over the points
+// that need it costs the group of 8 strands the pushes the busiest of them needs, where a push per
+// point cost every point a sample.
+void pushPending(uint base, uint pending, CubicSegment segment, vec4 q1, vec4 q2, uint samples) {
+  HeadPush s = headPushFrom(segmentPoint(segment, q1, q2, uint(max(findLSB(pending), 0)), samples).xyz);
+  int iteration = 0;
+  while (pending != 0u) {
+    vec3 g;
+    float d = headDistanceAndGradient(s.p, g);
+    bool moved = headPushStep(s, iteration, d, g, push.margin);
+    ++iteration;
+    if (!moved || iteration == kHeadPushIterations + kHeadRescueIterations) {
+      uint m = uint(findLSB(pending));
+      renderPoints[base + m] = vec4(s.p, segmentPoint(segment, q1, q2, m, samples).w);
+      pending &= pending - 1u;
+      s = headPushFrom(segmentPoint(segment, q1, q2, uint(max(findLSB(pending), 0)), samples).xyz);
+      iteration = 0;
+    }
+  }
+}
+
+// Writes the segment's render points from `base` as the spline puts them, then pushes out of the
+// head (with `collide`) those it may hold: not control point q1 when the walk's sample there (d1)
+// found it outside (nor the root: `pushFirst` false), not a point that the slope bound
+// (GridGpu.cellSize.w, HeadDistanceField::slopeBound) puts outside from either end,
+//   d(p) >= d(end) - slopeBound * |p - end| >= margin,
+// since pushOutOfHead returns such a point as it is. So every render point ends as a push of its
+// own would leave it.
+void emitSegment(uint base, CubicSegment segment, vec4 q1, vec4 q2, float d1, float d2, uint samples, bool pushFirst,
+                 bool collide) {
+  float slope = sdfGrid.cellSize.w;
+  uint pending = 0u;
+  for (uint m = 0u; m < samples; ++m) {
+    vec4 p = segmentPoint(segment, q1, q2, m, samples);
+    renderPoints[base + m] = p;
+    float bound = max(d1 - slope * distance(p.xyz, q1.xyz), d2 - slope * distance(p.xyz, q2.xyz));
+    bool mayBeInside = m == 0u ? pushFirst && d1 < push.margin : bound < push.margin;
+    if (collide && mayBeInside) pending |= 1u << m;
+  }
+  pushPending(base, pending, segment, q1, q2, samples);
 }
 
 void main() {
@@ -171,29 +218,31 @@ void main() {
   // the ends, P[-1] = 2 P[0] - P[1]).
   vec4 q1 = strandPoint(s, 0u);
   strandPoints[strand.firstPoint] = q1;
-  vec4 q2 = s.count > 1u ? keptPoint(s, 1u, q1.xyz, strand.firstPoint) : q1;
+  // The head's distance the walk found at q1 and q2 (the root is never pushed).
+  float d1 = kHeadUnknownDistance, d2 = kHeadUnknownDistance;
+  vec4 q2 = s.count > 1u ? keptPoint(s, 1u, q1.xyz, strand.firstPoint, d2) : q1;
   vec3 p0 = 2.0 * q1.xyz - q2.xyz;
   // The knot intervals d01 = |p1 - p0|^0.5 and d12 = |p2 - p1|^0.5, carried along with the window.
   float d12 = knotInterval(q1.xyz, q2.xyz);
   float d01 = d12; // the reflected neighbour
   for (uint k = 0u; k + 1u < s.count; ++k) {
     strandPoints[strand.firstPoint + k + 1u] = q2;
-    vec4 q3 = k + 2u < s.count ? keptPoint(s, k + 2u, q2.xyz, strand.firstPoint) : vec4(2.0 * q2.xyz - q1.xyz, 0.0);
+    float d3 = kHeadUnknownDistance;
+    vec4 q3 = k + 2u < s.count ? keptPoint(s, k + 2u, q2.xyz, strand.firstPoint, d3) : vec4(2.0 * q2.xyz - q1.xyz, 0.0);
     float d23 = knotInterval(q2.xyz, q3.xyz);
     CubicSegment segment = catmullRomSegment(p0, q1.xyz, q2.xyz, q3.xyz, d01, d12, d23);
 
     // The segment's first render point is control point k; the root (k = 0) never moves.
-    emit(out0 + k * samples, q1, collide && k > 0u);
-    for (uint m = 1u; m < samples; ++m) {
-      float f = float(m) / float(samples);
-      emit(out0 + k * samples + m, vec4(pointOn(segment, f), mix(q1.w, q2.w, f)), collide);
-    }
+    emitSegment(out0 + k * samples, segment, q1, q2, d1, d2, samples, k > 0u, collide);
     p0 = q1.xyz;
     q1 = q2;
     q2 = q3;
     d01 = d12;
     d12 = d23;
+    d1 = d2;
+    d2 = d3;
   }
-  // The strand ends on its last control point (q1 after the loop).
-  emit(out0 + (s.count - 1u) * samples, q1, collide && s.count > 1u);
+  // The strand ends on its last control point (q1 after the loop): a segment of that one point.
+  CubicSegment end = catmullRomSegment(q1.xyz, q1.xyz, q1.xyz, q1.xyz, 1.0, 1.0, 1.0);
+  emitSegment(out0 + (s.count - 1u) * samples, end, q1, q1, d1, d1, 1u, s.count > 1u, collide);
 }

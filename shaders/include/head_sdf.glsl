@@ -110,6 +110,25 @@ vec3 pushOutOfHead(vec3 p, float margin) {
   return s.p;
 }
 
+// A distance no point has: "not sampled where it ended" (kHeadUnknownDistance < any margin).
+const float kHeadUnknownDistance = -3.0e38;
+
+// pushOutOfHead, with the distance its last sample found at the point returned: at least `margin`
+// when the push ended outside, kHeadUnknownDistance when its steps ran out.
+vec3 pushOutOfHeadAt(vec3 p, float margin, out float distance) {
+  HeadPush s = headPushFrom(p);
+  distance = kHeadUnknownDistance;
+  for (int iteration = 0; iteration < kHeadPushIterations + kHeadRescueIterations; ++iteration) {
+    vec3 g;
+    float d = headDistanceAndGradient(s.p, g);
+    if (!headPushStep(s, iteration, d, g, margin)) {
+      distance = d;
+      break;
+    }
+  }
+  return s.p;
+}
+
 // One sample and at most one step (HeadDistanceField::stepOutside): pushOutOfHead's first
 // iteration, written without a branch, `tangent` the distance linearized at p. The dynamics push a
 // mass this way once a sub-step; the loop above would make every group of 8 lanes pay for the

@@ -41,8 +41,9 @@ vec3 perpendicularTo(vec3 r) { return normalize(cross(r, abs(r.y) < 0.9 ? vec3(0
 // iteration: the turns at `kept`, then (caught in a hollow) the point before it and the point
 // straight out from it, then the push of `kept` out of the head. lavapipe runs the body of every
 // branch, taken or not, but leaves a loop once its last lane has, so a point its first sample
-// finds outside costs that one sample, not the four that a call per stage would take.
-vec3 keptOutside(vec3 previous, vec3 toward, float rest) {
+// finds outside costs that one sample, not the four that a call per stage would take. `sampled`:
+// the distance the last sample found at the point returned (kHeadUnknownDistance if none did).
+vec3 keptOutside(vec3 previous, vec3 toward, float rest, out float sampled) {
   const uint kAtPrevious = kKeptRounds;      // the sample at the point before
   const uint kAtOutward = kKeptRounds + 1u;  // the sample straight out from it
   const uint kPushing = kKeptRounds + 2u;    // pushOutOfHead(kept), from here on
@@ -51,12 +52,16 @@ vec3 keptOutside(vec3 previous, vec3 toward, float rest) {
   vec3 at = kept; // where this iteration samples
   vec3 outward = kept;
   HeadPush pushed = headPushFrom(kept);
+  sampled = kHeadUnknownDistance;
   for (uint stage = 0u; stage < kPushing + uint(kHeadPushIterations + kHeadRescueIterations); ++stage) {
     vec3 g;
     float distance = headDistanceAndGradient(at, g);
     if (stage < kKeptRounds) {
       float depth = push.margin - distance;
-      if (depth <= 0.0) return kept;
+      if (depth <= 0.0) {
+        sampled = distance; // at `kept`
+        return kept;
+      }
       vec3 t = g - dot(g, r) * r;
       float slope = length(t);
       vec3 along = slope > 1e-3 ? t / slope : perpendicularTo(r);
@@ -71,11 +76,17 @@ vec3 keptOutside(vec3 previous, vec3 toward, float rest) {
       outward = dot(g, g) > 0.0 ? previous + rest * normalize(g) : kept;
       at = outward;
     } else if (stage == kAtOutward) {
-      if (distance >= push.margin) return outward;
+      if (distance >= push.margin) {
+        sampled = distance; // at `outward`
+        return outward;
+      }
       pushed = headPushFrom(kept);
       at = kept;
     } else {
-      if (!headPushStep(pushed, int(stage - kPushing), distance, g, push.margin)) return pushed.p;
+      if (!headPushStep(pushed, int(stage - kPushing), distance, g, push.margin)) {
+        sampled = distance; // at pushed.p
+        return pushed.p;
+      }
       at = pushed.p;
     }
   }
@@ -83,18 +94,32 @@ vec3 keptOutside(vec3 previous, vec3 toward, float rest) {
 }
 
 // Point `index` (a strand point after the root) as the walk makes it, given the point before it
-// as already walked.
-vec3 keptLength(vec3 point, vec3 previous, uint index, bool explicitStrand) {
+// as already walked; `sampled` is the head's distance the walk last sampled at the point it
+// returns (kHeadUnknownDistance where it sampled none there).
+vec3 keptLength(vec3 point, vec3 previous, uint index, bool explicitStrand, out float sampled) {
+  sampled = kHeadUnknownDistance;
   // A strand collapsed on its root (key frames: not drawn at this key) stays there.
   bool collapsed = point == previous;
   bool collide = push.collide != 0u && !collapsed && (!explicitStrand || HS_LENGTHS == kLengthsKeep);
-  if (collide) point = pushOutOfHead(point, push.margin);
+  float pushedDistance = kHeadUnknownDistance;
+  if (collide) point = pushOutOfHeadAt(point, push.margin, pushedDistance);
   if (HS_LENGTHS == kLengthsRecord) strandRestLengths[index] = distance(point, previous);
-  if (HS_LENGTHS != kLengthsKeep) return point;
+  if (HS_LENGTHS != kLengthsKeep) {
+    sampled = pushedDistance;
+    return point;
+  }
   vec3 d = point - previous;
-  if (!(dot(d, d) > 0.0)) return point;
-  if (collide) return keptOutside(previous, point, strandRestLengths[index]);
+  if (!(dot(d, d) > 0.0)) {
+    sampled = pushedDistance;
+    return point;
+  }
+  if (collide) return keptOutside(previous, point, strandRestLengths[index], sampled);
   return previous + d * (strandRestLengths[index] / length(d));
+}
+
+vec3 keptLength(vec3 point, vec3 previous, uint index, bool explicitStrand) {
+  float unused;
+  return keptLength(point, previous, index, explicitStrand, unused);
 }
 
 #endif
