@@ -48,7 +48,6 @@ layout(constant_id = 3) const uint kLengths = 0u; // kLengthsFree
 #include "strand_lengths.glsl"
 #include "strand_streams.glsl"
 
-
 // What every control point of the strand shares: the wisp's skeleton, the strand's offset from the
 // skeleton root in the root frame, its width taper and its fuzziness stream.
 struct StrandFrame {
@@ -149,21 +148,21 @@ void pushPending(uint base, uint pending, CubicSegment segment, vec4 q1, vec4 q2
 }
 
 // Writes the segment's render points from `base` as the spline puts them, then pushes out of the
-// head (with `collide`) those it may hold: not control point q1 when the walk's sample there (d1)
-// found it outside (nor the root: `pushFirst` false), not a point that the slope bound
+// head (with `collide`) those it may hold: not control point q1 when the walk's sample there
+// (head1) found it outside (nor the root: `pushFirst` false), not a point that the slope bound
 // (GridGpu.cellSize.w, HeadDistanceField::slopeBound) puts outside from either end,
 //   d(p) >= d(end) - slopeBound * |p - end| >= margin,
 // since pushOutOfHead returns such a point as it is. So every render point ends as a push of its
 // own would leave it.
-void emitSegment(uint base, CubicSegment segment, vec4 q1, vec4 q2, float d1, float d2, uint samples, bool pushFirst,
-                 bool collide) {
+void emitSegment(uint base, CubicSegment segment, vec4 q1, vec4 q2, float head1, float head2, uint samples,
+                 bool pushFirst, bool collide) {
   float slope = sdfGrid.cellSize.w;
   uint pending = 0u;
   for (uint m = 0u; m < samples; ++m) {
     vec4 p = segmentPoint(segment, q1, q2, m, samples);
     renderPoints[base + m] = p;
-    float bound = max(d1 - slope * distance(p.xyz, q1.xyz), d2 - slope * distance(p.xyz, q2.xyz));
-    bool mayBeInside = m == 0u ? pushFirst && d1 < push.margin : bound < push.margin;
+    float bound = max(head1 - slope * distance(p.xyz, q1.xyz), head2 - slope * distance(p.xyz, q2.xyz));
+    bool mayBeInside = m == 0u ? pushFirst && head1 < push.margin : bound < push.margin;
     if (collide && mayBeInside) pending |= 1u << m;
   }
   pushPending(base, pending, segment, q1, q2, samples);
@@ -219,30 +218,30 @@ void main() {
   vec4 q1 = strandPoint(s, 0u);
   strandPoints[strand.firstPoint] = q1;
   // The head's distance the walk found at q1 and q2 (the root is never pushed).
-  float d1 = kHeadUnknownDistance, d2 = kHeadUnknownDistance;
-  vec4 q2 = s.count > 1u ? keptPoint(s, 1u, q1.xyz, strand.firstPoint, d2) : q1;
+  float head1 = kHeadUnknownDistance, head2 = kHeadUnknownDistance;
+  vec4 q2 = s.count > 1u ? keptPoint(s, 1u, q1.xyz, strand.firstPoint, head2) : q1;
   vec3 p0 = 2.0 * q1.xyz - q2.xyz;
   // The knot intervals d01 = |p1 - p0|^0.5 and d12 = |p2 - p1|^0.5, carried along with the window.
   float d12 = knotInterval(q1.xyz, q2.xyz);
   float d01 = d12; // the reflected neighbour
   for (uint k = 0u; k + 1u < s.count; ++k) {
     strandPoints[strand.firstPoint + k + 1u] = q2;
-    float d3 = kHeadUnknownDistance;
-    vec4 q3 = k + 2u < s.count ? keptPoint(s, k + 2u, q2.xyz, strand.firstPoint, d3) : vec4(2.0 * q2.xyz - q1.xyz, 0.0);
+    float head3 = kHeadUnknownDistance;
+    vec4 q3 = k + 2u < s.count ? keptPoint(s, k + 2u, q2.xyz, strand.firstPoint, head3) : vec4(2.0 * q2.xyz - q1.xyz, 0.0);
     float d23 = knotInterval(q2.xyz, q3.xyz);
     CubicSegment segment = catmullRomSegment(p0, q1.xyz, q2.xyz, q3.xyz, d01, d12, d23);
 
     // The segment's first render point is control point k; the root (k = 0) never moves.
-    emitSegment(out0 + k * samples, segment, q1, q2, d1, d2, samples, k > 0u, collide);
+    emitSegment(out0 + k * samples, segment, q1, q2, head1, head2, samples, k > 0u, collide);
     p0 = q1.xyz;
     q1 = q2;
     q2 = q3;
     d01 = d12;
     d12 = d23;
-    d1 = d2;
-    d2 = d3;
+    head1 = head2;
+    head2 = head3;
   }
   // The strand ends on its last control point (q1 after the loop): a segment of that one point.
   CubicSegment end = catmullRomSegment(q1.xyz, q1.xyz, q1.xyz, q1.xyz, 1.0, 1.0, 1.0);
-  emitSegment(out0 + (s.count - 1u) * samples, end, q1, q1, d1, d1, 1u, s.count > 1u, collide);
+  emitSegment(out0 + (s.count - 1u) * samples, end, q1, q1, head1, head1, 1u, s.count > 1u, collide);
 }
