@@ -160,7 +160,7 @@ void writeJson(const fs::path& path, const nlohmann::json& j) {
   compute::writeFileAtomically(path, std::as_bytes(std::span<const char>(text.data(), text.size())));
 }
 
-// The sketching session (scripts/bench_window.sh writes the same): idle, a stroke across the
+// The sketching session, on the demo hairstyle in a 1280x720 window: idle, a stroke across the
 // hairstyle, an orbit, the picture settling, physics mode.
 nlohmann::json sketchSession() {
   nlohmann::json events = nlohmann::json::array();
