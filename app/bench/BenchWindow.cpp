@@ -291,13 +291,6 @@ void judgeQuality(const engine::Context& context, std::optional<StrandPrimitive>
 
 } // namespace
 
-std::vector<std::string> windowRowNames() {
-  std::vector<std::string> names;
-  for (const Phase& p : kSketchPhases) names.push_back(p.row);
-  for (const Phase& p : kKeyFramePhases) names.push_back(p.row);
-  return names;
-}
-
 bool wantsWindowRows(const BenchOptions& options) {
   if (options.only.empty()) return !options.quick;
   return selects(options.only, kSketchPhases) || selects(options.only, kKeyFramePhases);
@@ -313,7 +306,7 @@ WindowRows measureWindowRows(const BenchOptions& options, const DeviceOptions& d
   result.display = display.description();
   const ScratchFolder scratch;
   DesktopOptions desktop;
-  desktop.size = {1280, 720};
+  desktop.size = kWindowSize;
   desktop.tablet = "none";
   desktop.vsync = false;
   desktop.lod = "auto";

@@ -50,8 +50,6 @@ struct WindowRows {
   std::string skipped; // why no row ran ("" when they did)
 };
 
-// The window rows' names, in the order they run.
-std::vector<std::string> windowRowNames();
 // Whether the run has window rows: `--only` names one, or the full run (not --quick) with no --only.
 bool wantsWindowRows(const BenchOptions& options);
 // Replays the sessions whose rows `options.only` selects (the window makes its own device from
