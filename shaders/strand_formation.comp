@@ -242,6 +242,6 @@ void main() {
     head2 = head3;
   }
   // The strand ends on its last control point (q1 after the loop): a segment of that one point.
-  CubicSegment end = catmullRomSegment(q1.xyz, q1.xyz, q1.xyz, q1.xyz, 1.0, 1.0, 1.0);
+  CubicSegment end = CubicSegment(q1.xyz, vec3(0.0), vec3(0.0), vec3(0.0));
   emitSegment(out0 + (s.count - 1u) * samples, end, q1, q1, head1, head1, 1u, s.count > 1u, collide);
 }

@@ -79,7 +79,6 @@ public:
   // timestamps, and passTimes() gives one time, named kFrameTime: the GPU's time for the whole
   // frame. Takes effect from the next frame recorded.
   void setPassTimes(bool on) { mPassTimes = on; }
-  bool passTimesOn() const { return mPassTimes; }
   static constexpr const char* kFrameTime = "frame";
 
   // How far render points are pushed out of the head (the same for any hair drawn with the scene).

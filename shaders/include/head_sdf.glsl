@@ -20,7 +20,6 @@ const int kHeadRescueIterations = 8;  // HeadDistanceField::kRescueIterations
 const float kHeadMinSlope = 0.25;     // HeadDistanceField::kMinSlope
 const float kHeadMaxStepDepths = 1.5; // HeadDistanceField::kMaxStepDepths
 
-
 // Trilinear sample and its gradient, both from the same 8 corners; outside the grid, the sample at
 // p clamped into the grid plus the distance from p to the grid box (whose gradient points away from
 // the box).
@@ -99,22 +98,10 @@ bool headPushStep(inout HeadPush s, int iteration, float d, vec3 g, float margin
 // thin part, where the interpolant's gradient points back across it) takes up to
 // kHeadRescueIterations uncapped steps, a gradient that turns back against the previous step
 // replaced by that step's direction, so it goes on out. One sample per iteration: a point already
-// outside costs one sample and is returned unchanged.
-vec3 pushOutOfHead(vec3 p, float margin) {
-  HeadPush s = headPushFrom(p);
-  for (int iteration = 0; iteration < kHeadPushIterations + kHeadRescueIterations; ++iteration) {
-    vec3 g;
-    float d = headDistanceAndGradient(s.p, g);
-    if (!headPushStep(s, iteration, d, g, margin)) break;
-  }
-  return s.p;
-}
-
-// A distance no point has: "not sampled where it ended" (kHeadUnknownDistance < any margin).
-const float kHeadUnknownDistance = -3.0e38;
-
-// pushOutOfHead, with the distance its last sample found at the point returned: at least `margin`
-// when the push ended outside, kHeadUnknownDistance when its steps ran out.
+// outside costs one sample and is returned unchanged. `distance` is what the last sample found at
+// the point returned: at least `margin` when the push ended outside, kHeadUnknownDistance when
+// its steps ran out.
+const float kHeadUnknownDistance = -3.0e38; // "not sampled where it ended", below any margin
 vec3 pushOutOfHeadAt(vec3 p, float margin, out float distance) {
   HeadPush s = headPushFrom(p);
   distance = kHeadUnknownDistance;
@@ -127,6 +114,11 @@ vec3 pushOutOfHeadAt(vec3 p, float margin, out float distance) {
     }
   }
   return s.p;
+}
+
+vec3 pushOutOfHead(vec3 p, float margin) {
+  float unused;
+  return pushOutOfHeadAt(p, margin, unused);
 }
 
 // One sample and at most one step (HeadDistanceField::stepOutside): pushOutOfHead's first
@@ -142,6 +134,5 @@ vec3 stepOutOfHead(vec3 p, float margin, out vec4 tangent) {
   float step = min((margin - d) / max(slope, kHeadMinSlope), kHeadMaxStepDepths * (margin - d));
   return mix(p, p + (step + 1e-4 * sdfGrid.cellSize.x) * direction, bvec3(d < margin));
 }
-
 
 #endif
