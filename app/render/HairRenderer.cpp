@@ -103,13 +103,13 @@ const engine::BufferBinding kRasterBindings[] = {
 const engine::BufferBinding kResolveBindings[] = {{gpu::kBindingRenderCamera, kUniform},
                                                   {gpu::kBindingRasterPixels, kStorage}};
 
-// The widest the density compensation draws a strand, pixels: below a quarter of the strands the
-// hair covers less than the whole hairstyle rather than drawing wide bands (docs/performance.md).
-constexpr float kMaxCompensationPixels = 4.0f;
+// The widest the density compensation draws a strand unmeasured, pixels: below a quarter of the
+// strands the hair covers less than the whole hairstyle rather than drawing wide bands past the
+// wisps' edges. A measured compensation (CompensationCurve) draws as wide as it found right.
+constexpr float kUnmeasuredMaxPixels = 4.0f;
 
-// The narrowest a strand is drawn when each stands for `scale` strands: a pixel for each, up to
-// kMaxCompensationPixels, so that the pixels the hair covers stay, not only its alpha.
-float compensationPixels(float scale) { return std::clamp(std::round(scale), 1.0f, kMaxCompensationPixels); }
+// The widest any strand is drawn, pixels (lines: at most the device's widest line).
+constexpr float kMaxCompensationPixels = 64.0f;
 
 // Compute strands: how far behind the nearest hair in a pixel the strands' weight falls to 1/e
 // (scene units: 4 mm, a few layers of hair).
@@ -204,7 +204,10 @@ HairRenderer::HairRenderer(const engine::Context& context, const DrawnHead& draw
                                                           {kHeadBindings[1], &mShading},
                                                           {kHeadBindings[2], &mHeadPositions},
                                                           {kHeadBindings[3], &mHeadNormals}}),
-      mLineTolerance(kLineTolerancePixels), mKeepBackground(keepBackground) {
+      mLineTolerance(kLineTolerancePixels), mKeepBackground(keepBackground),
+      mMaxStrandPixels(primitive == StrandPrimitive::Line && context.wideLines()
+                           ? std::min(kMaxCompensationPixels, context.limits().lineWidthRange[1])
+                           : kMaxCompensationPixels) {
   if (drawn.mesh.normals.size() != drawn.mesh.positions.size())
     throw std::invalid_argument("head mesh has no normals");
   if (primitive == StrandPrimitive::Ribbon)
@@ -251,6 +254,9 @@ HairRenderer::HairSet HairRenderer::hairSet(const HairSource& source, StrandPrim
   const compute::HairLayout& layout = *source.layout;
   HairSet hair{drawnAs, source.firstStrand, layout.renderPointCount, &source.buffers->renderPoints,
                &source.buffers->levels};
+  if (layout.wispCount() > 0)
+    hair.strandsPerWisp = static_cast<std::uint32_t>(
+        std::lround(static_cast<double>(layout.strandCount()) / static_cast<double>(layout.wispCount())));
   if (drawnAs == StrandPrimitive::Ribbon) {
     // Each wisp's strands in its level-of-detail order, where its instances look them up.
     std::vector<std::uint32_t> order(layout.strands.size());
@@ -313,6 +319,7 @@ void HairRenderer::record(VkCommandBuffer cmd, const compute::Camera& camera, co
   cam.viewport = glm::vec2(static_cast<float>(view.width), static_cast<float>(view.height));
   cam.focalPixels = std::abs(projection[1][1]) * 0.5f * static_cast<float>(view.height);
   mCamera.write(&cam, sizeof(cam));
+  mPixelsPerUnit = cam.focalPixels / std::max(glm::distance(view.eye, view.target), 1e-6f);
 
   gpu::HairShadingGpu shading{};
   shading.rootColor = glm::vec4(style.rootColor, 1.0f);
@@ -367,7 +374,7 @@ void HairRenderer::recordHair(VkCommandBuffer cmd, const HairSet& hair, float le
   const float scale = widthScale(hair, level);
   // Fewer strands stand for the whole hairstyle by being drawn wider (lines only where the device
   // draws wide lines; one with wideLines draws at least 8 - granularity pixels wide).
-  float minPixels = compensationPixels(scale);
+  float minPixels = compensationPixels(hair, level);
   if (hair.drawnAs == StrandPrimitive::Line) {
     if (mContext.wideLines())
       vkCmdSetLineWidth(cmd, minPixels);
@@ -421,6 +428,49 @@ float HairRenderer::widthScale(const HairSet& hair, float level) {
   return drawn > 0 ? static_cast<float>(hair.levels->order.size()) / static_cast<float>(drawn) : 1.0f;
 }
 
+float CompensationCurve::pixelsAt(float level, float pixelsPerUnitNow, std::uint32_t strandsPerWisp) const {
+  if (levels.empty() || level >= 1.0f) return 1.0f;
+  // Linear in the logarithm of the strands a wisp draws (which rises in whole strands, where the
+  // level does not) between the levels measured, and from the highest to 1 pixel at full density.
+  const auto drawn = [&](float l) {
+    return std::log2(static_cast<float>(std::max(compute::drawnInWisp(strandsPerWisp, l), 1u)));
+  };
+  const float x = drawn(level);
+  float measured = pixels.front();
+  for (std::size_t i = 0; i < levels.size(); ++i) {
+    if (level < levels[i]) break;
+    const bool last = i + 1 == levels.size();
+    const float x0 = drawn(levels[i]), x1 = last ? drawn(1.0f) : drawn(levels[i + 1]);
+    const float next = last ? 1.0f : pixels[i + 1];
+    const float t = x1 > x0 ? std::clamp((x - x0) / (x1 - x0), 0.0f, 1.0f) : 0.0f;
+    measured = pixels[i] + t * (next - pixels[i]);
+  }
+  // The strands' spacing on screen grows with the view's scale.
+  return pixelsPerUnit > 0.0f && pixelsPerUnitNow > 0.0f ? measured * pixelsPerUnitNow / pixelsPerUnit : measured;
+}
+
+float HairRenderer::compensationPixels(const HairSet& hair, float level) const {
+  if (level >= 1.0f) return 1.0f;
+  if (mStrandPixels) return std::clamp(*mStrandPixels, 1.0f, mMaxStrandPixels);
+  if (mCompensation)
+    return std::clamp(mCompensation->pixelsAt(level, mPixelsPerUnit, hair.strandsPerWisp), 1.0f, mMaxStrandPixels);
+  // Unmeasured: a pixel for each strand a strand stands for, so that the pixels the hair covers
+  // stay, not only its alpha.
+  return std::clamp(std::round(widthScale(hair, level)), 1.0f, std::min(kUnmeasuredMaxPixels, mMaxStrandPixels));
+}
+
+void HairRenderer::setCompensation(std::optional<CompensationCurve> curve) {
+  if (curve && (curve->levels.size() != curve->pixels.size() || !std::is_sorted(curve->levels.begin(), curve->levels.end())))
+    throw std::invalid_argument("HairRenderer::setCompensation: expected a width for each level, levels rising");
+  mCompensation = std::move(curve);
+}
+
+void HairRenderer::setStrandPixels(std::optional<float> pixels) {
+  if (pixels && !(*pixels >= 1.0f))
+    throw std::invalid_argument("HairRenderer::setStrandPixels: expected at least 1 pixel, got " + std::to_string(*pixels));
+  mStrandPixels = pixels;
+}
+
 void HairRenderer::setLevel(float level) {
   if (!(level > 0.0f)) throw std::invalid_argument("HairRenderer::setLevel: a level must be above 0");
   mLevel = std::min(level, 1.0f);
@@ -461,9 +511,8 @@ void HairRenderer::recordComputeStrands(VkCommandBuffer cmd) {
       // A batch past the workgroup count limit takes several dispatches.
       for (std::uint32_t first = 0; first < hair.renderPointCount;) {
         const std::uint32_t groups = std::min(engine::divideRoundUp(hair.renderPointCount - first, kGroup), maxGroups);
-        const float scale = widthScale(hair, mLevel);
-        const gpu::StrandRasterPush push{hair.renderPointCount, mLevel, scale, kRasterDepthFalloff, first,
-                                         compensationPixels(scale), 0, 0};
+        const gpu::StrandRasterPush push{hair.renderPointCount, mLevel, widthScale(hair, mLevel), kRasterDepthFalloff,
+                                         first, compensationPixels(hair, mLevel), 0, 0};
         vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
         vkCmdDispatch(cmd, groups, 1, 1);
         first += std::min(groups * kGroup, hair.renderPointCount - first);

@@ -74,6 +74,20 @@ struct HairSource {
   std::uint32_t firstStrand = 0;
 };
 
+// The density compensation as measured for a hairstyle and a view (DensityCalibration): at each of
+// `levels` (rising, in (0, 1)), the width in pixels at which the strands drawn cover what the whole
+// hairstyle covers, measured where the view put `pixelsPerUnit` pixels on a scene unit at the
+// distance of its target.
+struct CompensationCurve {
+  std::vector<float> levels;
+  std::vector<float> pixels;
+  float pixelsPerUnit = 0.0f;
+  // The width at `level` in wisps of `strandsPerWisp` strands: between the levels measured, linear
+  // in the logarithm of the strands a wisp draws (1 pixel at level 1); scaled from the measured
+  // view's pixels per unit to `pixelsPerUnitNow` (0: as measured).
+  float pixelsAt(float level, float pixelsPerUnitNow, std::uint32_t strandsPerWisp) const;
+};
+
 class HairRenderer {
 public:
   // The head is drawn from its mesh simplified to this many triangles (Mesh::simplified), with
@@ -115,6 +129,7 @@ public:
   // keeps it unless told not to: an animation, whose every picture is new, need not copy it aside).
   // Not keeping it leaves no background until a record() keeps one again.
   void setKeepBackground(bool keep);
+  bool keepsBackground() const { return mKeepBackground; }
   // Draws a second hairstyle after this one (the wisp growing under the pen, LiveWisp), with the
   // instanced draws of `layout`: in the same pass, or with `keepBackground` in a pass of its own
   // over the kept picture. nullptr draws no more. `hair` must stay alive until the next call. Not
@@ -132,6 +147,17 @@ public:
   // hair's coverage stays close to the whole hairstyle's. The live hair is always drawn whole.
   void setLevel(float level);
   float level() const { return mLevel; }
+  // The density compensation measured for this hairstyle (DensityCalibration; none: a pixel for
+  // each strand a strand stands for, up to 4). Throws std::invalid_argument for a curve whose levels and
+  // widths do not pair up or whose levels do not rise.
+  void setCompensation(std::optional<CompensationCurve> curve);
+  // Every strand drawn `pixels` wide below full density whatever the level (for the calibration's
+  // trials; none: the compensation). Throws std::invalid_argument below 1 pixel.
+  void setStrandPixels(std::optional<float> pixels);
+  // The widest a strand is drawn, pixels, and the last record()'s pixels per scene unit at the
+  // distance of the camera's target.
+  float maxStrandPixels() const { return mMaxStrandPixels; }
+  float pixelsPerUnit() const { return mPixelsPerUnit; }
   // Lines: how far, in pixels, a render point left out may lie from the strip drawn instead
   // (LineDetail.h; kLineTolerancePixels by default); 0 draws every render point.
   void setLineTolerance(float pixels);
@@ -175,9 +201,13 @@ private:
     std::optional<engine::Buffer> strandOrder;     // ribbons: each wisp's strands by rank
     std::optional<LineStrips> lineStrips;          // lines
     std::optional<engine::Buffer> lineAttributes;
+    std::uint32_t strandsPerWisp = 1; // the layout's mean (CompensationCurve::pixelsAt)
   };
   // The density compensation: the factor on the strands' width when `level` draws fewer of them.
   static float widthScale(const HairSet& hair, float level);
+  // The pixels across a strand is drawn at `level` (a line's width; HairDrawPush::minPixels): as
+  // measured (setCompensation), or a pixel for each strand it stands for, up to 4.
+  float compensationPixels(const HairSet& hair, float level) const;
   HairSet hairSet(const HairSource& source, StrandPrimitive drawnAs) const;
   // Lines: the strips for this picture's camera (line_indices.comp), before the draw: every
   // batch's with `hairstyle`, and the live hair's.
@@ -212,6 +242,10 @@ private:
   std::optional<HairSet> mLive;
   float mLevel = 1.0f;
   bool mKeepBackground;
+  float mPixelsPerUnit = 0.0f;  // the last record()'s focal length over the eye's distance to its target
+  float mMaxStrandPixels;       // the widest a strand is drawn (the device's widest line, for lines)
+  std::optional<CompensationCurve> mCompensation;
+  std::optional<float> mStrandPixels;
 };
 
 } // namespace hs::app

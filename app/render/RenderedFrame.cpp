@@ -139,6 +139,14 @@ void RenderedFrame::formAllStrands() {
 PictureQuality RenderedFrame::qualityAgainstRibbons(const compute::PreparedScene& prepared,
                                                    const compute::Camera& camera, const RenderStyle& style) {
   const std::vector<std::uint8_t> picture = readPixels();
+  const ReferencePictures reference = referencePictures(prepared, camera, style);
+  return comparePictures(reference.bare, reference.ribbons, picture);
+}
+
+RenderedFrame::ReferencePictures RenderedFrame::referencePictures(const compute::PreparedScene& prepared,
+                                                                  const compute::Camera& camera,
+                                                                  const RenderStyle& style) {
+  if (!mRenderer) throw std::logic_error("RenderedFrame has no renderer");
   formAllStrands(); // the reference draws every strand
   const HairRenderer& drawn = *mRenderer;
   const std::vector<HairSource> sources = hairSources();
@@ -150,7 +158,7 @@ PictureQuality RenderedFrame::qualityAgainstRibbons(const compute::PreparedScene
     reference.record(cmd, camera, style);
     bare.record(cmd, camera, style);
   });
-  return comparePictures(bare.readPixels(), reference.readPixels(), picture);
+  return {bare.readPixels(), reference.readPixels()};
 }
 
 std::vector<HairSource> RenderedFrame::hairSources() const {

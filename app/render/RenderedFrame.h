@@ -110,6 +110,15 @@ public:
   // every strand (formAllStrands). `prepared` is the scene the frame was made from.
   PictureQuality qualityAgainstRibbons(const compute::PreparedScene& prepared, const compute::Camera& camera,
                                        const RenderStyle& style);
+  // The pictures that quality is measured against, at the picture's size from `camera`: the bare
+  // head's and the ribbons' of every strand (formAllStrands first).
+  struct ReferencePictures {
+    std::vector<std::uint8_t> bare;
+    std::vector<std::uint8_t> ribbons;
+  };
+  ReferencePictures referencePictures(const compute::PreparedScene& prepared, const compute::Camera& camera,
+                                      const RenderStyle& style);
+  const engine::Context& context() const { return mContext; }
   HairRenderer* renderer() { return mRenderer ? &*mRenderer : nullptr; }
 
 private:

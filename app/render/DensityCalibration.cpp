@@ -1,0 +1,96 @@
+#include "DensityCalibration.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "Context.h"
+#include "PictureQuality.h"
+#include "PreparedScene.h"
+#include "RenderedFrame.h"
+
+namespace hs::app {
+
+CompensationMeasure::CompensationMeasure(const engine::Context& context, const compute::Mesh& head,
+                                         std::span<const HairSource> hair, const HairRenderer& drawnLike,
+                                         const compute::Camera& camera, const RenderStyle& style)
+    : mContext(context),
+      mReference(context, head, hair, drawnLike.width(), drawnLike.height(), drawnLike.samples(), false,
+                 StrandPrimitive::Ribbon),
+      mBare(context, head, std::span<const HairSource>(), drawnLike.width(), drawnLike.height(), drawnLike.samples(),
+            false, StrandPrimitive::Ribbon),
+      mTrial(context, head, hair, drawnLike.width(), drawnLike.height(), drawnLike.samples(), false,
+             drawnLike.primitive()),
+      mCamera(camera), mStyle(style) {
+  mTrial.setLineTolerance(drawnLike.lineTolerance());
+  mHi = static_cast<int>(mTrial.maxStrandPixels());
+}
+
+double CompensationMeasure::coverageError(int pixels) {
+  for (const auto& [tried, error] : mErrors)
+    if (tried == pixels) return error;
+  mTrial.setLevel(kCompensationLevels[mLevel]);
+  mTrial.setStrandPixels(static_cast<float>(pixels));
+  mContext.submitAndWait([&](VkCommandBuffer cmd) { mTrial.record(cmd, mCamera, mStyle); });
+  const double error = comparePictures(mBarePicture, mReferencePicture, mTrial.readPixels()).coverageError();
+  mErrors.emplace_back(pixels, error);
+  return error;
+}
+
+void CompensationMeasure::step() {
+  if (mDone) return;
+  if (!mStarted) {
+    mContext.submitAndWait([&](VkCommandBuffer cmd) {
+      mReference.record(cmd, mCamera, mStyle);
+      mBare.record(cmd, mCamera, mStyle);
+    });
+    mBarePicture = mBare.readPixels();
+    mReferencePicture = mReference.readPixels();
+    mStarted = true;
+    // Hair that covers nothing has nothing to measure.
+    mDone = !(comparePictures(mBarePicture, mReferencePicture, mReferencePicture).referenceCoverage > 0.0);
+    return;
+  }
+  // The coverage grows with the width: the narrowest width that covers at least the whole
+  // hairstyle (or the widest), then whichever of it and the one below comes closer.
+  if (mLo < mHi) {
+    const int mid = (mLo + mHi) / 2;
+    if (coverageError(mid) >= 0.0) mHi = mid;
+    else mLo = mid + 1;
+    return;
+  }
+  int best = mLo;
+  if (mLo > 1) {
+    const bool below = std::any_of(mErrors.begin(), mErrors.end(), [&](const auto& e) { return e.first == mLo - 1; });
+    const bool at = std::any_of(mErrors.begin(), mErrors.end(), [&](const auto& e) { return e.first == mLo; });
+    if (!below || !at) { // one picture a step
+      coverageError(below ? mLo : mLo - 1);
+      return;
+    }
+    if (std::abs(coverageError(mLo - 1)) < std::abs(coverageError(mLo))) best = mLo - 1;
+  }
+  mCurve.levels.push_back(kCompensationLevels[mLevel]);
+  mCurve.pixels.push_back(static_cast<float>(best));
+  mCurve.pixelsPerUnit = mTrial.pixelsPerUnit();
+  mErrors.clear();
+  mLo = 1;
+  mHi = best; // a higher level needs no wider strands
+  if (++mLevel == kCompensationLevels.size()) mDone = true;
+}
+
+const CompensationCurve& CompensationMeasure::curve() const {
+  if (!mDone) throw std::logic_error("CompensationMeasure::curve: the measurement is not done");
+  return mCurve;
+}
+
+CompensationCurve measureCompensation(RenderedFrame& frame, const compute::PreparedScene& prepared,
+                                      const compute::Camera& camera, const RenderStyle& style) {
+  if (!frame.renderer()) throw std::logic_error("measureCompensation: the frame draws no picture");
+  frame.formAllStrands();
+  const std::vector<HairSource> hair = frame.hairSources();
+  CompensationMeasure measure(frame.context(), prepared.head->mesh(), hair, *frame.renderer(), camera, style);
+  while (!measure.done()) measure.step();
+  return measure.curve();
+}
+
+} // namespace hs::app

@@ -1,0 +1,69 @@
+// The density compensation measured: how wide each strand must be drawn, when fewer than all are,
+// for the hair to cover what the whole hairstyle covers. The width that does it depends on the
+// hairstyle (how much its wisps overlap on screen, how thin they are) more than any estimate from
+// its wisps' size holds to within the quality bound (docs/performance.md, "Density compensation"),
+// so it is found by drawing: at each of a few levels, a bisection over the width between pictures
+// of the hairstyle at that level and the whole hairstyle's ribbons.
+#pragma once
+
+#include <array>
+#include <span>
+#include <utility>
+#include <vector>
+
+#include "HairRenderer.h"
+
+namespace hs::compute {
+struct PreparedScene;
+}
+
+namespace hs::app {
+
+class RenderedFrame;
+
+// The levels measured: every half octave from the frame budget's lowest (FrameBudget::kLowest) to
+// a quarter; above it the widths run down to a pixel at full density (CompensationCurve::pixelsAt).
+// The strands a wisp draws rise in whole strands, and the coverage with them unevenly: measured
+// an octave apart, the widths between the levels measured came out up to 7 % off the bound.
+inline constexpr std::array<float, 9> kCompensationLevels{0.015625f, 0.0220971f, 0.03125f, 0.0441942f, 0.0625f,
+                                                          0.0883883f, 0.125f,     0.176777f, 0.25f};
+
+// The measurement, a picture at a time (a window takes a step in each frame that draws nothing
+// else): the bare head's and the ribbons' pictures first, then one width tried at one level per
+// step, each level's width found by bisection, no wider than the level below it needed. Draws
+// into a picture of its own, from `hair` as formed when each step runs: every strand formed, the
+// hairstyle at rest (RenderedFrame::formAllStrands), the buffers kept alive until it is done.
+class CompensationMeasure {
+public:
+  CompensationMeasure(const engine::Context& context, const compute::Mesh& head, std::span<const HairSource> hair,
+                      const HairRenderer& drawnLike, const compute::Camera& camera, const RenderStyle& style);
+
+  bool done() const { return mDone; }
+  void step();
+  // The width at each of kCompensationLevels whose coverage came closest to the whole hairstyle's
+  // ribbons' (empty for hair that covers nothing). Throws std::logic_error before done().
+  const CompensationCurve& curve() const;
+
+private:
+  // The coverage error of the hair at level kCompensationLevels[mLevel], every strand `pixels` wide.
+  double coverageError(int pixels);
+
+  const engine::Context& mContext;
+  HairRenderer mReference, mBare, mTrial;
+  compute::Camera mCamera;
+  RenderStyle mStyle;
+  std::vector<std::uint8_t> mBarePicture, mReferencePicture;
+  bool mStarted = false, mDone = false;
+  std::size_t mLevel = 0;
+  int mLo = 1, mHi = 1; // the bisection's bracket at this level
+  std::vector<std::pair<int, double>> mErrors; // widths tried at this level, with their errors
+  CompensationCurve mCurve;
+};
+
+// The whole measurement at once for `frame`'s hair seen from `camera` at the frame's picture size,
+// drawn as its renderer draws it: forms every strand (RenderedFrame::formAllStrands) and waits.
+// About 35 pictures.
+CompensationCurve measureCompensation(RenderedFrame& frame, const compute::PreparedScene& prepared,
+                                      const compute::Camera& camera, const RenderStyle& style);
+
+} // namespace hs::app

@@ -1,0 +1,110 @@
+// The density compensation measured (measureCompensation): each level's width is the one whose
+// coverage comes closest to the whole hairstyle's ribbons', and with the curve the renderer draws
+// every level measured within the quality bound (coverage within 5 %); between them, the curve's
+// widths follow the strands each wisp draws.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "DensityCalibration.h"
+#include "GpuTest.h"
+#include "Head.h"
+#include "PhysicsFixtures.h"
+#include "PictureQuality.h"
+#include "PreparedScene.h"
+#include "RenderedFrame.h"
+
+namespace hs::test {
+namespace {
+
+constexpr glm::uvec2 kSize{320, 240};
+
+class DensityCalibrationTest : public GpuTest {
+protected:
+  void SetUp() override {
+    GpuTest::SetUp();
+    mHead = compute::makeProceduralHead();
+    // The physics fixture's wisps (straight and curled ones over the scalp), at rest, each of 128 strands.
+    mScene = makePhysicsScene(*mHead);
+    mScene.physics.enabled = false;
+    for (compute::WispDesc& wisp : mScene.wisps) wisp.strandCount = 128;
+    mScene.render.camera = compute::orbitCamera(mHead->skull().center, 0.6f, 20.0f, 25.0f, static_cast<int>(kSize.x),
+                                                static_cast<int>(kSize.y));
+    mPrepared.emplace(compute::prepareScene(mScene, "calibration test"));
+  }
+
+  // The coverage error of `frame`'s picture at `level`, every strand `pixels` wide (none: the
+  // renderer's compensation).
+  double errorAt(app::RenderedFrame& frame, const app::RenderedFrame::ReferencePictures& reference, float level,
+                 std::optional<float> pixels) {
+    app::HairRenderer& renderer = *frame.renderer();
+    renderer.setLevel(level);
+    renderer.setStrandPixels(pixels);
+    const app::RenderStyle style = app::styleOf(mScene);
+    context().submitAndWait([&](VkCommandBuffer cmd) { frame.recordRedraw(cmd, mScene.render.camera, style); });
+    renderer.setStrandPixels(std::nullopt);
+    return app::comparePictures(reference.bare, reference.ribbons, frame.readPixels()).coverageError();
+  }
+
+  std::unique_ptr<compute::Head> mHead;
+  compute::Scene mScene;
+  std::optional<compute::PreparedScene> mPrepared;
+};
+
+TEST_F(DensityCalibrationTest, EachLevelsWidthIsTheClosestAndTheCurveHoldsTheBound) {
+  app::PictureOptions picture{kSize};
+  picture.primitive = app::StrandPrimitive::Line;
+  app::RenderedFrame frame(context(), *mPrepared, mScene, picture, false);
+  const app::RenderStyle style = app::styleOf(mScene);
+  frame.run(mScene.render.camera, style);
+  const app::CompensationCurve curve = app::measureCompensation(frame, *mPrepared, mScene.render.camera, style);
+  ASSERT_EQ(curve.levels.size(), app::kCompensationLevels.size());
+  EXPECT_GT(curve.pixelsPerUnit, 0.0f);
+  const auto reference = frame.referencePictures(*mPrepared, mScene.render.camera, style);
+  ASSERT_GT(app::comparePictures(reference.bare, reference.ribbons, reference.ribbons).referenceCoverage, 0.01)
+      << "the hair must be on screen";
+
+  for (std::size_t i = 0; i < curve.levels.size(); ++i) {
+    SCOPED_TRACE(curve.levels[i]);
+    EXPECT_EQ(curve.levels[i], app::kCompensationLevels[i]);
+    if (i > 0) {
+      EXPECT_LE(curve.pixels[i], curve.pixels[i - 1]) << "a higher level needs no wider strands";
+    }
+    // No width beside it comes closer (the coverage grows with the width).
+    const float w = curve.pixels[i];
+    const double at = std::abs(errorAt(frame, reference, curve.levels[i], w));
+    if (w > 1.0f) {
+      EXPECT_LE(at, std::abs(errorAt(frame, reference, curve.levels[i], w - 1.0f)));
+    }
+    if (w < frame.renderer()->maxStrandPixels() && (i == 0 || w < curve.pixels[i - 1])) {
+      EXPECT_LE(at, std::abs(errorAt(frame, reference, curve.levels[i], w + 1.0f)));
+    }
+  }
+  EXPECT_GT(curve.pixels.front(), 4.0f) << "a 64th of the strands needs strands wider than the cap of an unmeasured hairstyle";
+
+  // With the curve, every level measured holds the bound (between them the strands a wisp draws
+  // rise a whole strand at a time, and the coverage with them unevenly).
+  frame.renderer()->setCompensation(curve);
+  for (float level : app::kCompensationLevels) {
+    SCOPED_TRACE(level);
+    EXPECT_LE(std::abs(errorAt(frame, reference, level, std::nullopt)), 0.05);
+  }
+}
+
+TEST_F(DensityCalibrationTest, CurvesAreInterpolatedInTheStrandsDrawnAndScaledWithTheView) {
+  // In wisps of 64 strands, 1/8 draws 8 of each, 1/2 32, 1/4 16: halfway in log2 between them.
+  const app::CompensationCurve curve{{0.125f, 0.5f}, {9.0f, 3.0f}, 100.0f};
+  EXPECT_FLOAT_EQ(curve.pixelsAt(0.01f, 0.0f, 64), 9.0f) << "below the lowest level: its width";
+  EXPECT_FLOAT_EQ(curve.pixelsAt(0.125f, 0.0f, 64), 9.0f);
+  EXPECT_FLOAT_EQ(curve.pixelsAt(0.25f, 0.0f, 64), 6.0f);
+  EXPECT_FLOAT_EQ(curve.pixelsAt(0.5f, 0.0f, 64), 3.0f);
+  // 48 of 64 strands: log2(48 / 32) of the way from 3 pixels to 1 at 64 strands.
+  EXPECT_FLOAT_EQ(curve.pixelsAt(0.75f, 0.0f, 64), 3.0f - 2.0f * std::log2(1.5f));
+  EXPECT_FLOAT_EQ(curve.pixelsAt(1.0f, 0.0f, 64), 1.0f);
+  EXPECT_FLOAT_EQ(curve.pixelsAt(0.25f, 150.0f, 64), 9.0f) << "a view 1.5 times as close, strands 1.5 times as wide";
+  EXPECT_FLOAT_EQ(curve.pixelsAt(0.3f, 0.0f, 2), 9.0f) << "wisps of 2 strands draw one at 1/8 and at 0.3 alike";
+  EXPECT_FLOAT_EQ(app::CompensationCurve{}.pixelsAt(0.1f, 0.0f, 64), 1.0f);
+}
+
+} // namespace
+} // namespace hs::test
