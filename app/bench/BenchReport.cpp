@@ -88,6 +88,7 @@ void printWindowRows(std::ostream& out, const WindowRows& window) {
     else
       out << format("%9s %7s  ", "-", "-");
     out << r.target << ": " << (r.met ? (*r.met ? "met" : "NOT met") : "n/a");
+    if (r.medianLevel < 1.0) out << (r.measuredCompensation ? " (widths measured)" : " (widths unmeasured)");
     if (r.secondsToFullDensity) out << format(" (%.2f s)", *r.secondsToFullDensity);
     else if (r.phase == "settle") out << " (never reached)";
     out << "\n";
@@ -272,6 +273,7 @@ void writeBenchJson(const std::filesystem::path& path, const BenchRun& run) {
                                 {"medianLevel", r.medianLevel},
                                 {"lowestLevel", r.lowestLevel},
                                 {"medianStrandsDrawn", r.strandsDrawn},
+                                {"measuredCompensation", r.measuredCompensation},
                                 {"secondsToFullDensity", optional(r.secondsToFullDensity)},
                                 {"quality", qualityJson(r.quality)},
                                 {"target", r.target},

@@ -16,6 +16,7 @@
 #include <span>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -23,11 +24,13 @@
 #include "AtomicFile.h"
 #include "Bench.h"
 #include "DemoScene.h"
+#include "DensityCalibration.h"
 #include "DesktopApp.h"
 #include "DeviceChoice.h"
 #include "PreparedScene.h"
 #include "RenderedFrame.h"
 #include "SceneFile.h"
+#include "StrandLevels.h"
 
 extern char** environ;
 
@@ -160,14 +163,15 @@ void writeJson(const fs::path& path, const nlohmann::json& j) {
   compute::writeFileAtomically(path, std::as_bytes(std::span<const char>(text.data(), text.size())));
 }
 
-// The sketching session, on the demo hairstyle in a 1280x720 window: idle, a stroke across the
-// hairstyle, an orbit, the picture settling, physics mode.
+// The sketching session, on the demo hairstyle in a 1280x720 window: idle (long enough for the
+// window to measure its density compensation, a picture a frame), a stroke across the hairstyle,
+// an orbit, the picture settling, physics mode.
 nlohmann::json sketchSession() {
   nlohmann::json events = nlohmann::json::array();
   std::uint64_t f = 2;
   const auto mark = [&](const char* name) { events.push_back({{"frame", f}, {"type", "mark"}, {"name", name}}); };
   mark("idle");
-  f += 30;
+  f += 60;
   mark("stroke");
   for (int i = 0; i < 60; ++i, ++f)
     events.push_back({{"frame", f}, {"type", i == 0 ? "down" : i == 59 ? "up" : "move"}, {"x", 560 + 3 * i},
@@ -228,6 +232,7 @@ void readReport(const fs::path& report, std::span<const Phase> phases, const std
         row.medianLevel = p.at("medianLevel").get<double>();
         row.lowestLevel = p.at("lowestLevel").get<double>();
         row.strandsDrawn = p.at("medianStrandsDrawn").get<std::uint64_t>();
+        row.measuredCompensation = 2 * p.at("measuredCompensationFrames").get<std::uint64_t>() > row.frames;
         for (const auto& [pass, ms] : p.at("medianPassMs").items()) row.medianPassMs.emplace_back(pass, ms.get<double>());
       }
     if (row.frames == 0) throw std::runtime_error(report.string() + ": no frame of phase \"" + phase.mark + "\"");
@@ -255,17 +260,27 @@ void readReport(const fs::path& report, std::span<const Phase> phases, const std
   }
 }
 
-// `strands` of `scene`'s hairstyle at rest drawn as the window draws them, from the scene's camera,
+// `scene`'s hairstyle at rest drawn at `row`'s level as the window drew it, from the scene's camera,
 // against the ribbons at full density.
-PictureQuality qualityAt(const engine::Context& context, const compute::Scene& scene, std::uint64_t strands,
+PictureQuality qualityAt(const engine::Context& context, const compute::Scene& scene, const WindowRow& row,
                          std::optional<StrandPrimitive> primitive) {
+  const std::uint64_t strands = row.strandsDrawn;
   compute::PreparedScene prepared = compute::prepareScene(scene, "the window rows' scene");
   PictureOptions picture{kWindowSize};
   picture.primitive = primitive;
-  if (strands < prepared.layout.strandCount()) picture.lodStrands = strands;
   RenderedFrame frame(context, prepared, scene, picture, false);
   const RenderStyle style = styleOf(scene);
   frame.run(scene.render.camera, style);
+  if (strands < prepared.layout.strandCount()) {
+    // The level the window drew: a measured one with the widths measured there, else as many strands.
+    if (row.measuredCompensation) {
+      frame.renderer()->setCompensation(measureCompensation(frame, prepared, scene.render.camera, style));
+      frame.setLevel(measuredLevelFor(static_cast<float>(row.medianLevel)));
+    } else {
+      frame.setLevel(compute::levelFraction(strands, prepared.layout.strandCount()));
+    }
+    frame.run(scene.render.camera, style);
+  }
   return frame.qualityAgainstRibbons(prepared, scene.render.camera, style);
 }
 
@@ -273,16 +288,17 @@ PictureQuality qualityAt(const engine::Context& context, const compute::Scene& s
 void judgeQuality(const engine::Context& context, std::optional<StrandPrimitive> primitive,
                   std::vector<WindowRow>& rows) {
   std::optional<compute::Scene> sketch, keys;
-  std::map<std::pair<bool, std::uint64_t>, PictureQuality> drawn; // (key frames, strands)
+  std::map<std::tuple<bool, std::uint64_t, bool>, PictureQuality> drawn; // (key frames, strands, measured)
   for (WindowRow& row : rows) {
     if (row.phase == "settle") continue;
     const bool keyFrames = row.phase == "keyframes";
     std::optional<compute::Scene>& scene = keyFrames ? keys : sketch;
     if (!scene) scene = keyFrames ? compute::makeDemoKeyFrameScene() : compute::makeDemoScene();
-    const auto key = std::make_pair(keyFrames, row.strandsDrawn);
+    const auto key = std::make_tuple(keyFrames, row.strandsDrawn, row.measuredCompensation);
     if (!drawn.count(key)) {
-      std::cerr << "bench: the picture at " << row.strandsDrawn << " strands (" << row.name << ")\n";
-      drawn.emplace(key, qualityAt(context, *scene, row.strandsDrawn, primitive));
+      std::cerr << "bench: the picture at " << row.strandsDrawn << " strands ("
+                << (row.measuredCompensation ? "the compensation measured, " : "") << row.name << ")\n";
+      drawn.emplace(key, qualityAt(context, *scene, row, primitive));
     }
     row.quality = drawn.at(key);
     if (row.phase != "idle" && row.met) *row.met = *row.met && std::abs(row.quality->coverageError()) <= kCoverageBound;

@@ -34,11 +34,14 @@ struct WindowRow {
   std::vector<std::pair<std::string, double>> medianPassMs; // each pass's median over the frames that ran it
   double medianLevel = 1.0, lowestLevel = 1.0;
   std::uint64_t strandsDrawn = 0; // median
+  // Most of the row's frames drew the density compensation the window measured (DensityCalibration).
+  bool measuredCompensation = false;
   // Settling: seconds from the phase's first frame to its first at full density (none: never).
   std::optional<double> secondsToFullDensity;
   // The picture at the row's median level against the ribbons at full density: the session's
   // hairstyle at rest from its scene's camera at 1280x720, as many strands drawn, the window's
-  // primitive (RenderedFrame::qualityAgainstRibbons). Not for settling, which ends at full density.
+  // primitive, with the compensation measured there when the row's frames drew one
+  // (RenderedFrame::qualityAgainstRibbons). Not for settling, which ends at full density.
   std::optional<PictureQuality> quality;
   std::string target; // what the row is held to
   std::optional<bool> met;

@@ -17,6 +17,7 @@
 #include "RenderedFrame.h"
 #include "PngFile.h"
 #include "PreparedScene.h"
+#include "DensityCalibration.h"
 #include "Scene.h"
 #include "SceneFile.h"
 #include "Thousands.h"
@@ -41,6 +42,24 @@ namespace {
 void printBatches(const RenderedFrame& frame) {
   const std::size_t batches = frame.frame().batches().size();
   if (batches > 1) std::cout << "batches: " << batches << " (the hair is split to fit the storage binding limit)\n";
+}
+
+// The density compensation measured for pictures below full density (DensityCalibration), said.
+CompensationCurve announced(CompensationCurve curve) {
+  std::cout << "density compensation: measured,";
+  for (std::size_t i = 0; i < curve.levels.size(); ++i)
+    std::cout << (i ? ", " : " ") << curve.pixels[i] << " px at " << std::setprecision(3) << 100.0 * curve.levels[i] << " %";
+  std::cout << (curve.levels.empty() ? " no hair on screen\n" : "\n");
+  std::cout << std::setprecision(6);
+  return curve;
+}
+
+// A still at a level: the hairstyle formed and drawn, then its compensation measured from `camera`.
+void measureCompensationFor(RenderedFrame& frame, const compute::PreparedScene& prepared, const compute::Scene& scene,
+                            const compute::Camera& camera) {
+  const RenderStyle style = styleOf(scene);
+  frame.run(camera, style);
+  frame.renderer()->setCompensation(announced(measureCompensation(frame, prepared, camera, style)));
 }
 
 // Each pass's GPU time with their total, or (without --pass-times) the frame's alone.
@@ -109,6 +128,7 @@ int renderViews(const engine::Context& context, compute::PreparedScene& prepared
   RenderedFrame frame(context, prepared, scene, options, false, maxBindingBytes);
   frame.setPassTimes(picture.passTimes);
   printBatches(frame);
+  if (options.lodStrands && !views.empty()) measureCompensationFor(frame, prepared, scene, views.front().camera);
   for (const RenderView& view : views) {
     const auto times = frame.run(view.camera, styleOf(scene));
     writePng(view.out, frame.readPixels(), pictureSize.x, pictureSize.y);
@@ -206,6 +226,9 @@ int playScene(const engine::Context& context, compute::PreparedScene& prepared, 
   RenderedFrame frame(context, prepared, scene, picture, true, maxBindingBytes);
   frame.setPassTimes(options.picture.passTimes);
   printBatches(frame);
+  if (picture.lodStrands) // measured on the hairstyle at rest, before the first frame moves it
+    frame.renderer()->setCompensation(
+        announced(measureCompensationAtRest(context, prepared, scene, picture, scene.render.camera, maxBindingBytes)));
   std::cout << "pictures: " << pictureSize.x << "x" << pictureSize.y << ", " << pictureDescription(*frame.renderer())
             << "\n";
   if (const compute::KeyFrameTimeline* keys = frame.frame().timeline()) {

@@ -11,6 +11,14 @@
 
 namespace hs::app {
 
+float measuredLevelFor(float level) {
+  if (level >= kCompensationLevels.back()) return level;
+  float drawn = kCompensationLevels.front();
+  for (float measured : kCompensationLevels)
+    if (measured <= level) drawn = measured;
+  return drawn;
+}
+
 CompensationMeasure::CompensationMeasure(const engine::Context& context, const compute::Mesh& head,
                                          std::span<const HairSource> hair, const HairRenderer& drawnLike,
                                          const compute::Camera& camera, const RenderStyle& style)
@@ -91,6 +99,18 @@ CompensationCurve measureCompensation(RenderedFrame& frame, const compute::Prepa
   CompensationMeasure measure(frame.context(), prepared.head->mesh(), hair, *frame.renderer(), camera, style);
   while (!measure.done()) measure.step();
   return measure.curve();
+}
+
+CompensationCurve measureCompensationAtRest(const engine::Context& context, compute::PreparedScene& prepared,
+                                            const compute::Scene& scene, PictureOptions picture,
+                                            const compute::Camera& camera, std::uint64_t maxBindingBytes) {
+  picture.lodStrands.reset();
+  picture.showField = false;
+  picture.keepBackground = false;
+  RenderedFrame rest(context, prepared, scene, picture, false, maxBindingBytes);
+  const RenderStyle style = styleOf(scene);
+  rest.run(camera, style);
+  return measureCompensation(rest, prepared, camera, style);
 }
 
 } // namespace hs::app

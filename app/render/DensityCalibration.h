@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "HairRenderer.h"
+#include "RenderedFrame.h"
 
 namespace hs::compute {
 struct PreparedScene;
@@ -19,14 +20,17 @@ struct PreparedScene;
 
 namespace hs::app {
 
-class RenderedFrame;
-
 // The levels measured: every half octave from the frame budget's lowest (FrameBudget::kLowest) to
 // a quarter; above it the widths run down to a pixel at full density (CompensationCurve::pixelsAt).
 // The strands a wisp draws rise in whole strands, and the coverage with them unevenly: measured
 // an octave apart, the widths between the levels measured came out up to 7 % off the bound.
 inline constexpr std::array<float, 9> kCompensationLevels{0.015625f, 0.0220971f, 0.03125f, 0.0441942f, 0.0625f,
                                                           0.0883883f, 0.125f,     0.176777f, 0.25f};
+
+// The level to draw for `level` with a measured compensation: the highest of kCompensationLevels
+// at or below it (the lowest, below them all), where the widths hold the bound as measured; a
+// level above them all as it is.
+float measuredLevelFor(float level);
 
 // The measurement, a picture at a time (a window takes a step in each frame that draws nothing
 // else): the bare head's and the ribbons' pictures first, then one width tried at one level per
@@ -65,5 +69,12 @@ private:
 // About 35 pictures.
 CompensationCurve measureCompensation(RenderedFrame& frame, const compute::PreparedScene& prepared,
                                       const compute::Camera& camera, const RenderStyle& style);
+
+// The same for `scene`'s hairstyle at rest (key 0 of key frames) drawn as `picture` says: a frame
+// at rest of its own, made, formed and measured, for an animation that has yet to draw its first
+// frame. `prepared` is lent to the frame while it is made (RenderedFrame).
+CompensationCurve measureCompensationAtRest(const engine::Context& context, compute::PreparedScene& prepared,
+                                            const compute::Scene& scene, PictureOptions picture,
+                                            const compute::Camera& camera, std::uint64_t maxBindingBytes = 0);
 
 } // namespace hs::app

@@ -462,7 +462,7 @@ float HairRenderer::compensationPixels(const HairSet& hair, float level) const {
 void HairRenderer::setCompensation(std::optional<CompensationCurve> curve) {
   if (curve && (curve->levels.size() != curve->pixels.size() || !std::is_sorted(curve->levels.begin(), curve->levels.end())))
     throw std::invalid_argument("HairRenderer::setCompensation: expected a width for each level, levels rising");
-  mCompensation = std::move(curve);
+  mCompensation = curve && !curve->levels.empty() ? std::move(curve) : std::nullopt; // nothing measured: unmeasured
 }
 
 void HairRenderer::setStrandPixels(std::optional<float> pixels) {

@@ -147,10 +147,11 @@ public:
   // hair's coverage stays close to the whole hairstyle's. The live hair is always drawn whole.
   void setLevel(float level);
   float level() const { return mLevel; }
-  // The density compensation measured for this hairstyle (DensityCalibration; none: a pixel for
-  // each strand a strand stands for, up to 4). Throws std::invalid_argument for a curve whose levels and
+  // The density compensation measured for this hairstyle (DensityCalibration; none, or a curve of
+  // no levels: a pixel for each strand a strand stands for, up to 4). Throws std::invalid_argument for a curve whose levels and
   // widths do not pair up or whose levels do not rise.
   void setCompensation(std::optional<CompensationCurve> curve);
+  const std::optional<CompensationCurve>& compensation() const { return mCompensation; }
   // Every strand drawn `pixels` wide below full density whatever the level (for the calibration's
   // trials; none: the compensation). Throws std::invalid_argument below 1 pixel.
   void setStrandPixels(std::optional<float> pixels);

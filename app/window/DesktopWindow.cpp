@@ -1,6 +1,7 @@
 #include "DesktopWindow.h"
 
 #include <chrono>
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
@@ -183,6 +184,7 @@ void DesktopWindow::rebuildIfChanged() {
   const VkExtent2D extent = mPresenter.extent();
   if (mBuiltRevision == mDocument.revision() && mFrameSize == glm::uvec2(extent.width, extent.height)) return;
   hideLiveWisp(); // the renderer it was drawn by goes
+  mMeasure.reset(); // it draws the frame's buffers
   mFrame3d.reset();
   mPrepared.reset();
   mFormed = false;
@@ -212,6 +214,8 @@ void DesktopWindow::rebuildIfChanged() {
   if (const std::size_t batches = mFrame3d->frame().batches().size(); batches > 1)
     std::cout << "batches: " << batches << " (the hair is split to fit the storage binding limit)\n";
   if (mLodStrands) mLevel = compute::levelFraction(*mLodStrands, mFrame3d->renderer()->strandCount());
+  if (mLodAuto && !mCompensation && mFrame3d->frame().motion() != compute::Frame::Motion::Rest) measureCompensationNow();
+  if (mLodAuto) mFrame3d->renderer()->setCompensation(mCompensation);
   if (mGood.revision == UINT64_MAX) {
     std::cout << "picture: " << pictureDescription(*mFrame3d->renderer()) << "; level of detail ";
     if (mLodAuto)
@@ -222,6 +226,33 @@ void DesktopWindow::rebuildIfChanged() {
   }
   mGood = {mDocument.revision(), mMode};
   mTookBack = false;
+}
+
+void DesktopWindow::measureCompensationStep(const compute::Camera& view, const RenderStyle& style) {
+  if (!mFormed || mFrame3d->frame().motion() != compute::Frame::Motion::Rest) return;
+  // Measured for this hairstyle, or for one of about as many strands (a wisp more or less changes
+  // the widths little): nothing to do.
+  const double strands = static_cast<double>(mFrame3d->renderer()->strandCount());
+  if (mCompensation && (mCompensationRevision == mBuiltRevision ||
+                        std::abs(strands - mCompensationStrands) <= kRemeasuredChange * mCompensationStrands))
+    return;
+  if (!mMeasure)
+    mMeasure = std::make_unique<CompensationMeasure>(mContext, mPrepared->head->mesh(), mFrame3d->hairSources(),
+                                                     *mFrame3d->renderer(), view, style);
+  mMeasure->step();
+  if (!mMeasure->done()) return;
+  mCompensation = mMeasure->curve();
+  mCompensationRevision = mBuiltRevision;
+  mCompensationStrands = strands;
+  mMeasure.reset();
+  mFrame3d->renderer()->setCompensation(mCompensation);
+}
+
+void DesktopWindow::measureCompensationNow() {
+  mCompensation = measureCompensationAtRest(mContext, *mPrepared, mViewScene, {mFrameSize, mSamples, mOptions.primitive},
+                                            camera(), mMaxBindingBytes);
+  mCompensationRevision = mBuiltRevision;
+  mCompensationStrands = static_cast<double>(mFrame3d->renderer()->strandCount());
 }
 
 bool DesktopWindow::takeBack(const std::exception& e) {

@@ -20,6 +20,7 @@
 #include <glm/glm.hpp>
 
 #include "Context.h"
+#include "DensityCalibration.h"
 #include "DesktopApp.h"
 #include "FrameBudget.h"
 #include "FrameReport.h"
@@ -151,6 +152,15 @@ private:
 
   void rebuildIfChanged();
 
+  // The density compensation (DensityCalibration), measured for the hairstyle at rest from the
+  // view: a picture in each frame that draws nothing else, the hairstyle at full density; measured
+  // again once edits have changed its strand count by more than kRemeasuredChange (starting again
+  // after each edit until then). Meanwhile pictures below full density draw the last one
+  // measured, or, before any, the unmeasured pixel per strand.
+  void measureCompensationStep(const compute::Camera& view, const RenderStyle& style);
+  // An animation built before any hairstyle was measured: measures its hairstyle at rest at once.
+  void measureCompensationNow();
+
   // What could not be built is taken back once, and said why: an edit the GPU cannot take (more
   // hair than a buffer holds, say) is undone, a mode that cannot show the hairstyle is left for the
   // one before. Anything else (the scene as it was opened, a window too large) is the caller's:
@@ -210,6 +220,11 @@ private:
   bool mLodAuto = true;                          // ... when --lod is auto
   float mLevel = 1.0f;                           // the level the hairstyle is drawn at (or --lod N's)
   std::optional<std::uint64_t> mLodStrands;      // --lod N
+  std::optional<CompensationCurve> mCompensation; // the last measured, drawn by every frame built since
+  std::uint64_t mCompensationRevision = UINT64_MAX; // the document revision it was measured for ...
+  double mCompensationStrands = 0.0;              // ... and its strands: measured again past 10 % more or fewer
+  static constexpr double kRemeasuredChange = 0.1;
+  std::unique_ptr<CompensationMeasure> mMeasure;  // of mFrame3d's hairstyle at rest, under way
   std::string mPhase = "start";                  // the script's last mark
   FrameReport mReport;                           // --frame-report
   std::chrono::steady_clock::time_point mLastFrame = std::chrono::steady_clock::now();

@@ -77,9 +77,12 @@ void DesktopWindow::drawFrame() {
   // At rest, a picture that would come out the same is not drawn again: the frame only copies it
   // and draws the panels (an idle window, or one whose panels are being used, costs no render).
   // While a stroke is drawn, only its wisp is drawn, over the kept picture of the hairstyle.
+  // The frame budget's level, drawn at the level measured below it when the compensation was
+  // measured (its widths hold the quality bound there).
+  const float level = mLodAuto && mCompensation ? measuredLevelFor(mLevel) : mLevel;
   const PictureState state{view.eye, view.target, view.fovYDegrees, mFrameSize, mBuiltRevision, mLiveShown,
-                           mLiveSamples, mLevel};
-  mFrame3d->setLevel(mLevel);
+                           mLiveSamples, level};
+  mFrame3d->setLevel(level);
   // A timestamp after every pass only while the pass panel is open or a frame report records them;
   // otherwise the frame's GPU time alone (the title bar's, the frame budget's).
   mFrame3d->setPassTimes(mPassPanelOpen || mOptions.frameReport);
@@ -113,7 +116,8 @@ void DesktopWindow::drawFrame() {
   }
   if (!presented.submitted) return; // the same frame again next time
   if (mOptions.frameReport) {
-    FrameSample sample{mPhase, 1000.0 * mFrameSeconds, 0.0, {}, mLevel, mFrame3d->renderer()->drawnStrands(), presentMs};
+    FrameSample sample{mPhase, 1000.0 * mFrameSeconds, 0.0, {}, level, mFrame3d->renderer()->drawnStrands(), presentMs};
+    sample.measuredCompensation = level < 1.0f && mFrame3d->renderer()->compensation().has_value();
     if (redrawn) {
       const std::vector<engine::PassTime> times = mFrame3d->passTimes();
       sample.gpuMs = gpuTotal(times);
@@ -126,6 +130,8 @@ void DesktopWindow::drawFrame() {
     // Nothing moves and nothing was drawn: the next frame refines the picture toward full density
     // (not while a stroke is drawn over the kept picture, which would draw it all again).
     if (mLodAuto && mLevel < 1.0f && !animating && !mStroke) mLevel = mBudget.next(mLevel, 0.0, false);
+    // At full density with nothing to draw: a step of the density compensation's measurement.
+    if (mLodAuto && mLevel >= 1.0f && !animating && !mStroke) measureCompensationStep(view, style);
     return;
   }
   // A stroke drawn over the kept picture leaves the hairstyle's level as it was drawn.

@@ -42,6 +42,7 @@ std::vector<PhaseSummary> FrameReport::summary() const {
       if (s.phase == phase) in.push_back(&s);
     if (in.size() > 1) in.erase(in.begin());
     std::vector<double> ms, gpu, level, drawn, present, rest;
+    std::size_t measured = 0;
     for (const FrameSample* s : in) {
       ms.push_back(s->frameMs);
       present.push_back(s->presentMs);
@@ -49,6 +50,7 @@ std::vector<PhaseSummary> FrameReport::summary() const {
       if (s->gpuMs > 0.0) gpu.push_back(s->gpuMs);
       level.push_back(s->level);
       drawn.push_back(static_cast<double>(s->strandsDrawn));
+      if (s->measuredCompensation) ++measured;
     }
     PhaseSummary p;
     p.phase = phase;
@@ -60,15 +62,16 @@ std::vector<PhaseSummary> FrameReport::summary() const {
     p.medianRestMs = quantile(rest, 0.5);
     std::vector<std::pair<std::string, std::vector<double>>> passes; // in the order they first ran
     for (const FrameSample* s : in)
-      for (const auto& [name, ms] : s->passMs) {
+      for (const auto& [name, passMs] : s->passMs) {
         auto it = std::find_if(passes.begin(), passes.end(), [&](const auto& q) { return q.first == name; });
         if (it == passes.end()) it = passes.insert(passes.end(), {name, {}});
-        it->second.push_back(ms);
+        it->second.push_back(passMs);
       }
     for (const auto& [name, values] : passes) p.medianPassMs.emplace_back(name, quantile(values, 0.5));
     p.medianLevel = quantile(level, 0.5);
     p.lowestLevel = quantile(level, 0.0);
     p.medianStrandsDrawn = static_cast<std::uint64_t>(quantile(drawn, 0.5));
+    p.measuredCompensationFrames = measured;
     out.push_back(p);
   }
   return out;
@@ -114,12 +117,13 @@ void FrameReport::write(const std::filesystem::path& path) const {
                            {"medianLevel", p.medianLevel},
                            {"lowestLevel", p.lowestLevel},
                            {"medianStrandsDrawn", p.medianStrandsDrawn},
+                           {"measuredCompensationFrames", p.measuredCompensationFrames},
                            {"medianPassMs", passObject(p.medianPassMs)}});
   j["frames"] = nlohmann::json::array();
   for (const FrameSample& s : mSamples)
     j["frames"].push_back({{"phase", s.phase}, {"frameMs", s.frameMs}, {"gpuMs", s.gpuMs},
                            {"passMs", passObject(s.passMs)}, {"level", s.level}, {"strandsDrawn", s.strandsDrawn},
-                           {"presentMs", s.presentMs}});
+                           {"presentMs", s.presentMs}, {"measuredCompensation", s.measuredCompensation}});
   const std::string text = j.dump(2) + "\n";
   compute::writeFileAtomically(path, std::as_bytes(std::span<const char>(text.data(), text.size())));
 }

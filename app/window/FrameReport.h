@@ -25,6 +25,9 @@ struct FrameSample {
   // copy into the swapchain image, the panels' draw and the presentation); the rest of the frame
   // (input, the live wisp, the panels' layout) is frameMs - presentMs.
   double presentMs = 0.0;
+  // Below full density: the strands drawn as wide as the window measured (DensityCalibration), not
+  // the unmeasured pixel per strand.
+  bool measuredCompensation = false;
 };
 
 struct PhaseSummary {
@@ -37,6 +40,7 @@ struct PhaseSummary {
   std::vector<std::pair<std::string, double>> medianPassMs; // each pass's median over the frames that ran it
   double medianLevel = 1.0, lowestLevel = 1.0;
   std::uint64_t medianStrandsDrawn = 0;
+  std::size_t measuredCompensationFrames = 0; // FrameSample::measuredCompensation
 };
 
 class FrameReport {

@@ -128,6 +128,10 @@ for r in w["rows"]:
     assert r["frames"] >= 20 and 0 < r["medianMs"] <= r["p95Ms"], r
     assert 0 < r["lowestLevel"] <= r["medianLevel"] <= 1 and r["medianStrandsDrawn"] > 0, r
     assert isinstance(r["met"], bool) and r["target"], r
+    # The window measures its density compensation while idle (sketch) or as playback starts (key
+    # frames): every moving row below full density draws the widths measured.
+    assert isinstance(r["measuredCompensation"], bool), r
+    if r["phase"] in ("orbit", "physics", "keyframes") and r["medianLevel"] < 1: assert r["measuredCompensation"], r
     # The level's picture against the full ribbons': every row but settling, which ends at full density.
     q = r["quality"]
     assert (q is None) == (r["phase"] == "settle"), r

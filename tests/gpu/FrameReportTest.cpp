@@ -10,6 +10,7 @@ TEST(FrameReport, MedianAndPercentileOfEachPhaseWithoutItsFirstFrame) {
   report.add({"orbit", 1000.0, 900.0, {{"render", 900.0}}, 1.0f, 100}); // the switch to the phase: left out
   for (int i = 1; i <= 20; ++i) {
     hs::app::FrameSample sample{"orbit", static_cast<double>(i), 0.0, {}, 0.5f, 50, 0.25 * i};
+    sample.measuredCompensation = i > 5; // the measurement finished after the fifth frame
     if (i % 2) {
       // Every drawing frame renders; every third of them also forms strands.
       sample.gpuMs = 5.0;
@@ -30,6 +31,8 @@ TEST(FrameReport, MedianAndPercentileOfEachPhaseWithoutItsFirstFrame) {
   EXPECT_EQ(phases[0].medianRestMs, 7.5);
   EXPECT_EQ(phases[0].medianLevel, 0.5);
   EXPECT_EQ(phases[0].medianStrandsDrawn, 50u);
+  EXPECT_EQ(phases[0].measuredCompensationFrames, 15u);
+  EXPECT_EQ(phases[1].measuredCompensationFrames, 0u);
   // Each pass's median over the frames that ran it, in the order the passes first came: render in
   // the 10 odd frames (4 ms in three of them), formation in frames 3, 9 and 15.
   ASSERT_EQ(phases[0].medianPassMs.size(), 2u);
