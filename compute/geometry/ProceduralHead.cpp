@@ -103,7 +103,10 @@ public:
     mSkull.front = {0.0f, 0.0f, 1.0f};
     mSkull.radius = (kCraniumRadii.x + kCraniumRadii.y + kCraniumRadii.z) / 3.0f;
     mDescription = "built-in head";
-    buildMesh();
+    // The same mesh every time: meshed once (about 0.3 s), copied into each head after that (a
+    // window prepares its scene again after every edit).
+    static const Mesh mesh = buildMesh();
+    mMesh = mesh;
   }
 
   float signedDistance(glm::vec3 p) const override { return headDistance(p); }
@@ -132,7 +135,8 @@ private:
     return 0.5f * (inside + outside);
   }
 
-  void buildMesh() {
+  Mesh buildMesh() const {
+    Mesh mesh;
     // Latitude-longitude grid around the y axis with a single vertex at each pole.
     constexpr int kRings = 160;   // latitude bands, pole to pole
     constexpr int kSegments = 320; // longitude
@@ -142,8 +146,7 @@ private:
       const float phi = 2.0f * kPi * static_cast<float>(segment) / static_cast<float>(kSegments);
       return glm::vec3(std::sin(theta) * std::sin(phi), std::cos(theta), std::sin(theta) * std::cos(phi));
     };
-    std::vector<glm::vec3>& positions = mMesh.positions;
-    positions.clear();
+    std::vector<glm::vec3>& positions = mesh.positions;
     positions.push_back(kMeshCenter + surfaceAlong({0.0f, 1.0f, 0.0f}) * glm::vec3(0.0f, 1.0f, 0.0f));
     for (int ring = 1; ring < kRings; ++ring) {
       for (int segment = 0; segment < kSegments; ++segment) {
@@ -157,8 +160,7 @@ private:
       return static_cast<std::uint32_t>(1 + (ring - 1) * kSegments + (segment % kSegments));
     };
     const auto bottom = static_cast<std::uint32_t>(positions.size() - 1);
-    std::vector<std::uint32_t>& indices = mMesh.indices;
-    indices.clear();
+    std::vector<std::uint32_t>& indices = mesh.indices;
     // Counter-clockwise seen from outside, so that the triangle normals point out of the head.
     for (int segment = 0; segment < kSegments; ++segment) {
       indices.insert(indices.end(), {0u, ringVertex(1, segment), ringVertex(1, segment + 1)});
@@ -177,10 +179,11 @@ private:
     }
 
     // Normals from the field rather than the facets: smooth, and exact where the facets are coarse.
-    mMesh.normals.resize(positions.size());
+    mesh.normals.resize(positions.size());
     for (std::size_t i = 0; i < positions.size(); ++i) {
-      mMesh.normals[i] = gradient(positions[i]);
+      mesh.normals[i] = gradient(positions[i]);
     }
+    return mesh;
   }
 };
 
