@@ -137,6 +137,9 @@ private:
   void showLiveWisp(const compute::CapturedWisp& captured);
 
   void hideLiveWisp();
+  // The live wisp made for the next stroke, its passes run once (their pipelines built), in a frame
+  // that draws nothing else: a stroke's first frames then only update it.
+  void prepareLiveWisp();
 
   // The wisps strokes edit, as the prepared scene captured them (at rest), one for one with
   // editedWisps(): null when the picture is a key-frame timeline (its wisps are tracks).

@@ -132,6 +132,7 @@ void DesktopWindow::drawFrame() {
     if (mLodAuto && mLevel < 1.0f && !animating && !mStroke) mLevel = mBudget.next(mLevel, 0.0, false);
     // At full density with nothing to draw: a step of the density compensation's measurement.
     if (mLodAuto && mLevel >= 1.0f && !animating && !mStroke) measureCompensationStep(view, style);
+    if (!animating && !mStroke && !mMeasure) prepareLiveWisp();
     return;
   }
   // A stroke drawn over the kept picture leaves the hairstyle's level as it was drawn.

@@ -298,6 +298,21 @@ void DesktopWindow::showLiveWisp(const compute::CapturedWisp& captured) {
   mLiveShown = true;
 }
 
+void DesktopWindow::prepareLiveWisp() {
+  if (mLive || mMode == Mode::Physics || !mPrepared || !mFrame3d) return;
+  const compute::WispDesc desc = newWisp();
+  const compute::WispStyle style{desc.strandCount, desc.thicknessRoot, desc.thicknessTip, desc.thicknessJitter,
+                                 desc.seed};
+  // A short wisp standing on the middle of the scalp, replaced by the stroke's first capture.
+  compute::CapturedWisp placeholder;
+  placeholder.rootUV = {0.5f, 0.5f};
+  const glm::vec3 root = mPatch.position(placeholder.rootUV);
+  placeholder.points = {{root, 0.0f, 0.0f}, {root + 0.01f * mPatch.normal(placeholder.rootUV), 0.0f, 0.0f}};
+  mLive = std::make_unique<LiveWisp>(mContext, mPatch, *mPrepared->distance, RenderedFrame::renderCollisionMargin(*mPrepared),
+                                     compute::formationSettings(mDocument.scene()), placeholder, style);
+  mContext.submitAndWait([&](VkCommandBuffer cmd) { mLive->record(cmd, nullptr); });
+}
+
 void DesktopWindow::hideLiveWisp() {
   if (mLiveShown && mFrame3d) mFrame3d->renderer()->setLiveHair(nullptr, nullptr);
   mLiveShown = false;
