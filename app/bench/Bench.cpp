@@ -7,6 +7,7 @@
 #include <map>
 #include <stdexcept>
 #include <thread>
+#include <tuple>
 
 #include <unistd.h>
 
@@ -20,6 +21,7 @@
 #include "ComputePass.h"
 #include "Context.h"
 #include "DemoScene.h"
+#include "DensityCalibration.h"
 #include "GpuTimer.h"
 #include "Frame.h"
 #include "Passes.h"
@@ -141,6 +143,16 @@ public:
       }
       RenderedFrame rendered(mContext, prepared, scene, picture, true, mRun.maxBindingBytes);
       rendered.setPassTimes(true);
+      // Below full density the widths the window and --lod N draw: measured on the hairstyle at
+      // rest, once for each hairstyle and primitive.
+      if (picture && picture->lodStrands) {
+        const auto key = std::make_tuple(config.spec.wisps, config.spec.strands, config.spec.pointsPerStrand, config.primitive);
+        auto it = mCompensations.find(key);
+        if (it == mCompensations.end())
+          it = mCompensations.emplace(key, measureCompensationAtRest(mContext, prepared, scene, *picture, scene.render.camera,
+                                                                      mRun.maxBindingBytes)).first;
+        rendered.renderer()->setCompensation(it->second);
+      }
       row.batches = static_cast<std::uint32_t>(rendered.frame().batches().size());
       row.gpuBytes = rendered.frame().deviceBytes();
       row.masses = rendered.frame().massCount();
@@ -279,6 +291,7 @@ private:
   const BenchOptions& mOptions;
   BenchRun& mRun;
   Sketch mSketch;
+  std::map<std::tuple<std::uint32_t, std::uint64_t, std::uint32_t, StrandPrimitive>, CompensationCurve> mCompensations;
 };
 
 void measureFloor(const engine::Context& context, BenchRun& run) {

@@ -21,11 +21,12 @@ struct PreparedScene;
 namespace hs::app {
 
 // The levels measured: every half octave from the frame budget's lowest (FrameBudget::kLowest) to
-// a quarter; above it the widths run down to a pixel at full density (CompensationCurve::pixelsAt).
+// a half; above it the widths run down to a pixel at full density (CompensationCurve::pixelsAt).
 // The strands a wisp draws rise in whole strands, and the coverage with them unevenly: measured
 // an octave apart, the widths between the levels measured came out up to 7 % off the bound.
-inline constexpr std::array<float, 9> kCompensationLevels{0.015625f, 0.0220971f, 0.03125f, 0.0441942f, 0.0625f,
-                                                          0.0883883f, 0.125f,     0.176777f, 0.25f};
+inline constexpr std::array<float, 11> kCompensationLevels{0.015625f, 0.0220971f, 0.03125f, 0.0441942f,
+                                                           0.0625f,   0.0883883f, 0.125f,   0.176777f,
+                                                           0.25f,     0.353553f,  0.5f};
 
 // The level to draw for `level` with a measured compensation: the highest of kCompensationLevels
 // at or below it (the lowest, below them all), where the widths hold the bound as measured; a
