@@ -113,15 +113,15 @@ OffscreenTarget::OffscreenTarget(const Context& context, std::uint32_t width, st
                                  VkSampleCountFlagBits samples, bool keepable)
     : mContext(context), mWidth(width), mHeight(height), mSamples(supportedSamples(context, samples)),
       mColor(context, width, height, kColorFormat,
-             VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | (keepable ? kCopies : 0),
+             VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                 (keepable || mSamples == VK_SAMPLE_COUNT_1_BIT ? kCopies : 0),
              mSamples, VK_IMAGE_ASPECT_COLOR_BIT, "colour"),
       mDepth(context, width, height, kDepthFormat,
              VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | (keepable ? kCopies : 0),
              mSamples,
              VK_IMAGE_ASPECT_DEPTH_BIT, "depth"),
-      mResolve(context, width, height, kColorFormat,
-               VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_SAMPLE_COUNT_1_BIT,
-               VK_IMAGE_ASPECT_COLOR_BIT, "resolved colour") {
+      mResolve(context, width, height, kColorFormat, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | kCopies,
+               VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_COLOR_BIT, "resolved colour") {
   if (keepable) {
     mKeptColor.emplace(context, width, height, kColorFormat, kCopies, mSamples, VK_IMAGE_ASPECT_COLOR_BIT,
                        "kept colour");
@@ -217,6 +217,27 @@ void OffscreenTarget::beginRenderingWith(VkCommandBuffer cmd, const VkRenderingA
 }
 
 void OffscreenTarget::endRendering(VkCommandBuffer cmd) const { vkCmdEndRendering(cmd); }
+
+void OffscreenTarget::blitPictureFrom(VkCommandBuffer cmd, const OffscreenTarget& drawn) const {
+  const VkImage from = drawn.pictureImage(), to = pictureImage();
+  transitionImage(cmd, from, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                  VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, kColorStage, kColorAccess, VK_PIPELINE_STAGE_2_BLIT_BIT,
+                  VK_ACCESS_2_TRANSFER_READ_BIT);
+  transitionImage(cmd, to, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                  kColorStage | kLastReads, 0, VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+  VkImageBlit blit{};
+  blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  blit.srcOffsets[1] = {static_cast<std::int32_t>(drawn.mWidth), static_cast<std::int32_t>(drawn.mHeight), 1};
+  blit.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  blit.dstOffsets[1] = {static_cast<std::int32_t>(mWidth), static_cast<std::int32_t>(mHeight), 1};
+  vkCmdBlitImage(cmd, from, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, to, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &blit,
+                 VK_FILTER_LINEAR);
+  transitionImage(cmd, to, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                  VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                  kColorStage, kColorAccess);
+  transitionImage(cmd, from, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                  VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_BLIT_BIT, 0, kColorStage, kColorAccess);
+}
 
 void OffscreenTarget::keepBackground(VkCommandBuffer cmd) {
   if (!keepable()) throw std::logic_error("keepBackground: the target was not made keepable");

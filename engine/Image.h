@@ -75,6 +75,10 @@ public:
   // The single-sample image holding the finished picture, in COLOR_ATTACHMENT_OPTIMAL after
   // endRendering() (usable as a transfer source: a window blits it to its swapchain image).
   VkImage pictureImage() const { return mSamples == VK_SAMPLE_COUNT_1_BIT ? mColor.handle() : mResolve.handle(); }
+  // After `drawn`'s endRendering(): its picture scaled to this target's size (linear filtering)
+  // becomes this target's picture, left in COLOR_ATTACHMENT_OPTIMAL as endRendering() leaves it
+  // (`drawn`'s too); this target's depth and kept background are not touched.
+  void blitPictureFrom(VkCommandBuffer cmd, const OffscreenTarget& drawn) const;
   // Copies the resolved image to host memory, RGBA8, rows top to bottom (waits for the device);
   // the image is left in COLOR_ATTACHMENT_OPTIMAL.
   std::vector<std::uint8_t> readPixels() const;

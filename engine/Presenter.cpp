@@ -34,8 +34,9 @@ void Presenter::resize(VkExtent2D size) {
   createFramebuffers();
 }
 
-Presenter::Presented Presenter::present(const std::function<void(VkCommandBuffer)>& frame, VkImage picture, std::uint32_t w,
-                  std::uint32_t h, const std::function<void(VkCommandBuffer)>& overlay) {
+Presenter::Presented Presenter::present(const std::function<void(VkCommandBuffer)>& frame,
+                                       const std::function<Picture()>& shown,
+                                       const std::function<void(VkCommandBuffer)>& overlay) {
   std::uint32_t index = 0;
   if (!mSwapchain->acquire(mReady, index)) return {false, true};
   HS_VK(vkResetCommandBuffer(mCmd, 0));
@@ -43,6 +44,9 @@ Presenter::Presented Presenter::present(const std::function<void(VkCommandBuffer
   begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
   HS_VK(vkBeginCommandBuffer(mCmd, &begin));
   if (frame) frame(mCmd);
+  const Picture shownPicture = shown();
+  const VkImage picture = shownPicture.image;
+  const std::uint32_t w = shownPicture.width, h = shownPicture.height;
   const VkImage target = mSwapchain->image(index);
   transitionImage(mCmd, picture, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                           VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,

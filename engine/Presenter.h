@@ -36,14 +36,21 @@ public:
     bool resize = false;    // the swapchain must be recreated
   };
 
-  // One submission per frame: records `frame` (the frame's compute passes and the render into
-  // `picture`), then copies `picture` (w x h, COLOR_ATTACHMENT_OPTIMAL after `frame`) to the next
-  // swapchain image, records `overlay` (the panels) over it and presents it; only the copy waits for
-  // the image. Returns when the GPU has finished (one frame in flight). Nothing is submitted when no
-  // image could be acquired. An exception from `frame` leaves the presenter unusable (the window
-  // ends on it).
-  Presented present(const std::function<void(VkCommandBuffer)>& frame, VkImage picture, std::uint32_t w,
-                    std::uint32_t h, const std::function<void(VkCommandBuffer)>& overlay);
+  // The image a frame shows: w x h, in COLOR_ATTACHMENT_OPTIMAL.
+  struct Picture {
+    VkImage image = VK_NULL_HANDLE;
+    std::uint32_t width = 0;
+    std::uint32_t height = 0;
+  };
+
+  // One submission per frame: records `frame` (the frame's compute passes and the render), then
+  // copies `picture()` (asked for once `frame` is recorded) scaled to the next swapchain image,
+  // records `overlay` (the panels) over it and presents it; only the copy waits for the image.
+  // Returns when the GPU has finished (one frame in flight). Nothing is submitted when no image
+  // could be acquired. An exception from `frame` leaves the presenter unusable (the window ends on
+  // it).
+  Presented present(const std::function<void(VkCommandBuffer)>& frame, const std::function<Picture()>& picture,
+                    const std::function<void(VkCommandBuffer)>& overlay);
 
 private:
   void createRenderPass();

@@ -268,6 +268,7 @@ PictureQuality qualityAt(const engine::Context& context, const compute::Scene& s
   compute::PreparedScene prepared = compute::prepareScene(scene, "the window rows' scene");
   PictureOptions picture{kWindowSize};
   picture.primitive = primitive;
+  picture.reducedBelowFull = true; // as the window draws below full density
   RenderedFrame frame(context, prepared, scene, picture, false);
   const RenderStyle style = styleOf(scene);
   frame.run(scene.render.camera, style);

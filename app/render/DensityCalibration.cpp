@@ -29,9 +29,10 @@ CompensationMeasure::CompensationMeasure(const engine::Context& context, const c
             false, StrandPrimitive::Ribbon),
       mTrial(context, head, hair, drawnLike.width(), drawnLike.height(), drawnLike.samples(), false,
              drawnLike.primitive()),
-      mCamera(camera), mStyle(style) {
+      mCamera(camera), mStyle(style), mReducing(drawnLike.reducedBelowFull()) {
   mTrial.setLineTolerance(drawnLike.lineTolerance());
-  mHi = static_cast<int>(mTrial.maxStrandPixels());
+  mTrial.setReducedBelowFull(mReducing);
+  mHi = mWidest = static_cast<int>(mTrial.maxStrandPixels());
 }
 
 double CompensationMeasure::coverageError(int pixels) {
@@ -43,6 +44,10 @@ double CompensationMeasure::coverageError(int pixels) {
   const double error = comparePictures(mBarePicture, mReferencePicture, mTrial.readPixels()).coverageError();
   mErrors.emplace_back(pixels, error);
   return error;
+}
+
+bool CompensationMeasure::tried(int pixels) const {
+  return std::any_of(mErrors.begin(), mErrors.end(), [&](const auto& e) { return e.first == pixels; });
 }
 
 void CompensationMeasure::step() {
@@ -60,29 +65,42 @@ void CompensationMeasure::step() {
     return;
   }
   // The coverage grows with the width: the narrowest width that covers at least the whole
-  // hairstyle (or the widest), then whichever of it and the one below comes closer.
+  // hairstyle (or the widest), then whichever of it and the one below comes closer. One picture
+  // a step.
   if (mLo < mHi) {
     const int mid = (mLo + mHi) / 2;
     if (coverageError(mid) >= 0.0) mHi = mid;
     else mLo = mid + 1;
     return;
   }
-  int best = mLo;
-  if (mLo > 1) {
-    const bool below = std::any_of(mErrors.begin(), mErrors.end(), [&](const auto& e) { return e.first == mLo - 1; });
-    const bool at = std::any_of(mErrors.begin(), mErrors.end(), [&](const auto& e) { return e.first == mLo; });
-    if (!below || !at) { // one picture a step
-      coverageError(below ? mLo : mLo - 1);
-      return;
-    }
-    if (std::abs(coverageError(mLo - 1)) < std::abs(coverageError(mLo))) best = mLo - 1;
+  if (!tried(mLo)) {
+    coverageError(mLo);
+    return;
+  }
+  if (mLo > 1 && !tried(mLo - 1)) {
+    coverageError(mLo - 1);
+    return;
+  }
+  const int best = mLo > 1 && std::abs(coverageError(mLo - 1)) < std::abs(coverageError(mLo)) ? mLo - 1 : mLo;
+  // Drawn reduced, a level holds only where the strands stay a few pixels wide and come close:
+  // else the scaling up spreads them wider than any width can make up for. That level and every
+  // level above it are measured again at the whole picture's size.
+  if (mReducing && (best < kMinReducedPixels || std::abs(coverageError(best)) > kReducedError)) {
+    mReducing = false;
+    mTrial.setReducedBelowFull(false);
+    mErrors.clear();
+    mLo = 1;
+    mHi = mWidest;
+    return;
   }
   mCurve.levels.push_back(kCompensationLevels[mLevel]);
-  mCurve.pixels.push_back(static_cast<float>(best));
+  mCurve.pixels.push_back(static_cast<float>(best) / mTrial.drawnScale()); // in the whole picture's pixels
+  mCurve.reduced.push_back(mReducing);
   mCurve.pixelsPerUnit = mTrial.pixelsPerUnit();
   mErrors.clear();
   mLo = 1;
   mHi = best; // a higher level needs no wider strands
+  if (!mReducing) mWidest = best;
   if (++mLevel == kCompensationLevels.size()) mDone = true;
 }
 

@@ -35,7 +35,9 @@ float measuredLevelFor(float level);
 
 // The measurement, a picture at a time (a window takes a step in each frame that draws nothing
 // else): the bare head's and the ribbons' pictures first, then one width tried at one level per
-// step, each level's width found by bisection, no wider than the level below it needed. Draws
+// step, each level's width found by bisection, no wider than the level below it needed. For a
+// renderer that draws reduced below full density (HairRenderer::setReducedBelowFull) the levels
+// are tried reduced first, up to the first that does not hold there, and from it at the whole size. Draws
 // into a picture of its own, from `hair` as formed when each step runs: every strand formed, the
 // hairstyle at rest (RenderedFrame::formAllStrands), the buffers kept alive until it is done.
 class CompensationMeasure {
@@ -50,8 +52,15 @@ public:
   const CompensationCurve& curve() const;
 
 private:
-  // The coverage error of the hair at level kCompensationLevels[mLevel], every strand `pixels` wide.
+  // The coverage error of the hair at level kCompensationLevels[mLevel], every strand `pixels` wide
+  // (drawn reduced while mReducing): tried once, remembered for the level.
   double coverageError(int pixels);
+  bool tried(int pixels) const;
+
+  // Drawn reduced, the narrowest width (reduced pixels) and the largest coverage error a level may
+  // be measured at and still be drawn reduced.
+  static constexpr int kMinReducedPixels = 3;
+  static constexpr double kReducedError = 0.025;
 
   const engine::Context& mContext;
   HairRenderer mReference, mBare, mTrial;
@@ -59,8 +68,10 @@ private:
   RenderStyle mStyle;
   std::vector<std::uint8_t> mBarePicture, mReferencePicture;
   bool mStarted = false, mDone = false;
+  bool mReducing; // this level is tried drawn reduced (while the renderer measured for draws so)
   std::size_t mLevel = 0;
-  int mLo = 1, mHi = 1; // the bisection's bracket at this level
+  int mLo = 1, mHi = 1; // the bisection's bracket at this level, in the pixels it is drawn with
+  int mWidest = 1;      // no level above one measured at the whole size needs wider
   std::vector<std::pair<int, double>> mErrors; // widths tried at this level, with their errors
   CompensationCurve mCurve;
 };

@@ -308,9 +308,13 @@ void HairRenderer::setLiveHair(const compute::HairBuffers* hair, const compute::
 void HairRenderer::record(VkCommandBuffer cmd, const compute::Camera& camera, const RenderStyle& style,
                           const std::function<void(VkCommandBuffer)>& overlay,
                           const std::function<void(VkCommandBuffer)>& stripsDone) {
+  // Below full density, when asked, the picture is drawn at half the size and scaled up.
+  const bool reduced = mReduced && mLevel < 1.0f && !mKeepBackground && mPrimitive != StrandPrimitive::Compute &&
+                       (mStrandPixels || (mCompensation && mCompensation->reducedAt(mLevel)));
+  const engine::OffscreenTarget& target = reduced ? *mReduced : mTarget;
   compute::Camera view = camera;
-  view.width = static_cast<int>(mTarget.width());
-  view.height = static_cast<int>(mTarget.height());
+  view.width = static_cast<int>(target.width());
+  view.height = static_cast<int>(target.height());
   const glm::mat4 projection = view.projection();
   gpu::CameraGpu cam{};
   cam.viewProjection = projection * view.view();
@@ -320,6 +324,7 @@ void HairRenderer::record(VkCommandBuffer cmd, const compute::Camera& camera, co
   cam.focalPixels = std::abs(projection[1][1]) * 0.5f * static_cast<float>(view.height);
   mCamera.write(&cam, sizeof(cam));
   mPixelsPerUnit = cam.focalPixels / std::max(glm::distance(view.eye, view.target), 1e-6f);
+  mPicturePixelsPerUnit = mPixelsPerUnit * static_cast<float>(mTarget.height()) / static_cast<float>(target.height());
 
   gpu::HairShadingGpu shading{};
   shading.rootColor = glm::vec4(style.rootColor, 1.0f);
@@ -333,7 +338,7 @@ void HairRenderer::record(VkCommandBuffer cmd, const compute::Camera& camera, co
 
   recordLineIndices(cmd, true, stripsDone);
   const float clear[4] = {style.background.r, style.background.g, style.background.b, 1.0f};
-  mTarget.beginRendering(cmd, clear);
+  target.beginRendering(cmd, clear);
 
   VkDescriptorSet set = mHeadSet.handle();
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mHeadPipeline.pipeline());
@@ -350,13 +355,34 @@ void HairRenderer::record(VkCommandBuffer cmd, const compute::Camera& camera, co
     if (overlay) overlay(cmd);
     mTarget.endRendering(cmd);
     mTarget.keepBackground(cmd);
+    mShownReduced = false;
     if (mLive) recordLiveOver(cmd);
     return;
   }
   if (mLive) recordHair(cmd, *mLive, 1.0f);
   if (overlay) overlay(cmd);
-  mTarget.endRendering(cmd);
+  target.endRendering(cmd);
+  mShownReduced = reduced; // shown as it is (a window scales it up as it copies it), read scaled up
   if (mTarget.keepable()) mTarget.forgetBackground();
+}
+
+engine::Presenter::Picture HairRenderer::shownPicture() const {
+  const engine::OffscreenTarget& shown = mShownReduced ? *mReduced : mTarget;
+  return {shown.pictureImage(), shown.width(), shown.height()};
+}
+
+std::vector<std::uint8_t> HairRenderer::readPixels() const {
+  if (mShownReduced) mContext.submitAndWait([&](VkCommandBuffer cmd) { mTarget.blitPictureFrom(cmd, *mReduced); });
+  return mTarget.readPixels();
+}
+
+void HairRenderer::setReducedBelowFull(bool reduced) {
+  if (!reduced) {
+    mReduced.reset();
+    return;
+  }
+  if (!mReduced)
+    mReduced.emplace(mContext, (mTarget.width() + 1) / 2, (mTarget.height() + 1) / 2, mTarget.samples(), false);
 }
 
 void HairRenderer::setKeepBackground(bool keep) {
@@ -428,10 +454,18 @@ float HairRenderer::widthScale(const HairSet& hair, float level) {
   return drawn > 0 ? static_cast<float>(hair.levels->order.size()) / static_cast<float>(drawn) : 1.0f;
 }
 
+bool CompensationCurve::reducedAt(float level) const {
+  bool drawn = !reduced.empty() && reduced.front();
+  for (std::size_t i = 0; i < levels.size() && i < reduced.size(); ++i)
+    if (levels[i] <= level) drawn = reduced[i];
+  return drawn;
+}
+
 float CompensationCurve::pixelsAt(float level, float pixelsPerUnitNow, std::uint32_t strandsPerWisp) const {
   if (levels.empty() || level >= 1.0f) return 1.0f;
   // Linear in the logarithm of the strands a wisp draws (which rises in whole strands, where the
-  // level does not) between the levels measured, and from the highest to 1 pixel at full density.
+  // level does not) between the levels measured, and from the highest to 1 pixel at full density;
+  // held from a level drawn reduced to the next, drawn whole.
   const auto drawn = [&](float l) {
     return std::log2(static_cast<float>(std::max(compute::drawnInWisp(strandsPerWisp, l), 1u)));
   };
@@ -441,7 +475,8 @@ float CompensationCurve::pixelsAt(float level, float pixelsPerUnitNow, std::uint
     if (level < levels[i]) break;
     const bool last = i + 1 == levels.size();
     const float x0 = drawn(levels[i]), x1 = last ? drawn(1.0f) : drawn(levels[i + 1]);
-    const float next = last ? 1.0f : pixels[i + 1];
+    const bool sameSize = last || i + 1 >= reduced.size() || i >= reduced.size() || reduced[i + 1] == reduced[i];
+    const float next = last ? 1.0f : (sameSize ? pixels[i + 1] : pixels[i]);
     const float t = x1 > x0 ? std::clamp((x - x0) / (x1 - x0), 0.0f, 1.0f) : 0.0f;
     measured = pixels[i] + t * (next - pixels[i]);
   }
@@ -460,8 +495,9 @@ float HairRenderer::compensationPixels(const HairSet& hair, float level) const {
 }
 
 void HairRenderer::setCompensation(std::optional<CompensationCurve> curve) {
-  if (curve && (curve->levels.size() != curve->pixels.size() || !std::is_sorted(curve->levels.begin(), curve->levels.end())))
-    throw std::invalid_argument("HairRenderer::setCompensation: expected a width for each level, levels rising");
+  if (curve && (curve->levels.size() != curve->pixels.size() || curve->levels.size() != curve->reduced.size() ||
+                !std::is_sorted(curve->levels.begin(), curve->levels.end())))
+    throw std::invalid_argument("HairRenderer::setCompensation: expected a width and a size for each level, levels rising");
   mCompensation = curve && !curve->levels.empty() ? std::move(curve) : std::nullopt; // nothing measured: unmeasured
 }
 
@@ -534,6 +570,7 @@ void HairRenderer::recordLiveOver(VkCommandBuffer cmd, const std::function<void(
   mTarget.beginRenderingOver(cmd);
   if (mLive) recordHair(cmd, *mLive, 1.0f);
   mTarget.endRendering(cmd);
+  mShownReduced = false;
 }
 
 } // namespace hs::app

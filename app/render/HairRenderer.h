@@ -22,6 +22,7 @@
 #include "Image.h"
 #include "LineStrips.h"
 #include "Mesh.h"
+#include "Presenter.h"
 #include "StrandLevels.h"
 
 namespace hs::compute {
@@ -75,13 +76,18 @@ struct HairSource {
 };
 
 // The density compensation as measured for a hairstyle and a view (DensityCalibration): at each of
-// `levels` (rising, in (0, 1)), the width in pixels at which the strands drawn cover what the whole
-// hairstyle covers, measured where the view put `pixelsPerUnit` pixels on a scene unit at the
-// distance of its target.
+// `levels` (rising, in (0, 1)), the width at which the strands drawn cover what the whole
+// hairstyle covers, in pixels of the whole picture where the view put `pixelsPerUnit` of them on a
+// scene unit at the distance of its target, and whether the level is drawn reduced
+// (HairRenderer::setReducedBelowFull) at that width.
 struct CompensationCurve {
   std::vector<float> levels;
   std::vector<float> pixels;
+  std::vector<bool> reduced;
   float pixelsPerUnit = 0.0f;
+  // Whether `level` is drawn reduced: as the level measured at or below it is (the lowest, below
+  // them all).
+  bool reducedAt(float level) const;
   // The width at `level` in wisps of `strandsPerWisp` strands: between the levels measured, linear
   // in the logarithm of the strands a wisp draws (1 pixel at level 1); scaled from the measured
   // view's pixels per unit to `pixelsPerUnitNow` (0: as measured).
@@ -128,6 +134,13 @@ public:
   // Whether record() keeps its picture as the background (a renderer made with `keepBackground`
   // keeps it unless told not to: an animation, whose every picture is new, need not copy it aside).
   // Not keeping it leaves no background until a record() keeps one again.
+  // Pictures below full density drawn at half the width and height, shown so and read back scaled
+  // up (linear filtering): a quarter of the pixels to fill where wide strands fill many (the
+  // window's frame budget). Only at the levels a measured compensation says (CompensationCurve::
+  // reducedAt), or every level while the width is forced (setStrandPixels); not for compute
+  // strands, nor while a background is kept.
+  void setReducedBelowFull(bool reduced);
+  bool reducedBelowFull() const { return mReduced.has_value(); }
   void setKeepBackground(bool keep);
   bool keepsBackground() const { return mKeepBackground; }
   // Draws a second hairstyle after this one (the wisp growing under the pen, LiveWisp), with the
@@ -135,9 +148,11 @@ public:
   // over the kept picture. nullptr draws no more. `hair` must stay alive until the next call. Not
   // while a frame drawing the previous one is in flight.
   void setLiveHair(const compute::HairBuffers* hair, const compute::HairLayout* layout);
-  std::vector<std::uint8_t> readPixels() const { return mTarget.readPixels(); }
-  // The finished picture, in COLOR_ATTACHMENT_OPTIMAL after record() (a window blits it).
-  VkImage pictureImage() const { return mTarget.pictureImage(); }
+  // The last picture at the renderer's size (one drawn reduced, scaled up first; waits).
+  std::vector<std::uint8_t> readPixels() const;
+  // The image the last record() drew, to show: the picture, or the reduced one (setReducedBelowFull),
+  // in COLOR_ATTACHMENT_OPTIMAL.
+  engine::Presenter::Picture shownPicture() const;
   std::uint32_t width() const { return mTarget.width(); }
   std::uint32_t height() const { return mTarget.height(); }
   VkSampleCountFlagBits samples() const { return mTarget.samples(); }
@@ -155,10 +170,12 @@ public:
   // Every strand drawn `pixels` wide below full density whatever the level (for the calibration's
   // trials; none: the compensation). Throws std::invalid_argument below 1 pixel.
   void setStrandPixels(std::optional<float> pixels);
-  // The widest a strand is drawn, pixels, and the last record()'s pixels per scene unit at the
-  // distance of the camera's target.
+  // The widest a strand is drawn, pixels; the last record()'s pixels of the whole picture per
+  // scene unit at the distance of the camera's target, and the size it drew at against the whole
+  // picture's (1, or about 1/2 drawn reduced).
   float maxStrandPixels() const { return mMaxStrandPixels; }
-  float pixelsPerUnit() const { return mPixelsPerUnit; }
+  float pixelsPerUnit() const { return mPicturePixelsPerUnit; }
+  float drawnScale() const { return mPicturePixelsPerUnit > 0.0f ? mPixelsPerUnit / mPicturePixelsPerUnit : 1.0f; }
   // Lines: how far, in pixels, a render point left out may lie from the strip drawn instead
   // (LineDetail.h; kLineTolerancePixels by default); 0 draws every render point.
   void setLineTolerance(float pixels);
@@ -182,6 +199,8 @@ private:
   const engine::Context& mContext;
   StrandPrimitive mPrimitive;
   engine::OffscreenTarget mTarget;
+  std::optional<engine::OffscreenTarget> mReduced; // setReducedBelowFull
+  bool mShownReduced = false;                      // the last record() drew into mReduced
   // One instanced draw per wisp: its strands all have the same number of render points.
   struct WispDraw {
     std::uint32_t vertexCount;
@@ -243,7 +262,8 @@ private:
   std::optional<HairSet> mLive;
   float mLevel = 1.0f;
   bool mKeepBackground;
-  float mPixelsPerUnit = 0.0f;  // the last record()'s focal length over the eye's distance to its target
+  float mPixelsPerUnit = 0.0f;  // the last record()'s focal length over the eye's distance to its target, as drawn
+  float mPicturePixelsPerUnit = 0.0f; // ... in the whole picture
   float mMaxStrandPixels;       // the widest a strand is drawn (the device's widest line, for lines)
   std::optional<CompensationCurve> mCompensation;
   std::optional<float> mStrandPixels;

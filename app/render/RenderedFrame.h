@@ -35,6 +35,8 @@ struct PictureOptions {
   bool keepBackground = false;
   // Lines: pixels a render point left out may lie from the strip drawn (HairRenderer::setLineTolerance).
   std::optional<float> lineTolerance;
+  // Pictures below full density drawn at half the size and scaled up (HairRenderer::setReducedBelowFull).
+  bool reducedBelowFull = false;
 };
 
 class RenderedFrame {

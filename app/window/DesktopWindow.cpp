@@ -203,6 +203,7 @@ void DesktopWindow::rebuildIfChanged() {
     // At rest the picture of the hairstyle is kept, and a stroke being drawn is drawn over it.
     PictureOptions picture{mFrameSize, mSamples, mOptions.primitive};
     picture.keepBackground = !animate;
+    picture.reducedBelowFull = mLodAuto; // the frame budget's levels: half the pixels to fill each way
     mFrame3d = std::make_unique<RenderedFrame>(mContext, *mPrepared, mViewScene, picture, animate, mMaxBindingBytes);
   } catch (const std::exception& e) {
     mFrame3d.reset();
@@ -249,8 +250,9 @@ void DesktopWindow::measureCompensationStep(const compute::Camera& view, const R
 }
 
 void DesktopWindow::measureCompensationNow() {
-  mCompensation = measureCompensationAtRest(mContext, *mPrepared, mViewScene, {mFrameSize, mSamples, mOptions.primitive},
-                                            camera(), mMaxBindingBytes);
+  PictureOptions picture{mFrameSize, mSamples, mOptions.primitive};
+  picture.reducedBelowFull = true; // as the frame budget's levels are drawn
+  mCompensation = measureCompensationAtRest(mContext, *mPrepared, mViewScene, picture, camera(), mMaxBindingBytes);
   mCompensationRevision = mBuiltRevision;
   mCompensationStrands = static_cast<double>(mFrame3d->renderer()->strandCount());
 }

@@ -86,8 +86,9 @@ void DesktopWindow::drawFrame() {
   // A timestamp after every pass only while the pass panel is open or a frame report records them;
   // otherwise the frame's GPU time alone (the title bar's, the frame budget's).
   mFrame3d->setPassTimes(mPassPanelOpen || mOptions.frameReport);
-  // An animation's pictures are each new: none is kept aside for strokes.
-  mFrame3d->renderer()->setKeepBackground(!animating);
+  // An animation's pictures are each new, and one below full density (orbiting) is refined before
+  // a stroke would be drawn over it: none of them is kept aside for strokes.
+  mFrame3d->renderer()->setKeepBackground(!animating && level >= 1.0f);
   const bool sameHair = state.sameBackground(mPictureState) && !animating && !forming &&
                         mFrame3d->renderer()->hasBackground();
   const bool redrawn = !sameHair || !(state == mPictureState);
@@ -106,7 +107,7 @@ void DesktopWindow::drawFrame() {
   const double panelsMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - now).count();
   const HairRenderer& renderer = *mFrame3d->renderer();
   const engine::Presenter::Presented presented =
-      mPresenter.present(frame, renderer.pictureImage(), renderer.width(), renderer.height(), &Panels::record);
+      mPresenter.present(frame, [&renderer] { return renderer.shownPicture(); }, &Panels::record);
   const double presentMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - now).count() -
                            panelsMs;
   if (presented.resize) {

@@ -2,7 +2,9 @@
 // coverage comes closest to the whole hairstyle's ribbons', and with the curve the renderer draws
 // every level measured within the quality bound (coverage within 5 %); between them, the curve's
 // widths follow the strands each wisp draws.
+#include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include <gtest/gtest.h>
 
@@ -91,9 +93,39 @@ TEST_F(DensityCalibrationTest, EachLevelsWidthIsTheClosestAndTheCurveHoldsTheBou
   }
 }
 
+// Below full density a renderer asked to reduce draws half the picture's width and height, shows
+// that, and reads back the picture scaled up to its size; measured as it is drawn, every level
+// holds the bound. At full density it draws the whole picture.
+TEST_F(DensityCalibrationTest, AReducedPictureIsScaledUpAndItsMeasuredWidthsHoldTheBound) {
+  constexpr glm::uvec2 kLarger{640, 480}; // reduced, 320x240: a picture of the hair too small to draw reduced
+  app::PictureOptions picture{kLarger};
+  picture.primitive = app::StrandPrimitive::Line;
+  picture.reducedBelowFull = true;
+  app::RenderedFrame frame(context(), *mPrepared, mScene, picture, false);
+  const app::RenderStyle style = app::styleOf(mScene);
+  frame.run(mScene.render.camera, style);
+  EXPECT_EQ(frame.renderer()->shownPicture().width, kLarger.x) << "full density: the whole picture";
+  const app::CompensationCurve curve = app::measureCompensation(frame, *mPrepared, mScene.render.camera, style);
+  ASSERT_EQ(curve.levels.size(), app::kCompensationLevels.size());
+  const auto reference = frame.referencePictures(*mPrepared, mScene.render.camera, style);
+  // Drawn reduced from the lowest level up to the first that does not hold there, at the whole
+  // size from it on.
+  ASSERT_TRUE(curve.reduced.front()) << "a 64th of the strands, wide, holds drawn reduced";
+  EXPECT_TRUE(std::is_sorted(curve.reduced.begin(), curve.reduced.end(), std::greater<>()));
+  frame.renderer()->setCompensation(curve);
+  for (std::size_t i = 0; i < curve.levels.size(); ++i) {
+    SCOPED_TRACE(curve.levels[i]);
+    EXPECT_LE(std::abs(errorAt(frame, reference, curve.levels[i], std::nullopt)), 0.05);
+    const engine::Presenter::Picture shown = frame.renderer()->shownPicture();
+    EXPECT_EQ(shown.width, curve.reduced[i] ? kLarger.x / 2 : kLarger.x);
+    EXPECT_EQ(shown.height, curve.reduced[i] ? kLarger.y / 2 : kLarger.y);
+    EXPECT_EQ(frame.readPixels().size(), std::size_t{4} * kLarger.x * kLarger.y);
+  }
+}
+
 TEST_F(DensityCalibrationTest, CurvesAreInterpolatedInTheStrandsDrawnAndScaledWithTheView) {
   // In wisps of 64 strands, 1/8 draws 8 of each, 1/2 32, 1/4 16: halfway in log2 between them.
-  const app::CompensationCurve curve{{0.125f, 0.5f}, {9.0f, 3.0f}, 100.0f};
+  const app::CompensationCurve curve{{0.125f, 0.5f}, {9.0f, 3.0f}, {false, false}, 100.0f};
   EXPECT_FLOAT_EQ(curve.pixelsAt(0.01f, 0.0f, 64), 9.0f) << "below the lowest level: its width";
   EXPECT_FLOAT_EQ(curve.pixelsAt(0.125f, 0.0f, 64), 9.0f);
   EXPECT_FLOAT_EQ(curve.pixelsAt(0.25f, 0.0f, 64), 6.0f);
@@ -104,6 +136,13 @@ TEST_F(DensityCalibrationTest, CurvesAreInterpolatedInTheStrandsDrawnAndScaledWi
   EXPECT_FLOAT_EQ(curve.pixelsAt(0.25f, 150.0f, 64), 9.0f) << "a view 1.5 times as close, strands 1.5 times as wide";
   EXPECT_FLOAT_EQ(curve.pixelsAt(0.3f, 0.0f, 2), 9.0f) << "wisps of 2 strands draw one at 1/8 and at 0.3 alike";
   EXPECT_FLOAT_EQ(app::CompensationCurve{}.pixelsAt(0.1f, 0.0f, 64), 1.0f);
+  // Drawn reduced as the level measured at or below is, the lowest's below them all.
+  const app::CompensationCurve mixed{{0.125f, 0.5f}, {9.0f, 3.0f}, {true, false}, 100.0f};
+  EXPECT_TRUE(mixed.reducedAt(0.01f));
+  EXPECT_TRUE(mixed.reducedAt(0.3f));
+  EXPECT_FALSE(mixed.reducedAt(0.5f));
+  EXPECT_FALSE(mixed.reducedAt(0.9f));
+  EXPECT_FLOAT_EQ(mixed.pixelsAt(0.25f, 0.0f, 64), 9.0f) << "held from a level drawn reduced to one drawn whole";
 }
 
 } // namespace
