@@ -37,9 +37,10 @@ float measuredLevelFor(float level);
 // else): the bare head's and the ribbons' pictures first, then one width tried at one level per
 // step, each level's width found by bisection, no wider than the level below it needed. For a
 // renderer that draws reduced below full density (HairRenderer::setReducedBelowFull) the levels
-// are tried reduced first, up to the first that does not hold there, and from it at the whole size. Draws
-// into a picture of its own, from `hair` as formed when each step runs: every strand formed, the
-// hairstyle at rest (RenderedFrame::formAllStrands), the buffers kept alive until it is done.
+// are tried reduced first, up to the first that does not hold there, and from it at the whole
+// size. Draws into pictures of its own, from `hair` as formed when each step runs: every strand
+// formed, the hairstyle at rest (RenderedFrame::formAllStrands), the buffers kept alive until it
+// is done.
 class CompensationMeasure {
 public:
   CompensationMeasure(const engine::Context& context, const compute::Mesh& head, std::span<const HairSource> hair,
@@ -48,7 +49,8 @@ public:
   bool done() const { return mDone; }
   void step();
   // The width at each of kCompensationLevels whose coverage came closest to the whole hairstyle's
-  // ribbons' (empty for hair that covers nothing). Throws std::logic_error before done().
+  // ribbons', and whether the level is drawn reduced (empty for hair that covers nothing). Throws
+  // std::logic_error before done().
   const CompensationCurve& curve() const;
 
 private:
@@ -78,7 +80,7 @@ private:
 
 // The whole measurement at once for `frame`'s hair seen from `camera` at the frame's picture size,
 // drawn as its renderer draws it: forms every strand (RenderedFrame::formAllStrands) and waits.
-// About 35 pictures.
+// About 40 pictures.
 CompensationCurve measureCompensation(RenderedFrame& frame, const compute::PreparedScene& prepared,
                                       const compute::Camera& camera, const RenderStyle& style);
 
