@@ -76,9 +76,9 @@ std::vector<BenchConfig> configurations(const BenchOptions& options) {
     c.target = "compute >= 10x paper fps (" + std::to_string(static_cast<int>(10 * t.fps)) + ")";
     out.push_back(c);
     // A render row per strand primitive and level of detail, ribbons at full density first: every
-    // row's picture is compared with theirs. A third of the strands is the level at which the
-    // density compensation draws strands three pixels wide, between the half's two and the
-    // quarter's four.
+    // row's picture is compared with theirs. Below full density the rows draw the widths measured
+    // for their hairstyle and primitive (DensityCalibration); a third of the strands lies between
+    // two of the levels measured.
     const std::vector<float> levels = options.quick ? std::vector<float>{1.0f} : std::vector<float>{1.0f, 0.5f, 0.33f, 0.25f};
     for (StrandPrimitive primitive : kStrandPrimitives)
       for (float level : levels) {
