@@ -1,6 +1,7 @@
 #include "DensityCalibration.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -21,8 +22,9 @@ float measuredLevelFor(float level) {
 
 CompensationMeasure::CompensationMeasure(const engine::Context& context, const compute::Mesh& head,
                                          std::span<const HairSource> hair, const HairRenderer& drawnLike,
-                                         const compute::Camera& camera, const RenderStyle& style)
-    : mContext(context),
+                                         const compute::Camera& camera, const RenderStyle& style,
+                                         std::optional<double> maxPictureMs)
+    : mContext(context), mMaxPictureMs(maxPictureMs),
       mReference(context, head, hair, drawnLike.width(), drawnLike.height(), drawnLike.samples(), false,
                  StrandPrimitive::Ribbon),
       mBare(context, head, std::span<const HairSource>(), drawnLike.width(), drawnLike.height(), drawnLike.samples(),
@@ -40,7 +42,10 @@ double CompensationMeasure::coverageError(int pixels) {
     if (tried == pixels) return error;
   mTrial.setLevel(kCompensationLevels[mLevel]);
   mTrial.setStrandPixels(static_cast<float>(pixels));
+  const auto start = std::chrono::steady_clock::now();
   mContext.submitAndWait([&](VkCommandBuffer cmd) { mTrial.record(cmd, mCamera, mStyle); });
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  if (mMaxPictureMs && ms > *mMaxPictureMs && !mCurve.levels.empty()) mTooSlow = true;
   const double error = comparePictures(mBarePicture, mReferencePicture, mTrial.readPixels()).coverageError();
   mErrors.emplace_back(pixels, error);
   return error;
@@ -52,6 +57,10 @@ bool CompensationMeasure::tried(int pixels) const {
 
 void CompensationMeasure::step() {
   if (mDone) return;
+  if (mTooSlow) { // the levels measured so far are the curve
+    mDone = true;
+    return;
+  }
   if (!mStarted) {
     mContext.submitAndWait([&](VkCommandBuffer cmd) {
       mReference.record(cmd, mCamera, mStyle);

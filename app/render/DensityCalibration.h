@@ -7,6 +7,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <span>
 #include <utility>
 #include <vector>
@@ -43,8 +44,12 @@ float measuredLevelFor(float level);
 // is done.
 class CompensationMeasure {
 public:
+  // With `maxPictureMs`, the measurement ends at the first level whose picture took longer (the
+  // levels above it draw widths run down from the last measured): a window's idle frames stay
+  // short on a hairstyle whose higher levels it could not draw while moving anyway.
   CompensationMeasure(const engine::Context& context, const compute::Mesh& head, std::span<const HairSource> hair,
-                      const HairRenderer& drawnLike, const compute::Camera& camera, const RenderStyle& style);
+                      const HairRenderer& drawnLike, const compute::Camera& camera, const RenderStyle& style,
+                      std::optional<double> maxPictureMs = std::nullopt);
 
   bool done() const { return mDone; }
   void step();
@@ -65,11 +70,13 @@ private:
   static constexpr double kReducedError = 0.025;
 
   const engine::Context& mContext;
+  std::optional<double> mMaxPictureMs;
   HairRenderer mReference, mBare, mTrial;
   compute::Camera mCamera;
   RenderStyle mStyle;
   std::vector<std::uint8_t> mBarePicture, mReferencePicture;
   bool mStarted = false, mDone = false;
+  bool mTooSlow = false; // a picture took longer than mMaxPictureMs: done after this step
   bool mReducing; // this level is tried drawn reduced (while the renderer measured for draws so)
   std::size_t mLevel = 0;
   int mLo = 1, mHi = 1; // the bisection's bracket at this level, in the pixels it is drawn with

@@ -239,7 +239,7 @@ void DesktopWindow::measureCompensationStep(const compute::Camera& view, const R
     return;
   if (!mMeasure)
     mMeasure = std::make_unique<CompensationMeasure>(mContext, mPrepared->head->mesh(), mFrame3d->hairSources(),
-                                                     *mFrame3d->renderer(), view, style);
+                                                     *mFrame3d->renderer(), view, style, 2.0 * mBudget.targetMs());
   mMeasure->step();
   if (!mMeasure->done()) return;
   mCompensation = mMeasure->curve();

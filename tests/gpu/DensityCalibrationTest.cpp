@@ -123,6 +123,26 @@ TEST_F(DensityCalibrationTest, AReducedPictureIsScaledUpAndItsMeasuredWidthsHold
   }
 }
 
+// A measurement given a time for each picture ends at the first level whose picture took longer,
+// the lowest always measured: with no time at all, the lowest level alone.
+TEST_F(DensityCalibrationTest, AMeasurementWithATimeForEachPictureEndsAtTheFirstThatTookLonger) {
+  app::PictureOptions picture{kSize};
+  picture.primitive = app::StrandPrimitive::Line;
+  app::RenderedFrame frame(context(), *mPrepared, mScene, picture, false);
+  const app::RenderStyle style = app::styleOf(mScene);
+  frame.run(mScene.render.camera, style);
+  const std::vector<app::HairSource> hair = frame.hairSources();
+  app::CompensationMeasure measure(context(), mPrepared->head->mesh(), hair, *frame.renderer(), mScene.render.camera,
+                                   style, 0.0);
+  for (int step = 0; step < 1000 && !measure.done(); ++step) measure.step();
+  ASSERT_TRUE(measure.done());
+  ASSERT_EQ(measure.curve().levels.size(), 1u);
+  EXPECT_EQ(measure.curve().levels.front(), app::kCompensationLevels.front());
+  EXPECT_EQ(measure.curve().pixels.front(),
+            app::measureCompensation(frame, *mPrepared, mScene.render.camera, style).pixels.front())
+      << "the lowest level measured as a whole measurement measures it";
+}
+
 TEST_F(DensityCalibrationTest, CurvesAreInterpolatedInTheStrandsDrawnAndScaledWithTheView) {
   // In wisps of 64 strands, 1/8 draws 8 of each, 1/2 32, 1/4 16: halfway in log2 between them.
   const app::CompensationCurve curve{{0.125f, 0.5f}, {9.0f, 3.0f}, {false, false}, 100.0f};
