@@ -275,8 +275,9 @@ PictureQuality qualityAt(const engine::Context& context, const compute::Scene& s
   if (strands < prepared.layout.strandCount()) {
     // The level the window drew: a measured one with the widths measured there, else as many strands.
     if (row.measuredCompensation) {
-      frame.renderer()->setCompensation(measureCompensation(frame, prepared, scene.render.camera, style));
-      frame.setLevel(measuredLevelFor(static_cast<float>(row.medianLevel)));
+      const CompensationCurve curve = measureCompensation(frame, prepared, scene.render.camera, style);
+      frame.renderer()->setCompensation(curve);
+      frame.setLevel(measuredLevelFor(curve, static_cast<float>(row.medianLevel)));
     } else {
       frame.setLevel(compute::levelFraction(strands, prepared.layout.strandCount()));
     }

@@ -12,10 +12,10 @@
 
 namespace hs::app {
 
-float measuredLevelFor(float level) {
-  if (level >= kCompensationLevels.back()) return level;
-  float drawn = kCompensationLevels.front();
-  for (float measured : kCompensationLevels)
+float measuredLevelFor(const CompensationCurve& curve, float level) {
+  if (curve.levels.empty() || level >= curve.levels.back()) return level;
+  float drawn = curve.levels.front();
+  for (float measured : curve.levels)
     if (measured <= level) drawn = measured;
   return drawn;
 }

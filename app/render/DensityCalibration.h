@@ -29,10 +29,9 @@ inline constexpr std::array<float, 11> kCompensationLevels{0.015625f, 0.0220971f
                                                            0.0625f,   0.0883883f, 0.125f,   0.176777f,
                                                            0.25f,     0.353553f,  0.5f};
 
-// The level to draw for `level` with a measured compensation: the highest of kCompensationLevels
-// at or below it (the lowest, below them all), where the widths hold the bound as measured; a
-// level above them all as it is.
-float measuredLevelFor(float level);
+// The level to draw for `level` with `curve`: the highest of its levels at or below it (the lowest,
+// below them all), where the widths hold the bound as measured; a level above them all as it is.
+float measuredLevelFor(const CompensationCurve& curve, float level);
 
 // The measurement, a picture at a time (a window takes a step in each frame that draws nothing
 // else): the bare head's and the ribbons' pictures first, then one width tried at one level per

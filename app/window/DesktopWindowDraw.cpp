@@ -74,12 +74,12 @@ void DesktopWindow::drawFrame() {
   };
   const compute::Camera view = camera();
   const RenderStyle style = styleOf(scene);
+  // The frame budget's level, drawn at the level measured below it when the compensation was
+  // measured (its widths hold the quality bound there).
+  const float level = mLodAuto && mCompensation ? measuredLevelFor(*mCompensation, mLevel) : mLevel;
   // At rest, a picture that would come out the same is not drawn again: the frame only copies it
   // and draws the panels (an idle window, or one whose panels are being used, costs no render).
   // While a stroke is drawn, only its wisp is drawn, over the kept picture of the hairstyle.
-  // The frame budget's level, drawn at the level measured below it when the compensation was
-  // measured (its widths hold the quality bound there).
-  const float level = mLodAuto && mCompensation ? measuredLevelFor(mLevel) : mLevel;
   const PictureState state{view.eye, view.target, view.fovYDegrees, mFrameSize, mBuiltRevision, mLiveShown,
                            mLiveSamples, level};
   mFrame3d->setLevel(level);

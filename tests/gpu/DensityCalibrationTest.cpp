@@ -162,6 +162,12 @@ TEST_F(DensityCalibrationTest, CurvesAreInterpolatedInTheStrandsDrawnAndScaledWi
   EXPECT_TRUE(mixed.reducedAt(0.3f));
   EXPECT_FALSE(mixed.reducedAt(0.5f));
   EXPECT_FALSE(mixed.reducedAt(0.9f));
+  // Drawn at a level measured: the one at or below, the lowest below them all, and above them all
+  // the level itself.
+  EXPECT_EQ(app::measuredLevelFor(mixed, 0.01f), 0.125f);
+  EXPECT_EQ(app::measuredLevelFor(mixed, 0.3f), 0.125f);
+  EXPECT_EQ(app::measuredLevelFor(mixed, 0.5f), 0.5f);
+  EXPECT_EQ(app::measuredLevelFor(mixed, 0.7f), 0.7f);
   EXPECT_FLOAT_EQ(mixed.pixelsAt(0.25f, 0.0f, 64), 9.0f) << "held from a level drawn reduced to one drawn whole";
 }
 
