@@ -24,12 +24,12 @@ CompensationMeasure::CompensationMeasure(const engine::Context& context, const c
                                          std::span<const HairSource> hair, const HairRenderer& drawnLike,
                                          const compute::Camera& camera, const RenderStyle& style,
                                          std::optional<double> maxPictureMs)
-    : mContext(context), mMaxPictureMs(maxPictureMs),
-      mReference(context, head, hair, drawnLike.width(), drawnLike.height(), drawnLike.samples(), false,
+    : mContext(context), mMaxPictureMs(maxPictureMs), mDrawnHead(head.simplified(HairRenderer::kMaxHeadTriangles)),
+      mReference(context, mDrawnHead, hair, drawnLike.width(), drawnLike.height(), drawnLike.samples(), false,
                  StrandPrimitive::Ribbon),
-      mBare(context, head, std::span<const HairSource>(), drawnLike.width(), drawnLike.height(), drawnLike.samples(),
-            false, StrandPrimitive::Ribbon),
-      mTrial(context, head, hair, drawnLike.width(), drawnLike.height(), drawnLike.samples(), false,
+      mBare(context, mDrawnHead, std::span<const HairSource>(), drawnLike.width(), drawnLike.height(),
+            drawnLike.samples(), false, StrandPrimitive::Ribbon),
+      mTrial(context, mDrawnHead, hair, drawnLike.width(), drawnLike.height(), drawnLike.samples(), false,
              drawnLike.primitive()),
       mCamera(camera), mStyle(style), mReducing(drawnLike.reducedBelowFull()) {
   mTrial.setLineTolerance(drawnLike.lineTolerance());

@@ -70,6 +70,7 @@ private:
 
   const engine::Context& mContext;
   std::optional<double> mMaxPictureMs;
+  compute::Mesh mDrawnHead; // the head as the renderers draw it, simplified once for the three
   HairRenderer mReference, mBare, mTrial;
   compute::Camera mCamera;
   RenderStyle mStyle;
