@@ -27,6 +27,7 @@
 #include "DensityCalibration.h"
 #include "DesktopApp.h"
 #include "DeviceChoice.h"
+#include "FrameReport.h"
 #include "PreparedScene.h"
 #include "RenderedFrame.h"
 #include "SceneFile.h"
@@ -233,6 +234,7 @@ void readReport(const fs::path& report, std::span<const Phase> phases, const std
         row.lowestLevel = p.at("lowestLevel").get<double>();
         row.strandsDrawn = p.at("medianStrandsDrawn").get<std::uint64_t>();
         row.measuredCompensation = 2 * p.at("measuredCompensationFrames").get<std::uint64_t>() > row.frames;
+        if (row.measuredCompensation) row.compensation = compensationFromJson(j.at("compensation"));
         for (const auto& [pass, ms] : p.at("medianPassMs").items()) row.medianPassMs.emplace_back(pass, ms.get<double>());
       }
     if (row.frames == 0) throw std::runtime_error(report.string() + ": no frame of phase \"" + phase.mark + "\"");
@@ -273,11 +275,11 @@ PictureQuality qualityAt(const engine::Context& context, const compute::Scene& s
   const RenderStyle style = styleOf(scene);
   frame.run(scene.render.camera, style);
   if (strands < prepared.layout.strandCount()) {
-    // The level the window drew: a measured one with the widths measured there, else as many strands.
-    if (row.measuredCompensation) {
-      const CompensationCurve curve = measureCompensation(frame, prepared, scene.render.camera, style);
-      frame.renderer()->setCompensation(curve);
-      frame.setLevel(measuredLevelFor(curve, static_cast<float>(row.medianLevel)));
+    // The level the window drew: a measured one with the widths the window measured, else as many
+    // strands.
+    if (row.measuredCompensation && row.compensation) {
+      frame.renderer()->setCompensation(row.compensation);
+      frame.setLevel(measuredLevelFor(*row.compensation, static_cast<float>(row.medianLevel)));
     } else {
       frame.setLevel(compute::levelFraction(strands, prepared.layout.strandCount()));
     }

@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "HairRenderer.h"
 #include "PictureQuality.h"
 
 namespace hs::engine {
@@ -34,8 +35,10 @@ struct WindowRow {
   std::vector<std::pair<std::string, double>> medianPassMs; // each pass's median over the frames that ran it
   double medianLevel = 1.0, lowestLevel = 1.0;
   std::uint64_t strandsDrawn = 0; // median
-  // Most of the row's frames drew the density compensation the window measured (DensityCalibration).
+  // Most of the row's frames drew the density compensation the window measured (DensityCalibration),
+  // and the curve its session ended with.
   bool measuredCompensation = false;
+  std::optional<CompensationCurve> compensation;
   // Settling: seconds from the phase's first frame to its first at full density (none: never).
   std::optional<double> secondsToFullDensity;
   // The picture at the row's median level against the ribbons at full density: the session's

@@ -89,6 +89,7 @@ int DesktopWindow::run() {
   mDocument.close();
   if (mOptions.frameReport) {
     mReport.print(std::cout);
+    mReport.setCompensation(mCompensation);
     mReport.write(*mOptions.frameReport);
     std::cout << "frame report: " << mOptions.frameReport->string() << "\n";
   }

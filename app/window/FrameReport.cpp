@@ -119,6 +119,7 @@ void FrameReport::write(const std::filesystem::path& path) const {
                            {"medianStrandsDrawn", p.medianStrandsDrawn},
                            {"measuredCompensationFrames", p.measuredCompensationFrames},
                            {"medianPassMs", passObject(p.medianPassMs)}});
+  j["compensation"] = compensationJson(mCompensation);
   j["frames"] = nlohmann::json::array();
   for (const FrameSample& s : mSamples)
     j["frames"].push_back({{"phase", s.phase}, {"frameMs", s.frameMs}, {"gpuMs", s.gpuMs},
@@ -126,6 +127,30 @@ void FrameReport::write(const std::filesystem::path& path) const {
                            {"presentMs", s.presentMs}, {"measuredCompensation", s.measuredCompensation}});
   const std::string text = j.dump(2) + "\n";
   compute::writeFileAtomically(path, std::as_bytes(std::span<const char>(text.data(), text.size())));
+}
+
+nlohmann::json compensationJson(const std::optional<CompensationCurve>& curve) {
+  if (!curve) return nullptr;
+  nlohmann::json reduced = nlohmann::json::array();
+  for (bool r : curve->reduced) reduced.push_back(r);
+  return {{"levels", curve->levels}, {"pixels", curve->pixels}, {"reduced", reduced},
+          {"pixelsPerUnit", curve->pixelsPerUnit}};
+}
+
+std::optional<CompensationCurve> compensationFromJson(const nlohmann::json& j) {
+  if (j.is_null()) return std::nullopt;
+  CompensationCurve curve;
+  try {
+    curve.levels = j.at("levels").get<std::vector<float>>();
+    curve.pixels = j.at("pixels").get<std::vector<float>>();
+    for (const nlohmann::json& r : j.at("reduced")) curve.reduced.push_back(r.get<bool>());
+    curve.pixelsPerUnit = j.at("pixelsPerUnit").get<float>();
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(std::string("a frame report's compensation: ") + e.what());
+  }
+  if (curve.levels.size() != curve.pixels.size() || curve.levels.size() != curve.reduced.size())
+    throw std::runtime_error("a frame report's compensation: its levels, pixels and sizes differ in number");
+  return curve;
 }
 
 } // namespace hs::app

@@ -7,10 +7,15 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "HairRenderer.h"
 
 namespace hs::app {
 
@@ -46,6 +51,9 @@ struct PhaseSummary {
 class FrameReport {
 public:
   void add(FrameSample sample) { mSamples.push_back(std::move(sample)); }
+  // The density compensation the window drew with at the end (its curve, written with the report
+  // so that a picture of its levels can be drawn as the window drew them).
+  void setCompensation(std::optional<CompensationCurve> curve) { mCompensation = std::move(curve); }
   // The phases in the order they first came; a phase's first frame (it includes the switch to it)
   // is left out when it has others.
   std::vector<PhaseSummary> summary() const;
@@ -55,6 +63,11 @@ public:
 
 private:
   std::vector<FrameSample> mSamples;
+  std::optional<CompensationCurve> mCompensation;
 };
+
+// A curve as FrameReport::write writes it, and back (std::runtime_error naming what is missing).
+nlohmann::json compensationJson(const std::optional<CompensationCurve>& curve);
+std::optional<CompensationCurve> compensationFromJson(const nlohmann::json& j);
 
 } // namespace hs::app

@@ -45,4 +45,19 @@ TEST(FrameReport, MedianAndPercentileOfEachPhaseWithoutItsFirstFrame) {
   EXPECT_EQ(phases[1].medianMs, 7.0);
 }
 
+TEST(FrameReport, TheCompensationCurveGoesThroughJsonAsItWas) {
+  const hs::app::CompensationCurve curve{{0.015625f, 0.25f}, {30.0f, 4.0f}, {true, false}, 1522.5f};
+  const auto back = hs::app::compensationFromJson(hs::app::compensationJson(curve));
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->levels, curve.levels);
+  EXPECT_EQ(back->pixels, curve.pixels);
+  EXPECT_EQ(back->reduced, curve.reduced);
+  EXPECT_EQ(back->pixelsPerUnit, curve.pixelsPerUnit);
+  EXPECT_FALSE(hs::app::compensationFromJson(hs::app::compensationJson(std::nullopt)).has_value());
+  nlohmann::json uneven = hs::app::compensationJson(curve);
+  uneven["reduced"] = {true};
+  EXPECT_THROW(hs::app::compensationFromJson(uneven), std::runtime_error);
+  EXPECT_THROW(hs::app::compensationFromJson(nlohmann::json{{"levels", {0.5}}}), std::runtime_error);
+}
+
 } // namespace
