@@ -119,25 +119,28 @@ const CompensationCurve& CompensationMeasure::curve() const {
 }
 
 CompensationCurve measureCompensation(RenderedFrame& frame, const compute::PreparedScene& prepared,
-                                      const compute::Camera& camera, const RenderStyle& style) {
+                                      const compute::Camera& camera, const RenderStyle& style,
+                                      std::optional<double> maxPictureMs) {
   if (!frame.renderer()) throw std::logic_error("measureCompensation: the frame draws no picture");
   frame.formAllStrands();
   const std::vector<HairSource> hair = frame.hairSources();
-  CompensationMeasure measure(frame.context(), prepared.head->mesh(), hair, *frame.renderer(), camera, style);
+  CompensationMeasure measure(frame.context(), prepared.head->mesh(), hair, *frame.renderer(), camera, style,
+                              maxPictureMs);
   while (!measure.done()) measure.step();
   return measure.curve();
 }
 
 CompensationCurve measureCompensationAtRest(const engine::Context& context, compute::PreparedScene& prepared,
                                             const compute::Scene& scene, PictureOptions picture,
-                                            const compute::Camera& camera, std::uint64_t maxBindingBytes) {
+                                            const compute::Camera& camera, std::uint64_t maxBindingBytes,
+                                            std::optional<double> maxPictureMs) {
   picture.lodStrands.reset();
   picture.showField = false;
   picture.keepBackground = false;
   RenderedFrame rest(context, prepared, scene, picture, false, maxBindingBytes);
   const RenderStyle style = styleOf(scene);
   rest.run(camera, style);
-  return measureCompensation(rest, prepared, camera, style);
+  return measureCompensation(rest, prepared, camera, style, maxPictureMs);
 }
 
 } // namespace hs::app

@@ -87,15 +87,17 @@ private:
 
 // The whole measurement at once for `frame`'s hair seen from `camera` at the frame's picture size,
 // drawn as its renderer draws it: forms every strand (RenderedFrame::formAllStrands) and waits.
-// About 40 pictures.
+// About 40 pictures; `maxPictureMs` as CompensationMeasure's.
 CompensationCurve measureCompensation(RenderedFrame& frame, const compute::PreparedScene& prepared,
-                                      const compute::Camera& camera, const RenderStyle& style);
+                                      const compute::Camera& camera, const RenderStyle& style,
+                                      std::optional<double> maxPictureMs = std::nullopt);
 
 // The same for `scene`'s hairstyle at rest (key 0 of key frames) drawn as `picture` says: a frame
 // at rest of its own, made, formed and measured, for an animation that has yet to draw its first
 // frame. `prepared` is lent to the frame while it is made (RenderedFrame).
 CompensationCurve measureCompensationAtRest(const engine::Context& context, compute::PreparedScene& prepared,
                                             const compute::Scene& scene, PictureOptions picture,
-                                            const compute::Camera& camera, std::uint64_t maxBindingBytes = 0);
+                                            const compute::Camera& camera, std::uint64_t maxBindingBytes = 0,
+                                            std::optional<double> maxPictureMs = std::nullopt);
 
 } // namespace hs::app

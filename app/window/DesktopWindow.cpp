@@ -253,7 +253,8 @@ void DesktopWindow::measureCompensationStep(const compute::Camera& view, const R
 void DesktopWindow::measureCompensationNow() {
   PictureOptions picture{mFrameSize, mSamples, mOptions.primitive};
   picture.reducedBelowFull = true; // as the frame budget's levels are drawn
-  mCompensation = measureCompensationAtRest(mContext, *mPrepared, mViewScene, picture, camera(), mMaxBindingBytes);
+  mCompensation = measureCompensationAtRest(mContext, *mPrepared, mViewScene, picture, camera(), mMaxBindingBytes,
+                                            2.0 * mBudget.targetMs());
   mCompensationRevision = mBuiltRevision;
   mCompensationStrands = static_cast<double>(mFrame3d->renderer()->strandCount());
 }
