@@ -12,23 +12,12 @@
 
 namespace hs::app {
 
-float measuredLevelFor(const CompensationCurve& curve, float level) {
-  if (curve.levels.empty() || level >= curve.levels.back()) return level;
-  float drawn = curve.levels.front();
-  for (float measured : curve.levels)
-    if (measured <= level) drawn = measured;
-  return drawn;
-}
-
 CompensationMeasure::CompensationMeasure(const engine::Context& context, const compute::Mesh& head,
                                          std::span<const HairSource> hair, const HairRenderer& drawnLike,
                                          const compute::Camera& camera, const RenderStyle& style,
                                          std::optional<double> maxPictureMs)
     : mContext(context), mMaxPictureMs(maxPictureMs), mDrawnHead(head.simplified(HairRenderer::kMaxHeadTriangles)),
-      mReference(context, mDrawnHead, hair, drawnLike.width(), drawnLike.height(), drawnLike.samples(), false,
-                 StrandPrimitive::Ribbon),
-      mBare(context, mDrawnHead, std::span<const HairSource>(), drawnLike.width(), drawnLike.height(),
-            drawnLike.samples(), false, StrandPrimitive::Ribbon),
+      mHair(hair.begin(), hair.end()),
       mTrial(context, mDrawnHead, hair, drawnLike.width(), drawnLike.height(), drawnLike.samples(), false,
              drawnLike.primitive()),
       mCamera(camera), mStyle(style), mReducing(drawnLike.reducedBelowFull()) {
@@ -57,60 +46,63 @@ bool CompensationMeasure::tried(int pixels) const {
 
 void CompensationMeasure::step() {
   if (mDone) return;
-  if (mTooSlow) { // the levels measured so far are the curve
-    mDone = true;
-    return;
-  }
   if (!mStarted) {
-    mContext.submitAndWait([&](VkCommandBuffer cmd) {
-      mReference.record(cmd, mCamera, mStyle);
-      mBare.record(cmd, mCamera, mStyle);
-    });
-    mBarePicture = mBare.readPixels();
-    mReferencePicture = mReference.readPixels();
+    ReferencePictures reference = drawReferencePictures(mContext, mDrawnHead, mHair, mTrial.width(), mTrial.height(),
+                                                        mTrial.samples(), mCamera, mStyle);
+    mBarePicture = std::move(reference.bare);
+    mReferencePicture = std::move(reference.ribbons);
     mStarted = true;
     // Hair that covers nothing has nothing to measure.
     mDone = !(comparePictures(mBarePicture, mReferencePicture, mReferencePicture).referenceCoverage > 0.0);
     return;
   }
   // The coverage grows with the width: the narrowest width that covers at least the whole
-  // hairstyle (or the widest), then whichever of it and the one below comes closer. One picture
-  // a step.
-  if (mLo < mHi) {
-    const int mid = (mLo + mHi) / 2;
-    if (coverageError(mid) >= 0.0) mHi = mid;
-    else mLo = mid + 1;
-    return;
-  }
-  if (!tried(mLo)) {
-    coverageError(mLo);
-    return;
-  }
-  if (mLo > 1 && !tried(mLo - 1)) {
-    coverageError(mLo - 1);
-    return;
-  }
-  const int best = mLo > 1 && std::abs(coverageError(mLo - 1)) < std::abs(coverageError(mLo)) ? mLo - 1 : mLo;
-  // Drawn reduced, a level holds only where the strands stay a few pixels wide and come close:
-  // else the scaling up spreads them wider than any width can make up for. That level and every
-  // level above it are measured again at the whole picture's size.
-  if (mReducing && (best < kMinReducedPixels || std::abs(coverageError(best)) > kReducedError)) {
-    mReducing = false;
-    mTrial.setReducedBelowFull(false);
+  // hairstyle (or the widest), then whichever of it and the one below comes closer. One picture a
+  // step: a step that closes a level goes on to the next level's first picture.
+  for (;;) {
+    if (mTooSlow) { // the levels measured so far are the curve
+      mDone = true;
+      return;
+    }
+    if (mLo < mHi) {
+      const int mid = (mLo + mHi) / 2;
+      if (coverageError(mid) >= 0.0) mHi = mid;
+      else mLo = mid + 1;
+      return;
+    }
+    if (!tried(mLo)) {
+      coverageError(mLo);
+      return;
+    }
+    if (mLo > 1 && !tried(mLo - 1)) {
+      coverageError(mLo - 1);
+      return;
+    }
+    const int best = mLo > 1 && std::abs(coverageError(mLo - 1)) < std::abs(coverageError(mLo)) ? mLo - 1 : mLo;
+    // Drawn reduced, a level holds only where the strands stay a few pixels wide and come close:
+    // else the scaling up spreads them wider than any width can make up for. That level and every
+    // level above it are measured again at the whole picture's size.
+    if (mReducing && (best < kMinReducedPixels || std::abs(coverageError(best)) > kReducedError)) {
+      mReducing = false;
+      mTrial.setReducedBelowFull(false);
+      mErrors.clear();
+      mLo = 1;
+      mHi = mWidest;
+      continue;
+    }
+    mCurve.levels.push_back(kCompensationLevels[mLevel]);
+    mCurve.pixels.push_back(static_cast<float>(best) / mTrial.drawnScale()); // in the whole picture's pixels
+    mCurve.reduced.push_back(mReducing);
+    mCurve.pixelsPerUnit = mTrial.pixelsPerUnit();
     mErrors.clear();
     mLo = 1;
-    mHi = mWidest;
-    return;
+    mHi = best; // a higher level needs no wider strands
+    if (!mReducing) mWidest = best;
+    if (++mLevel == kCompensationLevels.size()) {
+      mDone = true;
+      return;
+    }
   }
-  mCurve.levels.push_back(kCompensationLevels[mLevel]);
-  mCurve.pixels.push_back(static_cast<float>(best) / mTrial.drawnScale()); // in the whole picture's pixels
-  mCurve.reduced.push_back(mReducing);
-  mCurve.pixelsPerUnit = mTrial.pixelsPerUnit();
-  mErrors.clear();
-  mLo = 1;
-  mHi = best; // a higher level needs no wider strands
-  if (!mReducing) mWidest = best;
-  if (++mLevel == kCompensationLevels.size()) mDone = true;
 }
 
 const CompensationCurve& CompensationMeasure::curve() const {

@@ -29,10 +29,6 @@ inline constexpr std::array<float, 11> kCompensationLevels{0.015625f, 0.0220971f
                                                            0.0625f,   0.0883883f, 0.125f,   0.176777f,
                                                            0.25f,     0.353553f,  0.5f};
 
-// The level to draw for `level` with `curve`: the highest of its levels at or below it (the lowest,
-// below them all), where the widths hold the bound as measured; a level above them all as it is.
-float measuredLevelFor(const CompensationCurve& curve, float level);
-
 // The measurement, a picture at a time (a window takes a step in each frame that draws nothing
 // else): the bare head's and the ribbons' pictures first, then one width tried at one level per
 // step, each level's width found by bisection, no wider than the level below it needed. For a
@@ -70,8 +66,9 @@ private:
 
   const engine::Context& mContext;
   std::optional<double> mMaxPictureMs;
-  compute::Mesh mDrawnHead; // the head as the renderers draw it, simplified once for the three
-  HairRenderer mReference, mBare, mTrial;
+  compute::Mesh mDrawnHead; // the head as the renderers draw it, simplified once for all of them
+  std::vector<HairSource> mHair;
+  HairRenderer mTrial;
   compute::Camera mCamera;
   RenderStyle mStyle;
   std::vector<std::uint8_t> mBarePicture, mReferencePicture;

@@ -16,6 +16,7 @@
 
 #include "Buffer.h"
 #include "Camera.h"
+#include "CompensationCurve.h"
 #include "ComputePipeline.h"
 #include "DescriptorSet.h"
 #include "GraphicsPipeline.h"
@@ -73,25 +74,6 @@ struct HairSource {
   const compute::HairLayout* layout;
   const compute::HairBuffers* buffers;
   std::uint32_t firstStrand = 0;
-};
-
-// The density compensation as measured for a hairstyle and a view (DensityCalibration): at each of
-// `levels` (rising, in (0, 1)), the width at which the strands drawn cover what the whole
-// hairstyle covers, in pixels of the whole picture where the view put `pixelsPerUnit` of them on a
-// scene unit at the distance of its target, and whether the level is drawn reduced
-// (HairRenderer::setReducedBelowFull) at that width.
-struct CompensationCurve {
-  std::vector<float> levels;
-  std::vector<float> pixels;
-  std::vector<bool> reduced;
-  float pixelsPerUnit = 0.0f;
-  // Whether `level` is drawn reduced: as the level measured at or below it is (the lowest, below
-  // them all).
-  bool reducedAt(float level) const;
-  // The width at `level` in wisps of `strandsPerWisp` strands: between the levels measured, linear
-  // in the logarithm of the strands a wisp draws (1 pixel at level 1); scaled from the measured
-  // view's pixels per unit to `pixelsPerUnitNow` (0: as measured).
-  float pixelsAt(float level, float pixelsPerUnitNow, std::uint32_t strandsPerWisp) const;
 };
 
 class HairRenderer {

@@ -144,22 +144,27 @@ PictureQuality RenderedFrame::qualityAgainstRibbons(const compute::PreparedScene
   return comparePictures(reference.bare, reference.ribbons, picture);
 }
 
-RenderedFrame::ReferencePictures RenderedFrame::referencePictures(const compute::PreparedScene& prepared,
-                                                                  const compute::Camera& camera,
-                                                                  const RenderStyle& style) {
-  if (!mRenderer) throw std::logic_error("RenderedFrame has no renderer");
-  formAllStrands(); // the reference draws every strand
-  const HairRenderer& drawn = *mRenderer;
-  const std::vector<HairSource> sources = hairSources();
-  HairRenderer reference(mContext, prepared.head->mesh(), sources, drawn.width(), drawn.height(), drawn.samples(), false,
-                         StrandPrimitive::Ribbon);
-  HairRenderer bare(mContext, prepared.head->mesh(), std::span<const HairSource>(), drawn.width(), drawn.height(),
-                    drawn.samples(), false, StrandPrimitive::Ribbon);
-  mContext.submitAndWait([&](VkCommandBuffer cmd) {
+ReferencePictures drawReferencePictures(const engine::Context& context, const compute::Mesh& head,
+                                        std::span<const HairSource> hair, std::uint32_t width, std::uint32_t height,
+                                        VkSampleCountFlagBits samples, const compute::Camera& camera,
+                                        const RenderStyle& style) {
+  HairRenderer reference(context, head, hair, width, height, samples, false, StrandPrimitive::Ribbon);
+  HairRenderer bare(context, head, std::span<const HairSource>(), width, height, samples, false,
+                    StrandPrimitive::Ribbon);
+  context.submitAndWait([&](VkCommandBuffer cmd) {
     reference.record(cmd, camera, style);
     bare.record(cmd, camera, style);
   });
   return {bare.readPixels(), reference.readPixels()};
+}
+
+ReferencePictures RenderedFrame::referencePictures(const compute::PreparedScene& prepared,
+                                                   const compute::Camera& camera, const RenderStyle& style) {
+  if (!mRenderer) throw std::logic_error("RenderedFrame has no renderer");
+  formAllStrands(); // the reference draws every strand
+  const HairRenderer& drawn = *mRenderer;
+  return drawReferencePictures(mContext, prepared.head->mesh(), hairSources(), drawn.width(), drawn.height(),
+                               drawn.samples(), camera, style);
 }
 
 std::vector<HairSource> RenderedFrame::hairSources() const {

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "CyHairFile.h"
@@ -38,6 +39,17 @@ struct PictureOptions {
   // Pictures below full density drawn at half the size and scaled up (HairRenderer::setReducedBelowFull).
   bool reducedBelowFull = false;
 };
+
+// The pictures a picture's quality is measured against (PictureQuality): the bare head's and the
+// ribbons' of all of `hair` as formed, `width` x `height` from `camera`. Waits.
+struct ReferencePictures {
+  std::vector<std::uint8_t> bare;
+  std::vector<std::uint8_t> ribbons;
+};
+ReferencePictures drawReferencePictures(const engine::Context& context, const compute::Mesh& head,
+                                        std::span<const HairSource> hair, std::uint32_t width, std::uint32_t height,
+                                        VkSampleCountFlagBits samples, const compute::Camera& camera,
+                                        const RenderStyle& style);
 
 class RenderedFrame {
 public:
@@ -112,12 +124,8 @@ public:
   // every strand (formAllStrands). `prepared` is the scene the frame was made from.
   PictureQuality qualityAgainstRibbons(const compute::PreparedScene& prepared, const compute::Camera& camera,
                                        const RenderStyle& style);
-  // The pictures that quality is measured against, at the picture's size from `camera`: the bare
-  // head's and the ribbons' of every strand (formAllStrands first).
-  struct ReferencePictures {
-    std::vector<std::uint8_t> bare;
-    std::vector<std::uint8_t> ribbons;
-  };
+  // The pictures that quality is measured against (drawReferencePictures) at the picture's size,
+  // every strand formed first (formAllStrands).
   ReferencePictures referencePictures(const compute::PreparedScene& prepared, const compute::Camera& camera,
                                       const RenderStyle& style);
   const engine::Context& context() const { return mContext; }

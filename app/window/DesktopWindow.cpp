@@ -232,19 +232,16 @@ void DesktopWindow::rebuildIfChanged() {
 
 void DesktopWindow::measureCompensationStep(const compute::Camera& view, const RenderStyle& style) {
   if (!mFormed || mFrame3d->frame().motion() != compute::Frame::Motion::Rest) return;
-  // Measured for this hairstyle, or for one of about as many strands (a wisp more or less changes
-  // the widths little): nothing to do.
+  // Measured for a hairstyle of about as many strands (a wisp more or less changes the widths
+  // little): nothing to do.
   const double strands = static_cast<double>(mFrame3d->renderer()->strandCount());
-  if (mCompensation && (mCompensationRevision == mBuiltRevision ||
-                        std::abs(strands - mCompensationStrands) <= kRemeasuredChange * mCompensationStrands))
-    return;
+  if (mCompensation && std::abs(strands - mCompensationStrands) <= kRemeasuredChange * mCompensationStrands) return;
   if (!mMeasure)
     mMeasure = std::make_unique<CompensationMeasure>(mContext, mPrepared->head->mesh(), mFrame3d->hairSources(),
                                                      *mFrame3d->renderer(), view, style, 2.0 * mBudget.targetMs());
   mMeasure->step();
   if (!mMeasure->done()) return;
   mCompensation = mMeasure->curve();
-  mCompensationRevision = mBuiltRevision;
   mCompensationStrands = strands;
   mMeasure.reset();
   mFrame3d->renderer()->setCompensation(mCompensation);
@@ -255,7 +252,6 @@ void DesktopWindow::measureCompensationNow() {
   picture.reducedBelowFull = true; // as the frame budget's levels are drawn
   mCompensation = measureCompensationAtRest(mContext, *mPrepared, mViewScene, picture, camera(), mMaxBindingBytes,
                                             2.0 * mBudget.targetMs());
-  mCompensationRevision = mBuiltRevision;
   mCompensationStrands = static_cast<double>(mFrame3d->renderer()->strandCount());
 }
 

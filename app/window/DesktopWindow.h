@@ -224,8 +224,7 @@ private:
   float mLevel = 1.0f;                           // the level the hairstyle is drawn at (or --lod N's)
   std::optional<std::uint64_t> mLodStrands;      // --lod N
   std::optional<CompensationCurve> mCompensation; // the last measured, drawn by every frame built since
-  std::uint64_t mCompensationRevision = UINT64_MAX; // the document revision it was measured for ...
-  double mCompensationStrands = 0.0;              // ... and its strands: measured again past 10 % more or fewer
+  double mCompensationStrands = 0.0;              // the strands it was measured for: again past 10 % more or fewer
   static constexpr double kRemeasuredChange = 0.1;
   std::unique_ptr<CompensationMeasure> mMeasure;  // of mFrame3d's hairstyle at rest, under way
   std::string mPhase = "start";                  // the script's last mark

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <memory>
 
 #include <gtest/gtest.h>
 
@@ -35,9 +36,20 @@ protected:
     mPrepared.emplace(compute::prepareScene(mScene, "calibration test"));
   }
 
+  // The hairstyle at rest, formed and drawn as lines at `size` (drawn reduced below full density
+  // with `reduced`).
+  std::unique_ptr<app::RenderedFrame> linesAtRest(glm::uvec2 size, bool reduced = false) {
+    app::PictureOptions picture{size};
+    picture.primitive = app::StrandPrimitive::Line;
+    picture.reducedBelowFull = reduced;
+    auto frame = std::make_unique<app::RenderedFrame>(context(), *mPrepared, mScene, picture, false);
+    frame->run(mScene.render.camera, app::styleOf(mScene));
+    return frame;
+  }
+
   // The coverage error of `frame`'s picture at `level`, every strand `pixels` wide (none: the
   // renderer's compensation).
-  double errorAt(app::RenderedFrame& frame, const app::RenderedFrame::ReferencePictures& reference, float level,
+  double errorAt(app::RenderedFrame& frame, const app::ReferencePictures& reference, float level,
                  std::optional<float> pixels) {
     app::HairRenderer& renderer = *frame.renderer();
     renderer.setLevel(level);
@@ -54,11 +66,9 @@ protected:
 };
 
 TEST_F(DensityCalibrationTest, EachLevelsWidthIsTheClosestAndTheCurveHoldsTheBound) {
-  app::PictureOptions picture{kSize};
-  picture.primitive = app::StrandPrimitive::Line;
-  app::RenderedFrame frame(context(), *mPrepared, mScene, picture, false);
+  const auto framed = linesAtRest(kSize);
+  app::RenderedFrame& frame = *framed;
   const app::RenderStyle style = app::styleOf(mScene);
-  frame.run(mScene.render.camera, style);
   const app::CompensationCurve curve = app::measureCompensation(frame, *mPrepared, mScene.render.camera, style);
   ASSERT_EQ(curve.levels.size(), app::kCompensationLevels.size());
   EXPECT_GT(curve.pixelsPerUnit, 0.0f);
@@ -98,12 +108,9 @@ TEST_F(DensityCalibrationTest, EachLevelsWidthIsTheClosestAndTheCurveHoldsTheBou
 // holds the bound. At full density it draws the whole picture.
 TEST_F(DensityCalibrationTest, AReducedPictureIsScaledUpAndItsMeasuredWidthsHoldTheBound) {
   constexpr glm::uvec2 kLarger{640, 480}; // reduced, 320x240: a picture of the hair too small to draw reduced
-  app::PictureOptions picture{kLarger};
-  picture.primitive = app::StrandPrimitive::Line;
-  picture.reducedBelowFull = true;
-  app::RenderedFrame frame(context(), *mPrepared, mScene, picture, false);
+  const auto framed = linesAtRest(kLarger, true);
+  app::RenderedFrame& frame = *framed;
   const app::RenderStyle style = app::styleOf(mScene);
-  frame.run(mScene.render.camera, style);
   EXPECT_EQ(frame.renderer()->shownPicture().width, kLarger.x) << "full density: the whole picture";
   const app::CompensationCurve curve = app::measureCompensation(frame, *mPrepared, mScene.render.camera, style);
   ASSERT_EQ(curve.levels.size(), app::kCompensationLevels.size());
@@ -126,11 +133,9 @@ TEST_F(DensityCalibrationTest, AReducedPictureIsScaledUpAndItsMeasuredWidthsHold
 // A measurement given a time for each picture ends at the first level whose picture took longer,
 // the lowest always measured: with no time at all, the lowest level alone.
 TEST_F(DensityCalibrationTest, AMeasurementWithATimeForEachPictureEndsAtTheFirstThatTookLonger) {
-  app::PictureOptions picture{kSize};
-  picture.primitive = app::StrandPrimitive::Line;
-  app::RenderedFrame frame(context(), *mPrepared, mScene, picture, false);
+  const auto framed = linesAtRest(kSize);
+  app::RenderedFrame& frame = *framed;
   const app::RenderStyle style = app::styleOf(mScene);
-  frame.run(mScene.render.camera, style);
   const std::vector<app::HairSource> hair = frame.hairSources();
   app::CompensationMeasure measure(context(), mPrepared->head->mesh(), hair, *frame.renderer(), mScene.render.camera,
                                    style, 0.0);
