@@ -1,12 +1,11 @@
 #version 460
 #extension GL_GOOGLE_include_directive : require
 // The line strips of a batch as this frame's picture needs them (LineDetail.h has the rule and its
-// CPU twin): one invocation per strand keeps, in each of its control-point segments, every k-th
-// render point for the largest power of two k dividing the segment's render points at which no
-// point left out lies farther than push.tolerancePixels from the strip through the kept ones. A
-// strip takes a slot of renderPointCount + 1 indices, padded with restart indices, among the
-// strips in layout order (a picture at full density: every strand) or among those in level order
-// (below it: only the strands the level draws, a prefix of that order).
+// CPU twin): one invocation per strand keeps, of its render points projected into the picture, the
+// ends of chords that pass within push.tolerancePixels of every point they leave out. A strip takes
+// a slot of renderPointCount + 1 indices, padded with restart indices, among the strips in layout
+// order (a picture at full density: every strand) or among those in level order (below it: only
+// the strands the level draws, a prefix of that order).
 #include "render_bindings.glsl"
 
 layout(local_size_x = 64) in;
@@ -16,51 +15,15 @@ layout(std430, set = 0, binding = kBindingLineLevelSlots) readonly buffer LevelS
 layout(std430, set = 0, binding = kBindingLineIndices) writeonly buffer Indices { uint indices[]; };
 layout(push_constant) uniform Push { LineIndicesPush push; };
 
-const uint kMaxSamples = 16u; // LineDetail.h's kLineDetailMaxSamples
 const uint kRestart = 0xFFFFFFFFu;
 
-float distanceToSegment(vec2 p, vec2 a, vec2 b) {
-  vec2 d = b - a;
-  float t = clamp(dot(p - a, d) / max(dot(d, d), 1e-12), 0.0, 1.0);
-  return length(p - a - t * d);
-}
+float cross2(vec2 a, vec2 b) { return a.x * b.y - a.y * b.x; }
 
 // Render point `index` in pixels (from the picture's centre), and whether it is in front of the eye.
-// Points are projected again where a test needs them rather than kept in a per-invocation array
-// (../shared/LAVAPIPE.md: such an array indexed in a loop that is not unrolled miscompiles there).
 vec2 screenOf(uint index, out bool ahead) {
   vec4 clip = camera.viewProjection * vec4(texelFetch(renderPoints, int(index)).xyz, 1.0);
   ahead = clip.w > 1e-4;
   return clip.xy / max(clip.w, 1e-4) * 0.5 * camera.viewport;
-}
-
-vec2 screenOf(uint index) {
-  bool ahead;
-  return screenOf(index, ahead);
-}
-
-// Every stride-th of the `samples` + 1 points from render point `first` stays.
-uint strideOf(uint first, uint samples) {
-  if (!(push.tolerancePixels > 0.0)) return 1u; // every render point
-  bool ahead = true; // every point in front of the eye, or every point is kept
-  for (uint j = 0u; j <= samples; ++j) {
-    bool inFront;
-    screenOf(first + j, inFront);
-    ahead = ahead && inFront;
-  }
-  if (!ahead) return 1u;
-  for (uint stride = samples; stride > 1u; stride /= 2u) {
-    if (samples % stride != 0u) continue;
-    bool close = true;
-    for (uint j = 1u; j < samples; ++j) {
-      if (j % stride == 0u) continue;
-      uint a = j / stride * stride;
-      close = close && distanceToSegment(screenOf(first + j), screenOf(first + a), screenOf(first + a + stride)) <=
-                           push.tolerancePixels;
-    }
-    if (close) return stride;
-  }
-  return 1u;
 }
 
 void main() {
@@ -78,12 +41,54 @@ void main() {
   if (push.levelOrder == 0u) at = first + s;
   uint written = 0u;
   if (n > 0u) indices[at + written++] = first;
-  bool even = strand.pointCount > 1u && n > 1u && (n - 1u) % (strand.pointCount - 1u) == 0u;
-  uint samples = even ? (n - 1u) / (strand.pointCount - 1u) : max(n, 2u) - 1u;
-  bool fits = even && samples <= kMaxSamples;
-  for (uint k = 0u; k + 1u < n; k += samples) {
-    uint stride = fits ? strideOf(first + k, samples) : 1u;
-    for (uint j = stride; j <= samples; j += stride) indices[at + written++] = first + k + j;
+  // From the last point kept (the anchor) a chord runs on while each next point's direction lies in
+  // the sleeve: the directions [right, left] from the anchor that pass within the tolerance of
+  // every point since. A point outside it, one coming back toward the anchor by more than the
+  // tolerance, or one behind the eye ends the chord at the point before, the next anchor.
+  const float tolerance = push.tolerancePixels;
+  bool anchorAhead;
+  vec2 anchor = screenOf(first, anchorAhead);
+  uint anchorIndex = 0u;
+  bool narrowed = false; // no point beyond the tolerance since the anchor: every direction
+  vec2 left = vec2(0.0), right = vec2(0.0);
+  float reach = 0.0; // the farthest a point since the anchor has come from it
+  for (uint k = 1u; k < n; ++k) {
+    bool ahead;
+    vec2 p = screenOf(first + k, ahead);
+    bool every = !(tolerance > 0.0) || !ahead || !anchorAhead;
+    vec2 v = p - anchor;
+    float d = length(v);
+    vec2 dir = v / max(d, 1e-12);
+    bool outside = narrowed && (cross2(right, dir) < 0.0 || cross2(dir, left) < 0.0);
+    if ((every || outside || d < reach - tolerance) && anchorIndex + 1u != k) {
+      anchorIndex = k - 1u;
+      indices[at + written++] = first + anchorIndex;
+      anchor = screenOf(first + anchorIndex, anchorAhead);
+      v = p - anchor;
+      d = length(v);
+      dir = v / max(d, 1e-12);
+      narrowed = false;
+      reach = 0.0;
+      every = !(tolerance > 0.0) || !ahead || !anchorAhead;
+    }
+    if (every) {
+      anchorIndex = k;
+      indices[at + written++] = first + k;
+      anchor = p;
+      anchorAhead = ahead;
+      narrowed = false;
+      reach = 0.0;
+    } else if (d > tolerance) {
+      // The directions within the tolerance of p: its own, turned either way by asin(tolerance / d).
+      float sine = tolerance / d, cosine = sqrt(1.0 - sine * sine);
+      vec2 l = vec2(dir.x * cosine - dir.y * sine, dir.x * sine + dir.y * cosine);
+      vec2 r = vec2(dir.x * cosine + dir.y * sine, dir.y * cosine - dir.x * sine);
+      left = narrowed && cross2(left, l) > 0.0 ? left : l;
+      right = narrowed && cross2(r, right) > 0.0 ? right : r;
+      narrowed = true;
+      reach = max(reach, d);
+    }
   }
+  if (n > 1u && anchorIndex != n - 1u) indices[at + written++] = first + n - 1u;
   for (; written < n + 1u; ++written) indices[at + written] = kRestart;
 }

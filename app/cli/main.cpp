@@ -185,7 +185,7 @@ int main(int argc, char** argv) {
   benchCmd->add_option("--collision", bench.collision,
                        "Variant: render points' head collision, sample (every point; default), bound (separate pass: points the slope bound clears skip) or control (only the control points)");
   benchCmd->add_option("--line-tolerance", bench.lineTolerance,
-                       "Variant: lines leave out render points within this many pixels of the strip drawn (default 0.3; 0: every point)");
+                       "Variant: lines leave out render points within this many pixels of the strip drawn (default 0.5; 0: every point)");
   benchCmd->add_option("--formation", bench.formation,
                        "Variant: strand formation, separate (four passes) or fused (one pass; default)");
   benchCmd->add_option("--max-binding-mib", benchMaxBinding,

@@ -1,35 +1,69 @@
 #include "LineDetail.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace hs::app {
 
 namespace {
 
-float distanceToSegment(glm::vec2 p, glm::vec2 a, glm::vec2 b) {
-  const glm::vec2 d = b - a;
-  const float t = glm::clamp(glm::dot(p - a, d) / std::max(glm::dot(d, d), 1e-12f), 0.0f, 1.0f);
-  return glm::length(p - a - t * d);
-}
+float cross2(glm::vec2 a, glm::vec2 b) { return a.x * b.y - a.y * b.x; }
 
 } // namespace
 
-std::uint32_t lineStride(std::span<const glm::vec2> screen, std::uint32_t first, std::uint32_t samples,
-                         float tolerance) {
-  if (samples > kLineDetailMaxSamples || !(tolerance > 0.0f)) return 1;
-  for (std::uint32_t j = 0; j <= samples; ++j)
-    if (std::isnan(screen[first + j].x)) return 1; // behind the eye: every point
-  for (std::uint32_t stride = samples; stride > 1; stride /= 2) {
-    if (samples % stride != 0) continue;
-    bool close = true;
-    for (std::uint32_t j = 1; j < samples && close; ++j) {
-      if (j % stride == 0) continue;
-      const std::uint32_t a = j / stride * stride;
-      close = distanceToSegment(screen[first + j], screen[first + a], screen[first + a + stride]) <= tolerance;
+std::vector<std::uint32_t> keptLinePoints(std::span<const glm::vec2> screen, float tolerance) {
+  const auto n = static_cast<std::uint32_t>(screen.size());
+  std::vector<std::uint32_t> kept;
+  if (n == 0) return kept;
+  kept.push_back(0);
+  const auto isAhead = [&](std::uint32_t k) { return !std::isnan(screen[k].x); };
+  glm::vec2 anchor = screen[0];
+  bool anchorAhead = isAhead(0);
+  std::uint32_t anchorIndex = 0;
+  bool narrowed = false; // no point beyond the tolerance since the anchor: every direction
+  glm::vec2 left(0.0f), right(0.0f);
+  float reach = 0.0f; // the farthest a point since the anchor has come from it
+  for (std::uint32_t k = 1; k < n; ++k) {
+    const glm::vec2 p = screen[k];
+    const bool ahead = isAhead(k);
+    bool every = !(tolerance > 0.0f) || !ahead || !anchorAhead;
+    glm::vec2 v = p - anchor;
+    float d = glm::length(v);
+    glm::vec2 dir = v / std::max(d, 1e-12f);
+    const bool outside = narrowed && (cross2(right, dir) < 0.0f || cross2(dir, left) < 0.0f);
+    if ((every || outside || d < reach - tolerance) && anchorIndex + 1 != k) {
+      // The chord ends at the point before, the next anchor, from which p is seen again.
+      anchorIndex = k - 1;
+      kept.push_back(anchorIndex);
+      anchor = screen[anchorIndex];
+      anchorAhead = isAhead(anchorIndex);
+      v = p - anchor;
+      d = glm::length(v);
+      dir = v / std::max(d, 1e-12f);
+      narrowed = false;
+      reach = 0.0f;
+      every = !(tolerance > 0.0f) || !ahead || !anchorAhead;
     }
-    if (close) return stride;
+    if (every) {
+      anchorIndex = k;
+      kept.push_back(k);
+      anchor = p;
+      anchorAhead = ahead;
+      narrowed = false;
+      reach = 0.0f;
+    } else if (d > tolerance) {
+      // The directions within the tolerance of p: its own, turned either way by asin(tolerance / d).
+      const float sine = tolerance / d, cosine = std::sqrt(1.0f - sine * sine);
+      const glm::vec2 l(dir.x * cosine - dir.y * sine, dir.x * sine + dir.y * cosine);
+      const glm::vec2 r(dir.x * cosine + dir.y * sine, dir.y * cosine - dir.x * sine);
+      left = narrowed && cross2(left, l) > 0.0f ? left : l;
+      right = narrowed && cross2(r, right) > 0.0f ? right : r;
+      narrowed = true;
+      reach = std::max(reach, d);
+    }
   }
-  return 1;
+  if (n > 1 && anchorIndex != n - 1) kept.push_back(n - 1);
+  return kept;
 }
 
 std::vector<std::uint32_t> lineStrip(const gpu::StrandGpu& strand, std::span<const glm::vec4> renderPoints,
@@ -40,15 +74,8 @@ std::vector<std::uint32_t> lineStrip(const gpu::StrandGpu& strand, std::span<con
     const glm::vec4 clip = viewProjection * glm::vec4(glm::vec3(renderPoints[strand.firstRenderPoint + i]), 1.0f);
     screen[i] = clip.w > 1e-4f ? glm::vec2(clip) / clip.w * 0.5f * viewport : glm::vec2(std::nanf(""));
   }
-  std::vector<std::uint32_t> out;
-  out.reserve(n + 1);
-  if (n > 0) out.push_back(strand.firstRenderPoint);
-  const bool even = strand.pointCount > 1 && n > 1 && (n - 1) % (strand.pointCount - 1) == 0;
-  const std::uint32_t samples = even ? (n - 1) / (strand.pointCount - 1) : (n > 1 ? n - 1 : 1);
-  for (std::uint32_t first = 0; first + 1 < n; first += samples) {
-    const std::uint32_t stride = even ? lineStride(screen, first, samples, tolerance) : 1;
-    for (std::uint32_t j = stride; j <= samples; j += stride) out.push_back(strand.firstRenderPoint + first + j);
-  }
+  std::vector<std::uint32_t> out = keptLinePoints(screen, tolerance);
+  for (std::uint32_t& k : out) k += strand.firstRenderPoint;
   out.resize(n + 1, 0xFFFFFFFFu);
   return out;
 }

@@ -1,9 +1,13 @@
-// Render points drawn as the picture needs them: a line strip per strand keeps, within each of the
-// strand's control-point segments, every k-th of its render points (k a power of two dividing the
-// segment's render points) for the largest k at which no point left out lies farther than
-// `tolerance` pixels from the strip drawn through the kept ones. Straight runs and strands far
-// from the eye are drawn with few segments, curls and close-ups with all of them, and the control
-// points are always kept. line_indices.comp does this on the GPU every frame; this is its CPU twin.
+// Render points drawn as the picture needs them: a line strip per strand keeps, of the strand's
+// render points projected into the picture, the ends of chords that pass within `tolerance` pixels
+// of every point they leave out. From each kept point (the anchor) a chord runs on while each next
+// point's direction lies in the sleeve, the directions from the anchor that pass within the
+// tolerance of every point since (Zhao and Saalfeld's sleeve-fitting simplification); a point
+// outside it, one coming back toward the anchor by more than the tolerance, or one behind the eye
+// ends the chord at the point before. Every point left out lies within the tolerance of its
+// chord's line and at most the tolerance past its end. Straight runs and strands far from the eye
+// are drawn with few segments, curls and close-ups with many. line_indices.comp does this on the
+// GPU every frame; this is its CPU twin.
 #pragma once
 
 #include <cstdint>
@@ -17,14 +21,12 @@
 namespace hs::app {
 
 // The pixels a point left out may lie from the strip drawn instead (line_indices.comp's default).
-inline constexpr float kLineTolerancePixels = 0.3f;
-// The most render points a control-point segment has for the strip to leave some out.
-inline constexpr std::uint32_t kLineDetailMaxSamples = 16;
+inline constexpr float kLineTolerancePixels = 0.5f;
 
-// The render points of a control-point segment `samples` long (points `first` .. first + samples
-// of `screen`, in pixels; a point behind the eye is NaN) that stay: every stride-th. A tolerance
-// of 0 keeps every point.
-std::uint32_t lineStride(std::span<const glm::vec2> screen, std::uint32_t first, std::uint32_t samples, float tolerance);
+// Which of a strand's points (`screen`, in pixels; a point behind the eye is NaN) its strip keeps,
+// as indices into `screen`: the first, the last and each chord's end. A tolerance of 0 keeps every
+// point.
+std::vector<std::uint32_t> keptLinePoints(std::span<const glm::vec2> screen, float tolerance);
 
 // The indices of one strand's strip: its kept render points (indices into the render points
 // buffer), then restart indices up to renderPointCount + 1.

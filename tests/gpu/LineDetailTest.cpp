@@ -1,7 +1,8 @@
 // Lines drawn with the render points the picture needs (LineDetail.h): the CPU rule on strands
-// placed by hand, and line_indices.comp in lockstep with it on a formed hairstyle, at the default
-// tolerance, with every point (tolerance 0), from a close view, and at 4 and 8 render points a
-// control-point segment.
+// placed by hand (straight, bowed, wavy, a hairpin, a spiral, a point behind the eye), and
+// line_indices.comp in lockstep with it on a formed hairstyle, at the default tolerance, with
+// every point (tolerance 0), from a close view, and at 4 and 8 render points a control-point
+// segment.
 #include <algorithm>
 #include <cmath>
 
@@ -20,33 +21,72 @@ namespace {
 
 constexpr std::uint32_t kRestart = 0xFFFFFFFFu;
 
-// Screen points of one control-point segment of 4 render points.
-std::vector<glm::vec2> segment(glm::vec2 a, glm::vec2 b, float bow) {
+float distanceToSegment(glm::vec2 p, glm::vec2 a, glm::vec2 b) {
+  const glm::vec2 d = b - a;
+  const float t = glm::clamp(glm::dot(p - a, d) / std::max(glm::dot(d, d), 1e-12f), 0.0f, 1.0f);
+  return glm::length(p - a - t * d);
+}
+
+// n points from a to b, bowed sideways by `bow` pixels at the middle.
+std::vector<glm::vec2> arc(glm::vec2 a, glm::vec2 b, float bow, int n) {
   std::vector<glm::vec2> out;
-  for (int j = 0; j <= 4; ++j) {
-    const float t = static_cast<float>(j) / 4.0f;
-    out.push_back(glm::mix(a, b, t) + glm::vec2(0.0f, bow * 4.0f * t * (1.0f - t)));
+  const glm::vec2 d = glm::normalize(b - a);
+  for (int j = 0; j < n; ++j) {
+    const float t = static_cast<float>(j) / static_cast<float>(n - 1);
+    out.push_back(glm::mix(a, b, t) + glm::vec2(-d.y, d.x) * (bow * 4.0f * t * (1.0f - t)));
   }
   return out;
 }
 
-TEST(LineDetail, AStraightSegmentKeepsItsEndsAndACurvedOneEveryPoint) {
-  const glm::vec2 a(10.0f, 10.0f), b(50.0f, 30.0f);
-  EXPECT_EQ(app::lineStride(segment(a, b, 0.0f), 0, 4, 0.3f), 4u);
-  // Bowed by 0.5 px at its middle: the middle point stays, the quarter points (0.375 px off the
-  // chord, 0.09 px off the halves) go.
-  EXPECT_EQ(app::lineStride(segment(a, b, 0.5f), 0, 4, 0.3f), 2u);
-  EXPECT_EQ(app::lineStride(segment(a, b, 3.0f), 0, 4, 0.3f), 1u);
-  EXPECT_EQ(app::lineStride(segment(a, b, 0.0f), 0, 4, 0.0f), 1u) << "tolerance 0: every point";
-  auto behind = segment(a, b, 0.0f);
-  behind[2] = glm::vec2(std::nanf(""));
-  EXPECT_EQ(app::lineStride(behind, 0, 4, 0.3f), 1u) << "a point behind the eye: every point";
-  EXPECT_EQ(app::lineStride(segment(a, b, 0.0f), 0, 3, 0.3f), 3u) << "a stride dividing the samples";
+TEST(LineDetail, AStraightRunKeepsItsEndsAndACurveWhatItsBowNeeds) {
+  const glm::vec2 a(10.0f, 10.0f), b(90.0f, 50.0f);
+  EXPECT_EQ(app::keptLinePoints(arc(a, b, 0.0f, 33), 0.5f), (std::vector<std::uint32_t>{0, 32}));
+  EXPECT_EQ(app::keptLinePoints(arc(a, b, 0.3f, 33), 0.5f).size(), 2u) << "a bow within the tolerance";
+  const std::size_t bowed = app::keptLinePoints(arc(a, b, 4.0f, 33), 0.5f).size();
+  EXPECT_GT(bowed, 2u);
+  EXPECT_LT(bowed, 33u);
+  EXPECT_GT(app::keptLinePoints(arc(a, b, 4.0f, 33), 0.1f).size(), bowed) << "a finer tolerance keeps more";
+  EXPECT_EQ(app::keptLinePoints(arc(a, b, 0.0f, 33), 0.0f).size(), 33u) << "tolerance 0: every point";
+  EXPECT_EQ(app::keptLinePoints(arc(a, b, 0.0f, 1), 0.5f), (std::vector<std::uint32_t>{0}));
+  auto behind = arc(a, b, 0.0f, 33);
+  behind[16] = glm::vec2(std::nanf(""));
+  EXPECT_EQ(app::keptLinePoints(behind, 0.5f), (std::vector<std::uint32_t>{0, 15, 16, 17, 32}))
+      << "a point behind the eye and its neighbours stay";
 }
 
-TEST(LineDetail, AStripKeepsTheControlPointsAndPadsItsSlot) {
-  // One strand of 3 control points, 4 render points a segment (9 points), along x at depth 1: the
-  // first segment straight, the second bowed by 10 % of its length.
+TEST(LineDetail, EveryPointLeftOutLiesWithinTheToleranceOfItsChord) {
+  // A wavy strand, a hairpin and a spiral: every point left out is within the tolerance of the
+  // chord between the kept points around it (at most the tolerance past its end: sqrt 2 times).
+  std::vector<std::vector<glm::vec2>> strands;
+  std::vector<glm::vec2> wave, hairpin, spiral;
+  for (int j = 0; j < 200; ++j) {
+    const float t = static_cast<float>(j);
+    wave.emplace_back(t * 0.9f, 6.0f * std::sin(t * 0.11f) + 0.3f * std::sin(t * 1.7f));
+    hairpin.emplace_back(j < 100 ? t : 199.0f - t, j < 100 ? 0.0f : 0.8f);
+    spiral.emplace_back(glm::vec2(std::cos(t * 0.2f), std::sin(t * 0.2f)) * (2.0f + 0.3f * t));
+  }
+  strands = {wave, hairpin, spiral};
+  for (const float tolerance : {0.3f, 0.5f, 2.0f})
+    for (std::size_t s = 0; s < strands.size(); ++s) {
+      const auto& screen = strands[s];
+      const std::vector<std::uint32_t> kept = app::keptLinePoints(screen, tolerance);
+      ASSERT_GE(kept.size(), 2u);
+      EXPECT_EQ(kept.front(), 0u);
+      EXPECT_EQ(kept.back(), screen.size() - 1);
+      EXPECT_LT(kept.size(), screen.size()) << "strand " << s << " leaves points out";
+      for (std::size_t c = 0; c + 1 < kept.size(); ++c) {
+        ASSERT_LT(kept[c], kept[c + 1]);
+        for (std::uint32_t k = kept[c] + 1; k < kept[c + 1]; ++k)
+          EXPECT_LE(distanceToSegment(screen[k], screen[kept[c]], screen[kept[c + 1]]), tolerance * 1.4143f)
+              << "strand " << s << ", tolerance " << tolerance << ", point " << k;
+      }
+    }
+  const std::vector<std::uint32_t> pin = app::keptLinePoints(hairpin, 0.5f);
+  EXPECT_NE(std::find(pin.begin(), pin.end(), 99u), pin.end()) << "the hairpin's turn stays";
+}
+
+TEST(LineDetail, AStripHoldsItsKeptPointsAndPadsItsSlot) {
+  // One strand of 9 render points along x at depth 1: straight, then bowed by 10 % of its length.
   gpu::StrandGpu strand{};
   strand.firstRenderPoint = 100;
   strand.renderPointCount = 9;
@@ -57,15 +97,18 @@ TEST(LineDetail, AStripKeepsTheControlPointsAndPadsItsSlot) {
     const float bow = i > 4 ? 0.1f * std::sin(3.14159265f * static_cast<float>(i - 4) / 4.0f) : 0.0f;
     points[100 + i] = glm::vec4(x, bow, -1.0f, 0.001f);
   }
-  const glm::mat4 viewProjection(1.0f);
-  const auto withW = [](glm::mat4 m) {
-    m[2][3] = -1.0f; // w = -z: depth 1
-    m[3][3] = 0.0f;
-    return m;
-  };
+  glm::mat4 viewProjection(1.0f);
+  viewProjection[2][3] = -1.0f; // w = -z: depth 1
+  viewProjection[3][3] = 0.0f;
   const std::vector<std::uint32_t> strip =
-      app::lineStrip(strand, points, withW(viewProjection), glm::vec2(400.0f, 400.0f), 0.3f);
-  const std::vector<std::uint32_t> expected = {100, 104, 105, 106, 107, 108, kRestart, kRestart, kRestart, kRestart};
+      app::lineStrip(strand, points, viewProjection, glm::vec2(400.0f, 400.0f), 0.5f);
+  std::vector<glm::vec2> screen;
+  for (int i = 0; i < 9; ++i) screen.push_back(glm::vec2(points[100 + i]) * 200.0f);
+  std::vector<std::uint32_t> expected = app::keptLinePoints(screen, 0.5f);
+  for (std::uint32_t& k : expected) k += 100;
+  EXPECT_EQ(expected.front(), 100u);
+  EXPECT_EQ(expected[1], 104u) << "the straight half is one chord";
+  expected.resize(10, kRestart);
   EXPECT_EQ(strip, expected);
 }
 
@@ -120,8 +163,8 @@ void LineDetailGpuTest::checkStrips(std::uint32_t samples) {
           const std::size_t slot = strand.renderPointCount + 1;
           const std::size_t at = level < 1.0f ? levelSlot[s] : strand.firstRenderPoint + s;
           const std::vector<std::uint32_t> strip(gpu.begin() + at, gpu.begin() + at + slot);
-          const auto lo = app::lineStrip(strand, points, viewProjection, viewport, std::max(tolerance - 1e-3f, 0.0f));
-          const auto hi = app::lineStrip(strand, points, viewProjection, viewport, tolerance > 0.0f ? tolerance + 1e-3f : 0.0f);
+          const auto lo = app::lineStrip(strand, points, viewProjection, viewport, std::max(tolerance - 2e-4f, 0.0f));
+          const auto hi = app::lineStrip(strand, points, viewProjection, viewport, tolerance > 0.0f ? tolerance + 2e-4f : 0.0f);
           if (lo != hi) {
             ++ambiguous;
             EXPECT_TRUE(strip == lo || strip == hi) << "strand " << s;
