@@ -111,6 +111,14 @@ constexpr float kUnmeasuredMaxPixels = 4.0f;
 // The widest any strand is drawn, pixels (lines: at most the device's widest line).
 constexpr float kMaxCompensationPixels = 64.0f;
 
+// A one-pixel line fills one pixel per step along its major axis, |cos| of a unit length at an
+// angle to that axis, where a ribbon a pixel wide fills a pixel per unit length: averaged over
+// every direction, (2 sqrt 2 / pi) = 0.90 of the ribbon's pixels. Where the device draws wide lines,
+// lines at full density are drawn pi / (2 sqrt 2) pixels wide, each column that much across, so
+// that on average they fill what the ribbons do (their alpha stays a one-pixel line's). Measured
+// on the demo hairstyle: 5 % short of the ribbons' coverage at 1 pixel, 3.5 % at this width.
+constexpr float kFullDensityLinePixels = 1.1107207f;
+
 // Compute strands: how far behind the nearest hair in a pixel the strands' weight falls to 1/e
 // (scene units: 4 mm, a few layers of hair).
 constexpr float kRasterDepthFalloff = 0.004f;
@@ -403,7 +411,7 @@ void HairRenderer::recordHair(VkCommandBuffer cmd, const HairSet& hair, float le
   float minPixels = compensationPixels(hair, level);
   if (hair.drawnAs == StrandPrimitive::Line) {
     if (mContext.wideLines())
-      vkCmdSetLineWidth(cmd, minPixels);
+      vkCmdSetLineWidth(cmd, level >= 1.0f ? kFullDensityLinePixels : minPixels);
     else
       minPixels = 1.0f;
   }
