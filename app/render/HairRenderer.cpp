@@ -116,7 +116,8 @@ constexpr float kMaxCompensationPixels = 64.0f;
 // every direction, (2 sqrt 2 / pi) = 0.90 of the ribbon's pixels. Where the device draws wide lines,
 // lines at full density are drawn pi / (2 sqrt 2) pixels wide, each column that much across, so
 // that on average they fill what the ribbons do (their alpha stays a one-pixel line's). Measured
-// on the demo hairstyle: 5 % short of the ribbons' coverage at 1 pixel, 3.5 % at this width.
+// on the Table 1 hairstyles: 3.1-5.2 % short of the ribbons' coverage at 1 pixel, 1.9-3.5 % at
+// this width (docs/performance.md).
 constexpr float kFullDensityLinePixels = 1.1107207f;
 
 // Compute strands: how far behind the nearest hair in a pixel the strands' weight falls to 1/e
