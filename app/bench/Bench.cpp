@@ -275,6 +275,8 @@ private:
     const HairRenderer& drawn = *rendered.renderer();
     row.picture = pictureDescription(drawn) + ", " + withThousands(drawn.drawnStrands()) + " of " +
                   withThousands(drawn.strandCount()) + " strands drawn";
+    if (drawn.primitive() == StrandPrimitive::Line)
+      row.picture += " in " + withThousands(drawn.lineSegments()) + " line segments";
     row.quality = rendered.qualityAgainstRibbons(prepared, scene.render.camera, styleOf(scene));
   }
 

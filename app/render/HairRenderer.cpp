@@ -491,6 +491,13 @@ void HairRenderer::setLevel(float level) {
   mLevel = std::min(level, 1.0f);
 }
 
+std::uint64_t HairRenderer::lineSegments() const {
+  std::uint64_t segments = 0;
+  for (const HairSet& hair : mHair)
+    if (hair.drawnAs == StrandPrimitive::Line && hair.lineStrips) segments += hair.lineStrips->segments(mLevel);
+  return segments;
+}
+
 std::uint64_t HairRenderer::drawnStrands() const {
   std::uint64_t drawn = 0;
   for (const HairSet& hair : mHair) drawn += hair.levels->drawnAt(mLevel);

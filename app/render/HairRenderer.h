@@ -165,6 +165,8 @@ public:
   // Lines: batch `batch`'s index buffer as the last record() wrote it: every strand's strip in the
   // layout's order, then in level order (waits for the device; for tests and studies).
   std::vector<std::uint32_t> readLineStrips(std::size_t batch) const;
+  // Lines: the segments the last record() drew, over every batch (waits for the device).
+  std::uint64_t lineSegments() const;
   std::uint64_t drawnStrands() const; // of the hairstyle at the level
   std::uint64_t strandCount() const;
   // The uniform CameraGpu that record() writes, for overlays to bind.

@@ -140,4 +140,16 @@ void LineStrips::recordDraw(VkCommandBuffer cmd, float level) const {
 
 std::vector<std::uint32_t> LineStrips::read() const { return engine::readBufferAs<std::uint32_t>(mContext, mIndices); }
 
+std::uint64_t LineStrips::segments(float level) const {
+  const std::uint32_t drawn = mLevels.drawnAt(level);
+  if (drawn == 0) return 0;
+  const std::vector<std::uint32_t> indices = read();
+  const std::size_t first = level >= 1.0f ? 0 : mLevelStart;
+  const std::size_t end = level >= 1.0f ? mLevelStart : mLevelStart + mLevelEnd[drawn - 1];
+  constexpr std::uint32_t kRestart = 0xFFFFFFFFu;
+  std::uint64_t count = 0;
+  for (std::size_t i = first; i + 1 < end; ++i) count += indices[i] != kRestart && indices[i + 1] != kRestart;
+  return count;
+}
+
 } // namespace hs::app

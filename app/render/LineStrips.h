@@ -57,6 +57,9 @@ public:
   void recordDraw(VkCommandBuffer cmd, float level) const;
   // The whole index buffer (waits for the device; for tests and studies).
   std::vector<std::uint32_t> read() const;
+  // The line segments the strips of a picture at `level` hold as the last rewrite left them (waits
+  // for the device; for studies).
+  std::uint64_t segments(float level) const;
 
 private:
   const engine::Context& mContext;

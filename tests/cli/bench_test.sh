@@ -63,6 +63,8 @@ for row in run["rows"]:
     # Lines rewrite their strips before each picture, timed as a pass of its own.
     if row["group"] == "render" and "-line" in name and expected[-2:] != ["line strips", "render"]:
         errors.append(f"{name}: no line strips pass before the render: {expected}")
+    if row["group"] == "render" and "-line" in name and " line segments" not in row.get("picture", ""):
+        errors.append(f"{name}: the picture does not say its line segments: {row.get('picture')}")
     for p in row["passes"]:
         for key in ("medianMs", "minMs", "maxMs"):
             if not p["gpu"][key] > 0: errors.append(f"{name}/{p['name']}: {key} = {p['gpu'][key]}")

@@ -156,6 +156,7 @@ void LineDetailGpuTest::checkStrips(std::uint32_t samples) {
         }
         ASSERT_EQ(gpu.size(), end);
         std::size_t ambiguous = 0;
+        std::uint64_t segments = 0; // in the drawn strips
         const std::size_t drawn = levels.drawnAt(level);
         for (std::size_t rank = 0; rank < drawn; ++rank) {
           const std::size_t s = level < 1.0f ? levels.order[rank] : rank;
@@ -173,8 +174,10 @@ void LineDetailGpuTest::checkStrips(std::uint32_t samples) {
           }
           if (tolerance > 0.0f)
             decimated += static_cast<std::size_t>(std::count(strip.begin(), strip.end(), kRestart)) - 1;
+          segments += strip.size() - static_cast<std::size_t>(std::count(strip.begin(), strip.end(), kRestart)) - 1;
         }
         EXPECT_LE(ambiguous, drawn / 8) << "most strands hold no distance that close";
+        EXPECT_EQ(renderer.lineSegments(), segments) << "the segments the renderer counts are the drawn strips'";
       }
   EXPECT_GT(decimated, hair.layout.renderPointCount / 4) << "the rule must leave points out of this hairstyle";
 }
