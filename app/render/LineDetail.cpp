@@ -76,7 +76,7 @@ std::vector<std::uint32_t> lineStrip(const gpu::StrandGpu& strand, std::span<con
   }
   std::vector<std::uint32_t> out = keptLinePoints(screen, tolerance);
   for (std::uint32_t& k : out) k += strand.firstRenderPoint;
-  out.resize(n + 1, 0xFFFFFFFFu);
+  out.resize(n + 1, kRestartIndex);
   return out;
 }
 

@@ -22,6 +22,8 @@ namespace hs::app {
 
 // The pixels a point left out may lie from the strip drawn instead (line_indices.comp's default).
 inline constexpr float kLineTolerancePixels = 0.5f;
+// The strips' primitive restart index (line_indices.comp's kRestart).
+inline constexpr std::uint32_t kRestartIndex = 0xFFFFFFFFu;
 
 // Which of a strand's points (`screen`, in pixels; a point behind the eye is NaN) its strip keeps,
 // as indices into `screen`: the first, the last and each chord's end. A tolerance of 0 keeps every

@@ -7,6 +7,7 @@
 
 #include "HairBuffers.h"
 #include "HairLayout.h"
+#include "LineDetail.h"
 #include "StrandLevels.h"
 #include "hair_shared.h"
 #include "spirv/line_indices_comp.h"
@@ -32,7 +33,6 @@ std::span<const VkVertexInputAttributeDescription> lineVertexAttributes() { retu
 
 namespace {
 
-constexpr std::uint32_t kRestartIndex = 0xFFFFFFFFu;
 constexpr std::uint32_t kGroup = 64; // line_indices.comp's local_size_x
 
 // line_indices.comp: the render points read as texels (lavapipe fetches those 8 invocations at a
@@ -146,9 +146,8 @@ std::uint64_t LineStrips::segments(float level) const {
   const std::vector<std::uint32_t> indices = read();
   const std::size_t first = level >= 1.0f ? 0 : mLevelStart;
   const std::size_t end = level >= 1.0f ? mLevelStart : mLevelStart + mLevelEnd[drawn - 1];
-  constexpr std::uint32_t kRestart = 0xFFFFFFFFu;
   std::uint64_t count = 0;
-  for (std::size_t i = first; i + 1 < end; ++i) count += indices[i] != kRestart && indices[i + 1] != kRestart;
+  for (std::size_t i = first; i + 1 < end; ++i) count += indices[i] != kRestartIndex && indices[i + 1] != kRestartIndex;
   return count;
 }
 
