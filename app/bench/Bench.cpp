@@ -138,6 +138,7 @@ public:
         picture = PictureOptions{glm::uvec2(kRenderWidth, kRenderHeight)};
         picture->primitive = config.primitive;
         picture->lineTolerance = mRun.lineTolerance;
+        picture->lineOcclusion = mRun.lineOcclusion;
         if (config.level < 1.0f)
           picture->lodStrands = static_cast<std::uint64_t>(config.level * static_cast<double>(layout.strandCount()));
       }
@@ -404,6 +405,8 @@ void validateBenchOptions(const BenchOptions& o) {
     throw std::invalid_argument("--collision: expected sample, bound or control, got \"" + o.collision + "\"");
   if (o.lineTolerance && !(*o.lineTolerance >= 0.0f && *o.lineTolerance <= 16.0f))
     throw std::invalid_argument("--line-tolerance: expected 0 to 16 pixels, got " + std::to_string(*o.lineTolerance));
+  if (o.lineOcclusion != "on" && o.lineOcclusion != "off")
+    throw std::invalid_argument("--line-occlusion: expected on or off, got \"" + o.lineOcclusion + "\"");
   if (o.formation != "separate" && o.formation != "fused")
     throw std::invalid_argument("--formation: expected separate or fused, got \"" + o.formation + "\"");
 }
@@ -428,6 +431,7 @@ int runBench(const BenchOptions& options, const DeviceOptions& device) {
   run.wispWorkgroupSize = options.workgroupSize.value_or(gpu::kWispWorkgroupSize);
   run.collision = options.collision;
   run.lineTolerance = options.lineTolerance.value_or(kLineTolerancePixels);
+  run.lineOcclusion = options.lineOcclusion == "on";
   run.quick = options.quick;
   run.device = context.deviceName();
   run.driver = context.driverName();

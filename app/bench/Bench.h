@@ -39,6 +39,7 @@ struct BenchOptions {
   std::string collision = "sample";               // render-point collision: "sample" or "bound" (HeadCollisionPass)
   std::string formation = "fused";                // strand formation: "separate" or "fused" (WispFormation)
   std::optional<float> lineTolerance;             // lines: pixels a render point left out may lie off (LineDetail.h)
+  std::string lineOcclusion = "on";               // lines: "on" leaves out the segments the head hides, "off" not
   // Render rows of this primitive only (none: a row for each, so they compare in one run).
   std::optional<StrandPrimitive> primitive;
 };
@@ -105,6 +106,7 @@ struct BenchRun {
   std::uint32_t wispWorkgroupSize = 0; // of the per-wisp kernels
   std::string collision, formation;
   float lineTolerance = 0.0f;
+  bool lineOcclusion = true;
   std::uint32_t frames = 0, warmup = 0, cpuFrames = 0;
   bool quick = false;
   std::uint64_t floorBytes = 0;

@@ -109,7 +109,7 @@ void printBenchTable(std::ostream& out, const BenchRun& run) {
   out << "variant: workgroup size " << run.workgroupSize << " (per-wisp kernels " << run.wispWorkgroupSize << "), " << run.subSteps << " sub-steps, " << run.iterations
       << " length iterations, " << run.samplesPerSegment << " render points per segment, collision "
       << run.collision << ", formation " << run.formation << ", line tolerance "
-      << format("%.2f", run.lineTolerance) << " px\n";
+      << format("%.2f", run.lineTolerance) << " px, line occlusion " << (run.lineOcclusion ? "on" : "off") << "\n";
   out << format("bandwidth floor (copy kernel, %.0f MiB moved): %.3f ms median (%.3f-%.3f), %.1f GB/s\n",
                 mib(run.floorBytes), run.floorMs.median, run.floorMs.min, run.floorMs.max, run.floorGBps);
   out << format("host memory (C++ triad, %u threads, %.0f MiB): %.3f ms median (%.3f-%.3f), %.1f GB/s; the copy "
@@ -198,7 +198,8 @@ void writeBenchJson(const std::filesystem::path& path, const BenchRun& run) {
                   {"samplesPerSegment", run.samplesPerSegment},
                   {"collision", run.collision},
                   {"formation", run.formation},
-                  {"lineTolerancePixels", run.lineTolerance}};
+                  {"lineTolerancePixels", run.lineTolerance},
+                  {"lineOcclusion", run.lineOcclusion}};
   j["frames"] = run.frames;
   j["warmupFrames"] = run.warmup;
   j["cpuFrames"] = run.cpuFrames;

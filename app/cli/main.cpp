@@ -186,6 +186,8 @@ int main(int argc, char** argv) {
                        "Variant: render points' head collision, sample (every point; default), bound (separate pass: points the slope bound clears skip) or control (only the control points)");
   benchCmd->add_option("--line-tolerance", bench.lineTolerance,
                        "Variant: lines leave out render points within this many pixels of the strip drawn (default 0.5; 0: every point)");
+  benchCmd->add_option("--line-occlusion", bench.lineOcclusion,
+                       "Variant: lines leave out the segments the head hides, on (default) or off (drawn, for the depth test to hide)");
   benchCmd->add_option("--formation", bench.formation,
                        "Variant: strand formation, separate (four passes) or fused (one pass; default)");
   benchCmd->add_option("--max-binding-mib", benchMaxBinding,

@@ -22,6 +22,7 @@ CompensationMeasure::CompensationMeasure(const engine::Context& context, const c
              drawnLike.primitive()),
       mCamera(camera), mStyle(style), mReducing(drawnLike.reducedBelowFull()) {
   mTrial.setLineTolerance(drawnLike.lineTolerance());
+  mTrial.setLineOcclusion(drawnLike.lineOcclusion());
   mTrial.setReducedBelowFull(mReducing);
   mHi = mWidest = static_cast<int>(mTrial.maxStrandPixels());
 }

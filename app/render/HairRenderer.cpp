@@ -11,6 +11,7 @@
 #include "HairLayout.h"
 #include "LineDetail.h"
 #include "Mesh.h"
+#include "Occluder.h"
 #include "Scene.h"
 #include "StrandLevels.h"
 #include "hair_shared.h"
@@ -223,8 +224,11 @@ HairRenderer::HairRenderer(const engine::Context& context, const DrawnHead& draw
     mRibbonPipeline.emplace(context, hairDesc(context, mTarget.samples(), StrandPrimitive::Ribbon));
   else
     mLinePipeline.emplace(context, hairDesc(context, mTarget.samples(), StrandPrimitive::Line));
-  if (primitive == StrandPrimitive::Line)
+  if (primitive == StrandPrimitive::Line) {
     mLineIndexPipeline.emplace(lineStripPipeline(context));
+    mHeadOccluder = compute::inscribedEllipsoid(drawn.mesh);
+    mHeadBounds = drawn.mesh.bounds();
+  }
   if (primitive == StrandPrimitive::Compute) {
     const std::uint64_t pixels = std::uint64_t{width} * height;
     mHeadDepth.emplace(context, pixels * sizeof(float),
@@ -332,6 +336,8 @@ void HairRenderer::record(VkCommandBuffer cmd, const compute::Camera& camera, co
   cam.viewport = glm::vec2(static_cast<float>(view.width), static_cast<float>(view.height));
   cam.focalPixels = std::abs(projection[1][1]) * 0.5f * static_cast<float>(view.height);
   mCamera.write(&cam, sizeof(cam));
+  mEye = view.eye;
+  mFocalPixels = cam.focalPixels;
   mPixelsPerUnit = cam.focalPixels / std::max(glm::distance(view.eye, view.target), 1e-6f);
   mPicturePixelsPerUnit = mPixelsPerUnit * static_cast<float>(mTarget.height()) / static_cast<float>(target.height());
 
@@ -412,7 +418,7 @@ void HairRenderer::recordHair(VkCommandBuffer cmd, const HairSet& hair, float le
   float minPixels = compensationPixels(hair, level);
   if (hair.drawnAs == StrandPrimitive::Line) {
     if (mContext.wideLines())
-      vkCmdSetLineWidth(cmd, level >= 1.0f ? kFullDensityLinePixels : minPixels);
+      vkCmdSetLineWidth(cmd, linePixels(hair, level));
     else
       minPixels = 1.0f;
   }
@@ -439,8 +445,12 @@ void HairRenderer::recordLineIndices(VkCommandBuffer cmd, bool hairstyle,
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, mLineIndexPipeline->pipeline());
   // The strips the draw reads, at the hairstyle's level (the live hair is drawn whole).
   if (hairstyle)
-    for (const HairSet& hair : mHair) hair.lineStrips->recordRewrite(cmd, *mLineIndexPipeline, mLevel, mLineTolerance);
-  if (mLive) mLive->lineStrips->recordRewrite(cmd, *mLineIndexPipeline, 1.0f, mLineTolerance);
+    for (const HairSet& hair : mHair)
+      hair.lineStrips->recordRewrite(cmd, *mLineIndexPipeline, mLevel, mLineTolerance,
+                                     occluderFor(linePixels(hair, mLevel)));
+  if (mLive)
+    mLive->lineStrips->recordRewrite(cmd, *mLineIndexPipeline, 1.0f, mLineTolerance,
+                                     occluderFor(linePixels(*mLive, 1.0f)));
   engine::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                         VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT, VK_ACCESS_2_INDEX_READ_BIT);
   if (stripsDone) stripsDone(cmd);
@@ -456,6 +466,21 @@ void HairRenderer::setLineTolerance(float pixels) {
   if (!(pixels >= 0.0f && pixels <= 16.0f))
     throw std::invalid_argument("line tolerance: expected 0 to 16 pixels, got " + std::to_string(pixels));
   mLineTolerance = pixels;
+}
+
+float HairRenderer::linePixels(const HairSet& hair, float level) const {
+  if (!mContext.wideLines()) return 1.0f;
+  return level >= 1.0f ? kFullDensityLinePixels : compensationPixels(hair, level);
+}
+
+LineOccluder HairRenderer::occluderFor(float pixels) const {
+  return mLineOcclusion ? app::lineOccluder(mHeadOccluder, mHeadBounds, mEye, mFocalPixels, pixels) : LineOccluder{};
+}
+
+LineOccluder HairRenderer::lineOccluder(std::size_t batch) const {
+  if (batch >= mHair.size() || !mHair[batch].lineStrips)
+    throw std::out_of_range("HairRenderer::lineOccluder: no line batch " + std::to_string(batch));
+  return occluderFor(linePixels(mHair[batch], mLevel));
 }
 
 float HairRenderer::widthScale(const HairSet& hair, float level) {

@@ -21,8 +21,10 @@
 #include "DescriptorSet.h"
 #include "GraphicsPipeline.h"
 #include "Image.h"
+#include "LineDetail.h"
 #include "LineStrips.h"
 #include "Mesh.h"
+#include "Occluder.h"
 #include "Presenter.h"
 #include "StrandLevels.h"
 
@@ -162,6 +164,16 @@ public:
   // (LineDetail.h; kLineTolerancePixels by default); 0 draws every render point.
   void setLineTolerance(float pixels);
   float lineTolerance() const { return mLineTolerance; }
+  // Lines: whether the strips leave out the segments at their ends that the head hides (LineDetail.h:
+  // the head's convex stand-in, found inside the drawn mesh when it encloses a volume); on by
+  // default. Off draws them to be hidden by the depth test, the same picture at a higher cost.
+  void setLineOcclusion(bool on) { mLineOcclusion = on; }
+  bool lineOcclusion() const { return mLineOcclusion; }
+  // The head's convex stand-in, if its drawn mesh has one.
+  const std::optional<compute::Ellipsoid>& headOccluder() const { return mHeadOccluder; }
+  // Lines: the occluder the last record() left batch `batch`'s strips to (hides nothing with the
+  // occlusion off).
+  LineOccluder lineOccluder(std::size_t batch) const;
   // Lines: batch `batch`'s index buffer as the last record() wrote it: every strand's strip in the
   // layout's order, then in level order (waits for the device; for tests and studies).
   std::vector<std::uint32_t> readLineStrips(std::size_t batch) const;
@@ -212,6 +224,11 @@ private:
   // The pixels across a strand is drawn at `level` (a line's width; HairDrawPush::minPixels): as
   // measured (setCompensation), or a pixel for each strand it stands for, up to 4.
   float compensationPixels(const HairSet& hair, float level) const;
+  // The occluder of a batch's strips in the picture record() draws: from the last camera, for
+  // lines `linePixels` wide.
+  LineOccluder occluderFor(float linePixels) const;
+  // The width lines are drawn at `level` (pixels).
+  float linePixels(const HairSet& hair, float level) const;
   HairSet hairSet(const HairSource& source, StrandPrimitive drawnAs) const;
   // Lines: the strips for this picture's camera (line_indices.comp), before the draw: every
   // batch's with `hairstyle`, and the live hair's.
@@ -235,6 +252,11 @@ private:
   std::optional<engine::GraphicsPipeline> mLinePipeline; // lines, and the live hair of compute strands
   std::optional<engine::ComputePipeline> mLineIndexPipeline; // lines: line_indices.comp
   float mLineTolerance;
+  bool mLineOcclusion = true;
+  std::optional<compute::Ellipsoid> mHeadOccluder; // lines: inside the drawn head (Occluder.h)
+  compute::Bounds mHeadBounds;
+  glm::vec3 mEye{0.0f};          // the last record()'s
+  float mFocalPixels = 0.0f;     // the last record()'s, as drawn
   // Compute strands: the head's depth and the per-pixel sums (kRasterPixelWords a pixel), the
   // rasterizer, and the draw that composites the sums.
   std::optional<engine::Buffer> mHeadDepth;

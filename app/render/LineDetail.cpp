@@ -9,7 +9,44 @@ namespace {
 
 float cross2(glm::vec2 a, glm::vec2 b) { return a.x * b.y - a.y * b.x; }
 
+// The shrunk ellipsoid's smallest semi-axis, as a fraction of the found one's, below which the
+// occluder hides too little to be worth its test.
+constexpr float kSmallestOccluder = 0.25f;
+
 } // namespace
+
+LineOccluder lineOccluder(const std::optional<compute::Ellipsoid>& ellipsoid, const compute::Bounds& bounds,
+                          glm::vec3 eye, float focalPixels, float linePixels) {
+  if (!ellipsoid || !(focalPixels > 0.0f) || !(linePixels > 0.0f)) return {};
+  if (glm::all(glm::greaterThanEqual(eye, bounds.min)) && glm::all(glm::lessThanEqual(eye, bounds.max))) return {};
+  const glm::vec3 radii = ellipsoid->radii;
+  const float smallest = std::min({radii.x, radii.y, radii.z}), largest = std::max({radii.x, radii.y, radii.z});
+  // The pixels around a hidden segment a line fills, at the farthest the ellipsoid reaches, in
+  // scene units, twice over: shrunk by that about its centre, it leaves that much of the ellipsoid
+  // around every ray it stops (a scaled ellipsoid's surface is at least the smallest semi-axis
+  // times the scale's change inside the original's).
+  const float pixels = 0.5f * linePixels + 1.5f;
+  const float farthest = glm::distance(eye, ellipsoid->center) + largest;
+  const float inset = 2.0f * pixels * farthest / focalPixels;
+  const float shrink = 1.0f - inset / smallest;
+  if (!(shrink > kSmallestOccluder)) return {};
+  LineOccluder occluder;
+  occluder.scale = 1.0f / (shrink * radii);
+  occluder.offset = -ellipsoid->center * occluder.scale;
+  occluder.eye = eye * occluder.scale + occluder.offset;
+  occluder.active = glm::dot(occluder.eye, occluder.eye) > 1.0f;
+  return occluder;
+}
+
+bool hiddenBy(const LineOccluder& occluder, glm::vec3 p) {
+  // |eye + t (q - eye)|^2 = 1 for t in (0, 1): the eye is outside the unit ball, so both roots
+  // are ahead when b < 0, and the ball is left before p when the far root is below 1.
+  const glm::vec3 q = p * occluder.scale + occluder.offset;
+  const glm::vec3 d = q - occluder.eye;
+  const float a = glm::dot(d, d), b = glm::dot(occluder.eye, d), c = glm::dot(occluder.eye, occluder.eye) - 1.0f;
+  const float disc = b * b - a * c;
+  return occluder.active && b < 0.0f && disc > 0.0f && std::sqrt(disc) - b < a;
+}
 
 std::vector<std::uint32_t> keptLinePoints(std::span<const glm::vec2> screen, float tolerance) {
   const auto n = static_cast<std::uint32_t>(screen.size());
@@ -66,15 +103,30 @@ std::vector<std::uint32_t> keptLinePoints(std::span<const glm::vec2> screen, flo
   return kept;
 }
 
+std::vector<std::uint32_t> drawnLinePoints(std::span<const std::uint32_t> kept, const std::vector<bool>& hidden) {
+  std::size_t first = kept.size(), last = 0; // the first and last segments drawn, by their end
+  for (std::size_t k = 1; k < kept.size(); ++k)
+    if (!hidden[kept[k - 1]] || !hidden[kept[k]]) {
+      first = std::min(first, k);
+      last = k;
+    }
+  if (first == kept.size()) return {};
+  return {kept.begin() + static_cast<std::ptrdiff_t>(first - 1), kept.begin() + static_cast<std::ptrdiff_t>(last + 1)};
+}
+
 std::vector<std::uint32_t> lineStrip(const gpu::StrandGpu& strand, std::span<const glm::vec4> renderPoints,
-                                     const glm::mat4& viewProjection, glm::vec2 viewport, float tolerance) {
+                                     const glm::mat4& viewProjection, glm::vec2 viewport, float tolerance,
+                                     const LineOccluder& occluder) {
   const std::uint32_t n = strand.renderPointCount;
   std::vector<glm::vec2> screen(n);
+  std::vector<bool> hidden(n);
   for (std::uint32_t i = 0; i < n; ++i) {
-    const glm::vec4 clip = viewProjection * glm::vec4(glm::vec3(renderPoints[strand.firstRenderPoint + i]), 1.0f);
+    const glm::vec3 p(renderPoints[strand.firstRenderPoint + i]);
+    const glm::vec4 clip = viewProjection * glm::vec4(p, 1.0f);
     screen[i] = clip.w > 1e-4f ? glm::vec2(clip) / clip.w * 0.5f * viewport : glm::vec2(std::nanf(""));
+    hidden[i] = hiddenBy(occluder, p);
   }
-  std::vector<std::uint32_t> out = keptLinePoints(screen, tolerance);
+  std::vector<std::uint32_t> out = drawnLinePoints(keptLinePoints(screen, tolerance), hidden);
   for (std::uint32_t& k : out) k += strand.firstRenderPoint;
   out.resize(n + 1, kRestartIndex);
   return out;

@@ -116,14 +116,20 @@ LineStrips::LineStrips(const engine::Context& context, const compute::HairLayout
 }
 
 void LineStrips::recordRewrite(VkCommandBuffer cmd, const engine::ComputePipeline& pipeline, float level,
-                               float tolerancePixels) const {
+                               float tolerancePixels, const LineOccluder& occluder) const {
   if (!mRewrite) return;
   const bool whole = level >= 1.0f;
   const std::uint32_t strands = whole ? static_cast<std::uint32_t>(mLevels.order.size()) : mLevels.drawnAt(level);
   if (strands == 0) return;
   const VkDescriptorSet set = mRewrite->handle();
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.layout(), 0, 1, &set, 0, nullptr);
-  const gpu::LineIndicesPush push{strands, mLevelStart, tolerancePixels, whole ? 0u : 1u};
+  const gpu::LineIndicesPush push{strands,
+                                  mLevelStart,
+                                  tolerancePixels,
+                                  whole ? 0u : 1u,
+                                  glm::vec4(occluder.scale, occluder.active ? 1.0f : 0.0f),
+                                  glm::vec4(occluder.offset, 0.0f),
+                                  glm::vec4(occluder.eye, 1.0f)};
   vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
   vkCmdDispatch(cmd, engine::divideRoundUp(strands, kGroup), 1, 1);
 }

@@ -16,6 +16,7 @@
 #include "Buffer.h"
 #include "ComputePipeline.h"
 #include "DescriptorSet.h"
+#include "LineDetail.h"
 #include "hair_shared.h"
 
 namespace hs::compute {
@@ -49,10 +50,11 @@ public:
              const engine::ComputePipeline* rewrite);
 
   // Dispatches line_indices.comp (its pipeline bound) over the strips a picture at `level` draws:
-  // every strand's in layout order at full density, the level's prefix of the level order below.
-  // The caller orders it after the render points' writes and before the draw.
+  // every strand's in layout order at full density, the level's prefix of the level order below,
+  // leaving out the segments at their ends that `occluder` hides. The caller orders it after the
+  // render points' writes and before the draw.
   void recordRewrite(VkCommandBuffer cmd, const engine::ComputePipeline& pipeline, float level,
-                     float tolerancePixels) const;
+                     float tolerancePixels, const LineOccluder& occluder) const;
   // Binds the index buffer and draws the strips of a picture at `level`.
   void recordDraw(VkCommandBuffer cmd, float level) const;
   // The whole index buffer (waits for the device; for tests and studies).

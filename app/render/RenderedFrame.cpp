@@ -43,6 +43,7 @@ RenderedFrame::RenderedFrame(const engine::Context& context, compute::PreparedSc
                       picture->samples.value_or(defaultSamples(context)), picture->keepBackground,
                       picture->primitive.value_or(defaultStrandPrimitive(context)));
   if (picture && picture->lineTolerance) mRenderer->setLineTolerance(*picture->lineTolerance);
+  if (picture) mRenderer->setLineOcclusion(picture->lineOcclusion);
   if (picture && picture->reducedBelowFull) mRenderer->setReducedBelowFull(true);
   if (picture && picture->lodStrands) setLevel(compute::levelFraction(*picture->lodStrands, mRenderer->strandCount()));
   if (showField) // every batch splats the same strokes into the same grid: the first one's field

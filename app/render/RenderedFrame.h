@@ -36,6 +36,8 @@ struct PictureOptions {
   bool keepBackground = false;
   // Lines: pixels a render point left out may lie from the strip drawn (HairRenderer::setLineTolerance).
   std::optional<float> lineTolerance;
+  // Lines: whether the strips leave out the segments the head hides (HairRenderer::setLineOcclusion).
+  bool lineOcclusion = true;
   // Pictures below full density drawn at half the size and scaled up (HairRenderer::setReducedBelowFull).
   bool reducedBelowFull = false;
 };

@@ -3,9 +3,7 @@
 #include "Mesh.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <set>
 #include <unordered_map>
 #include <limits>
 
@@ -132,14 +130,12 @@ Mesh clustered(const Mesh& mesh, int cells) {
     out.normals[v] = len > 0.0f ? out.normals[v] / len : glm::vec3(0.0f, 1.0f, 0.0f);
   }
 
-  std::set<std::array<std::uint32_t, 3>> seen;
   for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
     const std::uint32_t a = remap[mesh.indices[i]], c = remap[mesh.indices[i + 1]], e = remap[mesh.indices[i + 2]];
+    // A triangle whose corners merged runs each of its remaining edges once each way: dropping it
+    // leaves every edge run as often one way as the other, as on the closed surface it came from.
+    // A triangle that repeats another stays, for the same reason.
     if (a == c || c == e || e == a) continue;
-    // The same triangle in any rotation of its corners (the winding is kept) counts once.
-    std::array<std::uint32_t, 3> key{a, c, e};
-    std::rotate(key.begin(), std::min_element(key.begin(), key.end()), key.end());
-    if (!seen.insert(key).second) continue;
     out.indices.insert(out.indices.end(), {a, c, e});
   }
   if (mesh.normals.size() != mesh.positions.size()) out.computeNormals();

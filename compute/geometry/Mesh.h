@@ -43,7 +43,8 @@ struct Mesh {
   // The same surface in at most `maxTriangles` triangles, for drawing: vertex clustering on the
   // finest cubic grid over the bounds that gets under the count. Each cell's vertices merge into
   // their mean, with the mean of their normals; triangles keep their winding, and those whose
-  // corners merged into fewer than three cells, or that repeat another, are dropped. Every output
+  // corners merged into fewer than three cells are dropped, so a closed surface stays one whose
+  // every edge is run as often one way as the other (compute::enclosesVolume). Every output
   // vertex is the mean of input vertices in one cell, so it lies within a cell diagonal of them.
   Mesh simplified(std::size_t maxTriangles) const;
 };

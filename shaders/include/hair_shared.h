@@ -236,13 +236,19 @@ HS_SIZE_CHECK(StrandRasterPush, 32);
 // Push constants of line_indices.comp: the strands whose strips it writes (the whole batch in the
 // layout's order, or the first of its level order), where the strips in level order start in the
 // index buffer, and the pixels a render point left out may lie from the strip drawn.
+// occluder*: the head's convex stand-in as the strips leave out what it hides (app/render/
+// LineDetail.h's LineOccluder): a point p is in the unit ball's space at p * scale + offset, the
+// eye at occluderEye; occluderScale.w is 1 when it hides anything, 0 when not.
 struct LineIndicesPush {
   uint strandCount;
   uint levelStart;
   float tolerancePixels;
   uint levelOrder; // 1: the strips in level order, 0: in the layout's order
+  vec4 occluderScale;
+  vec4 occluderOffset;
+  vec4 occluderEye;
 };
-HS_SIZE_CHECK(LineIndicesPush, 16);
+HS_SIZE_CHECK(LineIndicesPush, 64);
 
 // Push constants of a draw of hair: the index its strand 0 has in the whole hairstyle (a batch's
 // first strand), so the per-strand colour variation is the same whichever batch draws the strand;
