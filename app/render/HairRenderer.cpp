@@ -116,9 +116,9 @@ constexpr float kMaxCompensationPixels = 64.0f;
 // angle to that axis, where a ribbon a pixel wide fills a pixel per unit length: averaged over
 // every direction, (2 sqrt 2 / pi) = 0.90 of the ribbon's pixels. Where the device draws wide lines,
 // lines at full density are drawn pi / (2 sqrt 2) pixels wide, each column that much across, so
-// that on average they fill what the ribbons do (their alpha stays a one-pixel line's). Measured
-// on the Table 1 hairstyles: 3.1-5.2 % short of the ribbons' coverage at 1 pixel, 1.9-3.5 % at
-// this width (docs/performance.md).
+// that on average they fill what the ribbons do (their alpha stays a one-pixel line's), and no
+// line below it is drawn narrower. Measured on the Table 1 hairstyles: 3.1-5.2 % short of the
+// ribbons' coverage at 1 pixel, 1.9-3.5 % at this width (docs/performance.md).
 constexpr float kFullDensityLinePixels = 1.1107207f;
 
 // Compute strands: how far behind the nearest hair in a pixel the strands' weight falls to 1/e
@@ -470,7 +470,10 @@ void HairRenderer::setLineTolerance(float pixels) {
 
 float HairRenderer::linePixels(const HairSet& hair, float level) const {
   if (!mContext.wideLines()) return 1.0f;
-  return level >= 1.0f ? kFullDensityLinePixels : compensationPixels(hair, level);
+  // No narrower than at full density: a strand's alpha is spread over compensationPixels() (1 at
+  // full density), its line drawn at least as wide as a full-density line, so that the width runs
+  // down to that of full density as the level rises to it.
+  return std::max(kFullDensityLinePixels, compensationPixels(hair, level));
 }
 
 LineOccluder HairRenderer::occluderFor(float pixels) const {

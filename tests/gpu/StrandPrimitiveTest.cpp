@@ -124,6 +124,23 @@ TEST_F(StrandPrimitiveTest, HalfTheStrandsCoverWhatTheWholeHairstyleCovers) {
   }
 }
 
+// Lines just below full density are drawn no narrower than at full density (where the device draws
+// wide lines): a few strands fewer cover about what every strand covers, not a line's narrowing less.
+TEST_F(StrandPrimitiveTest, LinesJustBelowFullDensityCoverWhatFullDensityCovers) {
+  if (!context().wideLines()) GTEST_SKIP() << "the device draws no wide lines";
+  const SixWisps six(context(), *mPatch);
+  const TestHair& hair = six.hair;
+  const compute::WispFormation& formation = six.formation;
+  const auto bare = draw(hair.layout, nullptr, app::StrandPrimitive::Ribbon, mCamera);
+  const auto full = draw(hair.layout, &formation.buffers(), app::StrandPrimitive::Line, mCamera);
+  std::uint64_t drawn = 0;
+  const auto most = draw(hair.layout, &formation.buffers(), app::StrandPrimitive::Line, mCamera, 0.95f, &drawn);
+  EXPECT_EQ(drawn, 6u * 114u);
+  const app::PictureQuality q = app::comparePictures(bare, full, most);
+  // -0.4 % drawn so; -1.5 % with the lines a pixel wide below full density.
+  EXPECT_LE(std::abs(q.coverageError()), 0.01) << "coverage " << q.coverage << " against " << q.referenceCoverage;
+}
+
 // One straight strand in front of the head, seen side on: the CPU walk of strand_raster.comp's rule
 // (pixel centres along the major axis, the two pixels across nearest the line sharing it) gives the
 // pixels it must cover; the picture is hair there and nowhere else.
