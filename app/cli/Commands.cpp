@@ -128,9 +128,15 @@ int renderViews(const engine::Context& context, compute::PreparedScene& prepared
   RenderedFrame frame(context, prepared, scene, options, false, maxBindingBytes);
   frame.setPassTimes(picture.passTimes);
   printBatches(frame);
-  if (options.lodStrands && !views.empty()) measureCompensationFor(frame, prepared, scene, views.front().camera);
+  // The hairstyle is formed once: by the measuring, or for the first view; every view after draws it.
+  bool formed = false;
+  if (options.lodStrands && !views.empty()) {
+    measureCompensationFor(frame, prepared, scene, views.front().camera);
+    formed = true;
+  }
   for (const RenderView& view : views) {
-    const auto times = frame.run(view.camera, styleOf(scene));
+    const auto times = formed ? frame.redraw(view.camera, styleOf(scene)) : frame.run(view.camera, styleOf(scene));
+    formed = true;
     writePng(view.out, frame.readPixels(), pictureSize.x, pictureSize.y);
     std::cout << "picture: " << view.out.string() << " (" << pictureSize.x << "x" << pictureSize.y << ", "
               << pictureDescription(*frame.renderer()) << ", " << withThousands(frame.renderer()->drawnStrands())

@@ -115,6 +115,11 @@ std::vector<engine::PassTime> RenderedFrame::run(const compute::Camera& camera, 
   return mTimer.passTimes();
 }
 
+std::vector<engine::PassTime> RenderedFrame::redraw(const compute::Camera& camera, const RenderStyle& style) {
+  mContext.submitAndWait([&](VkCommandBuffer cmd) { recordRedraw(cmd, camera, style); });
+  return mTimer.passTimes();
+}
+
 std::vector<engine::PassTime> RenderedFrame::runAnimationFrame(std::uint32_t frame, const compute::Camera& camera,
                                                               const RenderStyle& style) {
   if (mFrame.motion() == compute::Frame::Motion::Rest) // before anything is submitted

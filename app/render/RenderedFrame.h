@@ -70,6 +70,9 @@ public:
 
   // The hairstyle at rest: forms the hair and, if there is a renderer, draws it.
   std::vector<engine::PassTime> run(const compute::Camera& camera, const RenderStyle& style);
+  // Draws the hair the last frame formed, without forming it again (more views of a hairstyle no
+  // one edits in between); the picture's passes alone. Waits.
+  std::vector<engine::PassTime> redraw(const compute::Camera& camera, const RenderStyle& style);
   // Animation frame `frame` (0, 1, 2, ... in order): plays or simulates one frame, forms and draws
   // the hair.
   std::vector<engine::PassTime> runAnimationFrame(std::uint32_t frame, const compute::Camera& camera,

@@ -65,7 +65,9 @@ grep -q "^  dynamics  *[0-9.]* ms" "$work/out.txt" && pass || fail "play --pass-
 expect_ok "render --pass-times" "$hairsketch" render "$scene" --out "$work/small-timed.png" --size 200x120 --pass-times
 grep -q "^  render  *[0-9.]* ms" "$work/out.txt" && pass || fail "render --pass-times prints the render pass"
 # A still at a level of detail: its density compensation measured first, each level's width said.
-expect_ok "render --lod" "$hairsketch" --validation render "$scene" --out "$work/small-lod.png" --size 200x120 --lod 20
+expect_ok "render --lod" "$hairsketch" --validation render "$scene" --out "$work/small-lod.png" --size 200x120 --lod 20 --pass-times
+grep -q "^  strand formation  *[0-9.]* ms" "$work/out.txt" && fail "render --lod forms the hairstyle again after measuring its widths" || pass
+grep -q "^  render  *[0-9.]* ms" "$work/out.txt" && pass || fail "render --lod --pass-times prints the render pass"
 grep -q "^density compensation: measured, [0-9.]* px at 1.56 %" "$work/out.txt" && pass || fail "render --lod measured its widths"
 grep -q "\[vulkan" "$work/out.txt" && fail "validation messages with --lod" || pass
 expect_ok "export --frame" "$hairsketch" export "$scene" --format hair --frame 5 --out "$work/frame5.hair"
