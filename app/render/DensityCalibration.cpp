@@ -23,6 +23,7 @@ CompensationMeasure::CompensationMeasure(const engine::Context& context, const c
       mCamera(camera), mStyle(style), mReducing(drawnLike.reducedBelowFull()) {
   mTrial.setLineTolerance(drawnLike.lineTolerance());
   mTrial.setLineOcclusion(drawnLike.lineOcclusion());
+  mTrial.shareHeadOccluder(drawnLike);
   mTrial.setReducedBelowFull(mReducing);
   mHi = mWidest = static_cast<int>(mTrial.maxStrandPixels());
 }
@@ -41,6 +42,45 @@ double CompensationMeasure::coverageError(int pixels) {
   return error;
 }
 
+void CompensationMeasure::drawReferencePart() {
+  if (!mReference) {
+    mReference.emplace(mContext, mDrawnHead, mHair, mTrial.width(), mTrial.height(), mTrial.samples(), false,
+                       StrandPrimitive::Ribbon);
+    HairRenderer bare(mContext, mDrawnHead, std::span<const HairSource>(), mTrial.width(), mTrial.height(),
+                      mTrial.samples(), false, StrandPrimitive::Ribbon);
+    mContext.submitAndWait([&](VkCommandBuffer cmd) { bare.record(cmd, mCamera, mStyle); });
+    mBarePicture = bare.readPixels();
+  }
+  // Every wisp left, or as many as fit the picture time at the rate so far (a 32nd of the render
+  // points first), at least one.
+  const std::size_t wisps = mReference->wispCount();
+  std::size_t end = wisps;
+  if (mMaxPictureMs) {
+    std::uint64_t all = 0;
+    for (std::size_t w = 0; w < wisps; ++w) all += mReference->wispRenderPoints(w);
+    const double budget = mReferencePointsPerMs > 0.0 ? mReferencePointsPerMs * *mMaxPictureMs
+                                                      : static_cast<double>(all) / 32.0;
+    double points = 0.0;
+    for (end = mReferenceWisps; end < wisps; ++end) {
+      points += static_cast<double>(mReference->wispRenderPoints(end));
+      if (points > budget && end > mReferenceWisps) break;
+    }
+  }
+  std::uint64_t points = 0;
+  for (std::size_t w = mReferenceWisps; w < end; ++w) points += mReference->wispRenderPoints(w);
+  const auto start = std::chrono::steady_clock::now();
+  mContext.submitAndWait([&](VkCommandBuffer cmd) { mReference->recordWisps(cmd, mCamera, mStyle, mReferenceWisps, end); });
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  if (points > 0 && ms > 0.0) mReferencePointsPerMs = static_cast<double>(points) / ms;
+  mReferenceWisps = end;
+  if (end < wisps) return;
+  mReferencePicture = mReference->readPixels();
+  mReference.reset();
+  mStarted = true;
+  // Hair that covers nothing has nothing to measure.
+  mDone = !(comparePictures(mBarePicture, mReferencePicture, mReferencePicture).referenceCoverage > 0.0);
+}
+
 bool CompensationMeasure::tried(int pixels) const {
   return std::any_of(mErrors.begin(), mErrors.end(), [&](const auto& e) { return e.first == pixels; });
 }
@@ -48,13 +88,7 @@ bool CompensationMeasure::tried(int pixels) const {
 void CompensationMeasure::step() {
   if (mDone) return;
   if (!mStarted) {
-    ReferencePictures reference = drawReferencePictures(mContext, mDrawnHead, mHair, mTrial.width(), mTrial.height(),
-                                                        mTrial.samples(), mCamera, mStyle);
-    mBarePicture = std::move(reference.bare);
-    mReferencePicture = std::move(reference.ribbons);
-    mStarted = true;
-    // Hair that covers nothing has nothing to measure.
-    mDone = !(comparePictures(mBarePicture, mReferencePicture, mReferencePicture).referenceCoverage > 0.0);
+    drawReferencePart();
     return;
   }
   // The coverage grows with the width: the narrowest width that covers at least the whole

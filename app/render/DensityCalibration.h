@@ -30,8 +30,9 @@ inline constexpr std::array<float, 11> kCompensationLevels{0.015625f, 0.0220971f
                                                            0.25f,     0.353553f,  0.5f};
 
 // The measurement, a picture at a time (a window takes a step in each frame that draws nothing
-// else): the bare head's and the ribbons' pictures first, then one width tried at one level per
-// step, each level's width found by bisection, no wider than the level below it needed. For a
+// else, and makes it in a frame of its own): the bare head's and the ribbons' pictures first (the ribbons a part a step, as many wisps
+// as fit `maxPictureMs` at the rate the parts before drew, when it is given), then one width tried
+// at one level per step, each level's width found by bisection, no wider than the level below it needed. For a
 // renderer that draws reduced below full density (HairRenderer::setReducedBelowFull) the levels
 // are tried reduced first, up to the first that does not hold there, and from it at the whole
 // size. Draws into pictures of its own, from `hair` as formed when each step runs: every strand
@@ -54,6 +55,9 @@ public:
   const CompensationCurve& curve() const;
 
 private:
+  // The reference pictures, a part a step: the bare head's and the ribbons' first wisps, then the
+  // ribbons' next (HairRenderer::recordWisps); the ribbons' picture read once its last wisp is drawn.
+  void drawReferencePart();
   // The coverage error of the hair at level kCompensationLevels[mLevel], every strand `pixels` wide
   // (drawn reduced while mReducing): tried once, remembered for the level.
   double coverageError(int pixels);
@@ -72,6 +76,9 @@ private:
   compute::Camera mCamera;
   RenderStyle mStyle;
   std::vector<std::uint8_t> mBarePicture, mReferencePicture;
+  std::optional<HairRenderer> mReference; // the ribbons' picture while its parts are drawn
+  std::size_t mReferenceWisps = 0;        // the wisps drawn in it so far
+  double mReferencePointsPerMs = 0.0;     // the rate its parts drew render points at
   bool mStarted = false, mDone = false;
   bool mTooSlow = false; // a picture took longer than mMaxPictureMs: done after this step
   bool mReducing; // this level is tried drawn reduced (while the renderer measured for draws so)

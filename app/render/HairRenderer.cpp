@@ -226,7 +226,7 @@ HairRenderer::HairRenderer(const engine::Context& context, const DrawnHead& draw
     mLinePipeline.emplace(context, hairDesc(context, mTarget.samples(), StrandPrimitive::Line));
   if (primitive == StrandPrimitive::Line) {
     mLineIndexPipeline.emplace(lineStripPipeline(context));
-    mHeadOccluder = compute::inscribedEllipsoid(drawn.mesh);
+    mDrawnHead = drawn.mesh;
     mHeadBounds = drawn.mesh.bounds();
   }
   if (primitive == StrandPrimitive::Compute) {
@@ -325,6 +325,73 @@ void HairRenderer::record(VkCommandBuffer cmd, const compute::Camera& camera, co
   const bool reduced = mReduced && mLevel < 1.0f && !mKeepBackground && mPrimitive != StrandPrimitive::Compute &&
                        (mStrandPixels || (mCompensation && mCompensation->reducedAt(mLevel)));
   const engine::OffscreenTarget& target = reduced ? *mReduced : mTarget;
+  writeUniforms(camera, style, target);
+  recordLineIndices(cmd, true, stripsDone);
+  const float clear[4] = {style.background.r, style.background.g, style.background.b, 1.0f};
+  target.beginRendering(cmd, clear);
+  recordHead(cmd);
+
+  if (mPrimitive == StrandPrimitive::Compute)
+    recordComputeStrands(cmd);
+  else
+    for (const HairSet& hair : mHair) recordHair(cmd, hair, mLevel);
+  if (mTarget.keepable() && mKeepBackground) {
+    // The background without the live hair; the live hair drawn over it as recordLiveOver() will.
+    if (overlay) overlay(cmd);
+    mTarget.endRendering(cmd);
+    mTarget.keepBackground(cmd);
+    mShownReduced = false;
+    if (mLive) recordLiveOver(cmd);
+    return;
+  }
+  if (mLive) recordHair(cmd, *mLive, 1.0f);
+  if (overlay) overlay(cmd);
+  target.endRendering(cmd);
+  mShownReduced = reduced; // shown as it is (a window scales it up as it copies it), read scaled up
+  if (mTarget.keepable()) mTarget.forgetBackground();
+}
+
+std::size_t HairRenderer::wispCount() const {
+  std::size_t wisps = 0;
+  for (const HairSet& hair : mHair) wisps += hair.draws.size();
+  return wisps;
+}
+
+std::uint64_t HairRenderer::wispRenderPoints(std::size_t wisp) const {
+  for (const HairSet& hair : mHair) {
+    if (wisp < hair.draws.size())
+      return std::uint64_t{hair.draws[wisp].vertexCount / 2} * hair.draws[wisp].strandCount;
+    wisp -= hair.draws.size();
+  }
+  throw std::out_of_range("HairRenderer::wispRenderPoints: no wisp " + std::to_string(wisp));
+}
+
+void HairRenderer::recordWisps(VkCommandBuffer cmd, const compute::Camera& camera, const RenderStyle& style,
+                               std::size_t first, std::size_t end) {
+  if (mPrimitive != StrandPrimitive::Ribbon || mLevel < 1.0f || mLive || mKeepBackground)
+    throw std::logic_error("HairRenderer::recordWisps: ribbons at full density, no live hair, no background kept");
+  end = std::min(end, wispCount());
+  writeUniforms(camera, style, mTarget);
+  if (first == 0) {
+    const float clear[4] = {style.background.r, style.background.g, style.background.b, 1.0f};
+    mTarget.beginRendering(cmd, clear);
+    recordHead(cmd);
+  } else {
+    mTarget.continueRendering(cmd);
+  }
+  std::size_t base = 0; // the first wisp of this batch, over every batch
+  for (const HairSet& hair : mHair) {
+    const std::size_t from = std::clamp(first, base, base + hair.draws.size()) - base;
+    const std::size_t to = std::clamp(end, base, base + hair.draws.size()) - base;
+    if (from < to) recordHair(cmd, hair, 1.0f, from, to);
+    base += hair.draws.size();
+  }
+  mTarget.endRendering(cmd);
+  mShownReduced = false;
+}
+
+void HairRenderer::writeUniforms(const compute::Camera& camera, const RenderStyle& style,
+                                 const engine::OffscreenTarget& target) {
   compute::Camera view = camera;
   view.width = static_cast<int>(target.width());
   view.height = static_cast<int>(target.height());
@@ -350,35 +417,14 @@ void HairRenderer::record(VkCommandBuffer cmd, const compute::Camera& camera, co
   shading.secondaryShift = 0.12f;
   shading.opacity = style.opacity;
   mShading.write(&shading, sizeof(shading));
+}
 
-  recordLineIndices(cmd, true, stripsDone);
-  const float clear[4] = {style.background.r, style.background.g, style.background.b, 1.0f};
-  target.beginRendering(cmd, clear);
-
+void HairRenderer::recordHead(VkCommandBuffer cmd) const {
   VkDescriptorSet set = mHeadSet.handle();
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mHeadPipeline.pipeline());
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mHeadPipeline.layout(), 0, 1, &set, 0, nullptr);
   vkCmdBindIndexBuffer(cmd, mHeadIndices.handle(), 0, VK_INDEX_TYPE_UINT32);
   vkCmdDrawIndexed(cmd, mHeadIndexCount, 1, 0, 0, 0);
-
-  if (mPrimitive == StrandPrimitive::Compute)
-    recordComputeStrands(cmd);
-  else
-    for (const HairSet& hair : mHair) recordHair(cmd, hair, mLevel);
-  if (mTarget.keepable() && mKeepBackground) {
-    // The background without the live hair; the live hair drawn over it as recordLiveOver() will.
-    if (overlay) overlay(cmd);
-    mTarget.endRendering(cmd);
-    mTarget.keepBackground(cmd);
-    mShownReduced = false;
-    if (mLive) recordLiveOver(cmd);
-    return;
-  }
-  if (mLive) recordHair(cmd, *mLive, 1.0f);
-  if (overlay) overlay(cmd);
-  target.endRendering(cmd);
-  mShownReduced = reduced; // shown as it is (a window scales it up as it copies it), read scaled up
-  if (mTarget.keepable()) mTarget.forgetBackground();
 }
 
 engine::Presenter::Picture HairRenderer::shownPicture() const {
@@ -406,7 +452,8 @@ void HairRenderer::setKeepBackground(bool keep) {
   mKeepBackground = keep;
 }
 
-void HairRenderer::recordHair(VkCommandBuffer cmd, const HairSet& hair, float level) const {
+void HairRenderer::recordHair(VkCommandBuffer cmd, const HairSet& hair, float level, std::size_t firstWisp,
+                              std::size_t endWisp) const {
   const engine::GraphicsPipeline& pipeline =
       hair.drawnAs == StrandPrimitive::Ribbon ? *mRibbonPipeline : *mLinePipeline;
   const VkDescriptorSet set = hair.set->handle();
@@ -433,8 +480,10 @@ void HairRenderer::recordHair(VkCommandBuffer cmd, const HairSet& hair, float le
     hair.lineStrips->recordDraw(cmd, level);
     return;
   }
-  for (const WispDraw& draw : hair.draws)
+  for (std::size_t w = firstWisp; w < std::min(endWisp, hair.draws.size()); ++w) {
+    const WispDraw& draw = hair.draws[w];
     vkCmdDraw(cmd, draw.vertexCount, compute::drawnInWisp(draw.strandCount, level), 0, draw.firstStrand);
+  }
 }
 
 void HairRenderer::recordLineIndices(VkCommandBuffer cmd, bool hairstyle,
@@ -476,8 +525,23 @@ float HairRenderer::linePixels(const HairSet& hair, float level) const {
   return std::max(kFullDensityLinePixels, compensationPixels(hair, level));
 }
 
+const std::optional<compute::Ellipsoid>& HairRenderer::headOccluder() const {
+  if (mDrawnHead) {
+    mHeadOccluder = compute::inscribedEllipsoid(*mDrawnHead);
+    mDrawnHead.reset();
+  }
+  return mHeadOccluder;
+}
+
+void HairRenderer::shareHeadOccluder(const HairRenderer& drawingTheSameHead) {
+  // Only from a renderer of strips, which fits one (and not for a renderer with no strips).
+  if (!mLineIndexPipeline || !drawingTheSameHead.mLineIndexPipeline) return;
+  mHeadOccluder = drawingTheSameHead.headOccluder();
+  mDrawnHead.reset();
+}
+
 LineOccluder HairRenderer::occluderFor(float pixels) const {
-  return mLineOcclusion ? app::lineOccluder(mHeadOccluder, mHeadBounds, mEye, mFocalPixels, pixels) : LineOccluder{};
+  return mLineOcclusion ? app::lineOccluder(headOccluder(), mHeadBounds, mEye, mFocalPixels, pixels) : LineOccluder{};
 }
 
 LineOccluder HairRenderer::lineOccluder(std::size_t batch) const {

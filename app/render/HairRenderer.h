@@ -108,6 +108,17 @@ public:
   void record(VkCommandBuffer cmd, const compute::Camera& camera, const RenderStyle& style,
               const std::function<void(VkCommandBuffer)>& overlay = {},
               const std::function<void(VkCommandBuffer)>& stripsDone = {});
+  // Ribbons at full density, a part at a time: draws the head and wisps [first, end) of the whole
+  // hairstyle (counted over every batch in order) over a cleared picture when `first` is 0, and
+  // wisps [first, end) over the picture the part before left otherwise. Parts that follow each other
+  // from 0 to wispCount() draw what record() draws, each in a submission of its own if need be
+  // (a long picture split over a window's frames). Throws std::logic_error for another primitive,
+  // a level below 1, live hair or a kept background.
+  void recordWisps(VkCommandBuffer cmd, const compute::Camera& camera, const RenderStyle& style, std::size_t first,
+                   std::size_t end);
+  // Ribbons: the wisps over every batch, and the render points of wisp `wisp`.
+  std::size_t wispCount() const;
+  std::uint64_t wispRenderPoints(std::size_t wisp) const;
   // Draws the live hair alone over the background the last record() kept (same camera: the
   // hairstyle and the view have not changed since), so a stroke being drawn costs its own wisp's
   // draw, not the whole head of hair's. Needs `keepBackground` and a record() before.
@@ -169,8 +180,11 @@ public:
   // default. Off draws them to be hidden by the depth test, the same picture at a higher cost.
   void setLineOcclusion(bool on) { mLineOcclusion = on; }
   bool lineOcclusion() const { return mLineOcclusion; }
-  // The head's convex stand-in, if its drawn mesh has one.
-  const std::optional<compute::Ellipsoid>& headOccluder() const { return mHeadOccluder; }
+  // Lines: the head's convex stand-in, if its drawn mesh has one: fitted on first use (tens of
+  // milliseconds for a head of 10k triangles), or taken from another line renderer drawing the
+  // same head (shareHeadOccluder).
+  const std::optional<compute::Ellipsoid>& headOccluder() const;
+  void shareHeadOccluder(const HairRenderer& drawingTheSameHead);
   // Lines: the occluder the last record() left batch `batch`'s strips to (hides nothing with the
   // occlusion off).
   LineOccluder lineOccluder(std::size_t batch) const;
@@ -235,8 +249,14 @@ private:
   // Then `stripsDone`, when given (record()'s timestamp of the strips' pass).
   void recordLineIndices(VkCommandBuffer cmd, bool hairstyle,
                          const std::function<void(VkCommandBuffer)>& stripsDone = {}) const;
-  // Draws a ribbon or line set inside a rendering scope at `level` (the live hair: always 1).
-  void recordHair(VkCommandBuffer cmd, const HairSet& hair, float level) const;
+  // Draws a ribbon or line set inside a rendering scope at `level` (the live hair: always 1);
+  // ribbons: its wisps [firstWisp, endWisp) only.
+  void recordHair(VkCommandBuffer cmd, const HairSet& hair, float level, std::size_t firstWisp = 0,
+                  std::size_t endWisp = SIZE_MAX) const;
+  // Writes the camera (for `target`'s size) and shading uniforms.
+  void writeUniforms(const compute::Camera& camera, const RenderStyle& style, const engine::OffscreenTarget& target);
+  // Draws the head inside a rendering scope.
+  void recordHead(VkCommandBuffer cmd) const;
   // Compute strands: ends the scope the head was drawn in, splats every batch, and composites the
   // sums over the head in a scope that goes on with the same attachments.
   void recordComputeStrands(VkCommandBuffer cmd);
@@ -253,7 +273,9 @@ private:
   std::optional<engine::ComputePipeline> mLineIndexPipeline; // lines: line_indices.comp
   float mLineTolerance;
   bool mLineOcclusion = true;
-  std::optional<compute::Ellipsoid> mHeadOccluder; // lines: inside the drawn head (Occluder.h)
+  // Lines: inside the drawn head (Occluder.h), fitted on first use from mDrawnHead, then released.
+  mutable std::optional<compute::Ellipsoid> mHeadOccluder;
+  mutable std::optional<compute::Mesh> mDrawnHead;
   compute::Bounds mHeadBounds;
   glm::vec3 mEye{0.0f};          // the last record()'s
   float mFocalPixels = 0.0f;     // the last record()'s, as drawn

@@ -236,9 +236,11 @@ void DesktopWindow::measureCompensationStep(const compute::Camera& view, const R
   // little): nothing to do.
   const double strands = static_cast<double>(mFrame3d->renderer()->strandCount());
   if (mCompensation && std::abs(strands - mCompensationStrands) <= kRemeasuredChange * mCompensationStrands) return;
-  if (!mMeasure)
+  if (!mMeasure) { // made in a frame of its own (its head simplified, its pipelines built), its steps after
     mMeasure = std::make_unique<CompensationMeasure>(mContext, mPrepared->head->mesh(), mFrame3d->hairSources(),
                                                      *mFrame3d->renderer(), view, style, 2.0 * mBudget.targetMs());
+    return;
+  }
   mMeasure->step();
   if (!mMeasure->done()) return;
   mCompensation = mMeasure->curve();

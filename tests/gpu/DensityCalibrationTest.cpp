@@ -131,7 +131,8 @@ TEST_F(DensityCalibrationTest, AReducedPictureIsScaledUpAndItsMeasuredWidthsHold
 }
 
 // A measurement given a time for each picture ends at the first level whose picture took longer,
-// the lowest always measured: with no time at all, the lowest level alone.
+// the lowest always measured: with no time at all, the lowest level alone, after the ribbons'
+// picture drawn a wisp a step.
 TEST_F(DensityCalibrationTest, AMeasurementWithATimeForEachPictureEndsAtTheFirstThatTookLonger) {
   const auto framed = linesAtRest(kSize);
   app::RenderedFrame& frame = *framed;
@@ -139,8 +140,10 @@ TEST_F(DensityCalibrationTest, AMeasurementWithATimeForEachPictureEndsAtTheFirst
   const std::vector<app::HairSource> hair = frame.hairSources();
   app::CompensationMeasure measure(context(), mPrepared->head->mesh(), hair, *frame.renderer(), mScene.render.camera,
                                    style, 0.0);
-  for (int step = 0; step < 1000 && !measure.done(); ++step) measure.step();
+  std::size_t steps = 0;
+  for (; steps < 1000 && !measure.done(); ++steps) measure.step();
   ASSERT_TRUE(measure.done());
+  EXPECT_GT(steps, mScene.wisps.size()) << "a wisp of the ribbons a step, then the lowest level's pictures";
   ASSERT_EQ(measure.curve().levels.size(), 1u);
   EXPECT_EQ(measure.curve().levels.front(), app::kCompensationLevels.front());
   EXPECT_EQ(measure.curve().pixels.front(),

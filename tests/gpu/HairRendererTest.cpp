@@ -58,6 +58,44 @@ TEST_F(HairRendererTest, HairAppearsWhereTheStrandsProject) {
   EXPECT_NEAR(corner.b, style.background.b, 0.02f);
 }
 
+// Ribbons drawn a part at a time, each part in a submission of its own (the density calibration's
+// reference over a window's frames), make the picture one record() makes, byte for byte.
+TEST_F(HairRendererTest, RibbonsDrawnAPartAtATimeAreTheWholePicture) {
+  const auto head = compute::makeProceduralHead();
+  const auto patch = compute::ScalpPatch::fit(*head);
+  const TestHair hair = makeTestHair(patch, {60, 40, 60, 30}, {12, 9, 12, 14}, 7u, true);
+  compute::WispFormation formation(context(), hair.layout, patch);
+  context().submitAndWait([&](VkCommandBuffer cmd) {
+    formation.record(cmd, nullptr);
+    engine::computeToRender(cmd);
+  });
+  const std::uint32_t width = 240, height = 180;
+  const compute::Camera camera = compute::orbitCamera(head->skull().center, 0.6f, 20.0f, 25.0f,
+                                                      static_cast<int>(width), static_cast<int>(height));
+  const app::RenderStyle style;
+  for (const VkSampleCountFlagBits samples : {VK_SAMPLE_COUNT_1_BIT, VK_SAMPLE_COUNT_4_BIT}) {
+    SCOPED_TRACE(samples);
+    app::HairRenderer renderer(context(), head->mesh(), hair.layout, formation.buffers(), width, height, samples);
+    ASSERT_EQ(renderer.wispCount(), 4u);
+    EXPECT_EQ(renderer.wispRenderPoints(1), std::uint64_t{40} * hair.layout.strands[60].renderPointCount);
+    context().submitAndWait([&](VkCommandBuffer cmd) { renderer.record(cmd, camera, style); });
+    const auto whole = renderer.readPixels();
+    for (const std::vector<std::size_t>& ends : {std::vector<std::size_t>{1, 3, 4}, {0, 4}, {2, 2, 4}}) {
+      std::size_t first = 0;
+      for (const std::size_t end : ends) {
+        context().submitAndWait([&](VkCommandBuffer cmd) { renderer.recordWisps(cmd, camera, style, first, end); });
+        first = end;
+      }
+      EXPECT_EQ(renderer.readPixels(), whole) << "parts ending at " << ends.front() << ", ...";
+    }
+    context().submitAndWait([&](VkCommandBuffer cmd) { renderer.recordWisps(cmd, camera, style, 0, 2); });
+    EXPECT_NE(renderer.readPixels(), whole) << "half the wisps must show less";
+    renderer.setLevel(0.5f);
+    EXPECT_THROW(context().submitAndWait([&](VkCommandBuffer cmd) { renderer.recordWisps(cmd, camera, style, 0, 4); }),
+                 std::logic_error);
+  }
+}
+
 // The window draws a stroke being drawn over the kept picture of the hairstyle instead of drawing
 // everything again: that picture must be the one a single pass over the hairstyle and the live
 // hair gives, for the first live hair and for the next one drawn over the same background.
