@@ -358,10 +358,11 @@ std::size_t HairRenderer::wispCount() const {
 }
 
 std::uint64_t HairRenderer::wispRenderPoints(std::size_t wisp) const {
+  std::size_t inBatch = wisp;
   for (const HairSet& hair : mHair) {
-    if (wisp < hair.draws.size())
-      return std::uint64_t{hair.draws[wisp].vertexCount / 2} * hair.draws[wisp].strandCount;
-    wisp -= hair.draws.size();
+    if (inBatch < hair.draws.size())
+      return std::uint64_t{hair.draws[inBatch].vertexCount / 2} * hair.draws[inBatch].strandCount;
+    inBatch -= hair.draws.size();
   }
   throw std::out_of_range("HairRenderer::wispRenderPoints: no wisp " + std::to_string(wisp));
 }
@@ -534,7 +535,7 @@ const std::optional<compute::Ellipsoid>& HairRenderer::headOccluder() const {
 }
 
 void HairRenderer::shareHeadOccluder(const HairRenderer& drawingTheSameHead) {
-  // Only from a renderer of strips, which fits one (and not for a renderer with no strips).
+  // Both draw strips: a renderer without them has no occluder to give, nor a use for one.
   if (!mLineIndexPipeline || !drawingTheSameHead.mLineIndexPipeline) return;
   mHeadOccluder = drawingTheSameHead.headOccluder();
   mDrawnHead.reset();
