@@ -104,23 +104,6 @@ const engine::BufferBinding kRasterBindings[] = {
 const engine::BufferBinding kResolveBindings[] = {{gpu::kBindingRenderCamera, kUniform},
                                                   {gpu::kBindingRasterPixels, kStorage}};
 
-// The widest the density compensation draws a strand unmeasured, pixels: below a quarter of the
-// strands the hair covers less than the whole hairstyle rather than drawing wide bands past the
-// wisps' edges. A measured compensation (CompensationCurve) draws as wide as it found right.
-constexpr float kUnmeasuredMaxPixels = 4.0f;
-
-// The widest any strand is drawn, pixels (lines: at most the device's widest line).
-constexpr float kMaxCompensationPixels = 64.0f;
-
-// A one-pixel line fills one pixel per step along its major axis, |cos| of a unit length at an
-// angle to that axis, where a ribbon a pixel wide fills a pixel per unit length: averaged over
-// every direction, (2 sqrt 2 / pi) = 0.90 of the ribbon's pixels. Where the device draws wide lines,
-// lines at full density are drawn pi / (2 sqrt 2) pixels wide, each column that much across, so
-// that on average they fill what the ribbons do (their alpha stays a one-pixel line's), and no
-// line below it is drawn narrower. Measured on the Table 1 hairstyles: 3.1-5.2 % short of the
-// ribbons' coverage at 1 pixel, 1.9-3.5 % at this width (docs/performance.md).
-constexpr float kFullDensityLinePixels = 1.1107207f;
-
 // Compute strands: how far behind the nearest hair in a pixel the strands' weight falls to 1/e
 // (scene units: 4 mm, a few layers of hair).
 constexpr float kRasterDepthFalloff = 0.004f;
@@ -215,9 +198,10 @@ HairRenderer::HairRenderer(const engine::Context& context, const DrawnHead& draw
                                                           {kHeadBindings[2], &mHeadPositions},
                                                           {kHeadBindings[3], &mHeadNormals}}),
       mLineTolerance(kLineTolerancePixels), mKeepBackground(keepBackground),
-      mMaxStrandPixels(primitive == StrandPrimitive::Line && context.wideLines()
-                           ? std::min(kMaxCompensationPixels, context.limits().lineWidthRange[1])
-                           : kMaxCompensationPixels) {
+      mWidths(primitive == StrandPrimitive::Line && context.wideLines()
+                  ? std::min(StrandWidths::kMaxPixels, context.limits().lineWidthRange[1])
+                  : StrandWidths::kMaxPixels,
+              context.wideLines()) {
   if (drawn.mesh.normals.size() != drawn.mesh.positions.size())
     throw std::invalid_argument("head mesh has no normals");
   if (primitive == StrandPrimitive::Ribbon)
@@ -323,7 +307,7 @@ void HairRenderer::record(VkCommandBuffer cmd, const compute::Camera& camera, co
                           const std::function<void(VkCommandBuffer)>& stripsDone) {
   // Below full density, when asked, the picture is drawn at half the size and scaled up.
   const bool reduced = mReduced && mLevel < 1.0f && !mKeepBackground && mPrimitive != StrandPrimitive::Compute &&
-                       (mStrandPixels || (mCompensation && mCompensation->reducedAt(mLevel)));
+                       mWidths.reducedAt(mLevel);
   const engine::OffscreenTarget& target = reduced ? *mReduced : mTarget;
   writeUniforms(camera, style, target);
   recordLineIndices(cmd, true, stripsDone);
@@ -460,7 +444,7 @@ void HairRenderer::recordHair(VkCommandBuffer cmd, const HairSet& hair, float le
   const VkDescriptorSet set = hair.set->handle();
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.pipeline());
   vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline.layout(), 0, 1, &set, 0, nullptr);
-  const float scale = widthScale(hair, level);
+  const float scale = StrandWidths::scale(*hair.levels, level);
   // Fewer strands stand for the whole hairstyle by being drawn wider (lines only where the device
   // draws wide lines; one with wideLines draws at least 8 - granularity pixels wide).
   float minPixels = compensationPixels(hair, level);
@@ -519,11 +503,7 @@ void HairRenderer::setLineTolerance(float pixels) {
 }
 
 float HairRenderer::linePixels(const HairSet& hair, float level) const {
-  if (!mContext.wideLines()) return 1.0f;
-  // No narrower than at full density: a strand's alpha is spread over compensationPixels() (1 at
-  // full density), its line drawn at least as wide as a full-density line, so that the width runs
-  // down to that of full density as the level rises to it.
-  return std::max(kFullDensityLinePixels, compensationPixels(hair, level));
+  return mWidths.linePixels(*hair.levels, hair.strandsPerWisp, level, mPixelsPerUnit);
 }
 
 const std::optional<compute::Ellipsoid>& HairRenderer::headOccluder() const {
@@ -551,32 +531,8 @@ LineOccluder HairRenderer::lineOccluder(std::size_t batch) const {
   return occluderFor(linePixels(mHair[batch], mLevel));
 }
 
-float HairRenderer::widthScale(const HairSet& hair, float level) {
-  const std::uint32_t drawn = hair.levels->drawnAt(level);
-  return drawn > 0 ? static_cast<float>(hair.levels->order.size()) / static_cast<float>(drawn) : 1.0f;
-}
-
 float HairRenderer::compensationPixels(const HairSet& hair, float level) const {
-  if (level >= 1.0f) return 1.0f;
-  if (mStrandPixels) return std::clamp(*mStrandPixels, 1.0f, mMaxStrandPixels);
-  if (mCompensation)
-    return std::clamp(mCompensation->pixelsAt(level, mPixelsPerUnit, hair.strandsPerWisp), 1.0f, mMaxStrandPixels);
-  // Unmeasured: a pixel for each strand a strand stands for, so that the pixels the hair covers
-  // stay, not only its alpha.
-  return std::clamp(std::round(widthScale(hair, level)), 1.0f, std::min(kUnmeasuredMaxPixels, mMaxStrandPixels));
-}
-
-void HairRenderer::setCompensation(std::optional<CompensationCurve> curve) {
-  if (curve && (curve->levels.size() != curve->pixels.size() || curve->levels.size() != curve->reduced.size() ||
-                !std::is_sorted(curve->levels.begin(), curve->levels.end())))
-    throw std::invalid_argument("HairRenderer::setCompensation: expected a width and a size for each level, levels rising");
-  mCompensation = curve && !curve->levels.empty() ? std::move(curve) : std::nullopt; // nothing measured: unmeasured
-}
-
-void HairRenderer::setStrandPixels(std::optional<float> pixels) {
-  if (pixels && !(*pixels >= 1.0f))
-    throw std::invalid_argument("HairRenderer::setStrandPixels: expected at least 1 pixel, got " + std::to_string(*pixels));
-  mStrandPixels = pixels;
+  return mWidths.pixels(*hair.levels, hair.strandsPerWisp, level, mPixelsPerUnit);
 }
 
 void HairRenderer::setLevel(float level) {
@@ -626,7 +582,7 @@ void HairRenderer::recordComputeStrands(VkCommandBuffer cmd) {
       // A batch past the workgroup count limit takes several dispatches.
       for (std::uint32_t first = 0; first < hair.renderPointCount;) {
         const std::uint32_t groups = std::min(engine::divideRoundUp(hair.renderPointCount - first, kGroup), maxGroups);
-        const gpu::StrandRasterPush push{hair.renderPointCount, mLevel, widthScale(hair, mLevel), kRasterDepthFalloff,
+        const gpu::StrandRasterPush push{hair.renderPointCount, mLevel, StrandWidths::scale(*hair.levels, mLevel), kRasterDepthFalloff,
                                          first, compensationPixels(hair, mLevel), 0, 0};
         vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
         vkCmdDispatch(cmd, groups, 1, 1);

@@ -27,6 +27,7 @@
 #include "Occluder.h"
 #include "Presenter.h"
 #include "StrandLevels.h"
+#include "StrandWidths.h"
 
 namespace hs::compute {
 struct HairBuffers;
@@ -160,15 +161,15 @@ public:
   // The density compensation measured for this hairstyle (DensityCalibration; none, or a curve of
   // no levels: a pixel for each strand a strand stands for, up to 4). Throws std::invalid_argument for a curve whose levels and
   // widths do not pair up or whose levels do not rise.
-  void setCompensation(std::optional<CompensationCurve> curve);
-  const std::optional<CompensationCurve>& compensation() const { return mCompensation; }
+  void setCompensation(std::optional<CompensationCurve> curve) { mWidths.setCompensation(std::move(curve)); }
+  const std::optional<CompensationCurve>& compensation() const { return mWidths.compensation(); }
   // Every strand drawn `pixels` wide below full density whatever the level (for the calibration's
   // trials; none: the compensation). Throws std::invalid_argument below 1 pixel.
-  void setStrandPixels(std::optional<float> pixels);
+  void setStrandPixels(std::optional<float> pixels) { mWidths.setForced(pixels); }
   // The widest a strand is drawn, pixels; the last record()'s pixels of the whole picture per
   // scene unit at the distance of the camera's target, and the size it drew at against the whole
   // picture's (1, or about 1/2 drawn reduced).
-  float maxStrandPixels() const { return mMaxStrandPixels; }
+  float maxStrandPixels() const { return mWidths.maxPixels(); }
   float pixelsPerUnit() const { return mPicturePixelsPerUnit; }
   float drawnScale() const { return mPicturePixelsPerUnit > 0.0f ? mPixelsPerUnit / mPicturePixelsPerUnit : 1.0f; }
   // Lines: how far, in pixels, a render point left out may lie from the strip drawn instead
@@ -233,16 +234,13 @@ private:
     std::optional<engine::Buffer> lineAttributes;
     std::uint32_t strandsPerWisp = 1; // the layout's mean (CompensationCurve::pixelsAt)
   };
-  // The density compensation: the factor on the strands' width when `level` draws fewer of them.
-  static float widthScale(const HairSet& hair, float level);
-  // The pixels across a strand is drawn at `level` (a line's width; HairDrawPush::minPixels): as
-  // measured (setCompensation), or a pixel for each strand it stands for, up to 4.
+  // A batch's strands at `level`: the pixels across them (StrandWidths::pixels, HairDrawPush::
+  // minPixels) and the width its lines are drawn at (StrandWidths::linePixels).
   float compensationPixels(const HairSet& hair, float level) const;
+  float linePixels(const HairSet& hair, float level) const;
   // The occluder of a batch's strips in the picture record() draws: from the last camera, for
   // lines `linePixels` wide.
   LineOccluder occluderFor(float linePixels) const;
-  // The width lines are drawn at `level` (pixels).
-  float linePixels(const HairSet& hair, float level) const;
   HairSet hairSet(const HairSource& source, StrandPrimitive drawnAs) const;
   // Lines: the strips for this picture's camera (line_indices.comp), before the draw: every
   // batch's with `hairstyle`, and the live hair's.
@@ -292,9 +290,7 @@ private:
   bool mKeepBackground;
   float mPixelsPerUnit = 0.0f;  // the last record()'s focal length over the eye's distance to its target, as drawn
   float mPicturePixelsPerUnit = 0.0f; // ... in the whole picture
-  float mMaxStrandPixels;       // the widest a strand is drawn (the device's widest line, for lines)
-  std::optional<CompensationCurve> mCompensation;
-  std::optional<float> mStrandPixels;
+  StrandWidths mWidths; // the density compensation's (the widest: the device's widest line, for lines)
 };
 
 } // namespace hs::app
