@@ -50,16 +50,18 @@ void CompensationMeasure::drawReferencePart() {
                       mTrial.samples(), false, StrandPrimitive::Ribbon);
     mContext.submitAndWait([&](VkCommandBuffer cmd) { bare.record(cmd, mCamera, mStyle); });
     mBarePicture = bare.readPixels();
+    if (mMaxPictureMs) return; // a step of its own: the renderers' pipelines are built in it
   }
-  // Every wisp left, or as many as fit the picture time at the rate so far (a 32nd of the render
-  // points first), at least one.
+  // Every wisp left, or as many as fit the picture time at the rate so far, at least one, and at
+  // least a 16th of the render points (the first part that), so that the reference takes at most
+  // 16 steps more than drawing it whole, however slow the machine.
   const std::size_t wisps = mReference->wispCount();
   std::size_t end = wisps;
   if (mMaxPictureMs) {
     std::uint64_t all = 0;
     for (std::size_t w = 0; w < wisps; ++w) all += mReference->wispRenderPoints(w);
-    const double budget = mReferencePointsPerMs > 0.0 ? mReferencePointsPerMs * *mMaxPictureMs
-                                                      : static_cast<double>(all) / 32.0;
+    const double part = static_cast<double>(all) / kMostReferenceParts;
+    const double budget = std::max(mReferencePointsPerMs * *mMaxPictureMs, part);
     double points = 0.0;
     for (end = mReferenceWisps; end < wisps; ++end) {
       points += static_cast<double>(mReference->wispRenderPoints(end));

@@ -30,10 +30,11 @@ inline constexpr std::array<float, 11> kCompensationLevels{0.015625f, 0.0220971f
                                                            0.25f,     0.353553f,  0.5f};
 
 // The measurement, a picture at a time (a window takes a step in each frame that draws nothing
-// else, and makes it in a frame of its own): the bare head's and the ribbons' pictures first (the ribbons a part a step, as many wisps
-// as fit `maxPictureMs` at the rate the parts before drew, when it is given), then one width tried
-// at one level per step, each level's width found by bisection, no wider than the level below it needed. For a
-// renderer that draws reduced below full density (HairRenderer::setReducedBelowFull) the levels
+// else, and makes it in a frame of its own): the bare head's and the ribbons' pictures first (the
+// ribbons a part a step when `maxPictureMs` is given: as many wisps as fit it at the rate the parts
+// before drew, and at least a 16th of them), then one width tried at one level per step, each
+// level's width found by bisection, no wider than the level below it needed. For a renderer that
+// draws reduced below full density (HairRenderer::setReducedBelowFull) the levels
 // are tried reduced first, up to the first that does not hold there, and from it at the whole
 // size. Draws into pictures of its own, from `hair` as formed when each step runs: every strand
 // formed, the hairstyle at rest (RenderedFrame::formAllStrands), the buffers kept alive until it
@@ -66,6 +67,8 @@ private:
   // Drawn reduced, the narrowest width (reduced pixels) and the largest coverage error a level may
   // be measured at and still be drawn reduced.
   static constexpr int kMinReducedPixels = 3;
+  // The ribbons' reference is drawn in at most about this many parts.
+  static constexpr double kMostReferenceParts = 16.0;
   static constexpr double kReducedError = 0.025;
 
   const engine::Context& mContext;

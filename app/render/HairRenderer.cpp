@@ -19,9 +19,6 @@
 #include "spirv/hair_line_frag.h"
 #include "spirv/hair_line_vert.h"
 #include "spirv/hair_vert.h"
-#include "spirv/strand_raster_comp.h"
-#include "spirv/strand_resolve_frag.h"
-#include "spirv/strand_resolve_vert.h"
 #include "spirv/head_frag.h"
 #include "spirv/head_vert.h"
 
@@ -91,23 +88,6 @@ const engine::BufferBinding kHairBindings[] = {{gpu::kBindingRenderCamera, kUnif
 const engine::BufferBinding kLineBindings[] = {{gpu::kBindingRenderCamera, kUniform},
                                                {gpu::kBindingRenderShading, kUniform}};
 
-// The rasterizer reads its inputs as texels: lavapipe fetches those for 8 invocations at once,
-// where a storage buffer read at a per-invocation index is a loop over them.
-constexpr VkDescriptorType kTexels = VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
-const engine::BufferBinding kRasterBindings[] = {
-    {gpu::kBindingRenderCamera, kUniform},
-    {gpu::kBindingRenderShading, kUniform},
-    {gpu::kBindingRenderPointsIn, kTexels, VK_FORMAT_R32G32B32A32_SFLOAT},
-    {gpu::kBindingRenderLineAttributes, kTexels, VK_FORMAT_R32G32B32A32_UINT},
-    {gpu::kBindingRasterHeadDepth, kTexels, VK_FORMAT_R32_SFLOAT},
-    {gpu::kBindingRasterPixels, kStorage}};
-const engine::BufferBinding kResolveBindings[] = {{gpu::kBindingRenderCamera, kUniform},
-                                                  {gpu::kBindingRasterPixels, kStorage}};
-
-// Compute strands: how far behind the nearest hair in a pixel the strands' weight falls to 1/e
-// (scene units: 4 mm, a few layers of hair).
-constexpr float kRasterDepthFalloff = 0.004f;
-
 std::vector<glm::vec4> toVec4(const std::vector<glm::vec3>& v, float w) {
   std::vector<glm::vec4> out;
   out.reserve(v.size());
@@ -158,14 +138,6 @@ engine::GraphicsPipelineDesc hairDesc(const engine::Context& context, VkSampleCo
   return desc;
 }
 
-engine::GraphicsPipelineDesc resolveDesc() {
-  engine::GraphicsPipelineDesc desc =
-      pipelineDesc(strand_resolve_vert_spv, strand_resolve_frag_spv, kResolveBindings, VK_SAMPLE_COUNT_1_BIT);
-  desc.blend = true;
-  desc.depthWrite = false; // at depth 0, over everything: the rasterizer has done the depth test
-  return desc;
-}
-
 } // namespace
 
 HairRenderer::HairRenderer(const engine::Context& context, const compute::Mesh& headMesh,
@@ -213,36 +185,7 @@ HairRenderer::HairRenderer(const engine::Context& context, const DrawnHead& draw
     mDrawnHead = drawn.mesh;
     mHeadBounds = drawn.mesh.bounds();
   }
-  if (primitive == StrandPrimitive::Compute) {
-    const std::uint64_t pixels = std::uint64_t{width} * height;
-    mHeadDepth.emplace(context, pixels * sizeof(float),
-                       VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                       engine::MemoryIntent::Device, "head depth");
-    const std::uint64_t pixelBytes = pixels * gpu::kRasterPixelWords * sizeof(std::uint32_t);
-    const std::uint64_t limit = context.limits().maxStorageBufferRange;
-    if (pixelBytes > limit) {
-      // The sums are one binding: name the picture size, the limit and the largest picture it allows.
-      const std::uint64_t most = limit / (gpu::kRasterPixelWords * sizeof(std::uint32_t));
-      const auto side = static_cast<std::uint64_t>(std::sqrt(static_cast<double>(most) * width / height));
-      throw std::invalid_argument("a " + std::to_string(width) + "x" + std::to_string(height) +
-                                  " picture of compute strands needs " + std::to_string(pixelBytes >> 20) +
-                                  " MiB of per-pixel sums in one storage binding, over this device's maxStorageBufferRange of " +
-                                  std::to_string(limit >> 20) + " MiB (" + context.deviceName() + "): at most " +
-                                  std::to_string(most) + " pixels (" + std::to_string(side) + "x" +
-                                  std::to_string(side * height / width) +
-                                  " at this aspect); choose a smaller --size or --strand-primitive line or ribbon");
-    }
-    mRasterPixels.emplace(context, pixelBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                          engine::MemoryIntent::Device, "compute strand pixels");
-    for (std::uint32_t phase : {0u, 1u})
-      mRasterPipeline[phase].emplace(context, strand_raster_comp_spv, kRasterBindings,
-                                     static_cast<std::uint32_t>(sizeof(gpu::StrandRasterPush)),
-                                     std::span<const std::uint32_t>(&phase, 1));
-    mResolvePipeline.emplace(context, resolveDesc());
-    mResolveSet.emplace(context, mResolvePipeline->setLayout(),
-                        std::initializer_list<engine::BoundBuffer>{{kResolveBindings[0], &mCamera},
-                                                                   {kResolveBindings[1], &*mRasterPixels}});
-  }
+  if (primitive == StrandPrimitive::Compute) mComputeStrands.emplace(context, mCamera, mShading, width, height);
   mHair.reserve(hair.size());
   for (const HairSource& source : hair) mHair.push_back(hairSet(source, primitive));
 }
@@ -278,13 +221,7 @@ HairRenderer::HairSet HairRenderer::hairSet(const HairSource& source, StrandPrim
       mContext, std::span<const gpu::LineAttributesGpu>(lineAttributes(layout, source.firstStrand, *hair.levels)),
       VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, "hair line attributes"));
   if (drawnAs == StrandPrimitive::Compute) {
-    hair.set.emplace(mContext, mRasterPipeline[0]->setLayout(), // the same layout in both
-                     std::initializer_list<engine::BoundBuffer>{{kRasterBindings[0], &mCamera},
-                                                                {kRasterBindings[1], &mShading},
-                                                                {kRasterBindings[2], &source.buffers->renderPoints},
-                                                                {kRasterBindings[3], &*hair.lineAttributes},
-                                                                {kRasterBindings[4], &*mHeadDepth},
-                                                                {kRasterBindings[5], &*mRasterPixels}});
+    hair.set.emplace(mComputeStrands->batchSet(source.buffers->renderPoints, *hair.lineAttributes));
     return hair;
   }
   hair.set.emplace(mContext, mLinePipeline->setLayout(),
@@ -560,43 +497,12 @@ std::uint64_t HairRenderer::strandCount() const {
 }
 
 void HairRenderer::recordComputeStrands(VkCommandBuffer cmd) {
-  mTarget.endRendering(cmd);
-  // The last frame's reads of the head depth and the sums before this frame's writes.
-  engine::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, 0,
-                        VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, 0);
-  mTarget.copyDepthTo(cmd, mHeadDepth->handle());
-  vkCmdFillBuffer(cmd, mRasterPixels->handle(), 0, VK_WHOLE_SIZE, 0);
-  engine::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                        VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                        VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT |
-                            VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-  const std::uint32_t maxGroups = mContext.limits().maxComputeWorkGroupCount[0];
-  constexpr std::uint32_t kGroup = 64; // strand_raster.comp's local_size_x
-  for (std::uint32_t phase : {0u, 1u}) {
-    const engine::ComputePipeline& pipeline = *mRasterPipeline[phase];
-    if (phase == 1) engine::computeToCompute(cmd); // every nearest depth before any weight
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.pipeline());
-    for (const HairSet& hair : mHair) {
-      const VkDescriptorSet set = hair.set->handle();
-      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.layout(), 0, 1, &set, 0, nullptr);
-      // A batch past the workgroup count limit takes several dispatches.
-      for (std::uint32_t first = 0; first < hair.renderPointCount;) {
-        const std::uint32_t groups = std::min(engine::divideRoundUp(hair.renderPointCount - first, kGroup), maxGroups);
-        const gpu::StrandRasterPush push{hair.renderPointCount, mLevel, StrandWidths::scale(*hair.levels, mLevel), kRasterDepthFalloff,
-                                         first, compensationPixels(hair, mLevel), 0, 0};
-        vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
-        vkCmdDispatch(cmd, groups, 1, 1);
-        first += std::min(groups * kGroup, hair.renderPointCount - first);
-      }
-    }
-  }
-  engine::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                        VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
-  mTarget.continueRendering(cmd);
-  const VkDescriptorSet set = mResolveSet->handle();
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mResolvePipeline->pipeline());
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mResolvePipeline->layout(), 0, 1, &set, 0, nullptr);
-  vkCmdDraw(cmd, 3, 1, 0, 0);
+  std::vector<ComputeStrands::Batch> batches;
+  batches.reserve(mHair.size());
+  for (const HairSet& hair : mHair)
+    batches.push_back({&*hair.set, hair.renderPointCount, StrandWidths::scale(*hair.levels, mLevel),
+                       compensationPixels(hair, mLevel)});
+  mComputeStrands->record(cmd, mTarget, mLevel, batches);
 }
 
 void HairRenderer::recordLiveOver(VkCommandBuffer cmd, const std::function<void(VkCommandBuffer)>& stripsDone) {

@@ -17,6 +17,7 @@
 #include "Buffer.h"
 #include "Camera.h"
 #include "CompensationCurve.h"
+#include "ComputeStrands.h"
 #include "ComputePipeline.h"
 #include "DescriptorSet.h"
 #include "GraphicsPipeline.h"
@@ -277,13 +278,7 @@ private:
   compute::Bounds mHeadBounds;
   glm::vec3 mEye{0.0f};          // the last record()'s
   float mFocalPixels = 0.0f;     // the last record()'s, as drawn
-  // Compute strands: the head's depth and the per-pixel sums (kRasterPixelWords a pixel), the
-  // rasterizer, and the draw that composites the sums.
-  std::optional<engine::Buffer> mHeadDepth;
-  std::optional<engine::Buffer> mRasterPixels;
-  std::optional<engine::ComputePipeline> mRasterPipeline[2]; // the nearest depth, the sums
-  std::optional<engine::GraphicsPipeline> mResolvePipeline;
-  std::optional<engine::DescriptorSet> mResolveSet;
+  std::optional<ComputeStrands> mComputeStrands; // compute strands: the rasterizer and its sums
   std::vector<HairSet> mHair;
   std::optional<HairSet> mLive;
   float mLevel = 1.0f;

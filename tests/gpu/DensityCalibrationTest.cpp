@@ -132,7 +132,7 @@ TEST_F(DensityCalibrationTest, AReducedPictureIsScaledUpAndItsMeasuredWidthsHold
 
 // A measurement given a time for each picture ends at the first level whose picture took longer,
 // the lowest always measured: with no time at all, the lowest level alone, after the ribbons'
-// picture drawn a wisp a step.
+// picture drawn in parts of a wisp, or of a 16th of the hairstyle where that is more.
 TEST_F(DensityCalibrationTest, AMeasurementWithATimeForEachPictureEndsAtTheFirstThatTookLonger) {
   const auto framed = linesAtRest(kSize);
   app::RenderedFrame& frame = *framed;
@@ -143,7 +143,8 @@ TEST_F(DensityCalibrationTest, AMeasurementWithATimeForEachPictureEndsAtTheFirst
   std::size_t steps = 0;
   for (; steps < 1000 && !measure.done(); ++steps) measure.step();
   ASSERT_TRUE(measure.done());
-  EXPECT_GT(steps, mScene.wisps.size()) << "a wisp of the ribbons a step, then the lowest level's pictures";
+  EXPECT_GT(steps, std::min<std::size_t>(mScene.wisps.size(), 16) + 1)
+      << "the bare head, the ribbons' reference a wisp a step, at least a 16th of it, then the lowest level's pictures";
   ASSERT_EQ(measure.curve().levels.size(), 1u);
   EXPECT_EQ(measure.curve().levels.front(), app::kCompensationLevels.front());
   EXPECT_EQ(measure.curve().pixels.front(),
