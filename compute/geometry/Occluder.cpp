@@ -82,9 +82,11 @@ std::optional<Ellipsoid> inscribedEllipsoid(const Mesh& mesh) {
 
   // Grown face by face: the ellipsoid is the one inscribed in a box, and a step moves one of the
   // box's six faces outward (the centre moves half the step with it) while the ellipsoid stays
-  // clear of every triangle; the step halves when no face can move. Every ellipsoid on the way
-  // holds the one before, so the centre stays inside the mesh.
-  // The ball, found touching the surface, starts a little smaller, so that its faces can move.
+  // clear of every triangle; the step halves when no face can move. A centre moves by at most an
+  // eighth of the start's radius, less than any semi-axis, so it lies inside the ellipsoid before,
+  // inside the mesh; and an ellipsoid clear of every triangle around a centre inside the mesh lies
+  // inside it whole. The ball, found touching the surface, starts a little smaller, so that its
+  // faces can move.
   glm::vec3 lo = center - 0.9f * radius, hi = center + 0.9f * radius;
   const auto clear = [&](glm::vec3 l, glm::vec3 h) {
     return clearScale(mesh, 0.5f * (l + h), 0.5f * (h - l), 1.0f) >= 1.0f;
