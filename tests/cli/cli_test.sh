@@ -152,6 +152,11 @@ expect_error "a field past one binding" "physics.fieldResolution 256: the force 
 grep -q "maxStorageBufferRange of 128 MiB" "$work/out.txt" && grep -q "at most [0-9]* fits" "$work/out.txt" && pass || fail "the refusal names the limit and what fits"
 [ ! -e "$work/soft/frame-00000.png" ] && pass || fail "a refused play wrote a frame"
 [ -z "$(ls -A "$work/soft" 2>/dev/null)" ] && pass || fail "a refused play wrote into its folder"
+# Compute strands whose per-pixel sums pass one binding: refused, naming the limit and the largest picture.
+expect_error "compute strands past one binding" "picture of compute strands needs 150 MiB" "$hairsketch" render "$scene" \
+  --out "$work/sums.png" --size 2560x2560 --strand-primitive compute
+grep -q "maxStorageBufferRange of 128 MiB" "$work/out.txt" && grep -q "at most [0-9]* pixels (2364x2364" "$work/out.txt" && pass || fail "the refusal names the limit and the largest picture"
+[ ! -e "$work/sums.png" ] && pass || fail "a refused render wrote a picture"
 expect_error "bad size" "--size" "$hairsketch" render "$scene" --out "$work/small.png" --size 12xfoo
 # Options are read strictly: nothing but decimal digits where a number goes.
 for size in " 64x36" "64X36" "+64x36" "64x36 " "64x-36"; do
