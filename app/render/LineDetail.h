@@ -9,7 +9,8 @@
 // are drawn with few segments, curls and close-ups with many. Segments the head hides are left
 // out at a strip's ends: from the root up to the last segment before the first one the head's
 // convex stand-in (compute::Ellipsoid) may not hide, and from past the last such one to the tip,
-// so that hair behind the head costs nothing and a strip still draws as one run. line_indices.comp
+// so that a strand's hidden root and tip cost nothing and its strip still draws as one run (a
+// hidden run between visible ones is drawn, for the depth test to hide). line_indices.comp
 // does this on the GPU every frame; this is its CPU twin.
 #pragma once
 
