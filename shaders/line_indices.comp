@@ -14,6 +14,9 @@ layout(set = 0, binding = kBindingRenderPointsIn) uniform samplerBuffer renderPo
 layout(std430, set = 0, binding = kBindingRenderStrands) readonly buffer Strands { StrandGpu strands[]; };
 layout(std430, set = 0, binding = kBindingLineLevelSlots) readonly buffer LevelSlots { uvec2 levelSlots[]; }; // strand, slot
 layout(std430, set = 0, binding = kBindingLineIndices) writeonly buffer Indices { uint indices[]; };
+// Per strip, where the restart indices that pad its slot start, as the last rewrite left them: only
+// the indices between the new end and the old are rewritten as restarts.
+layout(std430, set = 0, binding = kBindingLineEnds) buffer Ends { uint ends[]; };
 layout(push_constant) uniform Push { LineIndicesPush push; };
 
 const uint kRestart = 0xFFFFFFFFu;
@@ -136,5 +139,10 @@ void main() {
     beforeHidden = pHidden;
   }
   if (n > 1u && anchorIndex != n - 1u) keep(strip, first + n - 1u, beforeHidden);
-  for (uint w = strip.drawnEnd; w < n + 1u; ++w) indices[at + w] = kRestart;
+  // Past the last segment drawn: restarts, over what this walk wrote past it and what the last
+  // rewrite left before its own end (beyond both, the slot already holds restarts).
+  const uint endAt = push.endsStart + i;
+  const uint stale = min(max(ends[endAt], strip.written), n + 1u);
+  for (uint w = strip.drawnEnd; w < stale; ++w) indices[at + w] = kRestart;
+  ends[endAt] = strip.drawnEnd;
 }

@@ -411,8 +411,11 @@ void HairRenderer::recordHair(VkCommandBuffer cmd, const HairSet& hair, float le
 void HairRenderer::recordLineIndices(VkCommandBuffer cmd, bool hairstyle,
                                      const std::function<void(VkCommandBuffer)>& stripsDone) const {
   if (!mLineIndexPipeline) return;
-  // The last picture's index reads before this one's writes; this one's writes before its draws.
-  engine::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT, 0, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, 0);
+  // The last picture's index reads before this one's writes, and its strips' ends (LineStrips)
+  // before this one reads them; this one's writes before its draws.
+  engine::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                        VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                        VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
   vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, mLineIndexPipeline->pipeline());
   // The strips the draw reads, at the hairstyle's level (the live hair is drawn whole).
   if (hairstyle)

@@ -42,7 +42,8 @@ const engine::BufferBinding kBindings[] = {
     {gpu::kBindingRenderPointsIn, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, VK_FORMAT_R32G32B32A32_SFLOAT},
     {gpu::kBindingRenderStrands, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
     {gpu::kBindingLineLevelSlots, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
-    {gpu::kBindingLineIndices, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}};
+    {gpu::kBindingLineIndices, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER},
+    {gpu::kBindingLineEnds, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}};
 
 // Every strand's strip in the layout's order, then in levels.order; the level-order strips' start,
 // each one's end, and each one's strand and slot.
@@ -107,12 +108,20 @@ LineStrips::LineStrips(const engine::Context& context, const compute::HairLayout
   if (!rewrite || layout.strands.empty()) return;
   mLevelSlots.emplace(engine::createDeviceBuffer(context, std::span<const glm::uvec2>(strips.levelSlots),
                                                  VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "hair line level slots"));
+  // Every strip starts holding all its render points, its restart after them.
+  std::vector<std::uint32_t> ends;
+  ends.reserve(2 * layout.strands.size());
+  for (const gpu::StrandGpu& strand : layout.strands) ends.push_back(strand.renderPointCount);
+  for (std::uint32_t s : levels.order) ends.push_back(layout.strands[s].renderPointCount);
+  mEnds.emplace(engine::createDeviceBuffer(context, std::span<const std::uint32_t>(ends),
+                                           VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "hair line ends"));
   mRewrite.emplace(context, rewrite->setLayout(),
                    std::initializer_list<engine::BoundBuffer>{{kBindings[0], &camera},
                                                               {kBindings[1], &buffers.renderPoints},
                                                               {kBindings[2], &buffers.strands},
                                                               {kBindings[3], &*mLevelSlots},
-                                                              {kBindings[4], &mIndices}});
+                                                              {kBindings[4], &mIndices},
+                                                              {kBindings[5], &*mEnds}});
 }
 
 void LineStrips::recordRewrite(VkCommandBuffer cmd, const engine::ComputePipeline& pipeline, float level,
@@ -129,7 +138,11 @@ void LineStrips::recordRewrite(VkCommandBuffer cmd, const engine::ComputePipelin
                                   whole ? 0u : 1u,
                                   glm::vec4(occluder.scale, occluder.active ? 1.0f : 0.0f),
                                   glm::vec4(occluder.offset, 0.0f),
-                                  glm::vec4(occluder.eye, 1.0f)};
+                                  glm::vec4(occluder.eye, 1.0f),
+                                  whole ? 0u : static_cast<std::uint32_t>(mLevels.order.size()),
+                                  0u,
+                                  0u,
+                                  0u};
   vkCmdPushConstants(cmd, pipeline.layout(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(push), &push);
   vkCmdDispatch(cmd, engine::divideRoundUp(strands, kGroup), 1, 1);
 }

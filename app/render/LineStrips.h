@@ -3,7 +3,8 @@
 // picture however the hair is split into batches) and then in level-of-detail order (a level
 // draws a prefix of that). Each strip takes a slot of renderPointCount + 1 indices. They start
 // with every render point; with the pipeline of line_indices.comp, recordRewrite() rewrites the
-// strips a picture draws with the render points it needs (LineDetail.h).
+// strips a picture draws with the render points it needs (LineDetail.h), padding each with
+// restarts only from its new end to where the last rewrite's began (each strip's end is kept).
 #pragma once
 
 #include <cstdint>
@@ -70,6 +71,7 @@ private:
   std::uint32_t mLevelStart = 0;                // where the strips in levels.order start
   std::vector<std::uint32_t> mLevelEnd;         // their indices through each strand of levels.order
   std::optional<engine::Buffer> mLevelSlots;    // per strand in level order: the strand, its slot
+  std::optional<engine::Buffer> mEnds;          // per strip, both orders: where its restarts start
   std::optional<engine::DescriptorSet> mRewrite; // line_indices.comp's set
 };
 

@@ -202,6 +202,7 @@ HS_CONST uint kBindingRasterPixels = 8u;         // uint[kRasterPixelWords] per 
 HS_CONST uint kBindingRenderStrandOrder = 9u;    // uint[] strands in level-of-detail order per wisp (ribbons)
 HS_CONST uint kBindingLineLevelSlots = 10u;      // uint[] per strand in level order: the strand, where its strip starts among the strips in level order (lines)
 HS_CONST uint kBindingLineIndices = 11u;         // uint[] the line strips: in layout order, then in level order (lines)
+HS_CONST uint kBindingLineEnds = 12u;            // uint[] per strip, layout order then level order: where its restart indices start (lines)
 
 // Per render point, for drawing it: its place along its strand (root 0 .. tip 1), the strand's
 // index in the whole hairstyle and its level-of-detail key (StrandLevels: drawn when the level is
@@ -247,8 +248,10 @@ struct LineIndicesPush {
   vec4 occluderScale;
   vec4 occluderOffset;
   vec4 occluderEye;
+  uint endsStart; // where these strips' ends start in the ends buffer
+  uint pad0, pad1, pad2;
 };
-HS_SIZE_CHECK(LineIndicesPush, 64);
+HS_SIZE_CHECK(LineIndicesPush, 80);
 
 // Push constants of a draw of hair: the index its strand 0 has in the whole hairstyle (a batch's
 // first strand), so the per-strand colour variation is the same whichever batch draws the strand;
