@@ -174,6 +174,20 @@ void OffscreenTarget::copyDepthTo(VkCommandBuffer cmd, VkBuffer buffer) const {
                   VK_ACCESS_2_TRANSFER_READ_BIT, kDepthStages, kDepthAccess);
 }
 
+GraphicsPipelineDesc OffscreenTarget::pipelineDesc(std::span<const std::uint32_t> vertexSpirv,
+                                                   std::span<const std::uint32_t> fragmentSpirv,
+                                                   std::span<const BufferBinding> bindings,
+                                                   VkSampleCountFlagBits samples) {
+  GraphicsPipelineDesc desc;
+  desc.vertexSpirv = vertexSpirv;
+  desc.fragmentSpirv = fragmentSpirv;
+  desc.bindings = bindings;
+  desc.samples = samples;
+  desc.colorFormat = kColorFormat;
+  desc.depthFormat = kDepthFormat;
+  return desc;
+}
+
 void OffscreenTarget::continueRendering(VkCommandBuffer cmd) const {
   // The first scope's writes before this one's loads.
   memoryBarrier(cmd, kColorStage | kDepthStages, kColorAccess | kDepthAccess, kColorStage | kDepthStages,

@@ -4,10 +4,13 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include <vulkan/vulkan.h>
+
+#include "GraphicsPipeline.h"
 
 namespace hs::engine {
 
@@ -42,6 +45,11 @@ class OffscreenTarget {
 public:
   static constexpr VkFormat kColorFormat = VK_FORMAT_R8G8B8A8_UNORM;
   static constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+  // A pipeline drawing into such a target at `samples` per pixel: the shaders, their bindings and
+  // the target's formats (the rest as GraphicsPipelineDesc's defaults).
+  static GraphicsPipelineDesc pipelineDesc(std::span<const std::uint32_t> vertexSpirv,
+                                           std::span<const std::uint32_t> fragmentSpirv,
+                                           std::span<const BufferBinding> bindings, VkSampleCountFlagBits samples);
 
   // `samples` is clamped to what the device supports for colour and depth. With `keepable`, a
   // picture can be kept as the background of later pictures (keepBackground()).

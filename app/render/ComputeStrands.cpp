@@ -57,13 +57,8 @@ VkDeviceSize pixelBytes(const engine::Context& context, std::uint32_t width, std
 }
 
 engine::GraphicsPipelineDesc resolveDesc() {
-  engine::GraphicsPipelineDesc desc;
-  desc.vertexSpirv = strand_resolve_vert_spv;
-  desc.fragmentSpirv = strand_resolve_frag_spv;
-  desc.bindings = kResolveBindings;
-  desc.samples = VK_SAMPLE_COUNT_1_BIT;
-  desc.colorFormat = engine::OffscreenTarget::kColorFormat;
-  desc.depthFormat = engine::OffscreenTarget::kDepthFormat;
+  engine::GraphicsPipelineDesc desc = engine::OffscreenTarget::pipelineDesc(
+      strand_resolve_vert_spv, strand_resolve_frag_spv, kResolveBindings, VK_SAMPLE_COUNT_1_BIT);
   desc.blend = true;
   desc.depthWrite = false; // at depth 0, over everything: the rasterizer has done the depth test
   return desc;

@@ -46,10 +46,8 @@ void CompensationMeasure::drawReferencePart() {
   if (!mReference) {
     mReference.emplace(mContext, mDrawnHead, mHair, mTrial.width(), mTrial.height(), mTrial.samples(), false,
                        StrandPrimitive::Ribbon);
-    HairRenderer bare(mContext, mDrawnHead, std::span<const HairSource>(), mTrial.width(), mTrial.height(),
-                      mTrial.samples(), false, StrandPrimitive::Ribbon);
-    mContext.submitAndWait([&](VkCommandBuffer cmd) { bare.record(cmd, mCamera, mStyle); });
-    mBarePicture = bare.readPixels();
+    mBarePicture = drawBarePicture(mContext, mDrawnHead, mTrial.width(), mTrial.height(), mTrial.samples(), mCamera,
+                                   mStyle);
     if (mMaxPictureMs) return; // a step of its own: the renderers' pipelines are built in it
   }
   // Every wisp left, or as many as fit the picture time at the rate so far, at least one, and at

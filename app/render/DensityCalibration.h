@@ -67,9 +67,9 @@ private:
   // Drawn reduced, the narrowest width (reduced pixels) and the largest coverage error a level may
   // be measured at and still be drawn reduced.
   static constexpr int kMinReducedPixels = 3;
+  static constexpr double kReducedError = 0.025;
   // The ribbons' reference is drawn in at most about this many parts.
   static constexpr double kMostReferenceParts = 16.0;
-  static constexpr double kReducedError = 0.025;
 
   const engine::Context& mContext;
   std::optional<double> mMaxPictureMs;

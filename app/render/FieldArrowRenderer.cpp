@@ -22,16 +22,11 @@ constexpr float kStrongestArrowCells = 1.5f;
 constexpr float kShaftWidthPixels = 2.0f;
 
 engine::GraphicsPipelineDesc arrowDesc(VkSampleCountFlagBits samples) {
-  engine::GraphicsPipelineDesc desc;
-  desc.vertexSpirv = field_arrows_vert_spv;
-  desc.fragmentSpirv = field_arrows_frag_spv;
-  desc.bindings = kArrowBindings;
+  engine::GraphicsPipelineDesc desc =
+      engine::OffscreenTarget::pipelineDesc(field_arrows_vert_spv, field_arrows_frag_spv, kArrowBindings, samples);
   desc.pushConstantBytes = sizeof(gpu::FieldArrowPush);
   desc.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
   desc.depthWrite = false; // tested against the head and hair, hiding nothing drawn later
-  desc.samples = samples;
-  desc.colorFormat = engine::OffscreenTarget::kColorFormat;
-  desc.depthFormat = engine::OffscreenTarget::kDepthFormat;
   return desc;
 }
 

@@ -95,21 +95,8 @@ std::vector<glm::vec4> toVec4(const std::vector<glm::vec3>& v, float w) {
   return out;
 }
 
-engine::GraphicsPipelineDesc pipelineDesc(std::span<const std::uint32_t> vert, std::span<const std::uint32_t> frag,
-                                          std::span<const engine::BufferBinding> bindings,
-                                          VkSampleCountFlagBits samples) {
-  engine::GraphicsPipelineDesc desc;
-  desc.vertexSpirv = vert;
-  desc.fragmentSpirv = frag;
-  desc.bindings = bindings;
-  desc.samples = samples;
-  desc.colorFormat = engine::OffscreenTarget::kColorFormat;
-  desc.depthFormat = engine::OffscreenTarget::kDepthFormat;
-  return desc;
-}
-
 engine::GraphicsPipelineDesc headDesc(VkSampleCountFlagBits samples) {
-  auto desc = pipelineDesc(head_vert_spv, head_frag_spv, kHeadBindings, samples);
+  auto desc = engine::OffscreenTarget::pipelineDesc(head_vert_spv, head_frag_spv, kHeadBindings, samples);
   // Heads are wound counter-clockwise seen from outside (Head.h), and so they are in the
   // framebuffer: Camera::projection()'s y flip undoes Vulkan's downward framebuffer y.
   desc.cullMode = VK_CULL_MODE_BACK_BIT;
@@ -123,14 +110,14 @@ engine::GraphicsPipelineDesc hairDesc(const engine::Context& context, VkSampleCo
   if (primitive == StrandPrimitive::Line) {
     desc.dynamicLineWidth = context.wideLines();
     const bool wide = desc.dynamicLineWidth;
-    desc = pipelineDesc(hair_line_vert_spv, hair_line_frag_spv, kLineBindings, samples);
+    desc = engine::OffscreenTarget::pipelineDesc(hair_line_vert_spv, hair_line_frag_spv, kLineBindings, samples);
     desc.dynamicLineWidth = wide;
     desc.topology = VK_PRIMITIVE_TOPOLOGY_LINE_STRIP;
     desc.primitiveRestart = true;
     desc.vertexBindings = lineVertexBindings();
     desc.vertexAttributes = lineVertexAttributes();
   } else {
-    desc = pipelineDesc(hair_vert_spv, hair_frag_spv, kHairBindings, samples);
+    desc = engine::OffscreenTarget::pipelineDesc(hair_vert_spv, hair_frag_spv, kHairBindings, samples);
     desc.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP;
   }
   desc.pushConstantBytes = sizeof(gpu::HairDrawPush);

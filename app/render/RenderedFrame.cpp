@@ -150,18 +150,22 @@ PictureQuality RenderedFrame::qualityAgainstRibbons(const compute::PreparedScene
   return comparePictures(reference.bare, reference.ribbons, picture);
 }
 
+std::vector<std::uint8_t> drawBarePicture(const engine::Context& context, const compute::Mesh& head,
+                                          std::uint32_t width, std::uint32_t height, VkSampleCountFlagBits samples,
+                                          const compute::Camera& camera, const RenderStyle& style) {
+  HairRenderer bare(context, head, std::span<const HairSource>(), width, height, samples, false,
+                    StrandPrimitive::Ribbon);
+  context.submitAndWait([&](VkCommandBuffer cmd) { bare.record(cmd, camera, style); });
+  return bare.readPixels();
+}
+
 ReferencePictures drawReferencePictures(const engine::Context& context, const compute::Mesh& head,
                                         std::span<const HairSource> hair, std::uint32_t width, std::uint32_t height,
                                         VkSampleCountFlagBits samples, const compute::Camera& camera,
                                         const RenderStyle& style) {
   HairRenderer reference(context, head, hair, width, height, samples, false, StrandPrimitive::Ribbon);
-  HairRenderer bare(context, head, std::span<const HairSource>(), width, height, samples, false,
-                    StrandPrimitive::Ribbon);
-  context.submitAndWait([&](VkCommandBuffer cmd) {
-    reference.record(cmd, camera, style);
-    bare.record(cmd, camera, style);
-  });
-  return {bare.readPixels(), reference.readPixels()};
+  context.submitAndWait([&](VkCommandBuffer cmd) { reference.record(cmd, camera, style); });
+  return {drawBarePicture(context, head, width, height, samples, camera, style), reference.readPixels()};
 }
 
 ReferencePictures RenderedFrame::referencePictures(const compute::PreparedScene& prepared,

@@ -48,6 +48,10 @@ struct ReferencePictures {
   std::vector<std::uint8_t> bare;
   std::vector<std::uint8_t> ribbons;
 };
+// The bare head's picture alone (waits).
+std::vector<std::uint8_t> drawBarePicture(const engine::Context& context, const compute::Mesh& head,
+                                          std::uint32_t width, std::uint32_t height, VkSampleCountFlagBits samples,
+                                          const compute::Camera& camera, const RenderStyle& style);
 ReferencePictures drawReferencePictures(const engine::Context& context, const compute::Mesh& head,
                                         std::span<const HairSource> hair, std::uint32_t width, std::uint32_t height,
                                         VkSampleCountFlagBits samples, const compute::Camera& camera,

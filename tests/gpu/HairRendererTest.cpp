@@ -12,7 +12,22 @@
 namespace hs::test {
 namespace {
 
-class HairRendererTest : public GpuTest {};
+class HairRendererTest : public GpuTest {
+protected:
+  static constexpr std::uint32_t kWidth = 240, kHeight = 180;
+  // Forms every one of `formations` in one submission, ready to draw.
+  void form(std::initializer_list<const compute::WispFormation*> formations) {
+    context().submitAndWait([&](VkCommandBuffer cmd) {
+      for (const compute::WispFormation* f : formations) f->record(cmd, nullptr);
+      engine::computeToRender(cmd);
+    });
+  }
+  // The head seen from the front and a little above, kWidth x kHeight.
+  static compute::Camera camera(const compute::Head& head) {
+    return compute::orbitCamera(head.skull().center, 0.6f, 20.0f, 25.0f, static_cast<int>(kWidth),
+                                static_cast<int>(kHeight));
+  }
+};
 
 TEST_F(HairRendererTest, HairAppearsWhereTheStrandsProject) {
   const auto head = compute::makeProceduralHead();
@@ -65,13 +80,9 @@ TEST_F(HairRendererTest, RibbonsDrawnAPartAtATimeAreTheWholePicture) {
   const auto patch = compute::ScalpPatch::fit(*head);
   const TestHair hair = makeTestHair(patch, {60, 40, 60, 30}, {12, 9, 12, 14}, 7u, true);
   compute::WispFormation formation(context(), hair.layout, patch);
-  context().submitAndWait([&](VkCommandBuffer cmd) {
-    formation.record(cmd, nullptr);
-    engine::computeToRender(cmd);
-  });
-  const std::uint32_t width = 240, height = 180;
-  const compute::Camera camera = compute::orbitCamera(head->skull().center, 0.6f, 20.0f, 25.0f,
-                                                      static_cast<int>(width), static_cast<int>(height));
+  form({&formation});
+  const std::uint32_t width = kWidth, height = kHeight;
+  const compute::Camera camera = HairRendererTest::camera(*head);
   const app::RenderStyle style;
   for (const VkSampleCountFlagBits samples : {VK_SAMPLE_COUNT_1_BIT, VK_SAMPLE_COUNT_4_BIT}) {
     SCOPED_TRACE(samples);
@@ -108,15 +119,9 @@ TEST_F(HairRendererTest, LiveHairOverTheKeptPictureIsTheWholePicture) {
   compute::WispFormation formation(context(), hair.layout, patch);
   compute::WispFormation formA(context(), liveA.layout, patch);
   compute::WispFormation formB(context(), liveB.layout, patch);
-  context().submitAndWait([&](VkCommandBuffer cmd) {
-    formation.record(cmd, nullptr);
-    formA.record(cmd, nullptr);
-    formB.record(cmd, nullptr);
-    engine::computeToRender(cmd);
-  });
-  const std::uint32_t width = 240, height = 180;
-  const compute::Camera camera = compute::orbitCamera(head->skull().center, 0.6f, 20.0f, 25.0f,
-                                                      static_cast<int>(width), static_cast<int>(height));
+  form({&formation, &formA, &formB});
+  const std::uint32_t width = kWidth, height = kHeight;
+  const compute::Camera camera = HairRendererTest::camera(*head);
   const app::RenderStyle style;
   for (const VkSampleCountFlagBits samples : {VK_SAMPLE_COUNT_1_BIT, VK_SAMPLE_COUNT_4_BIT}) {
     SCOPED_TRACE(samples);
